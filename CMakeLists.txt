@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(syncarm VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every executable of the project lands in one folder of the build tree.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SYNCARM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SYNCARM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Warnings are errors on our own targets only (not on generated or third-party code).
+add_library(syncarm_warnings INTERFACE)
+target_compile_options(syncarm_warnings INTERFACE -Wall -Wextra -Werror)
+
+if(SYNCARM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(CTest)
+
+add_subdirectory(fsw)
+add_subdirectory(sim)
+add_subdirectory(toolchain/cli)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
