@@ -1,0 +1,21 @@
+# fsw/nn: policy image parser/verifier and the inference-only MLP engine.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+
+# Instruction set for the engine kernel. The default targets x86-64-v3
+# (AVX2 + FMA, every x86 server since 2013) on x86-64 hosts; set it empty for
+# a baseline build, or e.g. "armv8.2-a" when cross-compiling.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(SYNCARM_NN_ARCH "x86-64-v3" CACHE STRING "-march for fsw/nn (empty: compiler default)")
+else()
+  set(SYNCARM_NN_ARCH "" CACHE STRING "-march for fsw/nn (empty: compiler default)")
+endif()
+
+add_library(syncarm_nn STATIC crc32c.cpp policy_image.cpp mlp.cpp)
+target_link_libraries(syncarm_nn PUBLIC syncarm_core PkgConfig::SODIUM PRIVATE syncarm_warnings)
+# The kernel needs -O3 (full unrolling of the panel loop) and FMA contraction;
+# both keep the evaluation order fixed, so results stay deterministic.
+target_compile_options(syncarm_nn PRIVATE -O3 -ffp-contract=fast)
+if(SYNCARM_NN_ARCH)
+  target_compile_options(syncarm_nn PRIVATE -march=${SYNCARM_NN_ARCH})
+endif()

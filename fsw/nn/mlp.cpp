@@ -1,0 +1,121 @@
+#include "fsw/nn/mlp.hpp"
+
+#include <cmath>
+
+#include "fsw/core/assert.hpp"
+#include "fsw/nn/fast_tanh.hpp"
+
+namespace syncarm::nn {
+namespace {
+
+// y[0, panels * P) = b + W x for one packed layer. The P accumulators of a
+// panel stay in registers while the panel's weights stream by once, in
+// order: the loop the compiler vectorizes with no reassociation (so the
+// result does not depend on the vector width chosen).
+template <std::size_t P>
+void denseLayer(const float* __restrict w, const float* __restrict bias, std::size_t in,
+                std::size_t panels, const float* __restrict x, float* __restrict y) noexcept {
+  for (std::size_t p = 0; p < panels; ++p) {
+    float acc[P];
+    for (std::size_t k = 0; k < P; ++k) acc[k] = bias[p * P + k];
+    const float* wp = w + p * in * P;
+    for (std::size_t j = 0; j < in; ++j) {
+      const float xj = x[j];
+      for (std::size_t k = 0; k < P; ++k) acc[k] += wp[j * P + k] * xj;
+    }
+    for (std::size_t k = 0; k < P; ++k) y[p * P + k] = acc[k];
+  }
+}
+
+void tanhInPlace(float* __restrict y, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) y[i] = fastTanh(y[i]);
+}
+
+void packLayer(const std::uint8_t* src, std::size_t in, std::size_t rows, std::size_t out,
+               PackedLayer& layer, float* params) noexcept {
+  const std::size_t panel = layer.panel;
+  float* w = params + layer.weightOffset;
+  float* b = params + layer.biasOffset;
+  for (std::size_t r = 0; r < layer.outPadded; ++r) {
+    const std::size_t p = r / panel;
+    const std::size_t k = r % panel;
+    for (std::size_t j = 0; j < in; ++j) {
+      w[p * in * panel + j * panel + k] = r < rows ? readF32(src + 4 * (r * in + j)) : 0.0f;
+    }
+    b[r] = r < rows ? readF32(src + 4 * (out * in + r)) : 0.0f;
+  }
+}
+
+}  // namespace
+
+void loadModel(const std::uint8_t* image, const ImageLayout& layout, MlpModel& model) noexcept {
+  SYNCARM_ASSERT(image != nullptr && layout.layerCount >= 1 && layout.layerCount <= kMaxLayers);
+  SYNCARM_ASSERT(layout.dims[0] == kObsDim && layout.meanCount == kActionDim);
+  model.layerCount = 0;  // invalid until complete
+  const std::uint8_t* p = image + kHeaderSize;
+  for (std::size_t i = 0; i < kObsDim; ++i) {
+    model.obsOffset[i] = readF32(p + 4 * i);
+    model.obsScale[i] = readF32(p + 4 * (kObsDim + i));
+  }
+  p += 4 * 2 * kObsDim;
+  std::size_t packed = 0;
+  for (std::size_t l = 0; l < layout.layerCount; ++l) {
+    const std::size_t in = layout.dims[l];
+    const std::size_t out = layout.dims[l + 1];
+    const bool last = l + 1 == layout.layerCount;
+    const std::size_t rows = last ? kActionDim : out;
+    PackedLayer& pl = model.layers[l];
+    pl.in = static_cast<std::uint16_t>(in);
+    pl.out = static_cast<std::uint16_t>(rows);
+    pl.panel = static_cast<std::uint16_t>(panelFor(rows));
+    pl.outPadded = static_cast<std::uint16_t>(paddedOut(rows));
+    pl.activation = layout.activations[l];
+    pl.weightOffset = static_cast<std::uint32_t>(packed);
+    pl.biasOffset = static_cast<std::uint32_t>(packed + in * pl.outPadded);
+    packed += (in + 1) * pl.outPadded;
+    SYNCARM_ASSERT(packed <= kMaxPackedParams && in <= kMaxWidth && out <= kMaxWidth);
+    packLayer(p, in, rows, out, pl, model.params.data());
+    p += 4 * (out * in + out);
+  }
+  model.actionScale = layout.actionScale;
+  model.imageVersion = layout.imageVersion;
+  model.layerCount = layout.layerCount;
+}
+
+EvalStatus evaluate(const MlpModel& model, MlpData& data, const std::array<float, kObsDim>& obs,
+                    std::array<float, kActionDim>& action) noexcept {
+  action.fill(0.0f);
+  if (model.layerCount == 0) return EvalStatus::kNoModel;
+  float* x = data.a.data();
+  float* y = data.b.data();
+  for (std::size_t i = 0; i < kObsDim; ++i) {
+    if (!std::isfinite(obs[i])) return EvalStatus::kNonFiniteInput;
+    x[i] = (obs[i] - model.obsOffset[i]) * model.obsScale[i];
+  }
+  for (std::size_t l = 0; l < model.layerCount; ++l) {
+    const PackedLayer& pl = model.layers[l];
+    const float* w = model.params.data() + pl.weightOffset;
+    const float* b = model.params.data() + pl.biasOffset;
+    const std::size_t panels = pl.outPadded / pl.panel;
+    if (pl.panel == kPanelWide) {
+      denseLayer<kPanelWide>(w, b, pl.in, panels, x, y);
+    } else {
+      denseLayer<kPanelNarrow>(w, b, pl.in, panels, x, y);
+    }
+    if (pl.activation == Activation::kTanh) tanhInPlace(y, pl.outPadded);
+    float* t = x;  // this layer's output is the next one's input
+    x = y;
+    y = t;
+  }
+  for (std::size_t i = 0; i < kActionDim; ++i) data.mean[i] = x[i];
+  for (std::size_t i = 0; i < kActionDim; ++i) {
+    if (!std::isfinite(x[i])) return EvalStatus::kNonFiniteOutput;
+  }
+  for (std::size_t i = 0; i < kActionDim; ++i) {
+    const float c = x[i] > 1.0f ? 1.0f : (x[i] < -1.0f ? -1.0f : x[i]);
+    action[i] = c * model.actionScale;
+  }
+  return EvalStatus::kOk;
+}
+
+}  // namespace syncarm::nn
