@@ -1,0 +1,15 @@
+# syncarm_gnc: control (Eq. 8), guidance support (observation, reward,
+# success, singularity) and the DLS guidance baseline. Pure maths (STYLE §2).
+add_library(syncarm_gnc STATIC
+  base_trajectory.cpp
+  joint_rate_integrator.cpp
+  saturation.cpp
+  controller.cpp
+  ee_state.cpp
+  observation.cpp
+  reward.cpp
+  success_monitor.cpp
+  singularity.cpp
+  dls_guidance.cpp)
+target_link_libraries(syncarm_gnc PUBLIC syncarm_model syncarm_core Eigen3::Eigen
+                                  PRIVATE syncarm_warnings)
