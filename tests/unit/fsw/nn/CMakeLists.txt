@@ -1,0 +1,13 @@
+# Fixtures shared by the nn, tables, fuzz and bench targets.
+add_library(syncarm_policy_fixtures STATIC policy_fixtures.cpp)
+target_link_libraries(syncarm_policy_fixtures PUBLIC syncarm_image_writer PRIVATE syncarm_warnings)
+target_compile_definitions(syncarm_policy_fixtures
+                           PRIVATE SYNCARM_TEST_KEYS_DIR="${PROJECT_SOURCE_DIR}/tests/data/keys")
+
+syncarm_add_gtest(test_nn_crc32c SOURCES test_crc32c.cpp LIBS syncarm_nn LABELS unit)
+syncarm_add_gtest(test_nn_policy_image SOURCES test_policy_image.cpp
+                  LIBS syncarm_policy_fixtures LABELS unit)
+syncarm_add_gtest(test_nn_image_corruption SOURCES test_image_corruption.cpp
+                  LIBS syncarm_policy_fixtures LABELS unit)
+syncarm_add_gtest(test_nn_mlp SOURCES test_mlp.cpp
+                  LIBS syncarm_policy_fixtures syncarm_alloc_counter LABELS unit)
