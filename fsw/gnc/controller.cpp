@@ -52,9 +52,9 @@ Status FeedbackLinearizationController::step(const RobotState& x, const BaseRefe
     return Status::kBadArgument;
   }
   pdAccelerations(x, base, qmStar, qmdotStar, out);
-  const model::MatrixU& H = model::crba(*m_model, *m_data, x.q);
-  out.tau.noalias() = H * out.accelCmd;
-  out.tau += model::nonlinearEffects(*m_model, *m_data, x.q, x.u);
+  // H a + C u is exactly inverse dynamics at udot = a: one RNEA pass
+  // (RBDA §5.3) instead of CRBA + the convective term (a unit test checks both).
+  out.tau = model::rnea(*m_model, *m_data, x.q, x.u, out.accelCmd);
   out.saturated = saturate(m_limits, out.tau, m_counters);
   return Status::kOk;
 }

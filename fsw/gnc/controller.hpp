@@ -6,6 +6,7 @@
 // the vector part of the error quaternion q_e = q0^-1 (x) q0* (x 2, in B, the
 // small-angle rotation vector), the position error r0* - r0 is in I. The arm
 // PD has qmdot* (the guidance command) as velocity reference.
+// H a + C u is evaluated as rnea(q, u, a) (the same quantity, one pass).
 // Pure maths, no allocation after configure(), not thread-safe (one per thread).
 
 #include <optional>

@@ -1,0 +1,213 @@
+#include "sim/mc/episode.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "fsw/core/assert.hpp"
+#include "fsw/gnc/observation.hpp"
+#include "fsw/gnc/singularity.hpp"
+
+namespace syncarm::sim {
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 0xCBF29CE484222325ULL;
+constexpr std::uint64_t kFnvPrime = 0x100000001B3ULL;
+
+void fnv(std::uint64_t& h, const double* v, int n) {
+  for (int i = 0; i < n; ++i) {
+    unsigned char b[sizeof(double)];
+    std::memcpy(b, &v[i], sizeof(double));
+    for (unsigned char c : b) {
+      h ^= c;
+      h *= kFnvPrime;
+    }
+  }
+}
+
+/// The synchronized initial state of SPEC §4 for a sample.
+PlantState initialState(const ScenarioSample& s, int n) {
+  PlantState x;
+  x.q.r0 = Eigen::Vector3d(0.0, 0.0, -s.distance);
+  x.q.q0 = ScenarioSample::baseAttitude0();
+  x.q.qm = s.qm0.head(n);
+  x.u = model::VectorU::Zero(6 + n);
+  x.u(0) = s.spinRate + s.spinError;  // Eq. 14 / 16: w0 = [wT + w_err, 0, 0] in B
+  x.target.q = Eigen::Quaterniond::Identity();
+  x.target.w = Eigen::Vector3d(0.0, 0.0, s.spinRate);
+  return x;
+}
+
+}  // namespace
+
+gnc::EeState desiredEeState(const ScenarioSample& sample, const model::TargetState& s) {
+  gnc::EeState d;
+  const Eigen::Matrix3d RIT = s.q.toRotationMatrix();
+  d.p = RIT * sample.eePositionT;
+  d.R = RIT * sample.eeRotationT;
+  d.w = RIT * s.w;
+  d.v = d.w.cross(d.p);  // the target's CoM is fixed at I's origin
+  return d;
+}
+
+EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
+  SYNCARM_ASSERT(m_controller.configure(config.model, config.gains, config.limits) ==
+                 gnc::Status::kOk);
+  SYNCARM_ASSERT(m_monitor.configure(config.thresholds, config.controlPeriod * config.ticksPerStep) ==
+                 gnc::Status::kOk);
+  m_reward = gnc::Reward(config.reward);
+  m_plant.configure(config.model, config.targetInertia, config.plantSubsteps);
+}
+
+void EpisodeRunner::sense() {
+  const PlantState& s = m_plant.state();
+  m_x.q = s.q;
+  m_x.u = s.u;
+  m_measured = gnc::measureEe(m_config.model, m_data, m_x);
+  m_desired = desiredEeState(m_sample, s.target);
+  m_record.errors = gnc::eeErrors(m_x.q.q0, m_measured, m_desired);
+  m_record.observation = gnc::buildObservation(m_x, m_measured, m_desired);
+  m_record.sigmaMin = gnc::sigmaMin(gnc::armJacobian(m_data.Jee));
+  m_record.t = static_cast<double>(m_tick) * m_config.controlPeriod;
+}
+
+void EpisodeRunner::hashState() {
+  const PlantState& s = m_plant.state();
+  fnv(m_hash, s.q.r0.data(), 3);
+  fnv(m_hash, s.q.q0.coeffs().data(), 4);
+  fnv(m_hash, s.q.qm.data(), static_cast<int>(s.q.qm.size()));
+  fnv(m_hash, s.u.data(), static_cast<int>(s.u.size()));
+  fnv(m_hash, s.target.q.coeffs().data(), 4);
+  fnv(m_hash, s.target.w.data(), 3);
+}
+
+const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
+  m_sample = sample;
+  m_plant.configure(m_config.model, m_config.targetInertia, m_config.plantSubsteps);
+  if (m_config.mismatch) perturbInertias(m_plant.model(), sample.massFactor, sample.inertiaFactor);
+  const PlantState x0 = initialState(sample, m_config.model.n);
+  m_plant.reset(x0);
+  m_controller.resetCounters();
+  m_baseTrajectory.configure(x0.q.r0, x0.q.q0, x0.u.head<3>());
+  m_integrator.reset(x0.q.qm.head<gnc::kArmJoints>());
+  m_monitor.reset();
+  m_tick = 0;
+  m_hash = kFnvOffset;
+  m_record = StepRecord{};
+  sense();
+  m_reward.reset(m_record.errors);
+  return m_record;
+}
+
+gnc::BaseReference EpisodeRunner::baseReference() const {
+  return m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
+}
+
+void EpisodeRunner::controlTick() {
+  const PlantState& s = m_plant.state();
+  m_x.q = s.q;
+  m_x.u = s.u;
+  const gnc::BaseReference ref =
+      m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
+  const gnc::Status st = m_controller.step(m_x, ref, m_integrator.qmStar(),
+                                           m_integrator.qmdotStar(), m_control);
+  SYNCARM_ASSERT(st == gnc::Status::kOk);  // the plant's own state: a failure is a bug
+  m_plant.step(m_control.tau, m_config.controlPeriod);
+  m_integrator.advance(m_config.controlPeriod);
+  ++m_tick;
+}
+
+const StepRecord& EpisodeRunner::step(const gnc::ArmVector& qmdotCmd) {
+  const double lim = m_config.limits.jointRateCmd;
+  m_record.command = qmdotCmd.cwiseMax(-lim).cwiseMin(lim);
+  m_integrator.setCommand(m_record.command);
+  for (int k = 0; k < m_config.ticksPerStep; ++k) controlTick();
+  sense();
+  m_record.reward = m_reward.step(m_record.errors);
+  m_record.inside = m_monitor.update(m_record.t, m_record.errors);
+  m_record.singular = m_record.sigmaMin < m_config.singularityThreshold;
+  ++m_record.step;
+  m_record.done = m_record.step >= m_config.stepsPerEpisode || m_record.singular;
+  hashState();
+  return m_record;
+}
+
+EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw& guidance,
+                                 EpisodeObserver* observer) {
+  EpisodeResult result;
+  result.sample = sample;
+  result.posErr.reserve(static_cast<std::size_t>(m_config.stepsPerEpisode));
+  result.angErr.reserve(static_cast<std::size_t>(m_config.stepsPerEpisode));
+  reset(sample);
+  guidance.reset();
+  result.minSigma = m_record.sigmaMin;
+  gnc::ArmVector cmd;
+  do {
+    const gnc::GuidanceInput in{m_record.observation, m_x, m_desired, m_measured, m_record.t};
+    // A failing guidance step holds the arm (zero rate command: HOLD, SPEC §7).
+    if (guidance.step(in, cmd) != gnc::Status::kOk) cmd.setZero();
+    const StepRecord& r = step(cmd);
+    if (observer != nullptr) observer->onStep(r, m_plant.state());
+    result.rewardSum += r.reward;
+    result.minSigma = std::min(result.minSigma, r.sigmaMin);
+    result.posErr.push_back(std::max(r.errors.rAx, r.errors.rTx));
+    result.angErr.push_back(r.errors.theta);
+  } while (!m_record.done);
+  result.steps = m_record.step;
+  result.terminatedSingular = m_record.singular;
+  result.success = m_monitor.report();
+  result.saturation = m_controller.counters();
+  result.hash = m_hash;
+  return result;
+}
+
+namespace {
+
+/// min over windows of `w` samples, all with gate[i] < gateMax, of max(value).
+double minWindowMax(const std::vector<double>& value, const std::vector<double>& gate, int w,
+                    double gateMax) {
+  double best = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(value.size());
+  if (w <= 0) w = 1;
+  for (int i = 0; i + w <= n; ++i) {
+    double m = 0.0;
+    bool ok = true;
+    for (int j = i; j < i + w && ok; ++j) {
+      ok = gate[static_cast<std::size_t>(j)] < gateMax;
+      m = std::max(m, value[static_cast<std::size_t>(j)]);
+    }
+    if (ok) best = std::min(best, m);
+  }
+  return best;
+}
+
+}  // namespace
+
+double tightestPosition(const EpisodeResult& r, int holdSteps, double angleGate) {
+  return minWindowMax(r.posErr, r.angErr, holdSteps, angleGate);
+}
+
+double tightestAngle(const EpisodeResult& r, int holdSteps, double positionGate) {
+  return minWindowMax(r.angErr, r.posErr, holdSteps, positionGate);
+}
+
+EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotModel& model,
+                                Campaign campaign) {
+  const ScenarioParams& p = cfg.campaign(campaignName(campaign));
+  EpisodeConfig c;
+  c.model = model;
+  c.targetInertia = cfg.targetInertia;
+  c.faceZ = -0.5 * cfg.target.height;
+  c.gains = {cfg.baseKp, cfg.baseKd, cfg.armKp, cfg.armKd};
+  c.limits = {cfg.baseTorqueMax, cfg.baseForceMax, cfg.jointTorqueMax, cfg.jointRateCmdMax};
+  c.thresholds = {cfg.successPosition, cfg.successAngle, cfg.successHold};
+  c.reward.bonusThresholds = c.thresholds;
+  c.controlPeriod = cfg.controlPeriod;
+  c.ticksPerStep = static_cast<int>(std::lround(p.agentStepS / cfg.controlPeriod));
+  c.stepsPerEpisode = static_cast<int>(std::lround(p.episodeS / p.agentStepS));
+  c.mismatch = p.massInertiaError > 0.0;
+  return c;
+}
+
+}  // namespace syncarm::sim

@@ -1,0 +1,140 @@
+#pragma once
+// The in-process episode: the reference closed loop of SPEC §4-§6 that the
+// executive and the DDS SIL must reproduce bit for bit. One agent step
+// (0.3 s) is 30 control ticks (10 ms) of:
+//   base reference q0*(t) -> Eq. 8 controller on the measured (= true) state
+//   -> saturation -> plant RK4 over the tick with tau held -> qm* += dt qmdot*
+// then, at the end of the step, the EE errors, the observation, the reward,
+// the success monitor and the singularity check. Time is tick * dt (integer
+// ticks, no accumulated rounding). See README.md for the exact ordering.
+
+#include <cstdint>
+#include <vector>
+
+#include "fsw/gnc/controller.hpp"
+#include "fsw/gnc/guidance.hpp"
+#include "fsw/gnc/joint_rate_integrator.hpp"
+#include "fsw/gnc/reward.hpp"
+#include "fsw/gnc/singularity.hpp"
+#include "fsw/gnc/success_monitor.hpp"
+#include "sim/plant/plant.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace syncarm::sim {
+
+/// Everything fixed for a campaign: built once, shared read-only by workers.
+struct EpisodeConfig {
+  model::RobotModel model;  ///< the controller's (nominal) model
+  Eigen::Vector3d targetInertia = Eigen::Vector3d::Ones();  ///< kg m^2, principal
+  double faceZ = -0.4;                                      ///< m, z_T of the SR-facing face
+  gnc::ControllerGains gains;
+  gnc::ActuatorLimits limits;
+  gnc::SuccessThresholds thresholds;
+  gnc::RewardParams reward;
+  double controlPeriod = 0.01;  ///< s
+  int ticksPerStep = 30;        ///< control ticks per agent step
+  int stepsPerEpisode = 1400;   ///< agent steps
+  int plantSubsteps = 1;        ///< RK4 steps per control tick
+  double singularityThreshold = gnc::kDefaultSingularityThreshold;
+  bool mismatch = false;        ///< perturb the plant's inertias by the sample's factors
+};
+
+/// Builds the campaign config from the scenario file and the loaded URDF model.
+EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotModel& model,
+                                Campaign campaign);
+
+/// What one agent step produced.
+struct StepRecord {
+  int step = 0;          ///< agent steps completed (0 after reset)
+  double t = 0.0;        ///< s, at the end of the step
+  gnc::Observation observation = gnc::Observation::Zero();
+  gnc::EeErrors errors;
+  gnc::ArmVector command = gnc::ArmVector::Zero();  ///< rad/s, applied during the step
+  double reward = 0.0;
+  double sigmaMin = 0.0;
+  bool inside = false;
+  bool done = false;
+  bool singular = false;
+};
+
+/// Summary of one episode.
+struct EpisodeResult {
+  ScenarioSample sample;
+  gnc::SuccessReport success;
+  gnc::SaturationCounters saturation;
+  int steps = 0;                 ///< agent steps run
+  bool terminatedSingular = false;
+  double rewardSum = 0.0;
+  double minSigma = 1e300;
+  std::uint64_t hash = 0;        ///< FNV-1a of the state after every step
+  std::vector<double> posErr;    ///< max(r~_ax, r~_tx) per step, m
+  std::vector<double> angErr;    ///< theta~ per step, rad
+};
+
+/// Receives every step of an episode (time series output, training env).
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  virtual void onStep(const StepRecord& r, const PlantState& s) = 0;
+};
+
+/// One closed loop. Construct with a config (kept by reference), then
+/// reset()/step() (the training-env form) or run() (a whole episode).
+class EpisodeRunner {
+ public:
+  explicit EpisodeRunner(const EpisodeConfig& config);
+
+  /// Initial state of the sample; returns the first observation's record.
+  const StepRecord& reset(const ScenarioSample& sample);
+  /// One agent step with a joint-rate command (rad/s; clipped to the limit).
+  const StepRecord& step(const gnc::ArmVector& qmdotCmd);
+  /// A whole episode with a guidance law.
+  EpisodeResult run(const ScenarioSample& sample, gnc::GuidanceLaw& guidance,
+                    EpisodeObserver* observer = nullptr);
+
+  const PlantState& plantState() const { return m_plant.state(); }
+  const gnc::EeState& desiredEe() const { return m_desired; }
+  const gnc::EeState& measuredEe() const { return m_measured; }
+  const gnc::RobotState& measuredState() const { return m_x; }
+  const gnc::SuccessMonitor& monitor() const { return m_monitor; }
+  const gnc::FeedbackLinearizationController& controller() const { return m_controller; }
+  std::uint64_t hash() const { return m_hash; }
+  /// The synchronized base reference q0* at the current time.
+  gnc::BaseReference baseReference() const;
+  const EpisodeConfig& config() const { return m_config; }
+
+ private:
+  void controlTick();
+  void sense();
+  void hashState();
+
+  const EpisodeConfig& m_config;
+  model::RobotData m_data;
+  Plant m_plant;
+  gnc::FeedbackLinearizationController m_controller;
+  gnc::BaseTrajectory m_baseTrajectory;
+  gnc::JointRateIntegrator m_integrator;
+  gnc::SuccessMonitor m_monitor;
+  gnc::Reward m_reward;
+  gnc::ControlOutput m_control;
+  gnc::RobotState m_x;
+  gnc::EeState m_measured;
+  gnc::EeState m_desired;
+  ScenarioSample m_sample;
+  StepRecord m_record;
+  std::int64_t m_tick = 0;
+  std::uint64_t m_hash = 0;
+};
+
+/// Desired EE state at the target state s (SPEC §4): the capture pose fixed in T.
+gnc::EeState desiredEeState(const ScenarioSample& sample, const model::TargetState& s);
+
+/// Tightest position threshold (m) at which the episode still succeeds with
+/// hold window `holdSteps` and the angle kept below `angleGate` (rad): the
+/// minimum over windows of the window's maximum of max(r~_ax, r~_tx);
+/// +inf when no window qualifies. Success needs threshold > this value.
+double tightestPosition(const EpisodeResult& r, int holdSteps, double angleGate);
+/// The same for theta~ (rad), position kept below `positionGate` (m).
+double tightestAngle(const EpisodeResult& r, int holdSteps, double positionGate);
+
+}  // namespace syncarm::sim
