@@ -1,6 +1,7 @@
 # Unit tests mirror the source tree: tests/unit/<folder>/<component>/.
 foreach(component fsw/model fsw/gnc fsw/nn fsw/tables fsw/exec fsw/io
-                  sim/config sim/plant sim/scenario sim/mc toolchain/cli)
+                  sim/config sim/plant sim/scenario sim/mc
+                  toolchain/cli/model toolchain/cli/image toolchain/cli/mc)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -1,0 +1,168 @@
+#include "sim/config/scenario_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace syncarm::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+using nlohmann::json;
+
+/// The value at `key` of `j` as a finite number, or ConfigError naming `where.key`.
+double number(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key)) throw ConfigError("scenario config: missing '" + where + "." + key + "'");
+  const json& v = j.at(key);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw ConfigError("scenario config: '" + where + "." + key + "' is not a finite number");
+  }
+  return v.get<double>();
+}
+
+double positive(const json& j, const char* key, const std::string& where) {
+  const double v = number(j, key, where);
+  if (!(v > 0.0)) throw ConfigError("scenario config: '" + where + "." + key + "' must be > 0");
+  return v;
+}
+
+double nonNegative(const json& j, const char* key, const std::string& where) {
+  const double v = number(j, key, where);
+  if (v < 0.0) throw ConfigError("scenario config: '" + where + "." + key + "' must be >= 0");
+  return v;
+}
+
+const json& object(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j.at(key).is_object()) {
+    throw ConfigError("scenario config: missing object '" + where + (where.empty() ? "" : ".") + key + "'");
+  }
+  return j.at(key);
+}
+
+/// Reads the scenario block; keys absent from `j` keep the values of `base`.
+ScenarioParams readScenario(const json& j, const ScenarioParams& base, const std::string& where) {
+  ScenarioParams p = base;
+  auto opt = [&](const char* key, double& out, double scale) {
+    if (j.contains(key)) out = nonNegative(j, key, where) * scale;
+  };
+  opt("episode_s", p.episodeS, 1.0);
+  opt("agent_step_s", p.agentStepS, 1.0);
+  opt("spin_rate_max_deg_s", p.spinRateMax, kDeg);
+  opt("joint_perturbation_deg", p.jointPerturbation, kDeg);
+  opt("distance_perturbation_m", p.distancePerturbation, 1.0);
+  opt("goal_radius_m", p.goalRadius, 1.0);
+  opt("standoff_m", p.standoff, 1.0);
+  opt("approach_tilt_max_deg", p.approachTiltMax, kDeg);
+  opt("roll_max_deg", p.rollMax, kDeg);
+  opt("spin_error_max_deg_s", p.spinErrorMax, kDeg);
+  opt("mass_inertia_error", p.massInertiaError, 1.0);
+  if (!(p.episodeS > 0.0) || !(p.agentStepS > 0.0)) {
+    throw ConfigError("scenario config: '" + where + "' episode and agent step must be > 0");
+  }
+  return p;
+}
+
+TargetGeometry readTarget(const json& j) {
+  const json& body = object(j, "body", "target");
+  TargetGeometry g;
+  g.radius = positive(body, "radius_m", "target.body");
+  g.height = positive(body, "height_m", "target.body");
+  g.mass = positive(body, "mass_kg", "target.body");
+  if (j.contains("panels")) {
+    for (const json& p : j.at("panels")) {
+      PanelGeometry panel;
+      panel.mass = positive(p, "mass_kg", "target.panels[]");
+      panel.xExtent = positive(p, "x_extent_m", "target.panels[]");
+      panel.yFrom = number(p, "y_from_m", "target.panels[]");
+      panel.yTo = number(p, "y_to_m", "target.panels[]");
+      if (!(panel.yTo > panel.yFrom)) throw ConfigError("scenario config: target panel needs y_to_m > y_from_m");
+      g.panels.push_back(panel);
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+Eigen::Vector3d targetInertiaFromGeometry(const TargetGeometry& g) {
+  // Solid cylinder about z_T, centred at the origin.
+  const double r2 = g.radius * g.radius;
+  Eigen::Matrix3d I = Eigen::Vector3d(g.mass * (3 * r2 + g.height * g.height) / 12.0,
+                                      g.mass * (3 * r2 + g.height * g.height) / 12.0,
+                                      0.5 * g.mass * r2)
+                          .asDiagonal();
+  double mass = g.mass;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const PanelGeometry& p : g.panels) {
+    // Thin plate in the x-y plane: a = x extent, b = y extent, centred at (0, yc, 0).
+    const double a = p.xExtent, b = p.yTo - p.yFrom, yc = 0.5 * (p.yFrom + p.yTo);
+    I += Eigen::Vector3d(p.mass * (b * b / 12.0 + yc * yc), p.mass * a * a / 12.0,
+                         p.mass * ((a * a + b * b) / 12.0 + yc * yc))
+             .asDiagonal();
+    mass += p.mass;
+    moment.y() += p.mass * yc;
+  }
+  // Back to the composite centre of mass (it moves along y if the panels differ).
+  const double cy = moment.y() / mass;
+  I(0, 0) -= mass * cy * cy;
+  I(2, 2) -= mass * cy * cy;
+  return I.diagonal();
+}
+
+const ScenarioParams& ScenarioConfig::campaign(const std::string& name) const {
+  for (const auto& [n, p] : campaigns) {
+    if (n == name) return p;
+  }
+  std::string known;
+  for (const auto& c : campaigns) known += (known.empty() ? "" : ", ") + c.first;
+  throw ConfigError("unknown campaign '" + name + "' (known: " + known + ")");
+}
+
+ScenarioConfig loadScenarioConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot open scenario config '" + path + "'");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw ConfigError("scenario config '" + path + "': " + e.what());
+  }
+  ScenarioConfig c;
+  c.target = readTarget(object(j, "target", ""));
+  c.targetInertia = targetInertiaFromGeometry(c.target);
+  c.targetMass = c.target.mass;
+  for (const PanelGeometry& p : c.target.panels) c.targetMass += p.mass;
+  const json& servicer = object(j, "servicer", "");
+  if (!servicer.contains("urdf") || !servicer.at("urdf").is_string()) throw ConfigError("scenario config: missing 'servicer.urdf'");
+  c.urdfPath = (std::filesystem::path(path).parent_path() / servicer.at("urdf").get<std::string>()).string();
+  c.distance = positive(servicer, "distance_m", "servicer");
+  const json& qm = servicer.contains("nominal_qm_deg") ? servicer.at("nominal_qm_deg") : json();
+  if (!qm.is_array() || qm.size() != c.nominalQm.size()) throw ConfigError("scenario config: 'servicer.nominal_qm_deg' must be 7 numbers");
+  for (std::size_t i = 0; i < c.nominalQm.size(); ++i) {
+    if (!qm[i].is_number()) throw ConfigError("scenario config: 'servicer.nominal_qm_deg' must be 7 numbers");
+    c.nominalQm[i] = qm[i].get<double>() * kDeg;
+  }
+  const json& act = object(j, "actuators", "");
+  c.jointTorqueMax = positive(act, "joint_torque_Nm", "actuators");
+  c.baseForceMax = positive(act, "base_force_N", "actuators");
+  c.baseTorqueMax = positive(act, "base_torque_Nm", "actuators");
+  c.jointRateCmdMax = positive(act, "joint_rate_cmd_deg_s", "actuators") * kDeg;
+  const json& ctl = object(j, "control", "");
+  c.controlPeriod = positive(ctl, "period_s", "control");
+  c.baseKp = positive(ctl, "base_kp", "control");
+  c.baseKd = positive(ctl, "base_kd", "control");
+  c.armKp = positive(ctl, "arm_kp", "control");
+  c.armKd = positive(ctl, "arm_kd", "control");
+  c.scenario = readScenario(object(j, "scenario", ""), ScenarioParams{}, "scenario");
+  for (const auto& [name, overrides] : object(j, "campaigns", "").items()) {
+    c.campaigns.emplace_back(name, readScenario(overrides, c.scenario, "campaigns." + name));
+  }
+  const json& ok = object(j, "success", "");
+  c.successPosition = positive(ok, "position_m", "success");
+  c.successAngle = positive(ok, "angle_deg", "success") * kDeg;
+  c.successHold = positive(ok, "hold_s", "success");
+  return c;
+}
+
+}  // namespace syncarm::sim

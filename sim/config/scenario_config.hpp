@@ -1,0 +1,77 @@
+#pragma once
+// The target / scenario configuration file (sim/models/scenario.json): the
+// numbers of SPEC §3-§6 that are not in the URDF. Ground/simulator side: it
+// may allocate and throws ConfigError with the offending key on bad input.
+
+#include <Eigen/Core>
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace syncarm::sim {
+
+/// Raised for a missing file, bad JSON, a missing key or a value out of range.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A thin solar panel in the target's x_T-y_T plane.
+struct PanelGeometry {
+  double mass = 0.0;     ///< kg
+  double xExtent = 0.0;  ///< m, along x_T, centred on x = 0
+  double yFrom = 0.0;    ///< m
+  double yTo = 0.0;      ///< m
+};
+
+/// The target: a solid cylinder about z_T plus thin panels.
+struct TargetGeometry {
+  double radius = 0.0;  ///< m
+  double height = 0.0;  ///< m, along z_T, centred on the CoM
+  double mass = 0.0;    ///< kg
+  std::vector<PanelGeometry> panels;
+};
+
+/// Per-episode randomization ranges (SPEC §4), SI units.
+struct ScenarioParams {
+  double episodeS = 420.0;
+  double agentStepS = 0.3;
+  double spinRateMax = 0.0;          ///< rad/s, wT ~ U[-max, max]
+  double jointPerturbation = 0.0;    ///< rad, each joint ~ U[-p, p] about nominal
+  double distancePerturbation = 0.0; ///< m
+  double goalRadius = 0.0;           ///< m, goal disc radius on the SR-facing face
+  double standoff = 0.0;             ///< m, along the face normal
+  double approachTiltMax = 0.0;      ///< rad
+  double rollMax = 0.0;              ///< rad
+  double spinErrorMax = 0.0;         ///< rad/s (spin-error campaign, Eq. 16)
+  double massInertiaError = 0.0;     ///< fraction (mismatch campaign)
+};
+
+struct ScenarioConfig {
+  TargetGeometry target;
+  Eigen::Vector3d targetInertia = Eigen::Vector3d::Zero();  ///< principal moments, kg m^2
+  double targetMass = 0.0;                                  ///< kg
+  std::string urdfPath;                                     ///< resolved against the file's folder
+  double distance = 0.0;                                    ///< m, SR CoM to target CoM
+  std::array<double, 7> nominalQm{};                        ///< rad (Eq. 15)
+  double jointTorqueMax = 0.0, baseForceMax = 0.0, baseTorqueMax = 0.0;  ///< N m, N, N m
+  double jointRateCmdMax = 0.0;                                          ///< rad/s
+  double controlPeriod = 0.01;                                           ///< s
+  double baseKp = 0.0, baseKd = 0.0, armKp = 0.0, armKd = 0.0;           ///< Table 1
+  ScenarioParams scenario;  ///< the nominal campaign's values
+  std::vector<std::pair<std::string, ScenarioParams>> campaigns;
+  double successPosition = 0.0;  ///< m
+  double successAngle = 0.0;     ///< rad
+  double successHold = 0.0;      ///< s
+
+  /// The parameters of a named campaign; throws ConfigError for an unknown name.
+  const ScenarioParams& campaign(const std::string& name) const;
+};
+
+/// Principal inertia (kg m^2, about the CoM, axes x_T y_T z_T) of the target.
+Eigen::Vector3d targetInertiaFromGeometry(const TargetGeometry& g);
+
+/// Loads and checks the scenario file. Throws ConfigError naming the key.
+ScenarioConfig loadScenarioConfig(const std::string& path);
+
+}  // namespace syncarm::sim

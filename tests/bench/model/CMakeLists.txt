@@ -1,0 +1,2 @@
+add_executable(bench_model bench_model.cpp)
+target_link_libraries(bench_model PRIVATE syncarm_model benchmark::benchmark syncarm_warnings)

@@ -1,0 +1,1 @@
+syncarm_add_gtest(test_sim_config SOURCES test_scenario_config.cpp LIBS syncarm_sim_config LABELS unit)

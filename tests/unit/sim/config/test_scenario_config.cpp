@@ -1,0 +1,69 @@
+// The scenario file of SPEC §3-§6 and the target's inertia from its geometry.
+
+#include "sim/config/scenario_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace syncarm::sim {
+namespace {
+
+constexpr const char* kScenario = "sim/models/scenario.json";
+
+TEST(ScenarioConfig, TargetInertiaMatchesSpecAndZIsTheMajorAxis) {
+  const ScenarioConfig c = loadScenarioConfig(kScenario);
+  // SPEC §3: I ~ diag(98.8, 48.8, 105) kg m^2; by hand: cylinder 46.33/46.33/50,
+  // panels 2 x (2.8125 + 15 * 1.25^2, 1.25, 4.0625 + 15 * 1.25^2).
+  EXPECT_NEAR(c.targetInertia.x(), 400 * (0.75 + 0.64) / 12 + 2 * (2.8125 + 23.4375), 1e-9);
+  EXPECT_NEAR(c.targetInertia.y(), 400 * (0.75 + 0.64) / 12 + 2 * 1.25, 1e-9);
+  EXPECT_NEAR(c.targetInertia.z(), 50.0 + 2 * (4.0625 + 23.4375), 1e-9);
+  EXPECT_NEAR(c.targetInertia.x(), 98.8, 0.05);
+  EXPECT_NEAR(c.targetInertia.y(), 48.8, 0.05);
+  EXPECT_NEAR(c.targetInertia.z(), 105.0, 1e-9);
+  EXPECT_GT(c.targetInertia.z(), c.targetInertia.x());
+  EXPECT_GT(c.targetInertia.z(), c.targetInertia.y());
+  EXPECT_NEAR(c.targetMass, 430.0, 1e-12);
+}
+
+TEST(ScenarioConfig, SpecNumbersAreLoadedInSiUnits) {
+  const ScenarioConfig c = loadScenarioConfig(kScenario);
+  EXPECT_NEAR(c.distance, 5.0, 0);
+  EXPECT_NEAR(c.nominalQm[1], 285 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(c.jointRateCmdMax, 3 * M_PI / 180, 1e-15);
+  EXPECT_EQ(c.jointTorqueMax, 100.0);
+  EXPECT_EQ(c.baseKp, 0.4);
+  EXPECT_EQ(c.armKd, 1.25);
+  EXPECT_NEAR(c.successAngle, 5 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(c.campaign("nominal").goalRadius, 0.5, 0);
+  EXPECT_NEAR(c.campaign("large-target").goalRadius, 1.5, 0);
+  EXPECT_NEAR(c.campaign("spin-error").spinErrorMax, 0.5 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(c.campaign("spin-error").goalRadius, 0.5, 0);  // inherits the rest
+  EXPECT_NEAR(c.campaign("mismatch").massInertiaError, 0.10, 0);
+  EXPECT_THROW((void)c.campaign("nope"), ConfigError);
+  std::ifstream urdf(c.urdfPath);
+  EXPECT_TRUE(urdf.good()) << c.urdfPath;
+}
+
+TEST(ScenarioConfig, BadFilesNameTheirProblem) {
+  EXPECT_THROW(loadScenarioConfig("/nonexistent.json"), ConfigError);
+  const std::string path = ::testing::TempDir() + "bad_scenario.json";
+  auto expectError = [&](const std::string& text, const std::string& mention) {
+    std::ofstream(path) << text;
+    try {
+      loadScenarioConfig(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+    }
+  };
+  expectError("{", "scenario config");
+  expectError("{}", "target");
+  expectError(R"({"target": {"body": {"radius_m": -1, "height_m": 1, "mass_kg": 1}}})", "target.body.radius_m");
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace syncarm::sim

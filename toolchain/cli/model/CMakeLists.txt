@@ -1,0 +1,6 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(syncarm_model_eval STATIC model_eval.cpp)
+target_link_libraries(syncarm_model_eval PUBLIC syncarm_model PRIVATE nlohmann_json::nlohmann_json syncarm_warnings)
+add_executable(syncarm-model main.cpp)
+target_link_libraries(syncarm-model PRIVATE syncarm_model_eval CLI11::CLI11 syncarm_warnings)
