@@ -1,0 +1,135 @@
+// syncarm-mc: Monte Carlo campaigns of the in-process closed loop (issue 3).
+//   syncarm mc --guidance dls|policy --campaign C --episodes N --seed S
+//              --jobs J --out DIR [--series K] [--series-stride M] [--config F]
+// Ground tool: exceptions are caught here and turned into a message + exit 1.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <thread>
+
+#include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/model/urdf_loader.hpp"
+#include "sim/mc/campaign.hpp"
+#include "toolchain/cli/mc/mc_output.hpp"
+
+namespace {
+
+using namespace syncarm;
+
+struct Options {
+  std::string guidance = "dls";
+  std::string campaign = "nominal";
+  int episodes = 100;
+  std::uint64_t seed = 1;
+  int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  std::string out = "out/mc";
+  std::string config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
+  int series = 5;
+  int seriesStride = 1;
+  int substeps = 1;
+};
+
+/// Redraws the progress bar on stderr until every episode is done.
+void progress(const std::atomic<int>& done, int total, const std::atomic<bool>& finished) {
+  int shown = -1;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (true) {
+    const int d = done.load();
+    if (d != shown) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const int width = 40, fill = total > 0 ? d * width / total : width;
+      std::fprintf(stderr, "\r[%.*s%*s] %d/%d episodes, %.0f s", fill,
+                   "========================================", width - fill, "", d, total, s);
+      std::fflush(stderr);
+      shown = d;
+    }
+    if (finished.load()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  std::fprintf(stderr, "\n");
+}
+
+int run(const Options& o) {
+  sim::Campaign campaign;
+  if (!sim::parseCampaign(o.campaign, campaign)) {
+    std::fprintf(stderr, "syncarm mc: unknown campaign '%s' (nominal, spin-error, large-target, mismatch)\n",
+                 o.campaign.c_str());
+    return 2;
+  }
+  if (o.guidance == "policy") {
+    std::fprintf(stderr, "syncarm mc: --guidance policy is not available yet: the flight NN "
+                         "engine (fsw/nn) is not wired into syncarm-mc; use --guidance dls\n");
+    return 2;
+  }
+  if (o.guidance != "dls") {
+    std::fprintf(stderr, "syncarm mc: unknown guidance '%s' (dls, policy)\n", o.guidance.c_str());
+    return 2;
+  }
+  const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
+  model::RobotModel robot;
+  const model::LoadResult lr = model::loadUrdfFile(cfg.urdfPath.c_str(), robot);
+  if (!lr.ok()) {
+    std::fprintf(stderr, "syncarm mc: %s: %s\n", cfg.urdfPath.c_str(), lr.message.data());
+    return 1;
+  }
+  sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
+  ec.plantSubsteps = o.substeps;
+  const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
+  const sim::GuidanceFactory dls = [](const sim::EpisodeConfig& c) {
+    auto g = std::make_unique<gnc::DlsGuidance>();
+    gnc::DlsParams p;
+    p.rateLimit = c.limits.jointRateCmd;
+    if (g->configure(c.model, p) != gnc::Status::kOk) throw std::runtime_error("DLS configure");
+    return std::unique_ptr<gnc::GuidanceLaw>(std::move(g));
+  };
+  std::filesystem::create_directories(o.out);
+  std::atomic<int> done{0};
+  std::atomic<bool> finished{false};
+  std::thread bar(progress, std::cref(done), o.episodes, std::cref(finished));
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::CampaignResult result;
+  try {
+    result = sim::runCampaign(cfg, ec, spec, dls, &done);
+  } catch (...) {
+    finished = true;
+    bar.join();
+    throw;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  finished = true;
+  bar.join();
+  tools::writeEpisodes(o.out + "/episodes.csv", result, ec);
+  tools::writeSeries(o.out + "/series.csv", result);
+  tools::writeSummary(o.out + "/summary.json", result, ec,
+                      {o.guidance, o.campaign, o.seed, o.jobs, wall});
+  std::fprintf(stderr, "syncarm mc: wrote %s/{episodes.csv,series.csv,summary.json}\n", o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"syncarm mc: Monte Carlo campaigns of the in-process closed loop"};
+  Options o;
+  app.add_option("--guidance", o.guidance, "dls (classical baseline) or policy")->capture_default_str();
+  app.add_option("--campaign", o.campaign, "nominal, spin-error, large-target, mismatch")->capture_default_str();
+  app.add_option("--episodes", o.episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--seed", o.seed, "64-bit master seed")->capture_default_str();
+  app.add_option("--jobs", o.jobs, "worker threads")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--out", o.out, "output folder")->capture_default_str();
+  app.add_option("--config", o.config, "scenario file")->capture_default_str();
+  app.add_option("--series", o.series, "episodes 0..K-1 get a time series")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--series-stride", o.seriesStride, "keep every M-th agent step")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")->check(CLI::PositiveNumber)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nsyncarm mc: %s\n", e.what());
+    return 1;
+  }
+}

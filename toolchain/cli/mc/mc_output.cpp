@@ -1,0 +1,150 @@
+#include "toolchain/cli/mc/mc_output.hpp"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <stdexcept>
+
+namespace syncarm::tools {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+struct File {
+  explicit File(const std::string& path) : f(std::fopen(path.c_str(), "w")) {
+    if (f == nullptr) throw std::runtime_error("cannot write " + path);
+  }
+  ~File() { std::fclose(f); }
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  std::FILE* f;
+};
+
+int holdSteps(const sim::EpisodeConfig& ec, double hold) {
+  return static_cast<int>(std::ceil(hold / (ec.controlPeriod * ec.ticksPerStep) - 1e-9));
+}
+
+}  // namespace
+
+void writeEpisodes(const std::string& path, const sim::CampaignResult& r,
+                   const sim::EpisodeConfig& ec) {
+  File out(path);
+  std::fprintf(out.f,
+               "episode,seed,grasp_x_m,grasp_y_m,spin_rate_deg_s,spin_error_deg_s,success,"
+               "first_entry_s,longest_inside_s,total_inside_s,final_r_ax_m,final_r_tx_m,"
+               "final_theta_deg,terminated_singular,steps,reward_sum,min_sigma,"
+               "sat_base_torque_ticks,sat_base_force_ticks,sat_joint_torque_ticks");
+  for (double w : kHoldWindows) std::fprintf(out.f, ",tight_pos_m_hold%g", w);
+  for (double w : kHoldWindows) std::fprintf(out.f, ",tight_theta_deg_hold%g", w);
+  std::fprintf(out.f, ",hash\n");
+  for (std::size_t i = 0; i < r.episodes.size(); ++i) {
+    const sim::EpisodeResult& e = r.episodes[i];
+    const gnc::SuccessReport& s = e.success;
+    std::fprintf(out.f,
+                 "%zu,%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.9g,"
+                 "%.9g,%" PRIu64 ",%" PRIu64 ",%" PRIu64,
+                 i, e.sample.seed, e.sample.graspPointT.x(), e.sample.graspPointT.y(),
+                 e.sample.spinRate * kDeg, e.sample.spinError * kDeg, s.success ? 1 : 0,
+                 s.firstEntryTime, s.longestInside, s.totalInside, s.final.rAx, s.final.rTx,
+                 s.final.theta * kDeg, e.terminatedSingular ? 1 : 0, e.steps, e.rewardSum,
+                 e.minSigma, e.saturation.baseTorqueTicks, e.saturation.baseForceTicks,
+                 e.saturation.jointTorqueTicks);
+    for (double w : kHoldWindows) {
+      std::fprintf(out.f, ",%.9g", sim::tightestPosition(e, holdSteps(ec, w), ec.thresholds.angle));
+    }
+    for (double w : kHoldWindows) {
+      std::fprintf(out.f, ",%.9g",
+                   sim::tightestAngle(e, holdSteps(ec, w), ec.thresholds.position) * kDeg);
+    }
+    std::fprintf(out.f, ",%016" PRIx64 "\n", e.hash);
+  }
+}
+
+void writeSeries(const std::string& path, const sim::CampaignResult& r) {
+  File out(path);
+  std::fprintf(out.f, "episode,t_s,r_ax_m,r_tx_m,r_m,theta_deg");
+  for (int j = 1; j <= gnc::kArmJoints; ++j) std::fprintf(out.f, ",qm%d_deg", j);
+  for (int j = 1; j <= gnc::kArmJoints; ++j) std::fprintf(out.f, ",cmd%d_deg_s", j);
+  std::fprintf(out.f, ",base_att_err_deg,reward,sigma_min\n");
+  for (std::size_t i = 0; i < r.series.size(); ++i) {
+    for (const sim::SeriesRow& row : r.series[i]) {
+      std::fprintf(out.f, "%zu,%.2f,%.9g,%.9g,%.9g,%.9g", i, row.t, row.errors.rAx, row.errors.rTx,
+                   row.errors.rNorm, row.errors.theta * kDeg);
+      for (int j = 0; j < gnc::kArmJoints; ++j) std::fprintf(out.f, ",%.9g", row.qm(j) * kDeg);
+      for (int j = 0; j < gnc::kArmJoints; ++j) std::fprintf(out.f, ",%.9g", row.command(j) * kDeg);
+      std::fprintf(out.f, ",%.9g,%.9g,%.9g\n", row.baseAttitudeError.norm() * kDeg, row.reward,
+                   row.sigmaMin);
+    }
+  }
+}
+
+void writeSummary(const std::string& path, const sim::CampaignResult& r,
+                  const sim::EpisodeConfig& ec, const McRun& run) {
+  const auto n = static_cast<double>(r.episodes.size());
+  int successes = 0, entered = 0, singular = 0;
+  double firstSum = 0.0, firstMax = 0.0, longestSum = 0.0;
+  std::uint64_t satTicks = 0;
+  nlohmann::json tight = nlohmann::json::object();
+  for (const auto& e : r.episodes) {
+    successes += e.success.success ? 1 : 0;
+    singular += e.terminatedSingular ? 1 : 0;
+    longestSum += e.success.longestInside;
+    satTicks += e.saturation.baseTorqueTicks + e.saturation.baseForceTicks +
+                e.saturation.jointTorqueTicks;
+    if (e.success.entered) {
+      ++entered;
+      firstSum += e.success.firstEntryTime;
+      firstMax = std::max(firstMax, e.success.firstEntryTime);
+    }
+  }
+  for (double w : kHoldWindows) {
+    // Every episode succeeds at a threshold above the largest per-episode tightest value.
+    double pos = 0.0, ang = 0.0;
+    for (const auto& e : r.episodes) {
+      pos = std::max(pos, sim::tightestPosition(e, holdSteps(ec, w), ec.thresholds.angle));
+      ang = std::max(ang, sim::tightestAngle(e, holdSteps(ec, w), ec.thresholds.position) * kDeg);
+    }
+    tight[std::to_string(static_cast<int>(w)) + "s"] = {{"position_m", pos}, {"theta_deg", ang}};
+  }
+  const double stepsTotal = [&] {
+    double s = 0.0;
+    for (const auto& e : r.episodes) s += e.steps;
+    return s;
+  }();
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016" PRIx64, sim::campaignHash(r));
+  nlohmann::json j = {
+      {"guidance", run.guidance}, {"campaign", run.campaign}, {"seed", run.seed},
+      {"episodes", r.episodes.size()}, {"jobs", run.jobs},
+      {"thresholds", {{"position_m", ec.thresholds.position},
+                      {"theta_deg", ec.thresholds.angle * kDeg}, {"hold_s", ec.thresholds.hold}}},
+      {"success_rate", successes / n}, {"entered", entered},
+      {"first_entry_mean_s", entered > 0 ? firstSum / entered : -1.0},
+      {"first_entry_max_s", entered > 0 ? firstMax : -1.0},
+      {"longest_inside_mean_s", longestSum / n}, {"terminated_singular", singular},
+      {"saturated_ticks", satTicks}, {"tightest_thresholds_100pct", tight},
+      {"campaign_hash", hash}, {"wall_s", run.wallSeconds},
+      {"agent_steps_per_s", stepsTotal / std::max(run.wallSeconds, 1e-9)}};
+  std::ofstream(path) << j.dump(2) << "\n";
+  std::printf("syncarm mc: %s guidance, campaign %s, %zu episodes, seed %" PRIu64 ", %d jobs\n",
+              run.guidance.c_str(), run.campaign.c_str(), r.episodes.size(), run.seed, run.jobs);
+  std::printf("  success (r_ax, r_tx < %.3g m, theta < %.3g deg, held %.3g s): %.1f %% (%d/%zu)\n",
+              ec.thresholds.position, ec.thresholds.angle * kDeg, ec.thresholds.hold,
+              100.0 * successes / n, successes, r.episodes.size());
+  std::printf("  first entry: mean %.1f s, max %.1f s (%d entered)\n",
+              entered > 0 ? firstSum / entered : -1.0, firstMax, entered);
+  std::printf("  longest consecutive time in threshold: mean %.1f s\n", longestSum / n);
+  std::printf("  tightest thresholds still at 100 %% (hold 30 s): position %.3g m, theta %.3g deg\n",
+              tight["30s"]["position_m"].get<double>(), tight["30s"]["theta_deg"].get<double>());
+  std::printf("  singular terminations %d, saturated ticks %" PRIu64 ", campaign hash %s\n",
+              singular, satTicks, hash);
+  std::printf("  wall %.1f s, %.0f agent steps/s\n", run.wallSeconds,
+              stepsTotal / std::max(run.wallSeconds, 1e-9));
+}
+
+}  // namespace syncarm::tools
