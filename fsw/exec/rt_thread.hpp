@@ -1,0 +1,36 @@
+#pragma once
+// Thin POSIX layer: monotonic time, sleeping to an absolute time, and thread
+// creation with SCHED_FIFO where permitted (fallback SCHED_OTHER).
+
+#include <pthread.h>
+
+#include <cstdint>
+
+#include "fsw/exec/status.hpp"
+
+namespace syncarm::exec {
+
+/// CLOCK_MONOTONIC now, ns. Any thread.
+std::int64_t monotonicNs() noexcept;
+
+/// Sleeps until CLOCK_MONOTONIC reaches `deadlineNs` (absolute
+/// clock_nanosleep, restarted on EINTR). Any thread.
+void sleepUntilNs(std::int64_t deadlineNs) noexcept;
+
+/// Sleeps for `ns` nanoseconds (relative). Any thread.
+void sleepForNs(std::int64_t ns) noexcept;
+
+/// Outcome of createThread.
+struct ThreadStart {
+  bool fifo = false;  ///< true when the thread got SCHED_FIFO at the asked priority
+  int fifoErrno = 0;  ///< errno of the refused SCHED_FIFO attempt (0 if not tried or granted)
+};
+
+/// Starts `fn(arg)` on a new thread with a kThreadStackBytes stack, named
+/// `name` (<= 15 chars). If `priority` > 0 it first tries SCHED_FIFO at that
+/// priority and, if refused, falls back to SCHED_OTHER and says so in `info`.
+/// Returns kOk, or kOsError if no thread could be created. Init time.
+Status createThread(pthread_t& thread, void* (*fn)(void*), void* arg, int priority,
+                    const char* name, ThreadStart& info) noexcept;
+
+}  // namespace syncarm::exec

@@ -1,0 +1,63 @@
+#pragma once
+// Test rig: an event log, a lockstep clock and an executive, heap-allocated
+// before start() (the executive is large), plus helpers to read the log.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fsw/exec/event_log.hpp"
+#include "fsw/exec/executive.hpp"
+#include "fsw/exec/lockstep_clock.hpp"
+
+namespace syncarm::test {
+
+/// Flight table with every policy replaced by `policy`.
+inline std::array<exec::RateGroupSpec, 4> flightTableWith(exec::OverrunPolicy policy) {
+  std::array<exec::RateGroupSpec, 4> t = exec::kFlightRateGroups;
+  for (auto& g : t) g.policy = policy;
+  return t;
+}
+
+struct Rig {
+  exec::EventLog log;
+  exec::LockstepClock clock{log};
+  exec::Executive ex{log};
+
+  /// Configures with `table` (which must outlive the rig) and `threading`.
+  exec::Status configure(std::span<const exec::RateGroupSpec> table, exec::Threading threading,
+                         std::int64_t lockstepWaitNs = exec::kDefaultLockstepWaitNs) {
+    exec::ExecConfig cfg;
+    cfg.table = table;
+    cfg.threading = threading;
+    cfg.lockstepWaitNs = lockstepWaitNs;
+    return ex.configure(cfg, clock);
+  }
+
+  /// Every stored event, oldest first (drains the log). Not for use under AllocationScope.
+  std::vector<exec::Event> drainAll() {
+    std::vector<exec::Event> out(exec::kEventLogCapacity);
+    out.resize(log.drain(out));
+    return out;
+  }
+};
+
+inline std::unique_ptr<Rig> makeRig() { return std::make_unique<Rig>(); }
+
+/// Events with id `id` among `evs`.
+inline std::vector<exec::Event> withId(const std::vector<exec::Event>& evs, exec::EventId id) {
+  std::vector<exec::Event> out;
+  for (const auto& e : evs) {
+    if (e.id == id) out.push_back(e);
+  }
+  return out;
+}
+
+inline std::int32_t packModes(exec::Mode from, exec::Mode to) {
+  return (static_cast<std::int32_t>(from) << 8) | static_cast<std::int32_t>(to);
+}
+
+}  // namespace syncarm::test

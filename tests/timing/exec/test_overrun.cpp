@@ -1,0 +1,144 @@
+// Injected overruns: detected at the job's LET deadline (its release tick +
+// divisor), counted, and the group's policy applied — kSkipNext skips exactly
+// the next release, kHold goes to HOLD with cause "overrun" — in one thread
+// and in one thread per group.
+
+#include <gtest/gtest.h>
+
+#include <tuple>
+
+#include "fsw/exec/exec_events.hpp"
+#include "tests/timing/exec/rig.hpp"
+
+namespace syncarm::test {
+namespace {
+
+using exec::Mode;
+using exec::OverrunPolicy;
+using exec::Status;
+using exec::Threading;
+
+/// What a job saw, published through a port so the test reads it per tick.
+struct Stamp {
+  std::uint64_t releaseTick = ~0ull;
+  std::uint64_t mode = 99;
+};
+
+/// Writes its release tick and mode; sleeps `sleepNs` at release index `at`.
+class StampTask final : public exec::Task {
+ public:
+  StampTask(exec::Port<Stamp>& out, std::uint64_t at, std::int64_t sleepNs)
+      : m_out(out), m_at(at), m_sleepNs(sleepNs) {}
+  const char* name() const noexcept override { return "stamp"; }
+  void step(exec::TaskContext& ctx) noexcept override {
+    if (ctx.releaseIndex() == m_at) exec::sleepForNs(m_sleepNs);
+    m_out.write(Stamp{ctx.tick(), static_cast<std::uint64_t>(ctx.mode())});
+  }
+
+ private:
+  exec::Port<Stamp>& m_out;
+  std::uint64_t m_at;
+  std::int64_t m_sleepNs;
+};
+
+struct Trace {
+  std::vector<Stamp> published;  ///< per tick, after release(k)
+  std::vector<Mode> mode;        ///< per tick
+  std::vector<exec::Event> events;
+  exec::GroupHealth health;
+};
+
+/// Runs `ticks` ticks with a StampTask on `group` overrunning at release `at`.
+Trace run(std::size_t group, OverrunPolicy policy, Threading threading, std::uint64_t at,
+          std::uint64_t ticks) {
+  auto table = exec::kFlightRateGroups;
+  table[group].policy = policy;
+  auto rig = makeRig();
+  exec::Port<Stamp> port{"stamp"};
+  // 1.5 x budget + 2 ms: an unmistakable overrun, still inside the period for guidance.
+  const std::int64_t sleepNs = table[group].budgetUs * 1500 + 2'000'000;
+  StampTask task(port, at, sleepNs);
+  EXPECT_EQ(rig->configure(table, threading), Status::kOk);
+  EXPECT_EQ(rig->ex.addTask(group, task), Status::kOk);
+  EXPECT_EQ(rig->ex.addOutput(group, port), Status::kOk);
+  EXPECT_EQ(rig->ex.start(), Status::kOk);
+  EXPECT_EQ(rig->ex.commandMode(Mode::kSync), Status::kOk);
+  Trace t;
+  for (std::uint64_t k = 0; k < ticks; ++k) {
+    EXPECT_EQ(rig->clock.release(k), Status::kOk);
+    t.published.push_back(port.published());
+    t.mode.push_back(rig->ex.mode());
+  }
+  EXPECT_EQ(rig->ex.stop(), Status::kOk);
+  t.events = rig->drainAll();
+  t.health = rig->ex.health(group);
+  return t;
+}
+
+class GuidanceOverrun : public ::testing::TestWithParam<std::tuple<OverrunPolicy, Threading>> {};
+
+TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
+  const auto [policy, threading] = GetParam();
+  // Guidance (divisor 30, offset 0) overruns at its release 10 = tick 300.
+  const Trace t = run(exec::kGuidance, policy, threading, 10, 450);
+  const auto overruns = withId(t.events, exec::events::kBudgetOverrun);
+  ASSERT_EQ(overruns.size(), 1u);
+  EXPECT_EQ(overruns[0].tick, 330u);  // detected at its deadline, the next release
+  EXPECT_EQ(overruns[0].a0, exec::kGuidance);
+  EXPECT_GT(overruns[0].a1, static_cast<std::int32_t>(exec::kFlightRateGroups[exec::kGuidance].budgetUs));
+  EXPECT_EQ(t.health.budgetOverruns, 1u);
+  EXPECT_EQ(t.health.deadlineMisses, 0u);
+  EXPECT_EQ(t.published[330].releaseTick, 300u);  // the late job's output is still valid
+  if (policy == OverrunPolicy::kSkipNext) {
+    const auto skipped = withId(t.events, exec::events::kReleaseSkipped);
+    ASSERT_EQ(skipped.size(), 1u);
+    EXPECT_EQ(skipped[0].tick, 330u);
+    EXPECT_EQ(t.health.skippedReleases, 1u);
+    EXPECT_EQ(t.health.releases, 14u);            // 15 release ticks in 0..449, one skipped
+    EXPECT_EQ(t.published[360].releaseTick, 300u);  // nothing ran at 330
+    EXPECT_EQ(t.published[390].releaseTick, 360u);  // back to normal
+    EXPECT_EQ(t.mode[449], Mode::kSync);
+  } else {
+    EXPECT_EQ(t.health.skippedReleases, 0u);
+    EXPECT_EQ(t.health.releases, 15u);
+    EXPECT_EQ(t.mode[329], Mode::kSync);
+    EXPECT_EQ(t.mode[330], Mode::kHold);
+    EXPECT_EQ(t.published[360].releaseTick, 330u);  // the 330 job ran, and saw HOLD
+    EXPECT_EQ(t.published[360].mode, static_cast<std::uint64_t>(Mode::kHold));
+    EXPECT_EQ(t.published[330].mode, static_cast<std::uint64_t>(Mode::kSync));
+    const auto changes = withId(t.events, exec::events::kModeChange);
+    ASSERT_FALSE(changes.empty());
+    const exec::Event& hold = changes.back();
+    EXPECT_EQ(hold.tick, 330u);
+    EXPECT_EQ(hold.a0, packModes(Mode::kSync, Mode::kHold));
+    EXPECT_EQ(hold.a1, (static_cast<std::int32_t>(exec::ModeCause::kOverrun) << 16) | exec::kGuidance);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PoliciesAndThreading, GuidanceOverrun,
+    ::testing::Combine(::testing::Values(OverrunPolicy::kSkipNext, OverrunPolicy::kHold),
+                       ::testing::Values(Threading::kSingle, Threading::kPerGroup)));
+
+TEST(ControlOverrun, DetectedOnTheNextTickAndHolds) {
+  // Control (divisor 1, flight policy kHold) overruns at release 50 = tick 50;
+  // in one thread the 5 ms job delays tick 51, which the lockstep clock absorbs.
+  const Trace t = run(exec::kControl, OverrunPolicy::kHold, Threading::kSingle, 50, 80);
+  const auto overruns = withId(t.events, exec::events::kBudgetOverrun);
+  ASSERT_EQ(overruns.size(), 1u);
+  EXPECT_EQ(overruns[0].tick, 51u);
+  EXPECT_EQ(t.health.budgetOverruns, 1u);
+  EXPECT_EQ(t.mode[50], Mode::kSync);
+  EXPECT_EQ(t.mode[51], Mode::kHold);
+}
+
+TEST(ControlOverrun, LogPolicyOnlyCounts) {
+  const Trace t = run(exec::kControl, OverrunPolicy::kLog, Threading::kPerGroup, 50, 80);
+  EXPECT_EQ(t.health.budgetOverruns, 1u);
+  EXPECT_EQ(t.health.skippedReleases, 0u);
+  EXPECT_EQ(t.health.releases, 80u);
+  EXPECT_EQ(t.mode[79], Mode::kSync);
+}
+
+}  // namespace
+}  // namespace syncarm::test

@@ -1,0 +1,52 @@
+// The realtime time source: every tick released in order at a 1 ms period,
+// every group released as often as its divisor says, and health filled in.
+// No wall-time assertion: only counts and orderings.
+
+#include <gtest/gtest.h>
+
+#include "fsw/exec/realtime_clock.hpp"
+#include "tests/timing/exec/synthetic_mission.hpp"
+
+namespace syncarm::test {
+namespace {
+
+using exec::Status;
+using exec::Threading;
+
+class RealtimeRun : public ::testing::TestWithParam<Threading> {};
+
+TEST_P(RealtimeRun, ReleasesEveryGroupOnItsTicks) {
+  auto log = std::make_unique<exec::EventLog>();
+  auto clock = std::make_unique<exec::RealtimeClock>(*log, 1'000'000);
+  auto ex = std::make_unique<exec::Executive>(*log);
+  auto mission = std::make_unique<SyntheticMission>(*log);
+  exec::ExecConfig cfg;
+  cfg.threading = GetParam();
+  ASSERT_EQ(ex->configure(cfg, *clock), Status::kOk);
+  ASSERT_EQ(mission->bind(*ex), Status::kOk);
+  ASSERT_EQ(ex->start(), Status::kOk);
+  while (ex->ticks() < 600) exec::sleepForNs(5'000'000);
+  ASSERT_EQ(ex->stop(), Status::kOk);
+  const std::uint64_t n = ex->ticks();
+  ASSERT_GE(n, 600u);
+  // Group g was due (n - offset + divisor - 1) / divisor times in ticks 0..n-1;
+  // each due tick either released a job or was a deadline miss.
+  for (std::size_t g = 0; g < ex->groupCount(); ++g) {
+    const auto& spec = exec::kFlightRateGroups[g];
+    const std::uint64_t dueTicks = (n - spec.offset + spec.divisor - 1) / spec.divisor;
+    const auto& h = ex->health(g);
+    EXPECT_EQ(h.releases + h.deadlineMisses + h.skippedReleases, dueTicks) << spec.name;
+    EXPECT_GT(h.completions, 0u) << spec.name;
+    EXPECT_LE(h.exec.minNs, h.exec.maxNs);
+    EXPECT_EQ(ex->releaseJitter(g).count(), h.completions);
+  }
+  EXPECT_EQ(ex->driverJitter().count(), n);
+  EXPECT_EQ(ex->health(exec::kControl).taskCount, 2u);
+  EXPECT_STREQ(ex->health(exec::kControl).tasks[0].name, "plant");
+}
+
+INSTANTIATE_TEST_SUITE_P(Threading, RealtimeRun,
+                         ::testing::Values(Threading::kSingle, Threading::kPerGroup));
+
+}  // namespace
+}  // namespace syncarm::test
