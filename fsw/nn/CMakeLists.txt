@@ -13,9 +13,11 @@ endif()
 
 add_library(syncarm_nn STATIC crc32c.cpp policy_image.cpp mlp.cpp)
 target_link_libraries(syncarm_nn PUBLIC syncarm_core PkgConfig::SODIUM PRIVATE syncarm_warnings)
-# The kernel needs -O3 (full unrolling of the panel loop) and FMA contraction;
-# both keep the evaluation order fixed, so results stay deterministic.
-target_compile_options(syncarm_nn PRIVATE -O3 -ffp-contract=fast)
+# The kernel needs -O3 (full unrolling of the panel loop), FMA contraction,
+# and -fno-trapping-math (so the selects of the tanh loop if-convert and
+# vectorize; the engine never relies on FP exceptions). None reassociates:
+# the evaluation order is fixed by the source, results are deterministic.
+target_compile_options(syncarm_nn PRIVATE -O3 -ffp-contract=fast -fno-trapping-math)
 if(SYNCARM_NN_ARCH)
   target_compile_options(syncarm_nn PRIVATE -march=${SYNCARM_NN_ARCH})
 endif()

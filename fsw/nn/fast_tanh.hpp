@@ -5,12 +5,16 @@
 // over an array of them vectorizes. Max abs error vs. double tanh over
 // [-10, 10]: see tests/unit/fsw/nn/test_mlp.cpp (< 5e-7).
 
+#include <cmath>
+
 namespace syncarm::nn {
 
-/// tanh(x) for float x, branch-free (NaN in gives NaN out).
+/// tanh(x) for float x (NaN in gives NaN out). Selects only, no branches:
+/// a loop over it vectorizes when built with -fno-trapping-math (fsw/nn is).
 inline float fastTanh(float x) noexcept {
   constexpr float kClamp = 7.90531110763549805f;
-  const float xc = x > kClamp ? kClamp : (x < -kClamp ? -kClamp : x);
+  float xc = x > kClamp ? kClamp : x;
+  xc = xc < -kClamp ? -kClamp : xc;
   const float x2 = xc * xc;
   float p = x2 * -2.76076847742355e-16f + 2.00018790482477e-13f;
   p = x2 * p + -8.60467152213735e-11f;
@@ -24,7 +28,7 @@ inline float fastTanh(float x) noexcept {
   q = x2 * q + 4.89352518554385e-03f;
   const float r = p / q;
   // Near 0 the interpolant loses relative accuracy; tanh(x) = x there.
-  return (x < 0.0004f && x > -0.0004f) ? x : r;
+  return std::fabs(x) < 0.0004f ? x : r;
 }
 
 }  // namespace syncarm::nn

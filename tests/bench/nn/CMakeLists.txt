@@ -1,0 +1,12 @@
+# bench_nn: flight MLP latency at batch 1 beside a computed roofline bound, a
+# naive dynamic-size Eigen MLP and PyTorch (torch_mlp.py, Debian python3-torch).
+add_executable(bench_nn bench_nn.cpp roofline.cpp)
+target_link_libraries(bench_nn PRIVATE syncarm_nn syncarm_policy_fixtures benchmark::benchmark
+                      Eigen3::Eigen syncarm_warnings)
+# Same instruction set as the engine, so the Eigen comparison is like for like.
+target_compile_options(bench_nn PRIVATE -O3 -ffp-contract=fast)
+if(SYNCARM_NN_ARCH)
+  target_compile_options(bench_nn PRIVATE -march=${SYNCARM_NN_ARCH})
+endif()
+target_compile_definitions(bench_nn PRIVATE
+  SYNCARM_TORCH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/torch_mlp.py")
