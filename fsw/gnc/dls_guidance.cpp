@@ -84,8 +84,9 @@ Status DlsGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
 
   if (m_params.kNull > 0.0) {
     const ArmVector z = m_params.kNull * nullSpaceGradient(in.state.q, std::log(std::max(w0, 1e-300)));
-    // Projector with a lightly damped pseudo-inverse (exact away from singularities).
-    const Eigen::LDLT<Matrix6> plain(JJt + m_params.lambda0 * m_params.lambda0 * Matrix6::Identity());
+    // Exact projector I - J^+ J (J^+ = J^T (J J^T)^-1); the tiny diagonal only
+    // keeps the factorization defined at an exact singularity.
+    const Eigen::LDLT<Matrix6> plain(JJt + 1e-12 * Matrix6::Identity());
     qmdot += z - Jm.transpose() * plain.solve(Jm * z);
   }
 

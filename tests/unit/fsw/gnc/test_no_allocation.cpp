@@ -1,0 +1,54 @@
+// STYLE §4: the controller tick, the guidance step and the guidance-support
+// functions allocate nothing after configure().
+
+#include <gtest/gtest.h>
+
+#include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/gnc/observation.hpp"
+#include "fsw/gnc/reward.hpp"
+#include "fsw/gnc/success_monitor.hpp"
+#include "tests/support/alloc_counter.hpp"
+#include "tests/unit/fsw/gnc/gnc_fixtures.hpp"
+
+namespace syncarm::gnc {
+namespace {
+
+TEST(NoAllocation, ControllerGuidanceObservationRewardMonitor) {
+  const model::RobotModel m = test::loadServicer();
+  FeedbackLinearizationController ctrl;
+  ASSERT_EQ(ctrl.configure(m, ControllerGains{}, ActuatorLimits{}), Status::kOk);
+  DlsGuidance dls;
+  ASSERT_EQ(dls.configure(m, DlsParams{}), Status::kOk);
+  SuccessMonitor mon;
+  ASSERT_EQ(mon.configure(SuccessThresholds{}, 0.3), Status::kOk);
+  Reward reward;
+  model::RobotData data(m);
+  BaseTrajectory traj;
+  const RobotState x = test::nominalState(0.02);
+  traj.configure(x.q.r0, x.q.q0, x.u.head<3>());
+  ControlOutput out;
+  out.tau = model::VectorU::Zero(kDof);
+  EeState goal;
+  ArmVector cmd;
+  double sink = 0.0;
+  const syncarm::test::AllocationScope scope;
+  for (int k = 0; k < 30; ++k) {
+    const BaseReference ref = traj.at(0.01 * k);
+    ASSERT_EQ(ctrl.step(x, ref, x.q.qm.head<7>(), ArmVector::Zero(), out), Status::kOk);
+    sink += out.tau(0);
+  }
+  const EeState ee = measureEe(m, data, x);
+  goal.p = ee.p + Eigen::Vector3d(0.1, 0.0, 0.0);
+  const Observation o = buildObservation(x, ee, goal);
+  const EeErrors e = eeErrors(x.q.q0, ee, goal);
+  reward.reset(e);
+  sink += reward.step(e);
+  (void)mon.update(0.3, e);
+  ASSERT_EQ(dls.step(GuidanceInput{o, x, goal, ee, 0.3}, cmd), Status::kOk);
+  sink += cmd(0);
+  EXPECT_EQ(scope.count(), 0U) << "allocations on the control / guidance path";
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace syncarm::gnc
