@@ -9,7 +9,12 @@
 
 namespace syncarm::exec {
 
-Executive::Executive(EventLog& events) noexcept : m_events(events), m_modes(events) {}
+/// Writer index marking a port written by the executive itself.
+constexpr int kExecutiveWriter = static_cast<int>(kMaxRateGroups);
+
+Executive::Executive(EventLog& events) noexcept : m_events(events), m_modes(events) {
+  (void)m_telemetry.bindWriter(kExecutiveWriter);  // fresh port: cannot already have one
+}
 
 Executive::~Executive() {
   if (m_state == State::kRunning) (void)stop();  // best effort on teardown
@@ -160,6 +165,7 @@ void Executive::onTick(const TickRelease& rel) noexcept {
   for (std::size_t g = 0; g < m_groupCount; ++g) {
     if (isReleaseTick(m_groups[g].spec(), rel.tick) && m_groups[g].jobActive()) retireGroup(g);
   }
+  publishTelemetry(rel.tick);
   std::size_t inlineCount = 0;
   for (std::size_t i = 0; i < m_groupCount; ++i) {
     const std::size_t g = m_order[i];
@@ -171,6 +177,18 @@ void Executive::onTick(const TickRelease& rel) noexcept {
   }
   for (std::size_t i = 0; i < inlineCount; ++i) m_groups[m_inline[i]].runInline();
   m_ticks.store(rel.tick + 1, std::memory_order_release);
+}
+
+void Executive::publishTelemetry(std::uint64_t tick) noexcept {
+  ExecTelemetry& t = m_telemetry.out();
+  const EventLogCounters c = m_events.counters();
+  t.tick = tick;
+  t.mode = static_cast<std::uint32_t>(m_modes.mode());
+  t.groupCount = static_cast<std::uint32_t>(m_groupCount);
+  t.eventsStored = static_cast<std::uint32_t>(c.stored);
+  t.eventsSuppressed = static_cast<std::uint32_t>(c.suppressed);
+  for (std::size_t g = 0; g < m_groupCount; ++g) t.groups[g] = toTelemetry(m_groups[g].health());
+  m_telemetry.publish();
 }
 
 void Executive::retireGroup(std::size_t g) noexcept {

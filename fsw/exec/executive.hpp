@@ -93,6 +93,10 @@ class Executive {
   bool realtimePriorityGranted() const noexcept { return m_fifoGranted; }
   /// Priority of the driver thread (one above the table's highest). After configure().
   int driverPriority() const noexcept { return m_driverPriority; }
+  /// The executive's health, published at every tick after the retires and
+  /// before the releases. Bind an Input<ExecTelemetry> to it on any group
+  /// (typically telemetry). It cannot be added as a group's output.
+  const Port<ExecTelemetry>& telemetryPort() const noexcept { return m_telemetry; }
 
  private:
   enum class State : std::uint8_t { kUnconfigured, kConfigured, kRunning };
@@ -104,6 +108,7 @@ class Executive {
   void missDeadline(std::size_t g) noexcept;
   void releaseGroup(std::size_t g, const TickRelease& rel) noexcept;
   void applyPolicy(std::size_t g, ModeCause cause) noexcept;
+  void publishTelemetry(std::uint64_t tick) noexcept;
   Status checkGroup(std::size_t group) const noexcept;
 
   EventLog& m_events;
@@ -116,6 +121,7 @@ class Executive {
   std::array<std::size_t, kMaxRateGroups> m_order{};  ///< group indices by priority, highest first
   std::array<std::size_t, kMaxRateGroups> m_inline{};  ///< kSingle: released this tick, in order
   JitterHistogram m_driverJitter{};
+  Port<ExecTelemetry> m_telemetry{"exec.health"};
   std::atomic<int> m_command{-1};  ///< pending commanded Mode, or -1
   std::atomic<std::uint64_t> m_ticks{0};
   int m_driverPriority = 0;

@@ -77,4 +77,31 @@ struct GroupHealth {
   std::size_t taskCount = 0;
 };
 
+/// Per-group health as published for telemetry (4-byte fields: no padding).
+struct GroupTelemetry {
+  std::uint32_t releases;
+  std::uint32_t completions;
+  std::uint32_t budgetOverruns;
+  std::uint32_t deadlineMisses;
+  std::uint32_t skippedReleases;
+  std::uint32_t watchdogTrips;
+  std::int32_t execMeanUs;  ///< mean job execution time, µs
+  std::int32_t execMaxUs;   ///< max job execution time, µs
+  std::int32_t jitterMaxUs; ///< max release jitter, µs
+};
+
+/// The executive's health, published every tick on Executive::telemetryPort()
+/// (a LET port whose writer is the executive itself). Trivially copyable.
+struct ExecTelemetry {
+  std::uint64_t tick;             ///< tick at which it was published
+  std::uint32_t mode;             ///< Mode value
+  std::uint32_t groupCount;       ///< valid entries in groups
+  std::uint32_t eventsStored;     ///< EventLogCounters::stored (low 32 bits)
+  std::uint32_t eventsSuppressed; ///< EventLogCounters::suppressed (low 32 bits)
+  std::array<GroupTelemetry, kMaxRateGroups> groups;
+};
+
+/// Folds a group's health into its telemetry record.
+GroupTelemetry toTelemetry(const GroupHealth& h) noexcept;
+
 }  // namespace syncarm::exec

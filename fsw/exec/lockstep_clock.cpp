@@ -20,7 +20,20 @@ LockstepClock::~LockstepClock() {
   (void)pthread_mutex_destroy(&m_mutex);
 }
 
+Status LockstepClock::prepare() noexcept {
+  (void)pthread_mutex_lock(&m_mutex);
+  m_next = 0;
+  m_posted = m_done = m_stop = false;
+  m_armed = true;
+  (void)pthread_mutex_unlock(&m_mutex);
+  return Status::kOk;
+}
+
 Status LockstepClock::release(std::uint64_t tick) noexcept {
+  (void)pthread_mutex_lock(&m_mutex);
+  const bool armed = m_armed;
+  (void)pthread_mutex_unlock(&m_mutex);
+  if (!armed) return Status::kWrongState;
   if (tick != m_next) {
     m_events.report(events::kTickOutOfOrder, Severity::kWarningLo,
                     static_cast<std::int32_t>(m_next), static_cast<std::int32_t>(tick));

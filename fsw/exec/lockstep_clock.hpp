@@ -24,15 +24,17 @@ class LockstepClock final : public TimeSource {
   LockstepClock& operator=(const LockstepClock&) = delete;
 
   /// Releases `tick` and waits until the executive has processed it. Ticks
-  /// must be 0, 1, 2, ... External clock thread.
-  /// Returns kOk; kTickOutOfOrder (event logged, nothing released) when
-  /// `tick` is not the next one; kStopped after requestStop().
+  /// must be 0, 1, 2, ... (from 0 again after each Executive::start()).
+  /// External clock thread. Returns kOk; kTickOutOfOrder (event logged,
+  /// nothing released) when `tick` is not the next one; kWrongState before
+  /// the executive started; kStopped after it stopped.
   Status release(std::uint64_t tick) noexcept;
 
   /// The tick release() expects next. External clock thread.
   std::uint64_t nextTick() const noexcept { return m_next; }
 
-  Status prepare() noexcept override { return Status::kOk; }
+  /// Arms the clock for a new run (tick 0 next). Executive::start(). Returns kOk.
+  Status prepare() noexcept override;
   Status waitNextTick(TickRelease& out) noexcept override;
   void tickDone(std::uint64_t tick) noexcept override;
   void requestStop() noexcept override;
@@ -46,6 +48,7 @@ class LockstepClock final : public TimeSource {
   bool m_posted = false;         ///< a tick waits for the driver
   bool m_done = false;           ///< the driver finished the posted tick
   bool m_stop = false;
+  bool m_armed = false;          ///< prepare() ran since construction
   TickRelease m_pending{};
 };
 

@@ -21,6 +21,7 @@ Status RealtimeClock::prepare() noexcept {
   }
   m_next = 0;
   m_late = 0;
+  m_stop.store(false, std::memory_order_relaxed);
   m_t0 = monotonicNs() + m_periodNs;
   return Status::kOk;
 }

@@ -68,6 +68,7 @@ TEST(Executive, LifecycleAndCapacityStatuses) {
   exec::Port<int> port{"p"};
   EXPECT_EQ(rig->ex.addTask(0, nop), Status::kWrongState);  // not configured
   EXPECT_EQ(rig->ex.start(), Status::kWrongState);
+  EXPECT_EQ(rig->clock.release(0), Status::kWrongState);  // no executive behind the clock yet
   ASSERT_EQ(rig->configure(exec::kFlightRateGroups, exec::Threading::kSingle), Status::kOk);
   EXPECT_EQ(rig->ex.addTask(7, nop), Status::kBadConfig);  // no such group
   for (std::size_t i = 0; i < exec::kMaxTasksPerGroup; ++i) EXPECT_EQ(rig->ex.addTask(0, nop), Status::kOk);
@@ -81,6 +82,12 @@ TEST(Executive, LifecycleAndCapacityStatuses) {
   EXPECT_EQ(rig->clock.release(0), Status::kOk);
   ASSERT_EQ(rig->ex.stop(), Status::kOk);
   EXPECT_EQ(rig->clock.release(1), Status::kStopped);
+  // A second run starts again from tick 0.
+  ASSERT_EQ(rig->ex.start(), Status::kOk);
+  EXPECT_EQ(rig->clock.release(0), Status::kOk);
+  EXPECT_EQ(rig->clock.release(1), Status::kOk);
+  ASSERT_EQ(rig->ex.stop(), Status::kOk);
+  EXPECT_EQ(rig->ex.ticks(), 2u);
 }
 
 TEST(LockstepClock, OutOfSequenceTickIsRefusedAndLogged) {

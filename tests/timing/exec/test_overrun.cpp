@@ -41,11 +41,22 @@ class StampTask final : public exec::Task {
   std::int64_t m_sleepNs;
 };
 
+/// Telemetry-group task that keeps what the executive's health port held at each release.
+class HealthWatcher final : public exec::Task {
+ public:
+  explicit HealthWatcher(const exec::Port<exec::ExecTelemetry>& p) : in(p) {}
+  const char* name() const noexcept override { return "watcher"; }
+  void step(exec::TaskContext&) noexcept override { seen.push_back(in.get()); }  // test only: allocates
+  exec::Input<exec::ExecTelemetry> in;
+  std::vector<exec::ExecTelemetry> seen;
+};
+
 struct Trace {
   std::vector<Stamp> published;  ///< per tick, after release(k)
   std::vector<Mode> mode;        ///< per tick
   std::vector<exec::Event> events;
   exec::GroupHealth health;
+  std::vector<exec::ExecTelemetry> telemetry;  ///< as latched by the telemetry group
 };
 
 /// Runs `ticks` ticks with a StampTask on `group` overrunning at release `at`.
@@ -61,6 +72,10 @@ Trace run(std::size_t group, OverrunPolicy policy, Threading threading, std::uin
   EXPECT_EQ(rig->configure(table, threading), Status::kOk);
   EXPECT_EQ(rig->ex.addTask(group, task), Status::kOk);
   EXPECT_EQ(rig->ex.addOutput(group, port), Status::kOk);
+  HealthWatcher watcher(rig->ex.telemetryPort());
+  watcher.seen.reserve(16);
+  EXPECT_EQ(rig->ex.addTask(exec::kTelemetry, watcher), Status::kOk);
+  EXPECT_EQ(rig->ex.addInput(exec::kTelemetry, watcher.in), Status::kOk);
   EXPECT_EQ(rig->ex.start(), Status::kOk);
   EXPECT_EQ(rig->ex.commandMode(Mode::kSync), Status::kOk);
   Trace t;
@@ -72,6 +87,7 @@ Trace run(std::size_t group, OverrunPolicy policy, Threading threading, std::uin
   EXPECT_EQ(rig->ex.stop(), Status::kOk);
   t.events = rig->drainAll();
   t.health = rig->ex.health(group);
+  t.telemetry = watcher.seen;
   return t;
 }
 
@@ -89,6 +105,14 @@ TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
   EXPECT_EQ(t.health.budgetOverruns, 1u);
   EXPECT_EQ(t.health.deadlineMisses, 0u);
   EXPECT_EQ(t.published[330].releaseTick, 300u);  // the late job's output is still valid
+  // The health port, latched by telemetry at 307 and 407, shows the overrun from 407 on.
+  ASSERT_EQ(t.telemetry.size(), 5u);  // releases 7, 107, 207, 307, 407
+  EXPECT_EQ(t.telemetry[3].tick, 307u);
+  EXPECT_EQ(t.telemetry[3].groups[exec::kGuidance].budgetOverruns, 0u);
+  EXPECT_EQ(t.telemetry[4].tick, 407u);
+  EXPECT_EQ(t.telemetry[4].groups[exec::kGuidance].budgetOverruns, 1u);
+  EXPECT_EQ(t.telemetry[4].groupCount, 4u);
+  EXPECT_EQ(t.telemetry[4].mode, static_cast<std::uint32_t>(t.mode[407]));
   if (policy == OverrunPolicy::kSkipNext) {
     const auto skipped = withId(t.events, exec::events::kReleaseSkipped);
     ASSERT_EQ(skipped.size(), 1u);
