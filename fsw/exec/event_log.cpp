@@ -32,7 +32,9 @@ EventLog::EventLog() noexcept {
   (void)pthread_mutexattr_destroy(&attr);
 }
 
-EventLog::~EventLog() { (void)pthread_mutex_destroy(&m_mutex); }
+EventLog::~EventLog() {
+  (void)pthread_mutex_destroy(&m_mutex);
+}
 
 EventLog::ThrottleSlot& EventLog::slotFor(EventId id) noexcept {
   for (ThrottleSlot& s : m_slots) {
@@ -61,8 +63,8 @@ void EventLog::store(const Event& e) noexcept {
 
 void EventLog::closeWindow(ThrottleSlot& s, std::uint64_t tick) noexcept {
   if (s.dropped > 0) {
-    store(Event{tick, events::kEventsSuppressed, Severity::kWarningLo, static_cast<std::int32_t>(s.id),
-                static_cast<std::int32_t>(s.dropped)});
+    store(Event{tick, events::kEventsSuppressed, Severity::kWarningLo,
+                static_cast<std::int32_t>(s.id), static_cast<std::int32_t>(s.dropped)});
   }
   s.windowStart = tick;
   s.inWindow = 0;
@@ -123,12 +125,18 @@ EventLogCounters EventLog::counters() const noexcept {
 
 const char* toString(Severity s) noexcept {
   switch (s) {
-    case Severity::kDiagnostic: return "DIAGNOSTIC";
-    case Severity::kActivityLo: return "ACTIVITY_LO";
-    case Severity::kActivityHi: return "ACTIVITY_HI";
-    case Severity::kWarningLo: return "WARNING_LO";
-    case Severity::kWarningHi: return "WARNING_HI";
-    case Severity::kFatal: return "FATAL";
+    case Severity::kDiagnostic:
+      return "DIAGNOSTIC";
+    case Severity::kActivityLo:
+      return "ACTIVITY_LO";
+    case Severity::kActivityHi:
+      return "ACTIVITY_HI";
+    case Severity::kWarningLo:
+      return "WARNING_LO";
+    case Severity::kWarningHi:
+      return "WARNING_HI";
+    case Severity::kFatal:
+      return "FATAL";
   }
   return "?";
 }

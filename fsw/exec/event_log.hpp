@@ -67,8 +67,8 @@ class EventLog final : public EventSink {
     std::uint32_t inWindow = 0;     ///< stored in the current window
     std::uint32_t dropped = 0;      ///< suppressed in the current window
   };
-  ThrottleSlot& slotFor(EventId id) noexcept;      // mutex held
-  void store(const Event& e) noexcept;             // mutex held
+  ThrottleSlot& slotFor(EventId id) noexcept;                      // mutex held
+  void store(const Event& e) noexcept;                             // mutex held
   void closeWindow(ThrottleSlot& s, std::uint64_t tick) noexcept;  // mutex held
 
   mutable pthread_mutex_t m_mutex;

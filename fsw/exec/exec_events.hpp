@@ -19,7 +19,8 @@ inline constexpr EventId kDeadlineMiss = event_range::kExec + 0x04;
 inline constexpr EventId kReleaseSkipped = event_range::kExec + 0x05;
 /// Watchdog tripped. a0 = group; a1 = consecutive deadline misses.
 inline constexpr EventId kWatchdog = event_range::kExec + 0x06;
-/// Lockstep clock got a tick out of sequence (outside input). a0 = expected; a1 = got (low 32 bits).
+/// Lockstep clock got a tick out of sequence (outside input). a0 = expected; a1 = got (low 32
+/// bits).
 inline constexpr EventId kTickOutOfOrder = event_range::kExec + 0x07;
 /// Realtime driver woke more than one frame late. a0 = lateness, µs; a1 = 0.
 inline constexpr EventId kTickLate = event_range::kExec + 0x08;

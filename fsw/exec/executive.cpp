@@ -32,8 +32,8 @@ Status Executive::configure(const ExecConfig& config, TimeSource& time) noexcept
   }
   // Insertion sort by priority, highest first (at most kMaxRateGroups rows).
   for (std::size_t i = 1; i < m_groupCount; ++i) {
-    for (std::size_t j = i; j > 0 && config.table[m_order[j]].priority >
-                                         config.table[m_order[j - 1]].priority; --j) {
+    for (std::size_t j = i;
+         j > 0 && config.table[m_order[j]].priority > config.table[m_order[j - 1]].priority; --j) {
       const std::size_t t = m_order[j];
       m_order[j] = m_order[j - 1];
       m_order[j - 1] = t;

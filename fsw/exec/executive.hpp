@@ -36,7 +36,7 @@ struct ExecConfig {
   std::span<const RateGroupSpec> table{kFlightRateGroups};  ///< must outlive the executive
   Threading threading = Threading::kSingle;
   bool realtimePriority = true;  ///< ask for SCHED_FIFO (falls back when refused)
-  std::int64_t lockstepWaitNs = kDefaultLockstepWaitNs;  ///< lockstep bound on a job wait
+  std::int64_t lockstepWaitNs = kDefaultLockstepWaitNs;   ///< lockstep bound on a job wait
   std::uint32_t watchdogMisses = kDefaultWatchdogMisses;  ///< consecutive misses that trip it
 };
 
@@ -118,7 +118,7 @@ class Executive {
   State m_state = State::kUnconfigured;
   std::array<RateGroup, kMaxRateGroups> m_groups;
   std::size_t m_groupCount = 0;
-  std::array<std::size_t, kMaxRateGroups> m_order{};  ///< group indices by priority, highest first
+  std::array<std::size_t, kMaxRateGroups> m_order{};   ///< group indices by priority, highest first
   std::array<std::size_t, kMaxRateGroups> m_inline{};  ///< kSingle: released this tick, in order
   JitterHistogram m_driverJitter{};
   Port<ExecTelemetry> m_telemetry{"exec.health"};

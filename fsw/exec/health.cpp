@@ -36,10 +36,14 @@ std::int64_t JitterHistogram::percentileNs(double p) const noexcept {
 GroupTelemetry toTelemetry(const GroupHealth& h) noexcept {
   auto u32 = [](std::uint64_t v) { return static_cast<std::uint32_t>(v); };
   auto us = [](double ns) { return static_cast<std::int32_t>(ns / 1000.0); };
-  return GroupTelemetry{u32(h.releases),        u32(h.completions),
-                        u32(h.budgetOverruns),  u32(h.deadlineMisses),
-                        u32(h.skippedReleases), u32(h.watchdogTrips),
-                        us(h.exec.meanNs()),    us(static_cast<double>(h.exec.maxNs)),
+  return GroupTelemetry{u32(h.releases),
+                        u32(h.completions),
+                        u32(h.budgetOverruns),
+                        u32(h.deadlineMisses),
+                        u32(h.skippedReleases),
+                        u32(h.watchdogTrips),
+                        us(h.exec.meanNs()),
+                        us(static_cast<double>(h.exec.maxNs)),
                         us(static_cast<double>(h.releaseJitter.maxNs))};
 }
 

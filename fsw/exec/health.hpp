@@ -64,15 +64,15 @@ struct TaskHealth {
 
 /// Health of one rate group.
 struct GroupHealth {
-  DurationStats exec;           ///< execution time of whole jobs, ns
-  DurationStats releaseJitter;  ///< job start - nominal release time, ns
-  std::uint64_t releases = 0;          ///< jobs released
-  std::uint64_t completions = 0;       ///< jobs retired done
-  std::uint64_t budgetOverruns = 0;    ///< jobs done but over budget
-  std::uint64_t deadlineMisses = 0;    ///< release points at which the job was not done
-  std::uint64_t skippedReleases = 0;   ///< releases skipped by policy kSkipNext
-  std::uint32_t consecutiveMisses = 0; ///< current run of deadline misses
-  std::uint64_t watchdogTrips = 0;     ///< times this group tripped the watchdog
+  DurationStats exec;                   ///< execution time of whole jobs, ns
+  DurationStats releaseJitter;          ///< job start - nominal release time, ns
+  std::uint64_t releases = 0;           ///< jobs released
+  std::uint64_t completions = 0;        ///< jobs retired done
+  std::uint64_t budgetOverruns = 0;     ///< jobs done but over budget
+  std::uint64_t deadlineMisses = 0;     ///< release points at which the job was not done
+  std::uint64_t skippedReleases = 0;    ///< releases skipped by policy kSkipNext
+  std::uint32_t consecutiveMisses = 0;  ///< current run of deadline misses
+  std::uint64_t watchdogTrips = 0;      ///< times this group tripped the watchdog
   std::array<TaskHealth, kMaxTasksPerGroup> tasks{};
   std::size_t taskCount = 0;
 };
@@ -85,19 +85,19 @@ struct GroupTelemetry {
   std::uint32_t deadlineMisses;
   std::uint32_t skippedReleases;
   std::uint32_t watchdogTrips;
-  std::int32_t execMeanUs;  ///< mean job execution time, µs
-  std::int32_t execMaxUs;   ///< max job execution time, µs
-  std::int32_t jitterMaxUs; ///< max release jitter, µs
+  std::int32_t execMeanUs;   ///< mean job execution time, µs
+  std::int32_t execMaxUs;    ///< max job execution time, µs
+  std::int32_t jitterMaxUs;  ///< max release jitter, µs
 };
 
 /// The executive's health, published every tick on Executive::telemetryPort()
 /// (a LET port whose writer is the executive itself). Trivially copyable.
 struct ExecTelemetry {
-  std::uint64_t tick;             ///< tick at which it was published
-  std::uint32_t mode;             ///< Mode value
-  std::uint32_t groupCount;       ///< valid entries in groups
-  std::uint32_t eventsStored;     ///< EventLogCounters::stored (low 32 bits)
-  std::uint32_t eventsSuppressed; ///< EventLogCounters::suppressed (low 32 bits)
+  std::uint64_t tick;              ///< tick at which it was published
+  std::uint32_t mode;              ///< Mode value
+  std::uint32_t groupCount;        ///< valid entries in groups
+  std::uint32_t eventsStored;      ///< EventLogCounters::stored (low 32 bits)
+  std::uint32_t eventsSuppressed;  ///< EventLogCounters::suppressed (low 32 bits)
   std::array<GroupTelemetry, kMaxRateGroups> groups;
 };
 

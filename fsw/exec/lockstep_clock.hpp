@@ -44,11 +44,11 @@ class LockstepClock final : public TimeSource {
   EventSink& m_events;
   pthread_mutex_t m_mutex;
   pthread_cond_t m_cond;
-  std::uint64_t m_next = 0;      ///< next tick release() accepts (external thread)
-  bool m_posted = false;         ///< a tick waits for the driver
-  bool m_done = false;           ///< the driver finished the posted tick
+  std::uint64_t m_next = 0;  ///< next tick release() accepts (external thread)
+  bool m_posted = false;     ///< a tick waits for the driver
+  bool m_done = false;       ///< the driver finished the posted tick
   bool m_stop = false;
-  bool m_armed = false;          ///< prepare() ran since construction
+  bool m_armed = false;  ///< prepare() ran since construction
   TickRelease m_pending{};
 };
 

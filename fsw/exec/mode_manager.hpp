@@ -36,7 +36,9 @@ class ModeManager {
   /// Current mode. Any thread.
   Mode mode() const noexcept { return m_mode.load(std::memory_order_acquire); }
   /// Transitions made since construction. Any thread.
-  std::uint32_t transitions() const noexcept { return m_transitions.load(std::memory_order_relaxed); }
+  std::uint32_t transitions() const noexcept {
+    return m_transitions.load(std::memory_order_relaxed);
+  }
 
  private:
   EventSink& m_events;

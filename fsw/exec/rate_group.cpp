@@ -156,7 +156,8 @@ void* RateGroup::workerMain(void* self) noexcept {
 Status RateGroup::startWorker(int priority, ThreadStart& info) noexcept {
   m_quit = false;
   m_go = false;
-  const Status s = createThread(m_thread, &RateGroup::workerMain, this, priority, m_spec.name, info);
+  const Status s =
+      createThread(m_thread, &RateGroup::workerMain, this, priority, m_spec.name, info);
   m_hasWorker = s == Status::kOk;
   return s;
 }

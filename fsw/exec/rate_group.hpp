@@ -33,7 +33,7 @@ struct JobRecord {
   std::int64_t startNs = 0;        ///< first task started
   std::int64_t endNs = 0;          ///< last task finished
   std::array<std::int64_t, kMaxTasksPerGroup> taskNs{};  ///< per-task execution time
-  bool hasModeRequest = false;     ///< a task called requestMode
+  bool hasModeRequest = false;                           ///< a task called requestMode
   Mode requestedMode = Mode::kStandby;
 };
 
@@ -57,7 +57,9 @@ class RateGroup {
   /// The table row. Any thread.
   const RateGroupSpec& spec() const noexcept { return m_spec; }
   /// Budget, ns. Any thread.
-  std::int64_t budgetNs() const noexcept { return static_cast<std::int64_t>(m_spec.budgetUs) * 1000; }
+  std::int64_t budgetNs() const noexcept {
+    return static_cast<std::int64_t>(m_spec.budgetUs) * 1000;
+  }
 
   /// Latches every input. Driver; job not running.
   void latchInputs() noexcept;

@@ -6,15 +6,15 @@
 namespace syncarm::exec {
 
 /// Result of an executive call. Each function documents which values it returns.
-enum class [[nodiscard]] Status : std::uint8_t {
-  kOk = 0,             ///< done
-  kBadConfig,          ///< rate-group table, capacity or binding inconsistent (configure time)
-  kFull,               ///< a fixed compile-time capacity is exhausted
-  kWrongState,         ///< call not allowed in the executive's current lifecycle state
-  kTickOutOfOrder,     ///< lockstep: external clock released a tick out of sequence (outside input)
-  kStopped,            ///< the time source was stopped; no more ticks
-  kInvalidTransition,  ///< the requested mode transition is not in the transition table
-  kOsError,            ///< an operating-system call failed (thread creation, clock)
+enum class [[nodiscard]] Status : std::uint8_t{
+    kOk = 0,          ///< done
+    kBadConfig,       ///< rate-group table, capacity or binding inconsistent (configure time)
+    kFull,            ///< a fixed compile-time capacity is exhausted
+    kWrongState,      ///< call not allowed in the executive's current lifecycle state
+    kTickOutOfOrder,  ///< lockstep: external clock released a tick out of sequence (outside input)
+    kStopped,         ///< the time source was stopped; no more ticks
+    kInvalidTransition,  ///< the requested mode transition is not in the transition table
+    kOsError,            ///< an operating-system call failed (thread creation, clock)
 };
 
 /// Printable name of a status, e.g. "kBadConfig". Never null. Any thread.
@@ -32,12 +32,12 @@ const char* toString(Mode m) noexcept;
 
 /// Why a mode transition happened; logged with every transition.
 enum class ModeCause : std::uint8_t {
-  kStartup = 0,      ///< start() entered STANDBY
-  kCommand = 1,      ///< external command (ground, app, test) via Executive::commandMode
-  kOverrun = 2,      ///< a rate group with policy kHold exceeded its budget
-  kDeadlineMiss = 3, ///< a rate group with policy kHold was not done at its next release
-  kWatchdog = 4,     ///< the watchdog expired (consecutive deadline misses)
-  kTask = 5,         ///< a task asked for it through TaskContext::requestMode
+  kStartup = 0,       ///< start() entered STANDBY
+  kCommand = 1,       ///< external command (ground, app, test) via Executive::commandMode
+  kOverrun = 2,       ///< a rate group with policy kHold exceeded its budget
+  kDeadlineMiss = 3,  ///< a rate group with policy kHold was not done at its next release
+  kWatchdog = 4,      ///< the watchdog expired (consecutive deadline misses)
+  kTask = 5,          ///< a task asked for it through TaskContext::requestMode
 };
 
 /// Printable name of a cause, e.g. "watchdog". Never null. Any thread.

@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
   namespace ex = syncarm::exec;
   Args args;
   if (!parse(argc, argv, args)) {
-    std::fprintf(stderr, "usage: syncarm-jitter [--seconds N] [--period-us P] "
-                         "[--threading single|per-group]\n");
+    std::fprintf(stderr,
+                 "usage: syncarm-jitter [--seconds N] [--period-us P] "
+                 "[--threading single|per-group]\n");
     return 1;
   }
   auto log = std::make_unique<ex::EventLog>();
@@ -71,7 +72,8 @@ int main(int argc, char** argv) {
   auto mission = std::make_unique<syncarm::test::SyntheticMission>(*log);
   ex::ExecConfig cfg;
   cfg.threading = args.threading;
-  const auto ticks = static_cast<std::uint64_t>(args.seconds * 1e6 / static_cast<double>(args.periodUs));
+  const auto ticks =
+      static_cast<std::uint64_t>(args.seconds * 1e6 / static_cast<double>(args.periodUs));
   if (exec->configure(cfg, *clock) != ex::Status::kOk || mission->bind(*exec) != ex::Status::kOk ||
       exec->start() != ex::Status::kOk) {
     std::fprintf(stderr, "syncarm-jitter: executive failed to start\n");
@@ -80,21 +82,25 @@ int main(int argc, char** argv) {
   (void)exec->commandMode(ex::Mode::kSync);  // always kOk
   while (exec->ticks() < ticks) ex::sleepForNs(100'000'000);
   (void)exec->stop();  // kOk: it is running
-  std::printf("syncarm-jitter: realtime, %s, period %ld us, %llu ticks, SCHED_FIFO %s (driver prio %d), "
-              "mlockall %s, late ticks %llu\n",
-              args.threading == ex::Threading::kSingle ? "single thread" : "one thread per group",
-              args.periodUs, static_cast<unsigned long long>(exec->ticks()),
-              exec->realtimePriorityGranted() ? "granted" : "REFUSED", exec->driverPriority(),
-              clock->memoryLocked() ? "ok" : "refused", static_cast<unsigned long long>(clock->lateTicks()));
+  std::printf(
+      "syncarm-jitter: realtime, %s, period %ld us, %llu ticks, SCHED_FIFO %s (driver prio %d), "
+      "mlockall %s, late ticks %llu\n",
+      args.threading == ex::Threading::kSingle ? "single thread" : "one thread per group",
+      args.periodUs, static_cast<unsigned long long>(exec->ticks()),
+      exec->realtimePriorityGranted() ? "granted" : "REFUSED", exec->driverPriority(),
+      clock->memoryLocked() ? "ok" : "refused",
+      static_cast<unsigned long long>(clock->lateTicks()));
   printHistogram("control release", exec->releaseJitter(ex::kControl));
   printHistogram("driver wake-up", exec->driverJitter());
   for (std::size_t g = 0; g < exec->groupCount(); ++g) {
     const auto& h = exec->health(g);
-    std::printf("group %-9s exec min/mean/max %.1f/%.1f/%.1f us, overruns %llu, misses %llu, skipped %llu\n",
-                ex::kFlightRateGroups[g].name, h.exec.minNs / 1e3, h.exec.meanNs() / 1e3, h.exec.maxNs / 1e3,
-                static_cast<unsigned long long>(h.budgetOverruns),
-                static_cast<unsigned long long>(h.deadlineMisses),
-                static_cast<unsigned long long>(h.skippedReleases));
+    std::printf(
+        "group %-9s exec min/mean/max %.1f/%.1f/%.1f us, overruns %llu, misses %llu, skipped "
+        "%llu\n",
+        ex::kFlightRateGroups[g].name, h.exec.minNs / 1e3, h.exec.meanNs() / 1e3,
+        h.exec.maxNs / 1e3, static_cast<unsigned long long>(h.budgetOverruns),
+        static_cast<unsigned long long>(h.deadlineMisses),
+        static_cast<unsigned long long>(h.skippedReleases));
   }
   const auto& c = exec->releaseJitter(ex::kControl);
   std::printf("RESULT p50_us=%.1f p99_us=%.1f max_us=%.1f\n", c.percentileNs(0.50) / 1e3,

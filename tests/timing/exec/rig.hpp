@@ -45,7 +45,9 @@ struct Rig {
   }
 };
 
-inline std::unique_ptr<Rig> makeRig() { return std::make_unique<Rig>(); }
+inline std::unique_ptr<Rig> makeRig() {
+  return std::make_unique<Rig>();
+}
 
 /// Events with id `id` among `evs`.
 inline std::vector<exec::Event> withId(const std::vector<exec::Event>& evs, exec::EventId id) {

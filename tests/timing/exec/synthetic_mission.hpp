@@ -80,13 +80,15 @@ inline Setpoint guidanceLaw(const PlantState& s, std::uint64_t release, Mode mod
   const double phase = 0.07 * static_cast<double>(release);
   return Setpoint{{0.8 * std::sin(phase) + 0.05 * std::tanh(s.x[1]),
                    0.5 * std::cos(0.5 * phase) - 0.05 * std::tanh(s.x[0])},
-                  static_cast<double>(release), static_cast<double>(mode)};
+                  static_cast<double>(release),
+                  static_cast<double>(mode)};
 }
 
 /// Health: energy and the running peak of the position error.
 inline HealthSummary healthLaw(const PlantState& s, const Command& c, double peak) {
   double e = 0.0;
-  for (int i = 0; i < 2; ++i) e += s.v[i] * s.v[i] + 0.5 * (1.0 - std::cos(s.x[i])) + 1e-3 * c.u[i] * c.u[i];
+  for (int i = 0; i < 2; ++i)
+    e += s.v[i] * s.v[i] + 0.5 * (1.0 - std::cos(s.x[i])) + 1e-3 * c.u[i] * c.u[i];
   const double err = std::fabs(s.x[0]) + std::fabs(s.x[1]);
   return HealthSummary{e, err > peak ? err : peak};
 }
@@ -94,8 +96,9 @@ inline HealthSummary healthLaw(const PlantState& s, const Command& c, double pea
 /// Telemetry: a leaky checksum of what it sees.
 inline TelemetryFrame telemetryLaw(const TelemetryFrame& prev, const PlantState& s,
                                    const HealthSummary& h, const Setpoint& sp) {
-  return TelemetryFrame{0.999 * prev.checksum + s.x[0] + 2.0 * s.x[1] + 3.0 * h.energy + 4.0 * sp.r[0],
-                        prev.frames + 1.0};
+  return TelemetryFrame{
+      0.999 * prev.checksum + s.x[0] + 2.0 * s.x[1] + 3.0 * h.energy + 4.0 * sp.r[0],
+      prev.frames + 1.0};
 }
 
 /// Initial plant state (away from the origin so the loop has work to do).
@@ -110,7 +113,8 @@ class DelayInjector {
   void maybeDelay() {
     if (m_p <= 0.0) return;
     if (std::uniform_real_distribution<double>(0.0, 1.0)(m_rng) >= m_p) return;
-    exec::sleepForNs(static_cast<std::int64_t>(std::uniform_real_distribution<double>(0.0, m_max)(m_rng)));
+    exec::sleepForNs(
+        static_cast<std::int64_t>(std::uniform_real_distribution<double>(0.0, m_max)(m_rng)));
   }
 
  private:
@@ -156,7 +160,9 @@ struct SyntheticMission {
       self.delays[exec::kControl].maybeDelay();
       bool sat = false;
       self.command.write(controlLaw(st.get(), sp.get(), ctx.mode(), sat));
-      if (sat) self.events.report(kEvSaturated, exec::Severity::kWarningLo, static_cast<std::int32_t>(ctx.tick()));
+      if (sat)
+        self.events.report(kEvSaturated, exec::Severity::kWarningLo,
+                           static_cast<std::int32_t>(ctx.tick()));
     }
     SyntheticMission& self;
     exec::Input<PlantState> st;
@@ -187,7 +193,8 @@ struct SyntheticMission {
   } health{*this};
 
   struct Telemetry final : exec::Task {
-    explicit Telemetry(SyntheticMission& m) : self(m), st(m.state), hs(m.healthOut), sp(m.setpoint) {}
+    explicit Telemetry(SyntheticMission& m)
+        : self(m), st(m.state), hs(m.healthOut), sp(m.setpoint) {}
     const char* name() const noexcept override { return "telemetry"; }
     void step(exec::TaskContext&) noexcept override {
       self.delays[exec::kTelemetry].maybeDelay();
@@ -202,17 +209,25 @@ struct SyntheticMission {
   /// Puts every task and port on the flight groups. Returns the first non-kOk status.
   exec::Status bind(exec::Executive& ex) {
     using exec::Status;
-    const Status all[] = {
-        ex.addTask(exec::kControl, plant),        ex.addTask(exec::kControl, controller),
-        ex.addInput(exec::kControl, plant.cmd),   ex.addInput(exec::kControl, controller.st),
-        ex.addInput(exec::kControl, controller.sp), ex.addOutput(exec::kControl, state),
-        ex.addOutput(exec::kControl, command),    ex.addTask(exec::kGuidance, guidance),
-        ex.addInput(exec::kGuidance, guidance.st), ex.addOutput(exec::kGuidance, setpoint),
-        ex.addTask(exec::kHealth, health),        ex.addInput(exec::kHealth, health.st),
-        ex.addInput(exec::kHealth, health.cmd),   ex.addOutput(exec::kHealth, healthOut),
-        ex.addTask(exec::kTelemetry, telemetryTask), ex.addInput(exec::kTelemetry, telemetryTask.st),
-        ex.addInput(exec::kTelemetry, telemetryTask.hs), ex.addInput(exec::kTelemetry, telemetryTask.sp),
-        ex.addOutput(exec::kTelemetry, telemetry)};
+    const Status all[] = {ex.addTask(exec::kControl, plant),
+                          ex.addTask(exec::kControl, controller),
+                          ex.addInput(exec::kControl, plant.cmd),
+                          ex.addInput(exec::kControl, controller.st),
+                          ex.addInput(exec::kControl, controller.sp),
+                          ex.addOutput(exec::kControl, state),
+                          ex.addOutput(exec::kControl, command),
+                          ex.addTask(exec::kGuidance, guidance),
+                          ex.addInput(exec::kGuidance, guidance.st),
+                          ex.addOutput(exec::kGuidance, setpoint),
+                          ex.addTask(exec::kHealth, health),
+                          ex.addInput(exec::kHealth, health.st),
+                          ex.addInput(exec::kHealth, health.cmd),
+                          ex.addOutput(exec::kHealth, healthOut),
+                          ex.addTask(exec::kTelemetry, telemetryTask),
+                          ex.addInput(exec::kTelemetry, telemetryTask.st),
+                          ex.addInput(exec::kTelemetry, telemetryTask.hs),
+                          ex.addInput(exec::kTelemetry, telemetryTask.sp),
+                          ex.addOutput(exec::kTelemetry, telemetry)};
     for (Status s : all) {
       if (s != Status::kOk) return s;
     }
@@ -222,8 +237,9 @@ struct SyntheticMission {
   /// Injects delays up to `maxFraction` of each flight budget with probability `p` per release.
   void injectDelays(std::uint64_t seed, double p, double maxFraction) {
     for (std::size_t g = 0; g < 4; ++g) {
-      delays[g] = DelayInjector(seed + g, p, maxFraction,
-                                static_cast<std::int64_t>(exec::kFlightRateGroups[g].budgetUs) * 1000);
+      delays[g] =
+          DelayInjector(seed + g, p, maxFraction,
+                        static_cast<std::int64_t>(exec::kFlightRateGroups[g].budgetUs) * 1000);
     }
   }
 
@@ -242,10 +258,17 @@ struct SyntheticMission {
 /// Mode commands of the 420 s test mission: SYNC at 1 s, HOLD at 300 s, SYNC at 330 s.
 inline bool missionCommand(std::uint64_t tick, Mode& m) {
   switch (tick) {
-    case 100: m = Mode::kSync; return true;
-    case 30'000: m = Mode::kHold; return true;
-    case 33'000: m = Mode::kSync; return true;
-    default: return false;
+    case 100:
+      m = Mode::kSync;
+      return true;
+    case 30'000:
+      m = Mode::kHold;
+      return true;
+    case 33'000:
+      m = Mode::kSync;
+      return true;
+    default:
+      return false;
   }
 }
 

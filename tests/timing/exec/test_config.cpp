@@ -71,11 +71,12 @@ TEST(Executive, LifecycleAndCapacityStatuses) {
   EXPECT_EQ(rig->clock.release(0), Status::kWrongState);  // no executive behind the clock yet
   ASSERT_EQ(rig->configure(exec::kFlightRateGroups, exec::Threading::kSingle), Status::kOk);
   EXPECT_EQ(rig->ex.addTask(7, nop), Status::kBadConfig);  // no such group
-  for (std::size_t i = 0; i < exec::kMaxTasksPerGroup; ++i) EXPECT_EQ(rig->ex.addTask(0, nop), Status::kOk);
+  for (std::size_t i = 0; i < exec::kMaxTasksPerGroup; ++i)
+    EXPECT_EQ(rig->ex.addTask(0, nop), Status::kOk);
   EXPECT_EQ(rig->ex.addTask(0, nop), Status::kFull);
   EXPECT_EQ(rig->ex.addOutput(0, port), Status::kOk);
   EXPECT_EQ(rig->ex.addOutput(1, port), Status::kBadConfig);  // second writer
-  EXPECT_EQ(rig->ex.stop(), Status::kWrongState);           // not running
+  EXPECT_EQ(rig->ex.stop(), Status::kWrongState);             // not running
   ASSERT_EQ(rig->ex.start(), Status::kOk);
   EXPECT_EQ(rig->ex.start(), Status::kWrongState);
   EXPECT_EQ(rig->ex.addTask(0, nop), Status::kWrongState);  // frozen after start

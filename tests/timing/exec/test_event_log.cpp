@@ -93,7 +93,8 @@ TEST(EventLog, ConcurrentReportersKeepCountersConsistent) {
 TEST(EventLog, FormatsAnEvent) {
   std::array<char, 128> buf{};
   const Event e{330, exec::events::kBudgetOverrun, Severity::kWarningHi, 1, 25000};
-  EXPECT_STREQ(exec::formatEvent(e, buf), "tick 330 WARNING_HI kBudgetOverrun(0x0103) a0=1 a1=25000");
+  EXPECT_STREQ(exec::formatEvent(e, buf),
+               "tick 330 WARNING_HI kBudgetOverrun(0x0103) a0=1 a1=25000");
 }
 
 }  // namespace

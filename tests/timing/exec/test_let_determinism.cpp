@@ -50,7 +50,10 @@ RunResult referenceRun(std::uint64_t ticks) {
     Mode m{};
     if (missionCommand(k, m)) mode = m;
     const bool dueC = true, dueG = due(k, 30, 0), dueH = due(k, 10, 3), dueT = due(k, 100, 7);
-    if (dueC && started[0]) { stPub = stPend; cmdPub = cmdPend; }
+    if (dueC && started[0]) {
+      stPub = stPend;
+      cmdPub = cmdPend;
+    }
     if (dueG && started[1]) spPub = spPend;
     if (dueH && started[2]) hsPub = hsPend;
     if (dueT && started[3]) tmPub = tmPend;
@@ -64,9 +67,21 @@ RunResult referenceRun(std::uint64_t ticks) {
       started[0] = true;
       ++r.releases[0];
     }
-    if (dueG) { spPend = guidanceLaw(stPub, guidanceReleases++, mode); started[1] = true; ++r.releases[1]; }
-    if (dueH) { hsPend = healthLaw(stPub, cmdPub, hsPend.peakError); started[2] = true; ++r.releases[2]; }
-    if (dueT) { tmPend = telemetryLaw(tmPend, stPub, hsPub, spPub); started[3] = true; ++r.releases[3]; }
+    if (dueG) {
+      spPend = guidanceLaw(stPub, guidanceReleases++, mode);
+      started[1] = true;
+      ++r.releases[1];
+    }
+    if (dueH) {
+      hsPend = healthLaw(stPub, cmdPub, hsPend.peakError);
+      started[2] = true;
+      ++r.releases[2];
+    }
+    if (dueT) {
+      tmPend = telemetryLaw(tmPend, stPub, hsPub, spPub);
+      started[3] = true;
+      ++r.releases[3];
+    }
     r.hash = fnv1a(r.hash, &stPub, sizeof stPub);
     r.hash = fnv1a(r.hash, &cmdPub, sizeof cmdPub);
     r.hash = fnv1a(r.hash, &spPub, sizeof spPub);

@@ -18,8 +18,8 @@ using exec::Status;
 
 TEST(ModeTable, AutomaticCausesMayOnlySafe) {
   const Mode all[] = {Mode::kStandby, Mode::kSync, Mode::kHold};
-  const ModeCause automatic[] = {ModeCause::kOverrun, ModeCause::kDeadlineMiss, ModeCause::kWatchdog,
-                                 ModeCause::kTask};
+  const ModeCause automatic[] = {ModeCause::kOverrun, ModeCause::kDeadlineMiss,
+                                 ModeCause::kWatchdog, ModeCause::kTask};
   for (Mode from : all) {
     for (Mode to : all) {
       EXPECT_TRUE(ModeManager::isAllowed(from, to, ModeCause::kCommand));

@@ -46,7 +46,9 @@ class HealthWatcher final : public exec::Task {
  public:
   explicit HealthWatcher(const exec::Port<exec::ExecTelemetry>& p) : in(p) {}
   const char* name() const noexcept override { return "watcher"; }
-  void step(exec::TaskContext&) noexcept override { seen.push_back(in.get()); }  // test only: allocates
+  void step(exec::TaskContext&) noexcept override {
+    seen.push_back(in.get());
+  }  // test only: allocates
   exec::Input<exec::ExecTelemetry> in;
   std::vector<exec::ExecTelemetry> seen;
 };
@@ -101,7 +103,8 @@ TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
   ASSERT_EQ(overruns.size(), 1u);
   EXPECT_EQ(overruns[0].tick, 330u);  // detected at its deadline, the next release
   EXPECT_EQ(overruns[0].a0, exec::kGuidance);
-  EXPECT_GT(overruns[0].a1, static_cast<std::int32_t>(exec::kFlightRateGroups[exec::kGuidance].budgetUs));
+  EXPECT_GT(overruns[0].a1,
+            static_cast<std::int32_t>(exec::kFlightRateGroups[exec::kGuidance].budgetUs));
   EXPECT_EQ(t.health.budgetOverruns, 1u);
   EXPECT_EQ(t.health.deadlineMisses, 0u);
   EXPECT_EQ(t.published[330].releaseTick, 300u);  // the late job's output is still valid
@@ -118,7 +121,7 @@ TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
     ASSERT_EQ(skipped.size(), 1u);
     EXPECT_EQ(skipped[0].tick, 330u);
     EXPECT_EQ(t.health.skippedReleases, 1u);
-    EXPECT_EQ(t.health.releases, 14u);            // 15 release ticks in 0..449, one skipped
+    EXPECT_EQ(t.health.releases, 14u);              // 15 release ticks in 0..449, one skipped
     EXPECT_EQ(t.published[360].releaseTick, 300u);  // nothing ran at 330
     EXPECT_EQ(t.published[390].releaseTick, 360u);  // back to normal
     EXPECT_EQ(t.mode[449], Mode::kSync);
@@ -135,7 +138,8 @@ TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
     const exec::Event& hold = changes.back();
     EXPECT_EQ(hold.tick, 330u);
     EXPECT_EQ(hold.a0, packModes(Mode::kSync, Mode::kHold));
-    EXPECT_EQ(hold.a1, (static_cast<std::int32_t>(exec::ModeCause::kOverrun) << 16) | exec::kGuidance);
+    EXPECT_EQ(hold.a1,
+              (static_cast<std::int32_t>(exec::ModeCause::kOverrun) << 16) | exec::kGuidance);
   }
 }
 

@@ -71,7 +71,8 @@ TEST(Watchdog, ConsecutiveDeadlineMissesTripItOnceAndHold) {
   EXPECT_EQ(o.mode[23], Mode::kHold);
   const auto changes = withId(o.events, exec::events::kModeChange);
   ASSERT_FALSE(changes.empty());
-  EXPECT_EQ(changes.back().a1, (static_cast<std::int32_t>(exec::ModeCause::kWatchdog) << 16) | exec::kControl);
+  EXPECT_EQ(changes.back().a1,
+            (static_cast<std::int32_t>(exec::ModeCause::kWatchdog) << 16) | exec::kControl);
   // The hang ended well before tick 400: the group recovered and ran again.
   EXPECT_EQ(o.health.consecutiveMisses, 0u);
   EXPECT_EQ(o.health.releases, 400u - o.health.deadlineMisses);

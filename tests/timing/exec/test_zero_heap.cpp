@@ -72,8 +72,12 @@ TEST(ZeroHeap, CounterSeesAnAllocation) {
   EXPECT_NE(p, nullptr);
 }
 
-TEST(ZeroHeap, LockstepSingleThread) { lockstepRunAllocatesNothing(Threading::kSingle); }
-TEST(ZeroHeap, LockstepPerGroupThreads) { lockstepRunAllocatesNothing(Threading::kPerGroup); }
+TEST(ZeroHeap, LockstepSingleThread) {
+  lockstepRunAllocatesNothing(Threading::kSingle);
+}
+TEST(ZeroHeap, LockstepPerGroupThreads) {
+  lockstepRunAllocatesNothing(Threading::kPerGroup);
+}
 
 TEST(ZeroHeap, RealtimeClockPerGroupThreads) {
   // The realtime source at a 200 µs period (10,000 ticks in about 2 s): same
