@@ -110,6 +110,15 @@ TEST_F(TableRejects, BadUploadSizeIncompleteAndPending) {
   EXPECT_EQ(m_svc->rollback(), TableStatus::kSwapPending);
 }
 
+TEST_F(TableRejects, EventsAreThrottledCountersAreNot) {
+  const std::uint64_t before = m_events.total();
+  for (int i = 0; i < 2000; ++i) EXPECT_EQ(sendChunk(m_next, 0, 10), TableStatus::kNoUpload);
+  EXPECT_EQ(m_svc->count(TableStatus::kNoUpload), 2000u);
+  // The first kEventThrottleBurst, then one at count 1024.
+  EXPECT_EQ(m_events.total() - before, tables::kEventThrottleBurst + 1);
+  EXPECT_TRUE(sameBits(activeAction(), m_before));
+}
+
 TEST_F(TableRejects, EachBadImageHasItsOwnStatus) {
   struct Case {
     const char* name;
