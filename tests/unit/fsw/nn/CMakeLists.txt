@@ -16,3 +16,8 @@ syncarm_add_gtest(test_nn_mlp SOURCES test_mlp.cpp
 add_test(NAME cli.image.roundtrip
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_image_test.sh $<TARGET_FILE:syncarm-image>)
 set_tests_properties(cli.image.roundtrip PROPERTIES LABELS unit)
+
+syncarm_add_gtest(test_nn_mlp_torch SOURCES test_mlp_torch.cpp
+                  LIBS syncarm_policy_fixtures LABELS unit)
+target_compile_definitions(test_nn_mlp_torch PRIVATE
+  SYNCARM_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/torch_reference.py")
