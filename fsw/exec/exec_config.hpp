@@ -17,6 +17,8 @@ inline constexpr std::size_t kMaxTasksPerGroup = 8;
 inline constexpr std::size_t kMaxInputsPerGroup = 16;
 /// Most output ports published at one group's release.
 inline constexpr std::size_t kMaxOutputsPerGroup = 16;
+/// Most ports written from outside the executive (lockstep: the simulator).
+inline constexpr std::size_t kMaxExternalInputs = 16;
 
 /// Events kept by the event log (ring; the oldest is overwritten when full).
 inline constexpr std::size_t kEventLogCapacity = 512;

@@ -11,6 +11,8 @@ namespace syncarm::exec {
 
 /// Writer index marking a port written by the executive itself.
 constexpr int kExecutiveWriter = static_cast<int>(kMaxRateGroups);
+/// Writer index marking a port written from outside (external input).
+constexpr int kExternalWriter = static_cast<int>(kMaxRateGroups) + 1;
 
 Executive::Executive(EventLog& events) noexcept : m_events(events), m_modes(events) {
   (void)m_telemetry.bindWriter(kExecutiveWriter);  // fresh port: cannot already have one
@@ -66,6 +68,23 @@ Status Executive::addOutput(std::size_t group, PortBase& port) noexcept {
   const Status a = m_groups[group].addOutput(port);
   if (a == Status::kOk) (void)port.bindWriter(static_cast<int>(group));  // unbound: checked above
   return a;
+}
+
+Status Executive::addExternalInput(PortBase& port) noexcept {
+  if (m_state != State::kConfigured) return Status::kWrongState;
+  if (port.writer() >= 0) return Status::kBadConfig;
+  if (m_externalCount == m_external.size()) return Status::kFull;
+  (void)port.bindWriter(kExternalWriter);  // unbound: checked above
+  m_external[m_externalCount++] = &port;
+  return Status::kOk;
+}
+
+Status Executive::waitForJob(std::size_t group, std::int64_t timeoutNs) noexcept {
+  if (m_state != State::kRunning || !m_time->isLockstep() || group >= m_groupCount) {
+    return Status::kWrongState;
+  }
+  if (m_groups[group].health().releases == 0) return Status::kWrongState;
+  return m_groups[group].waitDone(timeoutNs) ? Status::kOk : Status::kStopped;
 }
 
 Status Executive::startThreads() noexcept {
@@ -161,6 +180,7 @@ void Executive::onTick(const TickRelease& rel) noexcept {
   m_driverJitter.add(monotonicNs() - rel.nominalNs);
   m_events.setTick(rel.tick);
   applyCommand();
+  for (std::size_t i = 0; i < m_externalCount; ++i) m_external[i]->publish();
   // Retire before release: outputs due at k are visible to every job released at k.
   for (std::size_t g = 0; g < m_groupCount; ++g) {
     if (isReleaseTick(m_groups[g].spec(), rel.tick) && m_groups[g].jobActive()) retireGroup(g);

@@ -62,6 +62,13 @@ class Executive {
   /// Makes `group` the writer of `port` (published at its releases). Same
   /// lifecycle; also kBadConfig when the port already has a writer.
   Status addOutput(std::size_t group, PortBase& port) noexcept;
+  /// Makes `port` an external input: written from outside the executive (in
+  /// lockstep, the clock's thread fills `out()` between release() calls, e.g.
+  /// the simulator's sensor data for tick k) and published at the start of
+  /// every tick, before any retire or release, so jobs released at k latch
+  /// what was written before release(k). Same lifecycle as addTask.
+  /// Returns kOk, kBadConfig (port already has a writer), kFull, kWrongState.
+  Status addExternalInput(PortBase& port) noexcept;
 
   /// Enters STANDBY, prepares the time source, starts the group threads and
   /// the driver. Nothing allocates after it returns.
@@ -70,6 +77,15 @@ class Executive {
   /// Stops the time source, joins the driver and the group threads. Any thread
   /// but a task's. Returns kOk or kWrongState (not running).
   Status stop() noexcept;
+
+  /// Lockstep egress: waits until the job of `group` released by the last
+  /// release() is done, so the external clock may read its outputs' pending
+  /// values (`Port::pending()`) before release(k + 1) — e.g. the torque of
+  /// tick k that the simulator applies over [k, k + 1). Tasks still see those
+  /// values only at the group's next release (LET). External clock thread,
+  /// between release() calls. Returns kOk; kWrongState (not running, not
+  /// lockstep, or no job released yet); kStopped (not done within `timeoutNs`).
+  Status waitForJob(std::size_t group, std::int64_t timeoutNs) noexcept;
 
   /// Asks for mode `m` (cause kCommand), applied at the start of the next
   /// tick; the latest command wins. Any thread. Returns kOk.
@@ -118,7 +134,9 @@ class Executive {
   State m_state = State::kUnconfigured;
   std::array<RateGroup, kMaxRateGroups> m_groups;
   std::size_t m_groupCount = 0;
-  std::array<std::size_t, kMaxRateGroups> m_order{};   ///< group indices by priority, highest first
+  std::array<std::size_t, kMaxRateGroups> m_order{};  ///< group indices by priority, highest first
+  std::array<PortBase*, kMaxExternalInputs> m_external{};
+  std::size_t m_externalCount = 0;
   std::array<std::size_t, kMaxRateGroups> m_inline{};  ///< kSingle: released this tick, in order
   JitterHistogram m_driverJitter{};
   Port<ExecTelemetry> m_telemetry{"exec.health"};

@@ -76,6 +76,9 @@ class Port final : public PortBase {
   void write(const T& v) noexcept { m_pending = v; }
   /// The published value. Driver thread, or between ticks (tests, trace).
   const T& published() const noexcept { return m_published; }
+  /// The writer's latest output before publication: lockstep egress only,
+  /// after Executive::waitForJob() on the writer group returned kOk.
+  const T& pending() const noexcept { return m_pending; }
 
   void publish() noexcept override { std::memcpy(&m_published, &m_pending, sizeof(T)); }
   std::span<const std::byte> publishedBytes() const noexcept override {
