@@ -5,12 +5,14 @@
 //   EigenNaive     dynamic-size Eigen (MatrixXf/VectorXf, all 14 outputs)
 //   PyTorch*       torch_mlp.py on /usr/bin/python3, torch.set_num_threads(1)
 // The bound and PyTorch rows use manual time: their "Time" is the figure.
+// FlightEngine and EigenNaive also report p50_us / min_us of single calls.
 // Run: build/<preset>/bin/bench_nn [--benchmark_min_time=0.5]
 #include <benchmark/benchmark.h>
 #include <sodium.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -47,6 +49,30 @@ struct Fixture {
   }
 };
 
+// Per-call wall times inside a benchmark loop: on a shared 2-core machine the
+// mean is inflated by preemption; the median and minimum of single calls
+// show the uncontended latency.
+class CallTimes {
+ public:
+  CallTimes() { m_t.reserve(1 << 22); }
+  template <class F>
+  void time(F&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    const auto t1 = std::chrono::steady_clock::now();
+    if (m_t.size() < m_t.capacity()) m_t.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  void report(benchmark::State& state) {
+    if (m_t.empty()) return;
+    std::sort(m_t.begin(), m_t.end());
+    state.counters["p50_us"] = m_t[m_t.size() / 2];
+    state.counters["min_us"] = m_t.front();
+  }
+
+ private:
+  std::vector<double> m_t;
+};
+
 Fixture& fixture() {
   static Fixture f;
   return f;
@@ -57,10 +83,14 @@ void FlightEngine(benchmark::State& state) {
   nn::MlpData data;
   std::array<float, nn::kActionDim> a{};
   std::size_t i = 0;
+  CallTimes times;
   for (auto _ : state) {
-    (void)nn::evaluate(*f.model, data, f.obs[i++ & 63], a);  // status checked in the tests
-    benchmark::DoNotOptimize(a);
+    times.time([&] {
+      (void)nn::evaluate(*f.model, data, f.obs[i++ & 63], a);  // status checked in the tests
+      benchmark::DoNotOptimize(a);
+    });
   }
+  times.report(state);
   state.counters["GFLOP/s"] = benchmark::Counter(2 * f.fmas, benchmark::Counter::kIsIterationInvariantRate,
                                                  benchmark::Counter::kIs1000);
 }
@@ -98,10 +128,14 @@ void EigenNaive(benchmark::State& state) {
   std::vector<Eigen::VectorXf> obs;
   for (const auto& o : f.obs) obs.emplace_back(Eigen::Map<const Eigen::VectorXf>(o.data(), nn::kObsDim));
   std::size_t i = 0;
+  CallTimes times;
   for (auto _ : state) {
-    Eigen::VectorXf a = mlp(obs[i++ & 63]);
-    benchmark::DoNotOptimize(a.data());
+    times.time([&] {
+      Eigen::VectorXf a = mlp(obs[i++ & 63]);
+      benchmark::DoNotOptimize(a.data());
+    });
   }
+  times.report(state);
 }
 
 void ComputedBound(benchmark::State& state) {
