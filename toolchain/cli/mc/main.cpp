@@ -1,9 +1,11 @@
 // syncarm-mc: Monte Carlo campaigns of the in-process closed loop (issue 3).
 //   syncarm mc --guidance dls|policy --campaign C --episodes N --seed S
 //              --jobs J --out DIR [--series K] [--series-stride M] [--config F]
+//              [--image POLICY.img [--public KEY.pub]]   (for --guidance policy)
 // Ground tool: exceptions are caught here and turned into a message + exit 1.
 
 #include <CLI/CLI.hpp>
+#include <sodium.h>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,8 @@
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
+#include "sim/mc/policy_guidance.hpp"
+#include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/mc/mc_output.hpp"
 
 namespace {
@@ -31,6 +35,8 @@ struct Options {
   int series = 5;
   int seriesStride = 1;
   int substeps = 1;
+  std::string image;                ///< policy image (--guidance policy)
+  std::vector<std::string> publicKeys;  ///< trusted keys: full acceptance check
 };
 
 /// Redraws the progress bar on stderr until every episode is done.
@@ -60,13 +66,13 @@ int run(const Options& o) {
                  o.campaign.c_str());
     return 2;
   }
-  if (o.guidance == "policy") {
-    std::fprintf(stderr, "syncarm mc: --guidance policy is not available yet: the flight NN "
-                         "engine (fsw/nn) is not wired into syncarm-mc; use --guidance dls\n");
+  if (o.guidance != "dls" && o.guidance != "policy") {
+    std::fprintf(stderr, "syncarm mc: unknown guidance '%s' (dls, policy)\n", o.guidance.c_str());
     return 2;
   }
-  if (o.guidance != "dls") {
-    std::fprintf(stderr, "syncarm mc: unknown guidance '%s' (dls, policy)\n", o.guidance.c_str());
+  if (o.guidance == "policy" && o.image.empty()) {
+    std::fprintf(stderr, "syncarm mc: --guidance policy needs --image FILE (a policy image; "
+                         "no trained policy ships yet)\n");
     return 2;
   }
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
@@ -86,6 +92,22 @@ int run(const Options& o) {
     if (g->configure(c.model, p) != gnc::Status::kOk) throw std::runtime_error("DLS configure");
     return std::unique_ptr<gnc::GuidanceLaw>(std::move(g));
   };
+  sim::GuidanceFactory factory = dls;
+  if (o.guidance == "policy") {
+    nn::TrustedKeys keys;
+    if (!o.publicKeys.empty() && sodium_init() < 0) throw std::runtime_error("sodium_init failed");
+    for (const std::string& k : o.publicKeys) {
+      if (keys.count == nn::TrustedKeys::kCapacity) throw std::runtime_error("too many --public keys");
+      keys.keys[keys.count++] = image::readPublicKey(k);
+    }
+    if (keys.count == 0) {
+      std::fprintf(stderr, "syncarm mc: no --public key: image structure checked, signature not\n");
+    }
+    const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, &keys);
+    factory = [net](const sim::EpisodeConfig&) {
+      return std::unique_ptr<gnc::GuidanceLaw>(std::make_unique<sim::PolicyGuidance>(net));
+    };
+  }
   std::filesystem::create_directories(o.out);
   std::atomic<int> done{0};
   std::atomic<bool> finished{false};
@@ -93,7 +115,7 @@ int run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   sim::CampaignResult result;
   try {
-    result = sim::runCampaign(cfg, ec, spec, dls, &done);
+    result = sim::runCampaign(cfg, ec, spec, factory, &done);
   } catch (...) {
     finished = true;
     bar.join();
@@ -124,6 +146,8 @@ int main(int argc, char** argv) {
   app.add_option("--config", o.config, "scenario file")->capture_default_str();
   app.add_option("--series", o.series, "episodes 0..K-1 get a time series")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--series-stride", o.seriesStride, "keep every M-th agent step")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--image", o.image, "policy image file (--guidance policy)");
+  app.add_option("--public", o.publicKeys, "trusted public key file(s): full image acceptance check");
   app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")->check(CLI::PositiveNumber)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
