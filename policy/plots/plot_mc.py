@@ -155,11 +155,26 @@ def fig11(ep, summary, out):
     plt.close(fig)
 
 
+def table(runs):
+    """Markdown table of the runs' summaries (for docs/results)."""
+    lines = ["| campaign | episodes | success | first entry mean / max [s] | longest inside mean [s] "
+             "| tightest 100 % position (hold 30 s) | tightest 100 % theta (hold 30 s) | saturated ticks | hash |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for label, ep, _, s in runs:
+        t = s["tightest_thresholds_100pct"]["30s"]
+        lines.append(f"| {label} | {s['episodes']} | {100 * s['success_rate']:.1f} % | "
+                     f"{s['first_entry_mean_s']:.1f} / {s['first_entry_max_s']:.1f} | "
+                     f"{s['longest_inside_mean_s']:.1f} | {t['position_m']:.3g} m | "
+                     f"{t['theta_deg']:.3g} deg | {s['saturated_ticks']} | `{s['campaign_hash']}` |")
+    return "\n".join(lines)
+
+
 def main(argv):
     p = argparse.ArgumentParser(prog="syncarm plot", description=__doc__.split("\n")[0])
     p.add_argument("dirs", nargs="+", help="syncarm mc output folders")
     p.add_argument("--out", help="folder for the PNGs (default: FIRST_DIR/plots)")
     p.add_argument("--label", nargs="*", help="legend names (default: the campaign names)")
+    p.add_argument("--table", action="store_true", help="also print a Markdown summary table")
     a = p.parse_args(argv)
     runs = []
     for i, d in enumerate(a.dirs):
@@ -183,6 +198,8 @@ def main(argv):
               "EE consecutive time in threshold", "fig10_longest_inside_hist.png", out)
     fig11(ep, summary, out)
     print(f"syncarm plot: figures 5, 6, 8, 9, 10, 11 -> {out}")
+    if a.table:
+        print(table(runs))
     return 0
 
 
