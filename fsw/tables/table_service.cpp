@@ -21,6 +21,10 @@ TableStatus TableService::configure(const Config& config) noexcept {
 
 TableStatus TableService::boot() noexcept {
   if (!m_configured) return TableStatus::kNotConfigured;
+  m_uploading = false;
+  m_swapPending = false;
+  m_previousValid = false;
+  m_received = 0;
   Slot& slot = m_slots[m_active];
   slot.valid = false;
   std::size_t size = 0;

@@ -70,26 +70,38 @@ class TableService {
     EventSink* events = nullptr;       ///< must outlive the service
   };
 
-  /// Init: stores the config, runs sodium_init. kNotConfigured if a key set
-  /// is empty, the path does not fit or sodium fails.
+  /// Init: stores the config, runs sodium_init. Returns kOk, or
+  /// kNotConfigured (empty or oversize key set, path missing or longer than
+  /// kPathCapacity - 5, sodium_init failed); then every other call answers
+  /// kNotConfigured.
   TableStatus configure(const Config& config) noexcept;
 
-  /// Loads the persisted image into the active slot. kOk: a policy is active.
-  /// kNoImage, kStoreError or an image status: no policy, guidance must hold
-  /// (HOLD, joint-rate command 0), with a kBootHold event.
+  /// Start-up only: forgets any upload, armed swap or previous image, then
+  /// loads and verifies the persisted image into the active slot (no
+  /// version rule). kOk (kBootLoaded event): a policy is active. Otherwise no
+  /// policy, guidance holds (HOLD, joint-rate command 0), kBootHold event:
+  /// kNoImage (no file), kStoreError (read failed), kImageSizeMismatch (file
+  /// over capacity), or any kImage* status. kNotConfigured.
   TableStatus boot() noexcept;
 
   /// Starts an upload of `size` bytes into the standby slot, discarding what
-  /// it held (so rollback then has no previous image).
+  /// it held (so rollback then has no previous image). kOk, kBadUploadSize
+  /// (0 or > nn::kMaxImageSize), kSwapPending, kNotConfigured.
   TableStatus beginUpload(std::uint32_t size) noexcept;
   /// One chunk: bytes [offset, offset + length) of the image, in order, with
-  /// the CRC-32C of those bytes. A rejected chunk changes nothing.
+  /// the CRC-32C of those bytes. A rejected chunk changes nothing. kOk,
+  /// kNoUpload, kChunkBadLength, kChunkPastEnd, kChunkOverlap,
+  /// kChunkOutOfOrder, kChunkBadCrc (checked in that order), kNotConfigured.
   TableStatus writeChunk(std::uint32_t offset, const std::uint8_t* data, std::uint32_t length,
                          std::uint32_t crc) noexcept;
   /// Verifies the standby image (size, CRC, key, signature, structure, dims,
-  /// version > active), packs it, persists it, and arms the swap.
+  /// version > active), packs it, persists it, and arms the swap. kOk,
+  /// kSwapPending, kNoUpload, kIncomplete, any kImage* status (from
+  /// nn::verifyImage), kOlderVersion, kNotConfigured. Not real-time: for the
+  /// default image ~4 ms CPU to verify, ~0.4 ms to pack (bench_nn), + fsync.
   TableStatus commit() noexcept;
-  /// Arms a swap back to the image that was active before the last swap.
+  /// Arms a swap back to the image that was active before the last swap and
+  /// persists it. kOk, kSwapPending, kNoPrevious, kNotConfigured.
   TableStatus rollback() noexcept;
   /// The guidance rate group's release: performs an armed swap. Real-time.
   void onGuidanceRelease() noexcept;

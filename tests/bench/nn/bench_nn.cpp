@@ -30,15 +30,16 @@ struct Fixture {
   image::PolicySpec spec = test::defaultSpec(42);
   std::unique_ptr<nn::MlpModel> model = std::make_unique<nn::MlpModel>();
   std::vector<std::array<float, nn::kObsDim>> obs;
+  std::vector<std::uint8_t> image;
   double fmas = 0, bytes = 0;  // per evaluation, as the engine executes it
   Fixture() {
     if (sodium_init() < 0) std::abort();
-    const std::vector<std::uint8_t> img = test::signedImage(spec);
+    image = test::signedImage(spec);
     nn::ImageLayout l;
-    if (nn::verifyImage(img.data(), img.size(), test::trustedKeys(), l) != nn::ImageStatus::kOk) {
+    if (nn::verifyImage(image.data(), image.size(), test::trustedKeys(), l) != nn::ImageStatus::kOk) {
       std::abort();
     }
-    nn::loadModel(img.data(), l, *model);
+    nn::loadModel(image.data(), l, *model);
     std::mt19937 rng(1);
     for (int i = 0; i < 64; ++i) obs.push_back(test::randomObservation(rng));
     for (std::size_t i = 0; i < model->layerCount; ++i) {
@@ -93,6 +94,30 @@ void FlightEngine(benchmark::State& state) {
   times.report(state);
   state.counters["GFLOP/s"] = benchmark::Counter(2 * f.fmas, benchmark::Counter::kIsIterationInvariantRate,
                                                  benchmark::Counter::kIs1000);
+}
+
+// Not real-time: what a commit costs (CRC + Ed25519 over the image, then packing).
+void VerifyImage(benchmark::State& state) {
+  Fixture& f = fixture();
+  nn::ImageLayout l;
+  for (auto _ : state) {
+    if (nn::verifyImage(f.image.data(), f.image.size(), test::trustedKeys(), l) != nn::ImageStatus::kOk) {
+      state.SkipWithError("image rejected");
+      return;
+    }
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * f.image.size()));
+}
+
+void LoadModel(benchmark::State& state) {
+  Fixture& f = fixture();
+  nn::ImageLayout l;
+  if (nn::parseLayout(f.image.data(), f.image.size(), l) != nn::ImageStatus::kOk) std::abort();
+  auto m = std::make_unique<nn::MlpModel>();
+  for (auto _ : state) {
+    nn::loadModel(f.image.data(), l, *m);
+    benchmark::DoNotOptimize(m->params.data());
+  }
 }
 
 struct EigenMlp {
@@ -184,4 +209,6 @@ BENCHMARK(ComputedBound)->UseManualTime()->Iterations(1)->Unit(benchmark::kMicro
 BENCHMARK(EigenNaive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(PyTorch, eager, "eager")->UseManualTime()->Iterations(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(PyTorch, jit, "jit")->UseManualTime()->Iterations(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(VerifyImage)->Unit(benchmark::kMillisecond);
+BENCHMARK(LoadModel)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
