@@ -83,23 +83,31 @@ void writeSeries(const std::string& path, const sim::CampaignResult& r) {
   }
 }
 
-void writeSummary(const std::string& path, const sim::CampaignResult& r,
-                  const sim::EpisodeConfig& ec, const McRun& run) {
-  const auto n = static_cast<double>(r.episodes.size());
+namespace {
+
+/// Campaign statistics of the §4 summary.
+struct Stats {
+  double n = 0.0;
   int successes = 0, entered = 0, singular = 0;
-  double firstSum = 0.0, firstMax = 0.0, longestSum = 0.0;
+  double firstSum = 0.0, firstMax = 0.0, longestSum = 0.0, steps = 0.0;
   std::uint64_t satTicks = 0;
   nlohmann::json tight = nlohmann::json::object();
+};
+
+Stats computeStats(const sim::CampaignResult& r, const sim::EpisodeConfig& ec) {
+  Stats s;
+  s.n = static_cast<double>(r.episodes.size());
   for (const auto& e : r.episodes) {
-    successes += e.success.success ? 1 : 0;
-    singular += e.terminatedSingular ? 1 : 0;
-    longestSum += e.success.longestInside;
-    satTicks += e.saturation.baseTorqueTicks + e.saturation.baseForceTicks +
-                e.saturation.jointTorqueTicks;
+    s.successes += e.success.success ? 1 : 0;
+    s.singular += e.terminatedSingular ? 1 : 0;
+    s.longestSum += e.success.longestInside;
+    s.steps += e.steps;
+    s.satTicks += e.saturation.baseTorqueTicks + e.saturation.baseForceTicks +
+                  e.saturation.jointTorqueTicks;
     if (e.success.entered) {
-      ++entered;
-      firstSum += e.success.firstEntryTime;
-      firstMax = std::max(firstMax, e.success.firstEntryTime);
+      ++s.entered;
+      s.firstSum += e.success.firstEntryTime;
+      s.firstMax = std::max(s.firstMax, e.success.firstEntryTime);
     }
   }
   for (double w : kHoldWindows) {
@@ -109,42 +117,49 @@ void writeSummary(const std::string& path, const sim::CampaignResult& r,
       pos = std::max(pos, sim::tightestPosition(e, holdSteps(ec, w), ec.thresholds.angle));
       ang = std::max(ang, sim::tightestAngle(e, holdSteps(ec, w), ec.thresholds.position) * kDeg);
     }
-    tight[std::to_string(static_cast<int>(w)) + "s"] = {{"position_m", pos}, {"theta_deg", ang}};
+    s.tight[std::to_string(static_cast<int>(w)) + "s"] = {{"position_m", pos}, {"theta_deg", ang}};
   }
-  const double stepsTotal = [&] {
-    double s = 0.0;
-    for (const auto& e : r.episodes) s += e.steps;
-    return s;
-  }();
+  return s;
+}
+
+void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run, const char* hash) {
+  std::printf("syncarm mc: %s guidance, campaign %s, %.0f episodes, seed %" PRIu64 ", %d jobs\n",
+              run.guidance.c_str(), run.campaign.c_str(), s.n, run.seed, run.jobs);
+  std::printf("  success (r_ax, r_tx < %.3g m, theta < %.3g deg, held %.3g s): %.1f %% (%d/%.0f)\n",
+              ec.thresholds.position, ec.thresholds.angle * kDeg, ec.thresholds.hold,
+              100.0 * s.successes / s.n, s.successes, s.n);
+  std::printf("  first entry: mean %.1f s, max %.1f s (%d entered)\n",
+              s.entered > 0 ? s.firstSum / s.entered : -1.0, s.firstMax, s.entered);
+  std::printf("  longest consecutive time in threshold: mean %.1f s\n", s.longestSum / s.n);
+  std::printf("  tightest thresholds still at 100 %% (hold 30 s): position %.3g m, theta %.3g deg\n",
+              s.tight["30s"]["position_m"].get<double>(), s.tight["30s"]["theta_deg"].get<double>());
+  std::printf("  singular terminations %d, saturated ticks %" PRIu64 ", campaign hash %s\n",
+              s.singular, s.satTicks, hash);
+  std::printf("  wall %.1f s, %.0f agent steps/s\n", run.wallSeconds,
+              s.steps / std::max(run.wallSeconds, 1e-9));
+}
+
+}  // namespace
+
+void writeSummary(const std::string& path, const sim::CampaignResult& r,
+                  const sim::EpisodeConfig& ec, const McRun& run) {
+  const Stats s = computeStats(r, ec);
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016" PRIx64, sim::campaignHash(r));
-  nlohmann::json j = {
+  const nlohmann::json j = {
       {"guidance", run.guidance}, {"campaign", run.campaign}, {"seed", run.seed},
       {"episodes", r.episodes.size()}, {"jobs", run.jobs},
       {"thresholds", {{"position_m", ec.thresholds.position},
                       {"theta_deg", ec.thresholds.angle * kDeg}, {"hold_s", ec.thresholds.hold}}},
-      {"success_rate", successes / n}, {"entered", entered},
-      {"first_entry_mean_s", entered > 0 ? firstSum / entered : -1.0},
-      {"first_entry_max_s", entered > 0 ? firstMax : -1.0},
-      {"longest_inside_mean_s", longestSum / n}, {"terminated_singular", singular},
-      {"saturated_ticks", satTicks}, {"tightest_thresholds_100pct", tight},
+      {"success_rate", s.successes / s.n}, {"entered", s.entered},
+      {"first_entry_mean_s", s.entered > 0 ? s.firstSum / s.entered : -1.0},
+      {"first_entry_max_s", s.entered > 0 ? s.firstMax : -1.0},
+      {"longest_inside_mean_s", s.longestSum / s.n}, {"terminated_singular", s.singular},
+      {"saturated_ticks", s.satTicks}, {"tightest_thresholds_100pct", s.tight},
       {"campaign_hash", hash}, {"wall_s", run.wallSeconds},
-      {"agent_steps_per_s", stepsTotal / std::max(run.wallSeconds, 1e-9)}};
+      {"agent_steps_per_s", s.steps / std::max(run.wallSeconds, 1e-9)}};
   std::ofstream(path) << j.dump(2) << "\n";
-  std::printf("syncarm mc: %s guidance, campaign %s, %zu episodes, seed %" PRIu64 ", %d jobs\n",
-              run.guidance.c_str(), run.campaign.c_str(), r.episodes.size(), run.seed, run.jobs);
-  std::printf("  success (r_ax, r_tx < %.3g m, theta < %.3g deg, held %.3g s): %.1f %% (%d/%zu)\n",
-              ec.thresholds.position, ec.thresholds.angle * kDeg, ec.thresholds.hold,
-              100.0 * successes / n, successes, r.episodes.size());
-  std::printf("  first entry: mean %.1f s, max %.1f s (%d entered)\n",
-              entered > 0 ? firstSum / entered : -1.0, firstMax, entered);
-  std::printf("  longest consecutive time in threshold: mean %.1f s\n", longestSum / n);
-  std::printf("  tightest thresholds still at 100 %% (hold 30 s): position %.3g m, theta %.3g deg\n",
-              tight["30s"]["position_m"].get<double>(), tight["30s"]["theta_deg"].get<double>());
-  std::printf("  singular terminations %d, saturated ticks %" PRIu64 ", campaign hash %s\n",
-              singular, satTicks, hash);
-  std::printf("  wall %.1f s, %.0f agent steps/s\n", run.wallSeconds,
-              stepsTotal / std::max(run.wallSeconds, 1e-9));
+  printSummary(s, ec, run, hash);
 }
 
 }  // namespace syncarm::tools
