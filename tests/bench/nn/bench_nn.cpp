@@ -177,8 +177,8 @@ void ComputedBound(benchmark::State& state) {
   state.counters["KB"] = f.bytes / 1024;
 }
 
-// torch_mlp.py prints "eager <us>" and "jit <us>" (median per call).
-double torchMicros(const char* mode) {
+// torch_mlp.py prints "eager <median> <min>" and "jit <median> <min>" (us per call).
+double torchMicros(const char* mode, bool best = false) {
   static std::string out = [] {
     std::string cmd = std::string("/usr/bin/python3 ") + SYNCARM_TORCH_SCRIPT + " 2>&1";
     std::string s;
@@ -190,7 +190,10 @@ double torchMicros(const char* mode) {
     return s;
   }();
   const std::size_t at = out.find(std::string(mode) + " ");
-  return at == std::string::npos ? -1.0 : std::atof(out.c_str() + at + std::string(mode).size() + 1);
+  if (at == std::string::npos) return -1.0;
+  char* end = nullptr;
+  const double median = std::strtod(out.c_str() + at + std::string(mode).size() + 1, &end);
+  return best ? std::strtod(end, nullptr) : median;
 }
 
 void PyTorch(benchmark::State& state, const char* mode) {
@@ -200,6 +203,7 @@ void PyTorch(benchmark::State& state, const char* mode) {
     return;
   }
   for (auto _ : state) state.SetIterationTime(us * 1e-6);
+  state.counters["min_us"] = torchMicros(mode, true);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """PyTorch batch-1 latency of the default policy network (32-300-300-300-14 tanh),
 one thread, with the flight pipeline around it (normalize, net, clip, scale).
-Prints 'eager <us>' and 'jit <us>': the median microseconds per call over
-20 rounds of 500 calls. Called by bench_nn; runs alone too."""
+Prints 'eager <median> <min>' and 'jit <median> <min>': microseconds per
+call, median and best of 20 rounds of 500 calls. Called by bench_nn; runs alone too."""
 import time
 
 import torch
@@ -32,11 +32,11 @@ def median_us(fn, obs, calls=500, rounds=20):
                 fn(obs)
             t.append((time.perf_counter() - t0) / calls * 1e6)
     t.sort()
-    return t[len(t) // 2]
+    return t[len(t) // 2], t[0]
 
 
 obs = torch.randn(1, 32)
-print(f"eager {median_us(policy, obs):.3f}")
+print("eager %.3f %.3f" % median_us(policy, obs))
 with torch.inference_mode():
     traced = torch.jit.trace(policy, obs)
-print(f"jit {median_us(traced, obs):.3f}")
+print("jit %.3f %.3f" % median_us(traced, obs))
