@@ -41,6 +41,11 @@ MasterStatus Master::send(const CanFrame& f) noexcept {
 }
 
 MasterStatus Master::sendNmt(NmtCommand command, std::uint8_t node) noexcept {
+  // Frames already queued predate this command (e.g. boot-up messages).
+  const MasterStatus drained = pump(0, /*late=*/true);
+  if (drained == MasterStatus::kPortError) {
+    return drained;
+  }
   if (command == NmtCommand::kStart) {
     m_started = true;
     for (NodeHealth& h : m_health) {
@@ -59,9 +64,6 @@ MasterStatus Master::sendSync(std::uint64_t tick) noexcept {
   m_tick = tick;
   m_answered.fill(false);
   m_answeredCount = 0;
-  for (JointSample& j : m_joints) {
-    j.fresh = false;
-  }
   m_syncSent = true;
   const MasterStatus s = send(encodeSync({syncCounter(tick)}));
   return s != MasterStatus::kOk ? s : drained;
@@ -94,11 +96,10 @@ MasterStatus Master::sendTorques(std::span<const double> tau, std::uint16_t cont
 MasterStatus Master::pump(std::int64_t timeoutUs, bool late) noexcept {
   MasterStatus result = MasterStatus::kOk;
   for (;;) {
-    if (!late && m_answeredCount == kNodes) {
-      return result;
-    }
+    // Wait while TPDO1s are missing; once all answered, take only what is queued.
+    const bool waiting = !late && m_answeredCount < kNodes;
     CanFrame f{};
-    const can::Status s = m_port.receive(f, late ? 0 : timeoutUs);
+    const can::Status s = m_port.receive(f, waiting ? timeoutUs : 0);
     switch (s) {
       case can::Status::kOk: ++m_counters.rxFrames; handle(f, late); break;
       case can::Status::kTimeout: return result;
@@ -225,6 +226,9 @@ MasterStatus Master::evaluate() noexcept {
 }
 
 MasterStatus Master::collect(std::int64_t timeoutUs) noexcept {
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    m_joints[i].fresh = m_answered[i];  // TPDO1s drained with the SYNC stay fresh
+  }
   const MasterStatus p = pump(timeoutUs, /*late=*/false);
   if (p == MasterStatus::kPortError) {
     return p;

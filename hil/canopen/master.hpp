@@ -86,7 +86,8 @@ class Master {
   /// Returns kOk, kPortError.
   MasterStatus configure() noexcept;
 
-  /// NMT: sends `command` to `node` (0: all). Returns kOk, kBusOff, kPortError.
+  /// NMT: processes what is queued, then sends `command` to `node` (0: all).
+  /// Returns kOk, kBusOff, kPortError.
   MasterStatus sendNmt(NmtCommand command, std::uint8_t node) noexcept;
 
   /// Sends SYNC for tick `tick` and opens its collection window; frames still
@@ -94,8 +95,9 @@ class Master {
   /// Returns kOk, kBusOff, kPortError.
   MasterStatus sendSync(std::uint64_t tick) noexcept;
 
-  /// Receives until every node answered the last SYNC or `timeoutUs` passes,
-  /// then updates health. Joint samples of nodes that did not answer keep
+  /// Receives until every node answered the last SYNC (each wait up to
+  /// `timeoutUs`; the window ends at the first empty wait), then takes what
+  /// else is already queued (heartbeats, EMCY, error frames), then updates health. Joint samples of nodes that did not answer keep
   /// their last value with fresh = false. Returns kOk, kNodeFault, kBusOff, kPortError.
   MasterStatus collect(std::int64_t timeoutUs) noexcept;
 
