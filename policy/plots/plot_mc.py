@@ -105,7 +105,9 @@ def histogram(runs, key, xlabel, title, name, out):
     data = [ep[key][ep[key] >= 0] for _, ep in runs]
     lo = min((float(np.min(d)) for d in data if len(d)), default=0.0)
     hi = max((float(np.max(d)) for d in data if len(d)), default=1.0)
-    bins = np.linspace(lo, hi if hi > lo else lo + 1.0, 31)
+    # Bin edges on the 0.3 s agent-step grid, so no bin catches more sample times than another.
+    width = 0.3 * max(1, int(np.ceil((hi - lo) / 30 / 0.3)))
+    bins = np.arange(np.floor(lo / 0.3) * 0.3 - 0.15, hi + width, width)
     for (label, _), d in zip(runs, data):
         ax.hist(d, bins=bins, alpha=0.55, label=f"{label} (mean {np.mean(d):.1f} s)")
     ax.set_xlabel(xlabel)
