@@ -8,7 +8,13 @@
 namespace syncarm::bench {
 namespace {
 
-typedef float V8 __attribute__((vector_size(32)));
+// The widest vector the engine is built for (zmm with AVX-512, else ymm).
+#ifdef __AVX512F__
+constexpr int kLanes = 16;
+#else
+constexpr int kLanes = 8;
+#endif
+typedef float V8 __attribute__((vector_size(4 * kLanes)));
 
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -32,7 +38,7 @@ double measureFmaRate() {
       for (int c = 0; c < kChains; ++c) acc[c] = acc[c] * m + a;
     }
     const auto t1 = std::chrono::steady_clock::now();
-    best = std::max(best, double(kIters) * kChains * 8 / seconds(t0, t1));
+    best = std::max(best, double(kIters) * kChains * kLanes / seconds(t0, t1));
   }
   float sink = 0.0f;
   for (int c = 0; c < kChains; ++c) sink += acc[c][0];
