@@ -115,16 +115,19 @@ can::Status DriveSet::onSync() noexcept {
   return first;
 }
 
-// Hands a frame received on port `portIndex` to the node(s) behind it; `sync`
-// becomes true when an OPERATIONAL node saw a SYNC.
-can::Status DriveSet::dispatch(std::size_t portIndex, const can::CanFrame& f, bool& sync) noexcept {
+// Hands a frame received on port `portIndex` to the node(s) behind it and
+// marks a SYNC as seen by them.
+can::Status DriveSet::dispatch(std::size_t portIndex, const can::CanFrame& f) noexcept {
   can::Status first = can::Status::kOk;
   const std::size_t lo = m_shared ? 0 : portIndex;
   const std::size_t hi = m_shared ? co::kNodes : portIndex + 1;
+  const bool isSync = co::classify(f).kind == co::MessageKind::kSync;
   for (std::size_t i = lo; i < hi; ++i) {
     co::NodeOutputs out;
-    if (m_nodes[i].handle(f, out) == co::NodeEvent::kSync) {
-      sync = true;
+    (void)m_nodes[i].handle(f, out);  // a SYNC is acted on below, once all nodes have it
+    if (isSync && !m_syncSeen[i]) {
+      m_syncSeen[i] = true;
+      ++m_syncSeenCount;
     }
     const can::Status s = sendOutputs(i, out);
     if (first == can::Status::kOk) first = s;
@@ -136,33 +139,41 @@ can::Status DriveSet::service(std::int64_t timeoutUs) noexcept {
   const std::size_t nPorts = m_shared ? 1 : co::kNodes;
   for (;;) {
     bool anything = false;
-    bool sync = false;
     for (std::size_t p = 0; p < nPorts; ++p) {
+      // A port whose node already has this SYNC waits until every node has it:
+      // vcan delivers to each socket in its own time, and a second SYNC must
+      // not merge into the first. Wait on port 0 when idle, on laggards when
+      // a SYNC is partly in; otherwise poll.
+      if (m_syncSeen[p]) {
+        continue;
+      }
+      const bool wait = (m_syncSeenCount == 0) ? (p == 0) : true;
       can::CanFrame f{};
-      // Only the first port waits: a frame on one drive's socket is on all of them.
-      const can::Status s = portOf(p).receive(f, (p == 0) ? timeoutUs : (anything ? timeoutUs : 0));
+      const can::Status s = portOf(p).receive(f, wait ? timeoutUs : 0);
       if (s == can::Status::kTimeout) {
         continue;
       }
+      anything = true;
       if (s != can::Status::kOk) {
         ++m_counters.rxOther;
         if (s == can::Status::kErrorFrame || s == can::Status::kMalformed || s == can::Status::kBusOff) {
-          anything = true;
           continue;
         }
         return s;
       }
-      anything = true;
-      const can::Status d = dispatch(p, f, sync);
+      const can::Status d = dispatch(p, f);
       if (d != can::Status::kOk) {
         return d;
       }
     }
-    if (sync) {
+    if (m_syncSeenCount == co::kNodes) {
+      m_syncSeen.fill(false);
+      m_syncSeenCount = 0;
       const can::Status s = onSync();
       if (s != can::Status::kOk) {
         return s;
       }
+      continue;
     }
     if (!anything) {
       return can::Status::kOk;

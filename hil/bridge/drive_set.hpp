@@ -69,7 +69,8 @@ class DriveSet {
   can::Status boot() noexcept;
 
   /// Receives and handles frames for up to `timeoutUs` per wait until one
-  /// wait comes back empty; a SYNC runs the joints and sends the TPDO1s.
+  /// wait comes back empty. A SYNC runs the joints once every node has it
+  /// (per-node ports receive it separately), then the TPDO1s go out.
   /// Returns kOk, or the first port status that is not kOk/kTimeout.
   can::Status service(std::int64_t timeoutUs) noexcept;
 
@@ -78,7 +79,7 @@ class DriveSet {
 
  private:
   can::Status sendOutputs(std::size_t nodeIndex, const co::NodeOutputs& out) noexcept;
-  can::Status dispatch(std::size_t portIndex, const can::CanFrame& f, bool& sync) noexcept;
+  can::Status dispatch(std::size_t portIndex, const can::CanFrame& f) noexcept;
   can::Status onSync() noexcept;
   can::CanPort& portOf(std::size_t nodeIndex) noexcept;
 
@@ -86,6 +87,8 @@ class DriveSet {
   std::array<co::Node, co::kNodes> m_nodes;
   std::array<can::CanPort*, co::kNodes> m_ports{};
   bool m_shared = true;
+  std::array<bool, co::kNodes> m_syncSeen{};  ///< node i has the SYNC being assembled
+  std::size_t m_syncSeenCount = 0;
   DriveSetCounters m_counters;
 };
 

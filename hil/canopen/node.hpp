@@ -6,6 +6,7 @@
 // No heap, no exceptions. Fault injection hooks for tests.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 
 #include "hil/canopen/codec.hpp"
@@ -29,9 +30,10 @@ enum class NodeEvent : std::uint8_t {
 };
 
 /// Switches for fault-injection tests (a drive that dies, a muted heartbeat).
+/// Atomic: a test may flip them while the drives run in their own thread.
 struct NodeFaultInjection {
-  bool silent = false;       ///< sends nothing at all (a dead drive)
-  bool noHeartbeat = false;  ///< TPDOs continue, heartbeats stop
+  std::atomic<bool> silent{false};       ///< sends nothing at all (a dead drive)
+  std::atomic<bool> noHeartbeat{false};  ///< TPDOs continue, heartbeats stop
 };
 
 /// Counters of one node.

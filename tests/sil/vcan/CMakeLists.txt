@@ -1,0 +1,21 @@
+# Real vcan in CI: SocketCAN tests inside a QEMU guest running Debian's kernel
+# (this host's kernel has no CAN). See README.md. The test binary is not
+# discovered into the unit label: its tests need vcan0 and skip without it.
+find_package(GTest REQUIRED)
+add_executable(test_hil_socketcan test_socketcan.cpp)
+target_link_libraries(test_hil_socketcan PRIVATE syncarm_canopen syncarm_drives GTest::gtest
+                      GTest::gtest_main syncarm_warnings)
+target_compile_definitions(test_hil_socketcan PRIVATE
+  SYNCARM_CANOPEN_DATA="${PROJECT_SOURCE_DIR}/tests/unit/hil/canopen/data")
+
+set(_vcan_run ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan.sh)
+set(_vcan_cache ${CMAKE_BINARY_DIR}/vcan)
+# Each test boots one guest (wrapped in timeout by run_vcan.sh).
+add_test(NAME vcan.socketcan
+         COMMAND ${_vcan_run} --cache ${_vcan_cache} --out ${CMAKE_CURRENT_BINARY_DIR}/socketcan
+                 -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_socketcan.sh $<TARGET_FILE:test_hil_socketcan>)
+add_test(NAME vcan.candump
+         COMMAND ${_vcan_run} --cache ${_vcan_cache} --out ${CMAKE_CURRENT_BINARY_DIR}/candump
+                 -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_candump.sh $<TARGET_FILE:test_hil_socketcan>)
+set_tests_properties(vcan.socketcan vcan.candump PROPERTIES LABELS vcan TIMEOUT 600
+                     RESOURCE_LOCK vcan_kernel_cache)
