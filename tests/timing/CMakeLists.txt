@@ -1,4 +1,4 @@
-foreach(name exec)
+foreach(name exec app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/CMakeLists.txt)
     add_subdirectory(${name})
   endif()

@@ -1,0 +1,149 @@
+// syncarm-fsw-mission: one SIL motion-synchronization episode in lockstep
+// through the executive (control, guidance, plant), with progress and a final
+// table; --check also runs the LET-scheduled in-process reference and
+// compares the trajectory hashes.
+//
+//   syncarm-fsw-mission [--seed S] [--episode I] [--campaign C]
+//                       [--threading single|per-group] [--steps N] [--config F] [--check]
+//
+// Ground-side entry point: exceptions from the config loaders are caught here.
+// Exit: 0 ok (and hashes equal with --check), 1 failure, 2 bad arguments.
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "fsw/app/let_reference.hpp"
+#include "fsw/app/lockstep_mission.hpp"
+#include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/model/urdf_loader.hpp"
+#include "sim/mc/campaign.hpp"
+
+namespace {
+
+using namespace syncarm;
+
+struct Options {
+  std::uint64_t seed = 1;
+  int episode = 0;
+  std::string campaign = "nominal";
+  exec::Threading threading = exec::Threading::kPerGroup;
+  int steps = 1400;
+  std::string config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
+  bool check = false;
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool v = i + 1 < argc;
+    if (a == "--seed" && v)
+      o.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--episode" && v)
+      o.episode = std::atoi(argv[++i]);
+    else if (a == "--campaign" && v)
+      o.campaign = argv[++i];
+    else if (a == "--steps" && v)
+      o.steps = std::atoi(argv[++i]);
+    else if (a == "--config" && v)
+      o.config = argv[++i];
+    else if (a == "--check")
+      o.check = true;
+    else if (a == "--threading" && v) {
+      const std::string t = argv[++i];
+      if (t == "single")
+        o.threading = exec::Threading::kSingle;
+      else if (t == "per-group")
+        o.threading = exec::Threading::kPerGroup;
+      else
+        return false;
+    } else {
+      return false;
+    }
+  }
+  return o.steps > 0;
+}
+
+std::unique_ptr<gnc::DlsGuidance> makeDls(const sim::EpisodeConfig& ec) {
+  auto g = std::make_unique<gnc::DlsGuidance>();
+  gnc::DlsParams p;
+  p.rateLimit = ec.limits.jointRateCmd;
+  if (g->configure(ec.model, p) != gnc::Status::kOk)
+    throw std::runtime_error("DLS configure failed");
+  return g;
+}
+
+int run(const Options& o) {
+  sim::Campaign campaign;
+  if (!sim::parseCampaign(o.campaign, campaign)) {
+    std::fprintf(stderr, "syncarm-fsw-mission: unknown campaign '%s'\n", o.campaign.c_str());
+    return 2;
+  }
+  const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
+  model::RobotModel robot;
+  const model::LoadResult lr = model::loadUrdfFile(cfg.urdfPath.c_str(), robot);
+  if (!lr.ok()) {
+    std::fprintf(stderr, "syncarm-fsw-mission: %s: %s\n", cfg.urdfPath.c_str(), lr.message.data());
+    return 1;
+  }
+  const sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
+  const sim::ScenarioSample sample = sim::sampleEpisode(cfg, campaign, o.seed, o.episode);
+  auto dls = makeDls(ec);
+  auto mission = std::make_unique<app::LockstepMission>(ec, *dls);
+  if (mission->configure(o.threading) != exec::Status::kOk ||
+      mission->start(sample) != exec::Status::kOk) {
+    std::fprintf(stderr, "syncarm-fsw-mission: executive failed to configure/start\n");
+    return 1;
+  }
+  for (int done = 0; done < o.steps; done += 100) {
+    mission->runSteps(std::min(100, o.steps - done));
+    std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s", mission->executive().ticks() * 0.01,
+                 exec::toString(mission->executive().mode()));
+  }
+  const app::MissionResult r = mission->finish();
+  std::fprintf(stderr, "\n");
+  std::printf("| quantity | value |\n| --- | --- |\n");
+  std::printf("| campaign / seed / episode | %s / %llu / %d |\n", o.campaign.c_str(),
+              static_cast<unsigned long long>(o.seed), o.episode);
+  std::printf("| threading | %s |\n",
+              o.threading == exec::Threading::kSingle ? "single" : "per-group");
+  std::printf("| agent steps / ticks | %d / %llu |\n", r.steps,
+              static_cast<unsigned long long>(r.ticks));
+  std::printf("| success (>= 30 s inside) | %s |\n", r.success.success ? "yes" : "no");
+  std::printf("| first entry / longest inside | %.1f s / %.1f s |\n", r.success.firstEntryTime,
+              r.success.longestInside);
+  std::printf("| final r_ax / r_tx / theta | %.4f m / %.4f m / %.3f deg |\n", r.success.final.rAx,
+              r.success.final.rTx, r.success.final.theta * 180.0 / 3.141592653589793);
+  std::printf("| min sigma / singular stop | %.3f / %s |\n", r.minSigma,
+              r.terminatedSingular ? "yes" : "no");
+  std::printf("| final mode | %s |\n", exec::toString(r.finalMode));
+  std::printf("| trajectory hash | %016llx |\n", static_cast<unsigned long long>(r.hash));
+  if (!o.check) return 0;
+  auto dlsRef = makeDls(ec);
+  const app::ReferenceResult ref = app::runLetReference(ec, *dlsRef, sample, o.steps);
+  const bool same = ref.hash == r.hash && ref.steps == r.steps;
+  std::printf("| in-process reference (LET schedule) hash | %016llx (%s) |\n",
+              static_cast<unsigned long long>(ref.hash), same ? "equal" : "DIFFERENT");
+  return same ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, o)) {
+    std::fprintf(stderr,
+                 "usage: syncarm-fsw-mission [--seed S] [--episode I] [--campaign C] "
+                 "[--threading single|per-group] [--steps N] [--config F] [--check]\n");
+    return 2;
+  }
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "syncarm-fsw-mission: %s\n", e.what());
+    return 1;
+  }
+}

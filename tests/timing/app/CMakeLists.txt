@@ -1,0 +1,6 @@
+# Timing tests of the mission app (issue 4 item 5): bit equality with the
+# in-process reference, zero heap over the full mission.
+syncarm_add_gtest(test_app_mission
+  SOURCES test_mission.cpp
+  LIBS syncarm_app syncarm_alloc_counter
+  LABELS timing)
