@@ -1,0 +1,39 @@
+#pragma once
+// The simulator's own scoring of an episode, from the true plant state at the
+// end of every agent step, exactly as the reference runner does it
+// (sim/mc/episode.cpp: sense(), step()): EE errors, reward, success monitor,
+// singularity check and the FNV-1a hash of the plant state. So the SIL's
+// result and hash compare one to one with `EpisodeRunner::run`.
+#include <cstdint>
+#include <optional>
+
+#include "sim/mc/episode.hpp"
+
+namespace syncarm::sim {
+
+class EpisodeTruth {
+ public:
+  explicit EpisodeTruth(const EpisodeConfig& config);
+  /// Start of an episode at the plant state s (t = 0).
+  void reset(const ScenarioSample& sample, const PlantState& s);
+  /// End of agent step `step` (1-based) at tick `tick`: scores the state s.
+  /// Returns true when the episode ends here (last step or singular).
+  bool endOfStep(std::int64_t tick, const PlantState& s);
+  /// The desired EE state at the target state (ICD NavState ee_*).
+  gnc::EeState desired(const PlantState& s) const { return desiredEeState(m_sample, s.target); }
+  /// Result so far (saturation counters: not known to the sim, left zero).
+  const EpisodeResult& result() const { return m_result; }
+
+ private:
+  gnc::EeErrors sense(const PlantState& s, double& sigma);
+  void hash(const PlantState& s);
+
+  const EpisodeConfig& m_config;
+  model::RobotData m_data;
+  gnc::SuccessMonitor m_monitor;
+  gnc::Reward m_reward;
+  ScenarioSample m_sample;
+  EpisodeResult m_result;
+};
+
+}  // namespace syncarm::sim

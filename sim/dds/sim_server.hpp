@@ -1,0 +1,78 @@
+#pragma once
+// syncarm-sim, the simulator process of the SIL (SPEC §8): plant, target and
+// scenario from sim/, on DDS. Idle until an EpisodeCommand START (seed,
+// campaign, lockstep or free-running); then, per tick k:
+//   lockstep:  publish NavState(k) + JointState(k), wait for BaseWrench(k)
+//              and JointTorques(k) (resending tick k every `resendNs` until
+//              both arrive), integrate to k + 1 with them;
+//   free-run:  every 10 ms of CLOCK_MONOTONIC publish tick k and integrate
+//              with the newest commands received (held; zero at first).
+// At the end of every agent step the episode is scored as the reference
+// runner scores it (episode_truth.hpp); the last tick (end or singular) is
+// published with flags bit 0 and answered but not integrated. Progress is an
+// EpisodeStatus every 100 ticks, the result one with state done. Ground
+// side: may allocate.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fsw/io/dds_endpoint.hpp"
+#include "fsw/io/topics.hpp"
+#include "sim/config/scenario_config.hpp"
+#include "sim/mc/episode.hpp"
+
+namespace syncarm::sim {
+
+struct SimOptions {
+  std::uint32_t domainId = 0;
+  std::uint32_t runId = 1;
+  std::string config;                       ///< scenario file
+  std::int64_t resendNs = 100'000'000;      ///< lockstep: resend a tick not answered within this
+  std::int64_t abortNs = 20'000'000'000;    ///< lockstep: give up a tick after this
+};
+
+class SimServer {
+ public:
+  /// Loads the scenario file and URDF, creates the DDS entities. Throws on error.
+  explicit SimServer(const SimOptions& o);
+  /// Serves episodes until a SHUTDOWN command. Returns the exit code.
+  int run();
+
+ private:
+  struct Command {
+    bool start = false;
+    bool shutdown = false;
+  };
+  Command pollCommands();
+  void runEpisode(const syncarm_msg_EpisodeCommand& cmd);
+  void publishTick(std::uint32_t tick, bool last);
+  bool awaitCommands(std::uint32_t tick, model::VectorU& tau);
+  void takeCommands(std::uint32_t tick, bool anyTick, model::VectorU& tau, bool& gotW, bool& gotT);
+  void status(std::uint8_t state, std::uint32_t tick, const EpisodeResult* r);
+
+  SimOptions m_o;
+  ScenarioConfig m_cfg;
+  model::RobotModel m_robot;
+  io::DdsDomain m_dds;
+  io::Topics m_topics;
+  io::Writer<syncarm_msg_NavState> m_navW;
+  io::Writer<syncarm_msg_JointState> m_jointW;
+  io::Reader<syncarm_msg_BaseWrench, 8> m_wrenchR;
+  io::Reader<syncarm_msg_JointTorques, 8> m_torqueR;
+  io::Reader<syncarm_msg_EpisodeCommand> m_cmdR;
+  io::Writer<syncarm_msg_EpisodeStatus> m_statusW;
+  syncarm_msg_EpisodeCommand m_cmd{};
+  std::uint32_t m_lastSeq = 0;
+  std::uint32_t m_episode = 0;
+  bool m_stop = false;
+  bool m_shutdown = false;
+  // Episode state.
+  Plant m_plant;
+  gnc::EeState m_desired;
+  ScenarioSample m_sample;
+  std::uint32_t m_totalSteps = 0;
+  std::vector<double> m_exchangeUs;
+  double m_wallS = 0.0;
+};
+
+}  // namespace syncarm::sim

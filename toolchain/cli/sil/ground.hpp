@@ -1,0 +1,92 @@
+#pragma once
+// The ground segment of the SIL (ground side: may allocate and throw): one
+// DDS participant that sends telecommands and waits for their
+// acknowledgements (resending until acknowledged), uploads policy images in
+// CRC-checked chunks, starts episodes on the simulator and collects
+// telemetry. Used by `syncarm sil`, `syncarm upload` and the SIL tests.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fsw/io/dds_endpoint.hpp"
+#include "fsw/io/topics.hpp"
+
+namespace syncarm::ground {
+
+/// Loopback-only Cyclone config (shared/notes/cyclonedds.md), as XML text.
+std::string loopbackConfigXml();
+/// Writes it to `path` and sets CYCLONEDDS_URI for this process and its children.
+void useLoopbackConfig(const std::string& path);
+/// A domain id in 1..232 derived from a name (FNV-1a), for parallel tests.
+std::uint32_t domainFor(const std::string& name);
+
+/// FNV-1a over the deterministic fields of a telemetry frame (all but the
+/// execution-time fields exec_mean_us / exec_max_us), chained into h.
+std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t);
+inline constexpr std::uint64_t kHashSeed = 0xCBF29CE484222325ULL;
+
+class Ground {
+ public:
+  Ground(std::uint32_t domainId, std::uint32_t runId);
+  /// Sends one telecommand and waits for its ack (resends every 200 ms).
+  /// Throws on timeout. `seq` 0 picks the next one.
+  syncarm_msg_TelecommandAck command(std::uint8_t kind, std::uint32_t arg0 = 0,
+                                     const std::uint8_t* data = nullptr, std::uint32_t length = 0,
+                                     std::optional<std::uint32_t> crc = {}, double timeoutS = 10.0);
+  /// Sends a raw sample as is (malformed-command tests) and waits for its ack.
+  syncarm_msg_TelecommandAck commandRaw(const syncarm_msg_Telecommand& tc, double timeoutS = 10.0);
+  /// Waits until the FSW answers a PING.
+  void waitFsw(double timeoutS = 20.0);
+  /// Uploads `image` (begin, chunks of `chunk` bytes, commit). Returns the
+  /// first rejecting ack, or the commit's ack.
+  syncarm_msg_TelecommandAck upload(const std::vector<std::uint8_t>& image, std::uint32_t chunk = 4096);
+  /// Starts an episode; waits until the sim confirms. Throws on timeout.
+  void startEpisode(std::uint64_t seed, std::uint8_t campaign, std::uint32_t steps, bool lockstep = true);
+  /// Serves DDS (telemetry, status) until the episode ends; `onStatus` sees
+  /// every status; `poll` runs between waits (return false to stop waiting).
+  /// Returns the final status (state 2 done or 3 aborted).
+  syncarm_msg_EpisodeStatus waitEpisode(const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus,
+                                        const std::function<bool()>& poll = {}, double timeoutS = 3600.0);
+  /// Takes pending telemetry into telemetry().
+  void pumpTelemetry();
+  /// Shuts the sim and the FSW down (best effort).
+  void shutdown();
+  std::uint32_t nextSeq() { return ++m_seq; }
+  const std::vector<syncarm_msg_Telemetry>& telemetry() const { return m_tm; }
+  std::uint32_t runId() const { return m_runId; }
+
+ private:
+  std::uint32_t m_runId;
+  std::uint32_t m_seq = 0;
+  std::uint32_t m_episodeSeq = 0;
+  io::DdsDomain m_dds;
+  io::Topics m_topics;
+  io::Writer<syncarm_msg_Telecommand> m_tcW;
+  io::Reader<syncarm_msg_TelecommandAck, 8> m_ackR;
+  io::Reader<syncarm_msg_Telemetry, 64> m_tmR;
+  io::Writer<syncarm_msg_EpisodeCommand> m_epW;
+  io::Reader<syncarm_msg_EpisodeStatus, 8> m_epR;
+  std::vector<syncarm_msg_Telemetry> m_tm;
+};
+
+/// One child process (fork + execv), killed and reaped on destruction.
+class Child {
+ public:
+  Child(const std::string& exe, const std::vector<std::string>& args, const std::string& logPath);
+  ~Child();
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  int pid() const { return m_pid; }
+  /// Sends SIGKILL now.
+  void kill();
+  /// Waits up to timeoutS for exit; returns the exit status or -1.
+  int wait(double timeoutS);
+
+ private:
+  int m_pid = -1;
+  bool m_reaped = false;
+};
+
+}  // namespace syncarm::ground
