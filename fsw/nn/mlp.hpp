@@ -24,10 +24,10 @@ namespace syncarm::nn {
 /// `panel` floats) are stored input-major: w[p * in * panel + j * panel + k]
 /// = W[p * panel + k][j], zero for rows >= out.
 struct PackedLayer {
-  std::uint16_t in = 0;        ///< inputs used
-  std::uint16_t out = 0;       ///< outputs computed (last layer: kActionDim)
-  std::uint16_t outPadded = 0; ///< out rounded up to a whole panel
-  std::uint16_t panel = 0;     ///< kPanelWide or kPanelNarrow
+  std::uint16_t in = 0;         ///< inputs used
+  std::uint16_t out = 0;        ///< outputs computed (last layer: kActionDim)
+  std::uint16_t outPadded = 0;  ///< out rounded up to a whole panel
+  std::uint16_t panel = 0;      ///< kPanelWide or kPanelNarrow
   Activation activation = Activation::kIdentity;
   std::uint32_t weightOffset = 0;  ///< into MlpModel::params
   std::uint32_t biasOffset = 0;    ///< into MlpModel::params (outPadded floats)
@@ -52,11 +52,11 @@ struct MlpData {
   std::array<float, kActionDim> mean{};
 };
 
-enum class [[nodiscard]] EvalStatus : std::uint8_t {
-  kOk = 0,
-  kNoModel,            ///< model has no layers (never loaded)
-  kNonFiniteInput,     ///< an observation element is NaN or infinite
-  kNonFiniteOutput,    ///< a mean output is NaN or infinite
+enum class [[nodiscard]] EvalStatus : std::uint8_t{
+    kOk = 0,
+    kNoModel,          ///< model has no layers (never loaded)
+    kNonFiniteInput,   ///< an observation element is NaN or infinite
+    kNonFiniteOutput,  ///< a mean output is NaN or infinite
 };
 
 /// Packs a verified image (verifyImage or parseLayout returned kOk for

@@ -95,7 +95,8 @@ ImageStatus checkPayload(const std::uint8_t* image, const ImageLayout& l) noexce
   for (std::size_t i = 0; i < n; ++i) {
     const float v = readF32(p + 4 * i);
     if (!std::isfinite(v)) return ImageStatus::kBadValue;
-    if (i >= l.dims[0] && i < 2 * std::size_t{l.dims[0]} && v == 0.0f) return ImageStatus::kBadValue;
+    if (i >= l.dims[0] && i < 2 * std::size_t{l.dims[0]} && v == 0.0f)
+      return ImageStatus::kBadValue;
   }
   return ImageStatus::kOk;
 }
@@ -132,7 +133,9 @@ std::uint32_t readU32(const std::uint8_t* p) noexcept {
          (std::uint32_t{p[3]} << 24);
 }
 
-float readF32(const std::uint8_t* p) noexcept { return std::bit_cast<float>(readU32(p)); }
+float readF32(const std::uint8_t* p) noexcept {
+  return std::bit_cast<float>(readU32(p));
+}
 
 std::size_t imageSizeFor(const ImageLayout& l) noexcept {
   return kHeaderSize + 4 * (2 * std::size_t{l.dims[0]} + l.paramCount) + kTrailerSize;
@@ -176,21 +179,36 @@ ImageStatus verifyImage(const std::uint8_t* image, std::size_t size, const Trust
 
 const char* toString(ImageStatus s) noexcept {
   switch (s) {
-    case ImageStatus::kOk: return "ok";
-    case ImageStatus::kTruncated: return "truncated";
-    case ImageStatus::kBadMagic: return "bad-magic";
-    case ImageStatus::kBadFormatVersion: return "bad-format-version";
-    case ImageStatus::kBadHeader: return "bad-header";
-    case ImageStatus::kSizeMismatch: return "size-mismatch";
-    case ImageStatus::kBadCrc: return "bad-crc";
-    case ImageStatus::kUnknownKey: return "unknown-key";
-    case ImageStatus::kBadSignature: return "bad-signature";
-    case ImageStatus::kBadDims: return "bad-dims";
-    case ImageStatus::kWrongShape: return "wrong-shape";
-    case ImageStatus::kBadActivation: return "bad-activation";
-    case ImageStatus::kBadActionScale: return "bad-action-scale";
-    case ImageStatus::kBadValue: return "bad-value";
-    case ImageStatus::kBadVersion: return "bad-version";
+    case ImageStatus::kOk:
+      return "ok";
+    case ImageStatus::kTruncated:
+      return "truncated";
+    case ImageStatus::kBadMagic:
+      return "bad-magic";
+    case ImageStatus::kBadFormatVersion:
+      return "bad-format-version";
+    case ImageStatus::kBadHeader:
+      return "bad-header";
+    case ImageStatus::kSizeMismatch:
+      return "size-mismatch";
+    case ImageStatus::kBadCrc:
+      return "bad-crc";
+    case ImageStatus::kUnknownKey:
+      return "unknown-key";
+    case ImageStatus::kBadSignature:
+      return "bad-signature";
+    case ImageStatus::kBadDims:
+      return "bad-dims";
+    case ImageStatus::kWrongShape:
+      return "wrong-shape";
+    case ImageStatus::kBadActivation:
+      return "bad-activation";
+    case ImageStatus::kBadActionScale:
+      return "bad-action-scale";
+    case ImageStatus::kBadValue:
+      return "bad-value";
+    case ImageStatus::kBadVersion:
+      return "bad-version";
   }
   return "unknown";
 }

@@ -44,32 +44,32 @@ inline constexpr std::size_t kKeyId = 52;
 inline constexpr std::size_t kLayerCount = 60;
 inline constexpr std::size_t kMeanCount = 61;
 inline constexpr std::size_t kReserved0 = 62;
-inline constexpr std::size_t kDims = 64;        // 8 x u16
-inline constexpr std::size_t kActivations = 80; // 8 x u8
+inline constexpr std::size_t kDims = 64;         // 8 x u16
+inline constexpr std::size_t kActivations = 80;  // 8 x u8
 inline constexpr std::size_t kActionScale = 88;
-inline constexpr std::size_t kReserved1 = 92;   // 36 bytes, zero
+inline constexpr std::size_t kReserved1 = 92;  // 36 bytes, zero
 }  // namespace off
 
 /// Per-layer activation codes as stored in the image.
 enum class Activation : std::uint8_t { kIdentity = 0, kTanh = 1 };
 
 /// Why an image was rejected; one value per reason (STYLE §8).
-enum class [[nodiscard]] ImageStatus : std::uint8_t {
-  kOk = 0,
-  kTruncated,         ///< fewer bytes than a header + trailer, or than total_size says
-  kBadMagic,          ///< first 8 bytes are not "SYNCPIMG"
-  kBadFormatVersion,  ///< format version is not kImageFormatVersion
-  kBadHeader,         ///< header_size, reserved bytes or model id malformed
-  kSizeMismatch,      ///< total_size, buffer length and dims disagree
-  kBadCrc,            ///< CRC-32C mismatch
-  kUnknownKey,        ///< key id names no trusted key
-  kBadSignature,      ///< Ed25519 signature does not verify with the trusted key
-  kBadDims,           ///< layer count or a dim is zero or over capacity
-  kWrongShape,        ///< not 32 inputs, fewer than 7 outputs, or mean count != 7
-  kBadActivation,     ///< unknown activation code, or one set for an unused layer
-  kBadActionScale,    ///< action scale not finite, <= 0 or above 3 deg/s
-  kBadValue,          ///< a non-finite parameter or a zero observation scale
-  kBadVersion,        ///< image version 0
+enum class [[nodiscard]] ImageStatus : std::uint8_t{
+    kOk = 0,
+    kTruncated,         ///< fewer bytes than a header + trailer, or than total_size says
+    kBadMagic,          ///< first 8 bytes are not "SYNCPIMG"
+    kBadFormatVersion,  ///< format version is not kImageFormatVersion
+    kBadHeader,         ///< header_size, reserved bytes or model id malformed
+    kSizeMismatch,      ///< total_size, buffer length and dims disagree
+    kBadCrc,            ///< CRC-32C mismatch
+    kUnknownKey,        ///< key id names no trusted key
+    kBadSignature,      ///< Ed25519 signature does not verify with the trusted key
+    kBadDims,           ///< layer count or a dim is zero or over capacity
+    kWrongShape,        ///< not 32 inputs, fewer than 7 outputs, or mean count != 7
+    kBadActivation,     ///< unknown activation code, or one set for an unused layer
+    kBadActionScale,    ///< action scale not finite, <= 0 or above 3 deg/s
+    kBadValue,          ///< a non-finite parameter or a zero observation scale
+    kBadVersion,        ///< image version 0
 };
 
 /// Short stable name of a status, for events and ground printouts.
@@ -92,8 +92,8 @@ struct ImageLayout {
   std::uint8_t meanCount = 0;
   std::array<std::uint16_t, kMaxLayers + 1> dims{};  ///< dims[0] in, dims[l+1] layer l out
   std::array<Activation, kMaxLayers> activations{};
-  float actionScale = 0.0f;                          ///< rad/s per unit of clipped mean
-  std::uint32_t paramCount = 0;                      ///< floats of W and b, all layers
+  float actionScale = 0.0f;      ///< rad/s per unit of clipped mean
+  std::uint32_t paramCount = 0;  ///< floats of W and b, all layers
 };
 
 /// Structure only: magic, format version, header fields, dims, shape,
@@ -111,7 +111,8 @@ ImageStatus verifyImage(const std::uint8_t* image, std::size_t size, const Trust
 std::size_t imageSizeFor(const ImageLayout& layout) noexcept;
 
 /// First 8 bytes of a public key: how an image names the key that signed it.
-std::array<std::uint8_t, kKeyIdSize> keyIdOf(const std::array<std::uint8_t, kPublicKeySize>& pk) noexcept;
+std::array<std::uint8_t, kKeyIdSize> keyIdOf(
+    const std::array<std::uint8_t, kPublicKeySize>& pk) noexcept;
 
 /// Little-endian field readers (byte-wise, so any host and any alignment).
 std::uint16_t readU16(const std::uint8_t* p) noexcept;

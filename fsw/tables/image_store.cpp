@@ -73,7 +73,8 @@ StoreStatus ImageStore::save(const std::uint8_t* data, std::size_t size) noexcep
   return StoreStatus::kOk;
 }
 
-StoreStatus ImageStore::load(std::uint8_t* buffer, std::size_t capacity, std::size_t& size) noexcept {
+StoreStatus ImageStore::load(std::uint8_t* buffer, std::size_t capacity,
+                             std::size_t& size) noexcept {
   size = 0;
   if (m_path[0] == '\0') return StoreStatus::kNoPath;
   const int fd = ::open(m_path.data(), O_RDONLY | O_CLOEXEC);

@@ -11,12 +11,12 @@
 
 namespace syncarm::tables {
 
-enum class [[nodiscard]] StoreStatus : std::uint8_t {
-  kOk = 0,
-  kNoPath,      ///< configure() not called or the path was too long
-  kMissing,     ///< no file at the path
-  kTooLarge,    ///< the file is bigger than the caller's buffer
-  kIoError,     ///< open/read/write/fsync/rename failed (lastErrno() says why)
+enum class [[nodiscard]] StoreStatus : std::uint8_t{
+    kOk = 0,
+    kNoPath,    ///< configure() not called or the path was too long
+    kMissing,   ///< no file at the path
+    kTooLarge,  ///< the file is bigger than the caller's buffer
+    kIoError,   ///< open/read/write/fsync/rename failed (lastErrno() says why)
 };
 
 class ImageStore {

@@ -13,7 +13,8 @@ TableStatus TableService::configure(const Config& config) noexcept {
   if (config.keys.count == 0 || config.keys.count > nn::TrustedKeys::kCapacity) {
     return TableStatus::kNotConfigured;
   }
-  if (!m_store.configure(config.persistPath) || sodium_init() < 0) return TableStatus::kNotConfigured;
+  if (!m_store.configure(config.persistPath) || sodium_init() < 0)
+    return TableStatus::kNotConfigured;
   m_config = config;
   m_configured = true;
   return TableStatus::kOk;
@@ -76,7 +77,8 @@ TableStatus TableService::writeChunk(std::uint32_t offset, const std::uint8_t* d
     return reject(TableStatus::kChunkBadLength, ev, offset);
   }
   // 64-bit sum: offset + length cannot wrap.
-  if (std::uint64_t{offset} + length > m_uploadSize) return reject(TableStatus::kChunkPastEnd, ev, offset);
+  if (std::uint64_t{offset} + length > m_uploadSize)
+    return reject(TableStatus::kChunkPastEnd, ev, offset);
   if (offset < m_received) return reject(TableStatus::kChunkOverlap, ev, offset);
   if (offset > m_received) return reject(TableStatus::kChunkOutOfOrder, ev, offset);
   if (nn::crc32c(data, length) != crc) return reject(TableStatus::kChunkBadCrc, ev, offset);

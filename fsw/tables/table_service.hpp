@@ -24,37 +24,27 @@ namespace syncarm::tables {
 
 /// Every outcome of a table-service call (STYLE §8); the image reasons map
 /// one to one from nn::ImageStatus.
-enum class [[nodiscard]] TableStatus : std::uint8_t {
-  kOk = 0,
-  kNotConfigured,
-  kSwapPending,       ///< a committed or rollback swap awaits the guidance release
-  kBadUploadSize,     ///< beginUpload size 0 or above nn::kMaxImageSize
-  kNoUpload,          ///< chunk or commit without beginUpload
-  kChunkBadLength,    ///< chunk length 0 or above kMaxChunkSize
-  kChunkPastEnd,      ///< offset + length beyond the announced size
-  kChunkOverlap,      ///< offset below the bytes already received
-  kChunkOutOfOrder,   ///< offset above the bytes received (a gap)
-  kChunkBadCrc,       ///< CRC-32C of the chunk data does not match
-  kIncomplete,        ///< commit before every byte arrived
-  kOlderVersion,      ///< image version not greater than the active one
-  kNoPrevious,        ///< rollback with no previous image kept
-  kNoImage,           ///< boot: no persisted image
-  kStoreError,        ///< boot: the persisted image could not be read
-  kImageTruncated,
-  kImageBadMagic,
-  kImageBadFormatVersion,
-  kImageBadHeader,
-  kImageSizeMismatch,
-  kImageBadCrc,
-  kImageUnknownKey,
-  kImageBadSignature,
-  kImageBadDims,
-  kImageWrongShape,
-  kImageBadActivation,
-  kImageBadActionScale,
-  kImageBadValue,
-  kImageBadVersion,
-  kCount_,            ///< number of statuses (not a status)
+enum class [[nodiscard]] TableStatus : std::uint8_t{
+    kOk = 0,          kNotConfigured,
+    kSwapPending,      ///< a committed or rollback swap awaits the guidance release
+    kBadUploadSize,    ///< beginUpload size 0 or above nn::kMaxImageSize
+    kNoUpload,         ///< chunk or commit without beginUpload
+    kChunkBadLength,   ///< chunk length 0 or above kMaxChunkSize
+    kChunkPastEnd,     ///< offset + length beyond the announced size
+    kChunkOverlap,     ///< offset below the bytes already received
+    kChunkOutOfOrder,  ///< offset above the bytes received (a gap)
+    kChunkBadCrc,      ///< CRC-32C of the chunk data does not match
+    kIncomplete,       ///< commit before every byte arrived
+    kOlderVersion,     ///< image version not greater than the active one
+    kNoPrevious,       ///< rollback with no previous image kept
+    kNoImage,          ///< boot: no persisted image
+    kStoreError,       ///< boot: the persisted image could not be read
+    kImageTruncated,  kImageBadMagic,      kImageBadFormatVersion,
+    kImageBadHeader,  kImageSizeMismatch,  kImageBadCrc,
+    kImageUnknownKey, kImageBadSignature,  kImageBadDims,
+    kImageWrongShape, kImageBadActivation, kImageBadActionScale,
+    kImageBadValue,   kImageBadVersion,
+    kCount_,  ///< number of statuses (not a status)
 };
 
 /// The TableStatus for an image rejection (kOk for kOk).
@@ -65,9 +55,9 @@ const char* toString(TableStatus s) noexcept;
 class TableService {
  public:
   struct Config {
-    nn::TrustedKeys keys;              ///< trusted signing keys (build- or init-time)
-    const char* persistPath = nullptr; ///< last good image file (copied)
-    EventSink* events = nullptr;       ///< must outlive the service
+    nn::TrustedKeys keys;               ///< trusted signing keys (build- or init-time)
+    const char* persistPath = nullptr;  ///< last good image file (copied)
+    EventSink* events = nullptr;        ///< must outlive the service
   };
 
   /// Init: stores the config, runs sodium_init. Returns kOk, or
@@ -131,12 +121,12 @@ class TableService {
   Config m_config{};
   bool m_configured = false;
   std::array<Slot, kSlotCount> m_slots{};
-  std::size_t m_active = 0;       ///< index of the active slot (meaningful if valid)
+  std::size_t m_active = 0;  ///< index of the active slot (meaningful if valid)
   bool m_uploading = false;
   std::uint32_t m_uploadSize = 0;
   std::uint32_t m_received = 0;
   bool m_swapPending = false;
-  bool m_previousValid = false;   ///< standby holds the image active before the last swap
+  bool m_previousValid = false;  ///< standby holds the image active before the last swap
   ImageStore m_store;
   std::array<std::uint32_t, static_cast<std::size_t>(TableStatus::kCount_)> m_counts{};
 };

@@ -36,7 +36,8 @@ struct Fixture {
     if (sodium_init() < 0) std::abort();
     image = test::signedImage(spec);
     nn::ImageLayout l;
-    if (nn::verifyImage(image.data(), image.size(), test::trustedKeys(), l) != nn::ImageStatus::kOk) {
+    if (nn::verifyImage(image.data(), image.size(), test::trustedKeys(), l) !=
+        nn::ImageStatus::kOk) {
       std::abort();
     }
     nn::loadModel(image.data(), l, *model);
@@ -61,7 +62,8 @@ class CallTimes {
     const auto t0 = std::chrono::steady_clock::now();
     f();
     const auto t1 = std::chrono::steady_clock::now();
-    if (m_t.size() < m_t.capacity()) m_t.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    if (m_t.size() < m_t.capacity())
+      m_t.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
   void report(benchmark::State& state) {
     if (m_t.empty()) return;
@@ -92,8 +94,8 @@ void FlightEngine(benchmark::State& state) {
     });
   }
   times.report(state);
-  state.counters["GFLOP/s"] = benchmark::Counter(2 * f.fmas, benchmark::Counter::kIsIterationInvariantRate,
-                                                 benchmark::Counter::kIs1000);
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      2 * f.fmas, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
 }
 
 // Not real-time: what a commit costs (CRC + Ed25519 over the image, then packing).
@@ -101,7 +103,8 @@ void VerifyImage(benchmark::State& state) {
   Fixture& f = fixture();
   nn::ImageLayout l;
   for (auto _ : state) {
-    if (nn::verifyImage(f.image.data(), f.image.size(), test::trustedKeys(), l) != nn::ImageStatus::kOk) {
+    if (nn::verifyImage(f.image.data(), f.image.size(), test::trustedKeys(), l) !=
+        nn::ImageStatus::kOk) {
       state.SkipWithError("image rejected");
       return;
     }
@@ -131,7 +134,8 @@ struct EigenMlp {
     std::size_t at = 0;
     for (std::size_t l = 0; l + 1 < s.dims.size(); ++l) {
       const int in = s.dims[l], out = s.dims[l + 1];
-      w.push_back(Eigen::Map<const Eigen::Matrix<float, -1, -1, Eigen::RowMajor>>(&s.params[at], out, in));
+      w.push_back(
+          Eigen::Map<const Eigen::Matrix<float, -1, -1, Eigen::RowMajor>>(&s.params[at], out, in));
       b.push_back(Eigen::Map<const Eigen::VectorXf>(&s.params[at + out * in], out));
       at += out * in + out;
     }
@@ -151,7 +155,8 @@ void EigenNaive(benchmark::State& state) {
   Fixture& f = fixture();
   const EigenMlp mlp(f.spec);
   std::vector<Eigen::VectorXf> obs;
-  for (const auto& o : f.obs) obs.emplace_back(Eigen::Map<const Eigen::VectorXf>(o.data(), nn::kObsDim));
+  for (const auto& o : f.obs)
+    obs.emplace_back(Eigen::Map<const Eigen::VectorXf>(o.data(), nn::kObsDim));
   std::size_t i = 0;
   CallTimes times;
   for (auto _ : state) {
@@ -199,7 +204,8 @@ double torchMicros(const char* mode, bool best = false) {
 void PyTorch(benchmark::State& state, const char* mode) {
   const double us = torchMicros(mode);
   if (us <= 0) {
-    state.SkipWithError("torch_mlp.py failed (python3-torch installed? toolchain/bootstrap --python)");
+    state.SkipWithError(
+        "torch_mlp.py failed (python3-torch installed? toolchain/bootstrap --python)");
     return;
   }
   for (auto _ : state) state.SetIterationTime(us * 1e-6);
@@ -211,8 +217,14 @@ void PyTorch(benchmark::State& state, const char* mode) {
 BENCHMARK(FlightEngine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ComputedBound)->UseManualTime()->Iterations(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(EigenNaive)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(PyTorch, eager, "eager")->UseManualTime()->Iterations(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(PyTorch, jit, "jit")->UseManualTime()->Iterations(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(PyTorch, eager, "eager")
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(PyTorch, jit, "jit")
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(VerifyImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(LoadModel)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

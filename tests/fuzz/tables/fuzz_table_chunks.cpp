@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <new>
 #include <cstdlib>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -47,7 +47,8 @@ void step(Reader& r) {
   std::array<std::uint8_t, syncarm::tables::kMaxChunkSize + 16> buf{};
   switch ((code & 0x7F) % kOpCount) {
     case kBegin: {
-      const std::uint32_t size = (code & 0x80) ? static_cast<std::uint32_t>(g_good.size()) : r.take(3);
+      const std::uint32_t size =
+          (code & 0x80) ? static_cast<std::uint32_t>(g_good.size()) : r.take(3);
       (void)g_svc.beginUpload(size);
       break;
     }
@@ -67,9 +68,15 @@ void step(Reader& r) {
       (void)g_svc.writeChunk(off, buf.data(), got, crc);
       break;
     }
-    case kCommit: (void)g_svc.commit(); break;
-    case kRelease: g_svc.onGuidanceRelease(); break;
-    case kRollback: (void)g_svc.rollback(); break;
+    case kCommit:
+      (void)g_svc.commit();
+      break;
+    case kRelease:
+      g_svc.onGuidanceRelease();
+      break;
+    case kRollback:
+      (void)g_svc.rollback();
+      break;
   }
 }
 

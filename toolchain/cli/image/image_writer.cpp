@@ -78,7 +78,8 @@ void putF32(std::vector<std::uint8_t>& b, std::size_t at, float v) {
 
 std::size_t paramCountFor(const std::vector<std::uint16_t>& dims) {
   std::size_t n = 0;
-  for (std::size_t l = 0; l + 1 < dims.size(); ++l) n += std::size_t{dims[l]} * dims[l + 1] + dims[l + 1];
+  for (std::size_t l = 0; l + 1 < dims.size(); ++l)
+    n += std::size_t{dims[l]} * dims[l + 1] + dims[l + 1];
   return n;
 }
 
@@ -86,7 +87,8 @@ std::vector<std::uint8_t> packImage(const PolicySpec& s) {
   const std::size_t layers = s.dims.size() < 2 ? 0 : s.dims.size() - 1;
   if (layers == 0 || layers > nn::kMaxLayers) throw std::runtime_error("1..7 layers needed");
   if (s.activations.size() != layers) throw std::runtime_error("one activation per layer needed");
-  if (s.params.size() != paramCountFor(s.dims)) throw std::runtime_error("parameter count mismatch");
+  if (s.params.size() != paramCountFor(s.dims))
+    throw std::runtime_error("parameter count mismatch");
   if (s.obsOffset.size() != s.dims[0] || s.obsScale.size() != s.dims[0]) {
     throw std::runtime_error("observation offset/scale must have dims[0] values");
   }
@@ -117,14 +119,16 @@ std::vector<std::uint8_t> packImage(const PolicySpec& s) {
 }
 
 void updateCrc(std::vector<std::uint8_t>& image) {
-  if (image.size() < nn::kHeaderSize + nn::kTrailerSize) throw std::runtime_error("image too short");
+  if (image.size() < nn::kHeaderSize + nn::kTrailerSize)
+    throw std::runtime_error("image too short");
   const std::size_t crcAt = image.size() - nn::kTrailerSize;
   putU32(image, crcAt, nn::crc32c(image.data(), crcAt));
 }
 
 void signImage(std::vector<std::uint8_t>& image, const KeyPair& key) {
   initSodium();
-  if (image.size() < nn::kHeaderSize + nn::kTrailerSize) throw std::runtime_error("image too short");
+  if (image.size() < nn::kHeaderSize + nn::kTrailerSize)
+    throw std::runtime_error("image too short");
   std::memcpy(image.data() + nn::off::kKeyId, key.publicKey.data(), nn::kKeyIdSize);
   updateCrc(image);
   const std::size_t sigAt = image.size() - nn::kSignatureSize;
@@ -185,8 +189,8 @@ PolicySpec readManifest(const std::filesystem::path& manifest) {
   const std::vector<std::uint8_t> raw =
       readFile(manifest.parent_path() / j.at("weights").get<std::string>());
   if (raw.size() != 4 * paramCountFor(s.dims)) {
-    throw std::runtime_error("weights file has " + std::to_string(raw.size()) + " bytes, dims need " +
-                             std::to_string(4 * paramCountFor(s.dims)));
+    throw std::runtime_error("weights file has " + std::to_string(raw.size()) +
+                             " bytes, dims need " + std::to_string(4 * paramCountFor(s.dims)));
   }
   s.params.resize(raw.size() / 4);
   for (std::size_t i = 0; i < s.params.size(); ++i) s.params[i] = nn::readF32(raw.data() + 4 * i);
@@ -201,7 +205,8 @@ std::vector<std::uint8_t> readFile(const std::filesystem::path& path) {
 
 void writeFile(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 

@@ -15,13 +15,13 @@ namespace syncarm::image {
 
 /// Everything an image carries, in training-side units and layouts.
 struct PolicySpec {
-  std::string modelId;                       ///< printable ASCII, 1..32 chars
-  std::uint32_t imageVersion = 1;            ///< >= 1, increasing per upload
-  std::vector<std::uint16_t> dims;           ///< dims[0] inputs, dims[l+1] layer l outputs
-  std::vector<nn::Activation> activations;   ///< one per layer
-  float actionScale = 0.0f;                  ///< rad/s (<= 3 deg/s)
-  std::vector<float> obsOffset, obsScale;    ///< x = (obs - offset) * scale, dims[0] each
-  std::vector<float> params;                 ///< per layer: W (out x in row-major), then b
+  std::string modelId;                      ///< printable ASCII, 1..32 chars
+  std::uint32_t imageVersion = 1;           ///< >= 1, increasing per upload
+  std::vector<std::uint16_t> dims;          ///< dims[0] inputs, dims[l+1] layer l outputs
+  std::vector<nn::Activation> activations;  ///< one per layer
+  float actionScale = 0.0f;                 ///< rad/s (<= 3 deg/s)
+  std::vector<float> obsOffset, obsScale;   ///< x = (obs - offset) * scale, dims[0] each
+  std::vector<float> params;                ///< per layer: W (out x in row-major), then b
 };
 
 struct KeyPair {

@@ -34,7 +34,8 @@ void printLayout(const nn::ImageLayout& l) {
   std::printf("layers         %u:", l.layerCount);
   for (std::size_t i = 0; i <= l.layerCount; ++i) std::printf(" %u", l.dims[i]);
   std::printf("\nactivations   ");
-  for (std::size_t i = 0; i < l.layerCount; ++i) std::printf(" %s", activationName(l.activations[i]));
+  for (std::size_t i = 0; i < l.layerCount; ++i)
+    std::printf(" %s", activationName(l.activations[i]));
   std::printf("\nmean outputs   %u\nparameters     %u\n", l.meanCount, l.paramCount);
   std::printf("action scale   %.9g rad/s (%.6g deg/s)\n", static_cast<double>(l.actionScale),
               static_cast<double>(l.actionScale) * 180.0 / 3.14159265358979323846);
@@ -84,7 +85,8 @@ int run(int argc, char** argv) {
   keygen->add_option("--secret", secret, "secret key file to write")->required();
   keygen->add_option("--public", pub, "public key file to write")->required();
   auto* pack = app.add_subcommand("pack", "JSON manifest + raw float32 weights -> unsigned image");
-  pack->add_option("--manifest", manifest, "weights manifest (docs/icd/policy-image.md)")->required();
+  pack->add_option("--manifest", manifest, "weights manifest (docs/icd/policy-image.md)")
+      ->required();
   pack->add_option("--out", out, "image file to write")->required();
   pack->add_option("--image-version", version, "override the manifest's image_version");
   auto* sign = app.add_subcommand("sign", "set the key id, CRC and Ed25519 signature");

@@ -6,7 +6,9 @@
 namespace syncarm::test {
 namespace {
 
-std::string keyPath(const char* name) { return std::string(SYNCARM_TEST_KEYS_DIR) + "/" + name; }
+std::string keyPath(const char* name) {
+  return std::string(SYNCARM_TEST_KEYS_DIR) + "/" + name;
+}
 
 }  // namespace
 

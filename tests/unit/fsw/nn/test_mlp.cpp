@@ -54,7 +54,8 @@ class Mlp : public ::testing::Test {
   std::unique_ptr<nn::MlpModel> load(const image::PolicySpec& spec) {
     const std::vector<std::uint8_t> img = test::signedImage(spec);
     nn::ImageLayout l;
-    EXPECT_EQ(nn::verifyImage(img.data(), img.size(), test::trustedKeys(), l), nn::ImageStatus::kOk);
+    EXPECT_EQ(nn::verifyImage(img.data(), img.size(), test::trustedKeys(), l),
+              nn::ImageStatus::kOk);
     auto m = std::make_unique<nn::MlpModel>();
     nn::loadModel(img.data(), l, *m);
     return m;
@@ -96,7 +97,8 @@ TEST_F(Mlp, GoldenAgainstDoubleReference) {
   // The test exercises both the linear and the clipped range.
   EXPECT_GT(clipped, 100);
   EXPECT_LT(clipped, 6000);
-  std::printf("golden: max |mean - ref| = %.3g over 1000 observations, %d clipped\n", worst, clipped);
+  std::printf("golden: max |mean - ref| = %.3g over 1000 observations, %d clipped\n", worst,
+              clipped);
 }
 
 TEST_F(Mlp, OnlyTheMeanHeadIsComputed) {
@@ -136,7 +138,8 @@ TEST_F(Mlp, EvaluationAllocatesNothing) {
   const Obs obs = test::randomObservation(rng);
   Action a{};
   const test::AllocationScope scope;
-  for (int i = 0; i < 200; ++i) ASSERT_EQ(nn::evaluate(*model, m_data, obs, a), nn::EvalStatus::kOk);
+  for (int i = 0; i < 200; ++i)
+    ASSERT_EQ(nn::evaluate(*model, m_data, obs, a), nn::EvalStatus::kOk);
   EXPECT_EQ(scope.count(), 0u);
 }
 

@@ -33,8 +33,10 @@ void writeManifest(const std::filesystem::path& dir, const image::PolicySpec& s)
   j["image_version"] = s.imageVersion;
   j["action_scale_rad_s"] = s.actionScale;
   for (std::size_t l = 0; l + 1 < s.dims.size(); ++l) {
-    j["layers"].push_back({{"in", s.dims[l]}, {"out", s.dims[l + 1]},
-                           {"activation", s.activations[l] == nn::Activation::kTanh ? "tanh" : "identity"}});
+    j["layers"].push_back(
+        {{"in", s.dims[l]},
+         {"out", s.dims[l + 1]},
+         {"activation", s.activations[l] == nn::Activation::kTanh ? "tanh" : "identity"}});
   }
   j["obs_offset"] = s.obsOffset;
   j["obs_scale"] = s.obsScale;
@@ -56,7 +58,8 @@ TEST(MlpTorch, AgreesWithPyTorchOn1000Observations) {
   // The image goes through the real manifest reader, as the CLI's pack would.
   const std::vector<std::uint8_t> img = test::signedImage(image::readManifest(dir / "policy.json"));
   nn::ImageLayout layout;
-  ASSERT_EQ(nn::verifyImage(img.data(), img.size(), test::trustedKeys(), layout), nn::ImageStatus::kOk);
+  ASSERT_EQ(nn::verifyImage(img.data(), img.size(), test::trustedKeys(), layout),
+            nn::ImageStatus::kOk);
   auto model = std::make_unique<nn::MlpModel>();
   nn::loadModel(img.data(), layout, *model);
 

@@ -84,7 +84,8 @@ TEST_F(PolicyImage, WrongFormatVersion) {
 TEST_F(PolicyImage, MalformedHeader) {
   EXPECT_EQ(check(forged([](Bytes& b) { image::putU16(b, nn::off::kHeaderSize, 64); })),
             ImageStatus::kBadHeader);
-  EXPECT_EQ(check(forged([](Bytes& b) { b[nn::off::kReserved1 + 3] = 1; })), ImageStatus::kBadHeader);
+  EXPECT_EQ(check(forged([](Bytes& b) { b[nn::off::kReserved1 + 3] = 1; })),
+            ImageStatus::kBadHeader);
   EXPECT_EQ(check(forged([](Bytes& b) { b[nn::off::kReserved0] = 1; })), ImageStatus::kBadHeader);
   EXPECT_EQ(check(forged([](Bytes& b) { b[nn::off::kModelId] = 0x07; })), ImageStatus::kBadHeader);
   EXPECT_EQ(check(forged([](Bytes& b) { b[nn::off::kModelId] = 0; })), ImageStatus::kBadHeader);
@@ -167,7 +168,8 @@ TEST_F(PolicyImage, BadSignature) {
   EXPECT_EQ(check(img), ImageStatus::kBadSignature);
   // Signed by an untrusted key but claiming the trusted key's id.
   Bytes imposter = test::signedImage(test::smallSpec(11, 5), test::untrustedKey());
-  std::copy_n(test::testKey().publicKey.begin(), nn::kKeyIdSize, imposter.begin() + nn::off::kKeyId);
+  std::copy_n(test::testKey().publicKey.begin(), nn::kKeyIdSize,
+              imposter.begin() + nn::off::kKeyId);
   image::updateCrc(imposter);
   EXPECT_EQ(check(imposter), ImageStatus::kBadSignature);
 }
@@ -184,7 +186,8 @@ TEST_F(PolicyImage, UnknownKey) {
 TEST_F(PolicyImage, StatusNamesAreDistinct) {
   for (int a = 0; a <= static_cast<int>(ImageStatus::kBadVersion); ++a) {
     for (int b = a + 1; b <= static_cast<int>(ImageStatus::kBadVersion); ++b) {
-      EXPECT_STRNE(nn::toString(static_cast<ImageStatus>(a)), nn::toString(static_cast<ImageStatus>(b)));
+      EXPECT_STRNE(nn::toString(static_cast<ImageStatus>(a)),
+                   nn::toString(static_cast<ImageStatus>(b)));
     }
   }
 }

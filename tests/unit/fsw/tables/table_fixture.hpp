@@ -47,7 +47,8 @@ class TableFixture : public ::testing::Test {
 
   // Whole image in chunks of `chunk` bytes; first non-ok status, or kOk.
   TableStatus upload(const Bytes& img, std::size_t chunk = 1000) {
-    if (TableStatus s = m_svc->beginUpload(static_cast<std::uint32_t>(img.size())); s != TableStatus::kOk) {
+    if (TableStatus s = m_svc->beginUpload(static_cast<std::uint32_t>(img.size()));
+        s != TableStatus::kOk) {
       return s;
     }
     for (std::size_t at = 0; at < img.size(); at += chunk) {

@@ -11,11 +11,11 @@
 namespace {
 
 using namespace syncarm;
+using tables::EventId;
+using tables::TableStatus;
 using test::Bytes;
 using test::signedImage;
 using test::smallSpec;
-using tables::EventId;
-using tables::TableStatus;
 
 class TableRejects : public test::TableFixture {
  protected:
@@ -46,7 +46,8 @@ class TableRejects : public test::TableFixture {
 
 TEST_F(TableRejects, ChunkOutOfOrder) {
   ASSERT_EQ(m_svc->beginUpload(static_cast<std::uint32_t>(m_next.size())), TableStatus::kOk);
-  expectRejected(sendChunk(m_next, 100, 100), TableStatus::kChunkOutOfOrder, EventId::kChunkRejected);
+  expectRejected(sendChunk(m_next, 100, 100), TableStatus::kChunkOutOfOrder,
+                 EventId::kChunkRejected);
   EXPECT_EQ(m_events.last().arg1, 100u);
 }
 
@@ -135,7 +136,8 @@ TEST_F(TableRejects, EachBadImageHasItsOwnStatus) {
       {"magic", forged([](Bytes& b) { b[3] = 'x'; }), TableStatus::kImageBadMagic},
       {"format", forged([](Bytes& b) { image::putU16(b, nn::off::kFormatVersion, 9); }),
        TableStatus::kImageBadFormatVersion},
-      {"header", forged([](Bytes& b) { b[nn::off::kReserved1] = 1; }), TableStatus::kImageBadHeader},
+      {"header", forged([](Bytes& b) { b[nn::off::kReserved1] = 1; }),
+       TableStatus::kImageBadHeader},
       {"dims", forged([](Bytes& b) { image::putU16(b, nn::off::kDims + 2, 600); }),
        TableStatus::kImageBadDims},
       {"size", forged([](Bytes& b) { image::putU16(b, nn::off::kDims + 2, 5); }),

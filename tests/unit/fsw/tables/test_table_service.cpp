@@ -11,11 +11,11 @@
 namespace {
 
 using namespace syncarm;
+using tables::EventId;
+using tables::TableStatus;
 using test::Bytes;
 using test::signedImage;
 using test::smallSpec;
-using tables::EventId;
-using tables::TableStatus;
 
 class TableService : public test::TableFixture {};
 
