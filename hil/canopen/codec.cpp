@@ -26,7 +26,8 @@ CanFrame frame(std::uint16_t cob, std::uint8_t dlc) noexcept {
   f.dlc = dlc;
   return f;
 }
-bool plainData(const CanFrame& f) noexcept { return !f.isError() && !f.isRemote() && !f.isExtended(); }
+// A standard data frame whose id has no bits above the 11-bit identifier.
+bool plainData(const CanFrame& f) noexcept { return (f.id & ~can::kSffMask) == 0; }
 bool validNode(std::uint8_t n) noexcept { return n >= 1 && n <= kNodes; }
 
 // Decodes the node of a per-node COB-ID of `kind`, checking id and DLC.

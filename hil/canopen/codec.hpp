@@ -31,7 +31,8 @@ struct Classified {
   MessageKind kind = MessageKind::kUnknown;
   std::uint8_t node = 0;
 };
-/// Classifies a data frame. Extended, remote and error frames are kUnknown.
+/// Classifies a data frame. Extended, remote and error frames, and identifiers
+/// with bits set above the 11-bit COB-ID, are kUnknown.
 [[nodiscard]] Classified classify(const CanFrame& f) noexcept;
 
 struct NmtMsg { NmtCommand command = NmtCommand::kStart; std::uint8_t node = 0; };  ///< node 0: all

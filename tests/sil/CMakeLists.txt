@@ -1,5 +1,5 @@
-# SIL tests: the DDS SIL (dds/) and real vcan in a QEMU guest (vcan/).
-foreach(sub vcan dds)
+# SIL tests (ctest label sil): one folder per harness.
+foreach(sub dds vcan)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

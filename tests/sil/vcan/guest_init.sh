@@ -30,6 +30,7 @@ finish() {
   printf "$(printf '\\%03o' "$rc")" | dd of=/dev/port bs=1 seek=244 count=1 2>/dev/null
   poweroff -f
 }
+ip link set lo up
 ip link add dev vcan0 type vcan && ip link set vcan0 up || { echo "vcan-guest: no vcan0"; rc=91; finish; }
 mount -t 9p -o trans=virtio,version=9p2000.L,ro,msize=512000,cache=loose hostfs /host ||
   { echo "vcan-guest: 9p mount failed"; rc=92; finish; }

@@ -131,3 +131,17 @@ TEST(UdpCanPort, ChecksArgumentsAndState) {
   std::array<can::CanFilter, can::kMaxFilters + 1> many{};
   EXPECT_EQ(u.setFilters(many), can::Status::kBadArgument);
 }
+
+#include "hil/can/socketcan_port.hpp"
+
+// On a host whose kernel has no CAN (or no such interface) SocketCAN's open
+// fails with a status and the errno, never an exception or a crash.
+TEST(SocketCanPortOnHost, OpenOfAMissingInterfaceIsAnOsError) {
+  can::SocketCanPort p;
+  EXPECT_EQ(p.open("nocan9"), can::Status::kOsError);
+  EXPECT_NE(p.stats().lastErrno, 0);
+  can::CanFrame f{};
+  EXPECT_EQ(p.send(f), can::Status::kWrongState);
+  EXPECT_EQ(p.receive(f, 0), can::Status::kWrongState);
+  EXPECT_EQ(p.setFilters({}), can::Status::kWrongState);
+}

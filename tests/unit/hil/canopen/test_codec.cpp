@@ -93,6 +93,7 @@ TEST(CanopenCodec, ClassifiesOnlyTheSubset) {
   EXPECT_EQ(classify(bytes(0x581, {})).kind, MessageKind::kUnknown);  // SDO: not in the subset
   EXPECT_EQ(classify(bytes(can::kEffFlag | 0x181, {})).kind, MessageKind::kUnknown);
   EXPECT_EQ(classify(bytes(can::kRtrFlag | 0x701, {})).kind, MessageKind::kUnknown);
+  EXPECT_EQ(classify(bytes(0x1181, {})).kind, MessageKind::kUnknown);  // junk above bit 10
   std::uint8_t node = 0;
   Tpdo1 t{};
   EXPECT_EQ(decodeTpdo1(bytes(0x201, {0, 0, 0, 0, 0, 0}), node, t), CodecStatus::kWrongId);

@@ -1,0 +1,100 @@
+#include "tests/sil/dds/sil_fixture.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/model/urdf_loader.hpp"
+#include "fsw/nn/mlp.hpp"
+#include "sim/mc/campaign.hpp"
+#include "sim/mc/policy_guidance.hpp"
+#include "tests/unit/fsw/nn/policy_fixtures.hpp"
+
+namespace syncarm::test {
+namespace fs = std::filesystem;
+
+std::string currentTestName() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::string(info->test_suite_name()) + "." + info->name();
+}
+
+SilPair::SilPair(const std::string& guidance, const std::string& tag) {
+  const std::string name = currentTestName() + tag;
+  m_domain = ground::domainFor(name);
+  m_out = (fs::temp_directory_path() / ("syncarm-sil-" + name + "-" + std::to_string(getpid()))).string();
+  fs::remove_all(m_out);
+  fs::create_directories(m_out);
+  ground::useLoopbackConfig(m_out + "/cyclonedds.xml");
+  const std::string d = std::to_string(m_domain);
+  const std::string bin = SYNCARM_BIN_DIR;
+  m_fsw = std::make_unique<ground::Child>(
+      bin + "/syncarm-fsw",
+      std::vector<std::string>{"--domain", d, "--guidance", guidance, "--trust",
+                               SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub", "--store",
+                               m_out + "/policy.img"},
+      m_out + "/fsw.log");
+  m_sim = std::make_unique<ground::Child>(bin + "/syncarm-sim", std::vector<std::string>{"--domain", d},
+                                          m_out + "/sim.log");
+  m_ground = std::make_unique<ground::Ground>(m_domain, 1);
+  m_ground->waitFsw();
+}
+
+SilPair::~SilPair() {
+  m_ground->shutdown();
+  m_fsw.reset();
+  m_sim.reset();
+  std::error_code ec;
+  fs::remove_all(m_out, ec);
+}
+
+void SilPair::start(std::uint64_t seed, sim::Campaign c, std::uint32_t steps) {
+  const syncarm_msg_TelecommandAck a = m_ground->command(static_cast<std::uint8_t>(io::TcKind::kMode), 1);
+  ASSERT_EQ(a.accepted, 1) << a.reason;
+  m_ground->startEpisode(seed, static_cast<std::uint8_t>(c), steps);
+}
+
+syncarm_msg_EpisodeStatus SilPair::finish(const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus) {
+  return m_ground->waitEpisode(onStatus, {}, 900.0);
+}
+
+std::uint64_t SilPair::telemetryHash() const {
+  std::uint64_t h = ground::kHashSeed;
+  for (const syncarm_msg_Telemetry& t : m_ground->telemetry()) h = ground::hashTelemetry(h, t);
+  return h;
+}
+
+sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32_t steps,
+                                const std::vector<std::uint8_t>& policyImage) {
+  const sim::ScenarioConfig cfg = sim::loadScenarioConfig(SYNCARM_SOURCE_DIR "/sim/models/scenario.json");
+  model::RobotModel robot;
+  EXPECT_TRUE(model::loadUrdfFile(cfg.urdfPath.c_str(), robot).ok());
+  sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, c);
+  if (steps > 0) ec.stepsPerEpisode = static_cast<int>(steps);
+  std::unique_ptr<gnc::GuidanceLaw> g;
+  if (!policyImage.empty()) {
+    const fs::path p = fs::temp_directory_path() / ("syncarm-ref-" + std::to_string(getpid()) + ".img");
+    image::writeFile(p, policyImage);
+    const nn::TrustedKeys keys = trustedKeys();
+    g = std::make_unique<sim::PolicyGuidance>(sim::loadPolicy(p.string(), &keys));
+    fs::remove(p);
+  } else {
+    auto d = std::make_unique<gnc::DlsGuidance>();
+    gnc::DlsParams prm;
+    prm.rateLimit = ec.limits.jointRateCmd;
+    EXPECT_EQ(d->configure(ec.model, prm), gnc::Status::kOk);
+    g = std::move(d);
+  }
+  sim::EpisodeRunner runner(ec);
+  return runner.run(sim::sampleEpisode(cfg, c, seed, 0), *g);
+}
+
+std::vector<std::uint8_t> gentlePolicy(std::uint32_t version) {
+  image::PolicySpec spec = defaultSpec(17, version);
+  const std::size_t last = 14 * 300 + 14;  // the output layer's W and b (the last parameters)
+  for (std::size_t i = spec.params.size() - last; i < spec.params.size(); ++i) spec.params[i] *= 0.05f;
+  return signedImage(spec);
+}
+
+}  // namespace syncarm::test

@@ -1,0 +1,50 @@
+#pragma once
+// One SIL pair for a test: syncarm-fsw and syncarm-sim as child processes on
+// a domain derived from the test's name (ground::domainFor, 1..232), a
+// loopback-only Cyclone config, and a ground station. Plus the in-process
+// reference runner for the same seed (the independent result to compare).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fsw/io/telecommand.hpp"
+#include "sim/mc/episode.hpp"
+#include "toolchain/cli/sil/ground.hpp"
+
+namespace syncarm::test {
+
+/// The current gtest's full name ("Suite.Test").
+std::string currentTestName();
+
+class SilPair {
+ public:
+  /// guidance: "dls" or "policy". `tag` distinguishes pairs of one test.
+  explicit SilPair(const std::string& guidance = "dls", const std::string& tag = "");
+  ~SilPair();
+  ground::Ground& ground() { return *m_ground; }
+  ground::Child& sim() { return *m_sim; }
+  std::uint32_t domain() const { return m_domain; }
+  /// Commands SYNC (asserting the ack) and starts an episode.
+  void start(std::uint64_t seed, sim::Campaign c, std::uint32_t steps);
+  /// Waits for the end; poll() runs between waits.
+  syncarm_msg_EpisodeStatus finish(const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus = {});
+  /// Telemetry hash of every frame received.
+  std::uint64_t telemetryHash() const;
+
+ private:
+  std::uint32_t m_domain = 0;
+  std::string m_out;
+  std::unique_ptr<ground::Child> m_fsw, m_sim;
+  std::unique_ptr<ground::Ground> m_ground;
+};
+
+/// The reference runner (sim/mc) with the DLS baseline, or with the policy
+/// image `policyImage` (bytes) when non-empty.
+sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32_t steps,
+                                const std::vector<std::uint8_t>& policyImage = {});
+
+/// A 32-300-300-300-14 network with small output weights (gentle commands),
+/// signed with the trusted test key.
+std::vector<std::uint8_t> gentlePolicy(std::uint32_t version);
+
+}  // namespace syncarm::test

@@ -1,0 +1,122 @@
+// SIL (two processes over DDS) against the in-process reference runner
+// (sim/mc/episode), and SIL against itself (telemetry hash).
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "tests/sil/dds/sil_fixture.hpp"
+
+namespace syncarm::test {
+namespace {
+
+/// Every figure of an episode's result, SIL (sim truth + FSW telemetry) vs reference, to the bit.
+void expectSame(const syncarm_msg_EpisodeStatus& s, const std::vector<syncarm_msg_Telemetry>& tm,
+                const sim::EpisodeResult& r) {
+  ASSERT_EQ(s.state, 2) << "episode aborted";
+  EXPECT_EQ(s.hash, r.hash);
+  EXPECT_EQ(static_cast<int>(s.steps), r.steps);
+  EXPECT_EQ(s.success != 0, r.success.success);
+  EXPECT_EQ(s.entered != 0, r.success.entered);
+  EXPECT_EQ(s.first_entry, r.success.firstEntryTime);
+  EXPECT_EQ(s.longest_inside, r.success.longestInside);
+  EXPECT_EQ(s.total_inside, r.success.totalInside);
+  EXPECT_EQ(s.reward_sum, r.rewardSum);
+  EXPECT_EQ(s.min_sigma, r.minSigma);
+  EXPECT_EQ(s.final_r_ax, r.success.final.rAx);
+  EXPECT_EQ(s.final_theta, r.success.final.theta);
+  EXPECT_EQ(s.singular != 0, r.terminatedSingular);
+  // The flight side's own view, from its last telemetry frame (end of episode).
+  ASSERT_FALSE(tm.empty());
+  const syncarm_msg_Telemetry& t = tm.back();
+  EXPECT_EQ(t.episode_tick, static_cast<std::uint32_t>(r.steps * 30));
+  EXPECT_EQ(t.first_entry, r.success.firstEntryTime);
+  EXPECT_EQ(t.longest_inside, r.success.longestInside);
+  EXPECT_EQ(t.total_inside, r.success.totalInside);
+  EXPECT_EQ(t.r_ax, r.success.final.rAx);
+  EXPECT_EQ(t.theta, r.success.final.theta);
+  EXPECT_EQ(t.sat_joint_torque, r.saturation.jointTorqueTicks);
+  EXPECT_EQ(t.sat_base_force, r.saturation.baseForceTicks);
+  EXPECT_EQ(t.sat_base_torque, r.saturation.baseTorqueTicks);
+  EXPECT_EQ(t.sat_components, r.saturation.clampedComponents);
+  EXPECT_EQ(t.mode, 1);  // SYNC throughout
+  EXPECT_EQ(t.nav_stale, 0U);
+  EXPECT_EQ(t.guidance_faults, 0U);
+}
+
+TEST(SilEquality, FullNominalEpisodeMatchesReferenceToTheBit) {
+  SilPair p;
+  p.start(1, sim::Campaign::kNominal, 0);
+  const syncarm_msg_EpisodeStatus s = p.finish();
+  const sim::EpisodeResult r = referenceRun(1, sim::Campaign::kNominal, 0);
+  EXPECT_EQ(r.steps, 1400);
+  expectSame(s, p.ground().telemetry(), r);
+  // One frame per second of mission time (420) plus the end-of-episode frame.
+  EXPECT_GE(p.ground().telemetry().size(), 420U);
+}
+
+TEST(SilEquality, MismatchAndSpinErrorCampaignsMatchReference) {
+  SilPair p;
+  p.start(5, sim::Campaign::kMismatch, 300);
+  const syncarm_msg_EpisodeStatus s1 = p.finish();
+  expectSame(s1, p.ground().telemetry(), referenceRun(5, sim::Campaign::kMismatch, 300));
+  // A second episode in the same processes: the FSW resets on the new episode.
+  p.ground().startEpisode(9, static_cast<std::uint8_t>(sim::Campaign::kSpinError), 300);
+  const syncarm_msg_EpisodeStatus s2 = p.finish();
+  EXPECT_EQ(s2.episode, 2U);
+  expectSame(s2, p.ground().telemetry(), referenceRun(9, sim::Campaign::kSpinError, 300));
+}
+
+TEST(SilEquality, PolicyGuidanceMatchesReference) {
+  const std::vector<std::uint8_t> img = gentlePolicy(1);
+  SilPair p("policy");
+  const syncarm_msg_TelecommandAck a = p.ground().upload(img);
+  ASSERT_EQ(a.accepted, 1) << a.reason;
+  p.start(3, sim::Campaign::kNominal, 200);
+  const syncarm_msg_EpisodeStatus s = p.finish();
+  expectSame(s, p.ground().telemetry(), referenceRun(3, sim::Campaign::kNominal, 200, img));
+  EXPECT_EQ(p.ground().telemetry().back().image_version, 1U);
+}
+
+TEST(SilDeterminism, SameSeedTwiceGivesIdenticalTelemetryHash) {
+  std::uint64_t hash[2] = {0, 0}, state[2] = {0, 0};
+  std::size_t frames[2] = {0, 0};
+  for (int run = 0; run < 2; ++run) {
+    SilPair p("dls", "#" + std::to_string(run));  // a fresh pair of processes, its own domain
+    p.start(11, sim::Campaign::kNominal, 400);
+    const syncarm_msg_EpisodeStatus s = p.finish();
+    ASSERT_EQ(s.state, 2);
+    hash[run] = p.telemetryHash();
+    state[run] = s.hash;
+    frames[run] = p.ground().telemetry().size();
+  }
+  EXPECT_EQ(frames[0], frames[1]);
+  EXPECT_GE(frames[0], 120U);  // 120 s of mission time: one per second + the final frame
+  EXPECT_EQ(hash[0], hash[1]);
+  EXPECT_EQ(state[0], state[1]);
+  EXPECT_EQ(state[0], referenceRun(11, sim::Campaign::kNominal, 400).hash);
+}
+
+TEST(SilDomains, TestNamesMapToDistinctDomainsInRange) {
+  const std::vector<std::string> names = {
+      "SilEquality.FullNominalEpisodeMatchesReferenceToTheBit",
+      "SilEquality.MismatchAndSpinErrorCampaignsMatchReference",
+      "SilEquality.PolicyGuidanceMatchesReference",
+      "SilDeterminism.SameSeedTwiceGivesIdenticalTelemetryHash#0",
+      "SilDeterminism.SameSeedTwiceGivesIdenticalTelemetryHash#1",
+      "SilFaults.SimKilledMidEpisodeFswHoldsOnStaleNav",
+      "SilFaults.MalformedTelecommandsAndBadUploadsRejectedEpisodeUnharmed",
+      "SilUpload.PolicySwitchesAtGuidanceBoundary",
+      "SilParallel.TwoPairsAtOnceDoNotCrossTalk#a",
+      "SilParallel.TwoPairsAtOnceDoNotCrossTalk#b",
+  };
+  std::set<std::uint32_t> seen;
+  for (const std::string& n : names) {
+    const std::uint32_t d = ground::domainFor(n);
+    EXPECT_GE(d, 1U);
+    EXPECT_LE(d, 232U);
+    EXPECT_TRUE(seen.insert(d).second) << n << " shares domain " << d;
+  }
+}
+
+}  // namespace
+}  // namespace syncarm::test
