@@ -115,7 +115,7 @@ int run(const Options& o) {
   std::printf("| success (>= 30 s inside) | %s |\n", r.success.success ? "yes" : "no");
   std::printf("| first entry / longest inside | %.1f s / %.1f s |\n", r.success.firstEntryTime,
               r.success.longestInside);
-  std::printf("| final r_ax / r_tx / theta | %.4f m / %.4f m / %.3f deg |\n", r.success.final.rAx,
+  std::printf("| final r_ax / r_tx / theta | %.2e m / %.2e m / %.2e deg |\n", r.success.final.rAx,
               r.success.final.rTx, r.success.final.theta * 180.0 / 3.141592653589793);
   std::printf("| min sigma / singular stop | %.3f / %s |\n", r.minSigma,
               r.terminatedSingular ? "yes" : "no");

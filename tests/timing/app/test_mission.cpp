@@ -84,6 +84,21 @@ TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
 INSTANTIATE_TEST_SUITE_P(Threading, MissionVsReference,
                          ::testing::Values(Threading::kSingle, Threading::kPerGroup));
 
+TEST(LetSchedule, MattersToTheBits) {
+  // The comparison is not vacuous: the runner's own zero-delay run() (guidance
+  // command applied in the step it was computed for) gives a different
+  // trajectory from the LET schedule the executive imposes.
+  const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 7, 0);
+  auto dls = makeDls();
+  const app::ReferenceResult let = app::runLetReference(episodeConfig(), *dls, sample, 100);
+  sim::EpisodeConfig shortEc = episodeConfig();
+  shortEc.stepsPerEpisode = 100;
+  sim::EpisodeRunner runner(shortEc);
+  const sim::EpisodeResult zeroDelay = runner.run(sample, *dls);
+  EXPECT_EQ(zeroDelay.steps, let.steps);
+  EXPECT_NE(zeroDelay.hash, let.hash);
+}
+
 TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
   ASSERT_TRUE(allocCounterCountsMalloc());
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 3, 0);
