@@ -12,7 +12,6 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <string>
 #include <vector>
 
@@ -94,9 +93,18 @@ void checkInvariants() {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  char tmpl[] = "/tmp/syncarm_fuzz_tables_XXXXXX";
-  if (::mkdtemp(tmpl) == nullptr) std::abort();
-  g_path = std::string(tmpl) + "/policy.img";
+  // tmpfs when there is one: the service fsyncs on every accepted commit.
+  char tmpl[] = "/dev/shm/syncarm_fuzz_tables_XXXXXX";
+  char tmplTmp[] = "/tmp/syncarm_fuzz_tables_XXXXXX";
+  const char* dir = ::mkdtemp(tmpl);
+  if (dir == nullptr) dir = ::mkdtemp(tmplTmp);
+  if (dir == nullptr) std::abort();
+  g_path = std::string(dir) + "/policy.img";
+  static std::string folder = dir;
+  std::atexit([] {
+    ::unlink(g_path.c_str());
+    ::rmdir(folder.c_str());
+  });
   g_good = syncarm::test::signedImage(syncarm::test::smallSpec(1, 1));
   TableService::Config cfg;
   cfg.keys = syncarm::test::trustedKeys();
@@ -107,15 +115,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  // Every input starts from the same state: a fresh service booting with
-  // whatever the last run persisted is not reproducible, so reconfigure.
+  // Every input starts from the same logical state: no persisted file, so
+  // boot() leaves no policy, no upload, no armed swap, no previous image.
   ::unlink(g_path.c_str());
-  TableService::Config cfg;
-  cfg.keys = syncarm::test::trustedKeys();
-  cfg.persistPath = g_path.c_str();
-  cfg.events = &g_events;
-  new (&g_svc) TableService();
-  if (g_svc.configure(cfg) != syncarm::tables::TableStatus::kOk) std::abort();
+  if (g_svc.boot() != syncarm::tables::TableStatus::kNoImage) std::abort();
   Reader r{data, size};
   while (r.n > 0) {
     step(r);
