@@ -1,0 +1,46 @@
+#!/usr/bin/python3
+"""Mean episode reward against env steps (the paper's Figure 4) from a run folder.
+
+    /usr/bin/python3 policy/train/plot_curve.py RUN_DIR [--out FILE.png]
+"""
+import argparse
+import csv
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def plot(run, out=None, window=32):
+    rows = list(csv.DictReader(open(os.path.join(run, "episodes.csv"))))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for phase, colour in (("bc", "tab:orange"), ("ppo", "tab:blue")):
+        sel = [r for r in rows if r["phase"].startswith(phase)]
+        if not sel:
+            continue
+        x = [int(r["env_steps"]) for r in sel]
+        y = [float(r["return"]) for r in sel]
+        ax.plot(x, y, ".", color=colour, alpha=0.25, ms=3)
+        avg = [sum(y[max(0, i - window + 1):i + 1]) / len(y[max(0, i - window + 1):i + 1]) for i in range(len(y))]
+        label = "behaviour cloning (DAgger, DLS expert)" if phase == "bc" else "PPO"
+        ax.plot(x, avg, color=colour, label="%s, mean of %d episodes" % (label, window))
+    ax.set_xlabel("environment steps (0.3 s each)")
+    ax.set_ylabel("episode reward (Eq. 11-13, 420 s)")
+    ax.set_title("Average episode reward throughout training (cf. paper Fig. 4)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    out = out or os.path.join(run, "reward.png")
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser()
+    p.add_argument("run")
+    p.add_argument("--out")
+    a = p.parse_args()
+    print(plot(a.run, a.out))

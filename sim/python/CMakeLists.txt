@@ -1,0 +1,48 @@
+# syncarm_env: the pybind11 training environment (issue 6). Needs Debian's
+# python3-dev + pybind11-dev (toolchain/bootstrap --python); skipped without.
+find_package(Python 3.11 EXACT COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG)
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "sim/python: Python 3.11 or pybind11 missing, syncarm_env not built")
+  return()
+endif()
+
+# The project's static libraries are compiled as PIE, which a shared module
+# cannot link. Clone each into a position-independent twin built from the
+# very same sources, options and definitions (so the env steps the same
+# code), with its syncarm_* dependencies mapped to their twins.
+# Imported targets are directory-scoped: find the twins' dependencies here too.
+find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+set(_syncarm_env_libs syncarm_mc syncarm_plant syncarm_scenario syncarm_gnc syncarm_model
+                      syncarm_sim_config syncarm_nn)
+foreach(lib IN LISTS _syncarm_env_libs)
+  get_target_property(_src ${lib} SOURCES)
+  get_target_property(_dir ${lib} SOURCE_DIR)
+  list(TRANSFORM _src PREPEND ${_dir}/)
+  add_library(${lib}_pic STATIC ${_src})
+  set_target_properties(${lib}_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  foreach(prop COMPILE_OPTIONS COMPILE_DEFINITIONS INCLUDE_DIRECTORIES)
+    get_target_property(_v ${lib} ${prop})
+    if(_v)
+      set_property(TARGET ${lib}_pic PROPERTY ${prop} ${_v})
+    endif()
+  endforeach()
+  get_target_property(_links ${lib} LINK_LIBRARIES)
+  if(_links)
+    foreach(dep IN LISTS _links)
+      if(dep IN_LIST _syncarm_env_libs)
+        target_link_libraries(${lib}_pic PUBLIC ${dep}_pic)
+      else()
+        target_link_libraries(${lib}_pic PUBLIC ${dep})
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
+pybind11_add_module(syncarm_env module.cpp batch_env.cpp)
+target_link_libraries(syncarm_env PRIVATE syncarm_mc_pic syncarm_warnings)
+# Importable as build/<dir>/python/syncarm_env*.so (policy/train adds it to sys.path).
+set_target_properties(syncarm_env PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)

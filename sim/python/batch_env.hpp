@@ -1,0 +1,101 @@
+#pragma once
+// A batch of N training environments (SPEC §1 sim/, issue 6): each one is an
+// EpisodeRunner of sim/mc (the reference closed loop the flight software and
+// the SIL reproduce), stepped with normalized actions a in [-1, 1]^7:
+//   qmdot* = clip(a, -1, 1) * jointRateCmd   (SPEC §6, as the flight engine)
+// Episodes auto-reset: when episode k of env i ends (1400 steps, or a
+// singular arm), its summary is stored, the final observation saved, and the
+// env restarts with scenario episodeSeed(seed, next) where `next` counts
+// episodes across the batch in env order — so a run depends only on the seed
+// and N, never on threads or timing.
+//
+// Pure C++ (no Python here); sim/python/module.cpp binds it. Ground side:
+// allocates at construction only; step() allocates nothing.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fsw/gnc/dls_guidance.hpp"
+#include "sim/mc/episode.hpp"
+
+namespace syncarm::sim {
+
+/// Summary of one finished episode, stored in the env's slot at the step it ended.
+struct EpisodeEnd {
+  double rewardSum = 0.0;
+  int length = 0;                ///< agent steps
+  bool singular = false;         ///< terminated on a singular arm
+  bool success = false;          ///< SPEC §6 success
+  double firstEntryTime = -1.0;  ///< s, -1 when never inside
+  double longestInside = 0.0;    ///< s
+  std::uint64_t episodeIndex = 0;
+};
+
+class BatchEnv {
+ public:
+  static constexpr int kObs = gnc::kObservationSize;
+  static constexpr int kAct = gnc::kArmJoints;
+
+  /// config: scenario file path; campaign: as on the syncarm mc command line;
+  /// n: batch size (>= 1); threads: 1 or 2 (the second splits the batch);
+  /// substeps: RK4 steps per control tick. Throws std::invalid_argument.
+  BatchEnv(const std::string& config, const std::string& campaign, int n, int threads,
+           int substeps);
+  ~BatchEnv();
+
+  /// Restarts every env: env i gets episode index i of master seed `seed`,
+  /// the next auto-reset index n. Writes obs (n x 32, float32, raw SI).
+  void reset(std::uint64_t seed, float* obs);
+  /// One agent step of every env. actions: n x 7 (normalized); writes obs
+  /// (n x 32; the next episode's first observation where an episode ended),
+  /// reward, terminated (singular), truncated (time limit), finalObs (n x 32:
+  /// the last observation of the episode that ended, else a copy of obs).
+  void step(const float* actions, float* obs, float* reward, bool* terminated, bool* truncated,
+            float* finalObs);
+
+  /// The DLS baseline's command (fsw/gnc/dls_guidance.hpp, issue 3) for every
+  /// env's current state, normalized like the actions (n x 7, in [-1, 1]):
+  /// the expert of behaviour cloning. A failing DLS step gives zeros.
+  void expertActions(float* actions);
+
+  int size() const { return m_n; }
+  int threads() const { return m_threads; }
+  /// Summaries of the episodes that ended at the last step (valid where done).
+  const std::vector<EpisodeEnd>& ends() const { return m_ends; }
+  /// Errors of the last step per env: r~_ax, r~_tx (m), theta~ (rad), inside.
+  const std::vector<gnc::EeErrors>& errors() const { return m_errors; }
+  const std::vector<std::uint8_t>& inside() const { return m_inside; }
+  /// Episode index each env is running now.
+  const std::vector<std::uint64_t>& episodeIndex() const { return m_index; }
+  /// Total agent steps stepped since construction (all envs).
+  std::uint64_t totalSteps() const { return m_totalSteps; }
+  const EpisodeConfig& config() const { return *m_config; }
+
+ private:
+  void stepRange(int begin, int end, const float* actions, float* obs, float* reward,
+                 bool* terminated, bool* truncated, float* finalObs);
+  void startEpisode(int i, std::uint64_t index, float* obs);
+
+  int m_n = 0;
+  int m_threads = 1;
+  Campaign m_campaign = Campaign::kNominal;
+  std::unique_ptr<ScenarioConfig> m_scenario;
+  std::unique_ptr<EpisodeConfig> m_config;
+  std::vector<std::unique_ptr<EpisodeRunner>> m_runners;
+  std::vector<std::unique_ptr<gnc::DlsGuidance>> m_experts;
+  std::vector<gnc::Observation> m_lastObs;
+  std::vector<EpisodeEnd> m_ends;
+  std::vector<gnc::EeErrors> m_errors;
+  std::vector<std::uint8_t> m_inside;
+  std::vector<std::uint8_t> m_pendingReset;
+  std::vector<std::uint64_t> m_index;
+  std::vector<double> m_return;
+  std::vector<int> m_length;
+  std::uint64_t m_seed = 1;
+  std::uint64_t m_next = 0;
+  std::uint64_t m_totalSteps = 0;
+};
+
+}  // namespace syncarm::sim

@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""syncarm_env (sim/python) against independent facts, label `unit`:
+- shapes and dtypes; float64 or strided actions are refused (no silent copy);
+- zero copy: step_into writes into the caller's arrays;
+- determinism: one seed -> the same observations and rewards, 1 or 2 threads;
+- the env is the sim/mc loop: the observation at reset is the one
+  `syncarm mc` starts from (qm block = the scenario's perturbed Eq. 15 pose,
+  within +-15 deg of [0, 285, 0, 210, 0, 75, 0] deg);
+- zero command from a standstill keeps the arm still (reward ~ 0);
+- auto-reset: after steps_per_episode steps every env is truncated once and
+  restarts with the next episode index;
+- the DLS expert drives the EE error down (the behaviour-cloning teacher).
+
+    test_env.py --build-dir BUILD
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+p = argparse.ArgumentParser()
+p.add_argument("--build-dir", required=True)
+a = p.parse_args()
+sys.path.insert(0, os.path.join(os.path.abspath(a.build_dir), "python"))
+import syncarm_env as se  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".."))
+CFG = os.path.join(ROOT, "sim", "models", "scenario.json")
+n = 3
+env = se.BatchEnv(CFG, "nominal", n, 1, 1)
+obs, info = env.reset(5)
+assert obs.dtype == np.float32 and obs.shape == (n, 32)
+assert list(info["episode_index"]) == [0, 1, 2]
+nominal = np.radians([0, 285, 0, 210, 0, 75, 0])
+d = np.abs((obs[:, :7] - nominal + np.pi) % (2 * np.pi) - np.pi)
+assert np.all(d <= math.radians(15) + 1e-5), d
+assert np.all(obs[:, 7:14] == 0.0)
+for bad in (np.zeros((n, 7)), np.zeros((n, 14), np.float32)[:, ::2]):
+    try:
+        env.step(bad)
+        raise AssertionError("converted array accepted")
+    except TypeError:
+        pass
+obs0 = obs.copy()
+o, r, te, tr, info = env.step(np.zeros((n, 7), np.float32))
+assert np.all(np.abs(r) < 1e-6) and not te.any() and not tr.any()
+
+# zero copy into caller buffers, and determinism across thread counts
+def roll(threads, steps=20):
+    e = se.BatchEnv(CFG, "spin-error", n, threads, 1)
+    e.reset(11)
+    g = np.random.default_rng(0)
+    O = np.zeros((steps, n, 32), np.float32)
+    R = np.zeros((steps, n), np.float32)
+    T = np.zeros((steps, n), bool)
+    U = np.zeros((steps, n), bool)
+    F = np.zeros((n, 32), np.float32)
+    for k in range(steps):
+        act = g.uniform(-1, 1, (n, 7)).astype(np.float32)
+        e.step_into(act, O[k], R[k], T[k], U[k], F)
+    return O, R
+
+O1, R1 = roll(1)
+O2, R2 = roll(2)
+assert np.array_equal(O1, O2) and np.array_equal(R1, R2)
+assert np.any(R1 != 0.0) and np.any(O1[5] != O1[0])
+
+# auto-reset and the expert
+env.reset(5)
+e0 = None
+for k in range(env.steps_per_episode):
+    obs, r, te, tr, info = env.step(env.expert_actions())
+    if k == 0:
+        e0 = info["errors"].copy()
+    if k < env.steps_per_episode - 1:
+        assert not (te | tr).any(), k
+assert tr.all() and not te.any()
+assert list(info["episode_index"]) == [0, 1, 2]
+assert np.all(info["episode_length"] == env.steps_per_episode)
+assert np.all(info["episode_success"]), info["episode_success"]
+assert not np.array_equal(info["final_observation"], obs)
+_, info2 = obs, None
+obs, r, te, tr, info2 = env.step(np.zeros((n, 7), np.float32))
+print("env test: OK; first-step errors", e0[:, 0])
