@@ -2,3 +2,7 @@
 # side, used by fsw/io), node (drive side, used by the bridge). See README.md.
 add_library(syncarm_canopen STATIC codec.cpp master.cpp node.cpp)
 target_link_libraries(syncarm_canopen PUBLIC syncarm_can syncarm_core PRIVATE syncarm_warnings)
+
+# fsw/io's JointBus over the master (header-only dependency on fsw/io's interface).
+add_library(syncarm_can_joint_bus STATIC can_joint_bus.cpp)
+target_link_libraries(syncarm_can_joint_bus PUBLIC syncarm_canopen PRIVATE syncarm_warnings)

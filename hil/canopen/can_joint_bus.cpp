@@ -1,0 +1,65 @@
+// JointBus over the CANopen master.
+#include "hil/canopen/can_joint_bus.hpp"
+
+namespace syncarm::hil::canopen {
+
+io::IoStatus CanJointBus::start(std::uint32_t episode) noexcept {
+  if (m_master.configure() != MasterStatus::kOk ||
+      m_master.sendNmt(NmtCommand::kStart, 0) != MasterStatus::kOk) {
+    return io::IoStatus::kDdsError;
+  }
+  m_sync = 0;
+  m_episode = episode;
+  m_tick = 0;
+  m_collected = m_delivered = false;
+  return m_master.sendSync(0) == MasterStatus::kOk ? io::IoStatus::kOk : io::IoStatus::kDdsError;
+}
+
+io::IoStatus CanJointBus::sendTorques(const io::JointCommand& cmd) noexcept {
+  const MasterStatus t = m_master.sendTorques(cmd.tau, kCwEnable);
+  if (t == MasterStatus::kBadArgument) {
+    // Non-finite torques never reach the drives; zero torque keeps the lockstep going.
+    const std::array<double, kNodes> zero{};
+    (void)m_master.sendTorques(zero, kCwEnable);  // a failure shows in the SYNC below
+  }
+  m_episode = cmd.episode;
+  m_tick = cmd.tick + 1;
+  m_collected = m_delivered = false;
+  const MasterStatus s = m_master.sendSync(++m_sync);
+  return (s == MasterStatus::kOk && t != MasterStatus::kPortError && t != MasterStatus::kBusOff)
+             ? io::IoStatus::kOk
+             : io::IoStatus::kDdsError;
+}
+
+io::IoStatus CanJointBus::pollStates(io::JointMeasurement& out) noexcept {
+  if (m_delivered) {
+    return io::IoStatus::kTimeout;  // nothing new until the next SYNC
+  }
+  if (!m_collected) {
+    m_collected = true;
+    if (m_master.collect(m_waitUs) == MasterStatus::kPortError) {
+      return io::IoStatus::kDdsError;
+    }
+  }
+  io::JointMeasurement m;
+  m.episode = m_episode;
+  m.tick = m_tick;
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    const JointSample& j = m_master.joint(i);
+    if (!j.fresh) {
+      return io::IoStatus::kTimeout;
+    }
+    m.qm[i] = j.position;
+    m.qmdot[i] = j.velocity;
+  }
+  out = m;
+  m_delivered = true;
+  return io::IoStatus::kOk;
+}
+
+std::uint32_t CanJointBus::rejected() const noexcept {
+  const MasterCounters& c = m_master.counters();
+  return static_cast<std::uint32_t>(c.unknownCob + c.wrongDlc + c.badValue + c.malformed);
+}
+
+}  // namespace syncarm::hil::canopen
