@@ -193,12 +193,16 @@ void FlightApp::processTick(bool fresh) noexcept {
     m_lastCommands = m_actPort.pending();
     sendCommands(m_lastCommands);
   }
+  const bool lastTick = fresh && (m_nav.flags & 1U) != 0;
   if (exec::isReleaseTick(kSilRateGroups[exec::kTelemetry], k) &&
       m_ex.waitForJob(exec::kTelemetry, kJobWaitNs) == exec::Status::kOk) {
     publishTelemetry(m_tmPort.pending());
-  } else if (m_ex.mode() != m_lastMode) {
+  }
+  if (m_ex.mode() != m_lastMode || lastTick) {
+    // An extra frame at a mode change and at the end of an episode, from the
+    // control job's egress (its status of this tick) and the executive's health.
     syncarm_msg_Telemetry t = m_tmPort.published();
-    fillTelemetry(m_statusPort.published(), m_ex.telemetryPort().published(), t);
+    fillTelemetry(m_statusPort.pending(), m_ex.telemetryPort().published(), t);
     publishTelemetry(t);
   }
   m_lastMode = m_ex.mode();

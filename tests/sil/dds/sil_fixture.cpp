@@ -90,11 +90,13 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
   return runner.run(sim::sampleEpisode(cfg, c, seed, 0), *g);
 }
 
-std::vector<std::uint8_t> gentlePolicy(std::uint32_t version) {
-  image::PolicySpec spec = defaultSpec(17, version);
+image::PolicySpec gentleSpec(std::uint32_t version) {
+  image::PolicySpec spec = defaultSpec(17 + version, version);
   const std::size_t last = 14 * 300 + 14;  // the output layer's W and b (the last parameters)
   for (std::size_t i = spec.params.size() - last; i < spec.params.size(); ++i) spec.params[i] *= 0.05f;
-  return signedImage(spec);
+  return spec;
 }
+
+std::vector<std::uint8_t> gentlePolicy(std::uint32_t version) { return signedImage(gentleSpec(version)); }
 
 }  // namespace syncarm::test

@@ -9,6 +9,7 @@
 
 #include "fsw/io/telecommand.hpp"
 #include "sim/mc/episode.hpp"
+#include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/sil/ground.hpp"
 
 namespace syncarm::test {
@@ -46,5 +47,7 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
 /// A 32-300-300-300-14 network with small output weights (gentle commands),
 /// signed with the trusted test key.
 std::vector<std::uint8_t> gentlePolicy(std::uint32_t version);
+/// Its spec (unsigned images for the rejection tests).
+image::PolicySpec gentleSpec(std::uint32_t version);
 
 }  // namespace syncarm::test
