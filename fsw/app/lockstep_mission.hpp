@@ -55,6 +55,8 @@ class LockstepMission {
   /// Stops the executive; returns the result.
   MissionResult finish();
 
+  /// Commands a mode (applied at the next tick; SPEC §7). Any thread. Returns kOk.
+  exec::Status commandMode(exec::Mode m) { return m_exec.commandMode(m); }
   /// The event log (every component's events). Any thread.
   exec::EventLog& events() { return m_log; }
   /// The executive (health, mode). Between ticks / after finish().

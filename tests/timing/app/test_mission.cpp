@@ -99,6 +99,33 @@ TEST(LetSchedule, MattersToTheBits) {
   EXPECT_NE(zeroDelay.hash, let.hash);
 }
 
+TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
+  const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 7, 0);
+  auto dls = makeDls();
+  auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), *dls);
+  ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
+  ASSERT_EQ(mission->start(sample), exec::Status::kOk);
+  const model::VectorJ qm0 = mission->plantState().q.qm;
+  mission->runSteps(40);  // 12 s of SYNC: the arm moves toward the goal
+  const model::VectorJ qmSync = mission->plantState().q.qm;
+  ASSERT_EQ(mission->commandMode(exec::Mode::kHold), exec::Status::kOk);
+  mission->runSteps(30);  // 9 s: the PD (wn 1.6 rad/s, zeta 0.4) settles onto the frozen qm*
+  const model::VectorJ qmHold = mission->plantState().q.qm;
+  mission->runSteps(50);  // 15 s of HOLD
+  const sim::PlantState& s = mission->plantState();
+  const app::MissionResult r = mission->finish();
+  EXPECT_EQ(r.finalMode, exec::Mode::kHold);
+  const double moved = (qmSync - qm0).norm(), drift = (s.q.qm - qmHold).norm();
+  std::printf("[ info ] SYNC moved the arm %.4f rad; 15 s of HOLD moved it %.2e rad\n", moved,
+              drift);
+  EXPECT_GT(moved, 1e-3);
+  EXPECT_LT(drift, 0.01 * moved);
+  // The base keeps synchronizing: w0 stays at [wT + w_err, 0, 0] (Eq. 14/16).
+  EXPECT_NEAR(s.u(0), sample.spinRate + sample.spinError, 1e-3);
+  EXPECT_NEAR(s.u(1), 0.0, 1e-3);
+  EXPECT_NEAR(s.u(2), 0.0, 1e-3);
+}
+
 TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
   ASSERT_TRUE(allocCounterCountsMalloc());
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 3, 0);
