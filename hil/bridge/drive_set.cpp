@@ -58,9 +58,10 @@ can::Status DriveSet::configure() noexcept {
     return portOf(0).setFilters(f);
   }
   for (std::uint8_t i = 0; i < co::kNodes; ++i) {
-    const std::array<can::CanFilter, 3> f{{{co::kCobNmt, kExact},
-                                           {co::kCobSync, kExact},
-                                           {co::rpdo1Cob(static_cast<std::uint8_t>(i + 1)), kExact}}};
+    const std::array<can::CanFilter, 3> f{
+        {{co::kCobNmt, kExact},
+         {co::kCobSync, kExact},
+         {co::rpdo1Cob(static_cast<std::uint8_t>(i + 1)), kExact}}};
     const can::Status s = portOf(i).setFilters(f);
     if (s != can::Status::kOk) {
       return s;
@@ -156,7 +157,8 @@ can::Status DriveSet::service(std::int64_t timeoutUs) noexcept {
       anything = true;
       if (s != can::Status::kOk) {
         ++m_counters.rxOther;
-        if (s == can::Status::kErrorFrame || s == can::Status::kMalformed || s == can::Status::kBusOff) {
+        if (s == can::Status::kErrorFrame || s == can::Status::kMalformed ||
+            s == can::Status::kBusOff) {
           continue;
         }
         return s;

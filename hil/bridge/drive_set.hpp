@@ -23,7 +23,8 @@ class JointIo {
   /// Applies `tau` (N·m, one per joint, latched at this SYNC) over the coming
   /// tick and returns the joint state sampled for this SYNC (rad, rad/s).
   /// Returns false when no sample is available (the drives then send no TPDO1).
-  virtual bool step(std::span<const double> tau, std::span<double> q, std::span<double> qd) noexcept = 0;
+  virtual bool step(std::span<const double> tau, std::span<double> q,
+                    std::span<double> qd) noexcept = 0;
 };
 
 /// Seven independent joints of inertia J (kg m^2) each: J qdd = tau, tau held
@@ -33,7 +34,8 @@ class JointIo {
 class RigidJoints final : public JointIo {
  public:
   RigidJoints(double inertia, double dt) noexcept : m_inertia(inertia), m_dt(dt) {}
-  bool step(std::span<const double> tau, std::span<double> q, std::span<double> qd) noexcept override;
+  bool step(std::span<const double> tau, std::span<double> q,
+            std::span<double> qd) noexcept override;
   std::array<double, co::kNodes> q{};   ///< rad
   std::array<double, co::kNodes> qd{};  ///< rad/s
 
@@ -47,10 +49,10 @@ inline constexpr std::size_t kMaxTxPerSync = 3 * co::kNodes;
 
 /// Counters of the drive set.
 struct DriveSetCounters {
-  std::uint64_t syncs = 0;     ///< SYNCs acted on
+  std::uint64_t syncs = 0;  ///< SYNCs acted on
   std::uint64_t txFrames = 0;
   std::uint64_t txErrors = 0;
-  std::uint64_t rxOther = 0;   ///< error frames, malformed input, timeouts mid-SYNC
+  std::uint64_t rxOther = 0;  ///< error frames, malformed input, timeouts mid-SYNC
 };
 
 /// The drives. Construct, attach ports, configure(), boot(), then service().

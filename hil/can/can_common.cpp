@@ -5,15 +5,24 @@ namespace syncarm::hil::can {
 
 const char* toString(Status s) noexcept {
   switch (s) {
-    case Status::kOk: return "kOk";
-    case Status::kTimeout: return "kTimeout";
-    case Status::kBadArgument: return "kBadArgument";
-    case Status::kWrongState: return "kWrongState";
-    case Status::kOsError: return "kOsError";
-    case Status::kErrorFrame: return "kErrorFrame";
-    case Status::kBusOff: return "kBusOff";
-    case Status::kMalformed: return "kMalformed";
-    case Status::kFull: return "kFull";
+    case Status::kOk:
+      return "kOk";
+    case Status::kTimeout:
+      return "kTimeout";
+    case Status::kBadArgument:
+      return "kBadArgument";
+    case Status::kWrongState:
+      return "kWrongState";
+    case Status::kOsError:
+      return "kOsError";
+    case Status::kErrorFrame:
+      return "kErrorFrame";
+    case Status::kBusOff:
+      return "kBusOff";
+    case Status::kMalformed:
+      return "kMalformed";
+    case Status::kFull:
+      return "kFull";
   }
   return "unknown";
 }

@@ -21,7 +21,9 @@ static_assert(kErrBusOff == CAN_ERR_BUSOFF && kErrCrtl == CAN_ERR_CRTL &&
               kErrRestarted == CAN_ERR_RESTARTED);
 static_assert(kCrtlRxPassive == CAN_ERR_CRTL_RX_PASSIVE && kCrtlActive == CAN_ERR_CRTL_ACTIVE);
 
-SocketCanPort::~SocketCanPort() { close(); }
+SocketCanPort::~SocketCanPort() {
+  close();
+}
 
 Status SocketCanPort::osError() noexcept {
   m_stats.lastErrno = errno;
@@ -83,7 +85,8 @@ Status SocketCanPort::setFilters(std::span<const CanFilter> filters) noexcept {
   // An empty list would block everything in the kernel; we define it as "all".
   can_filter all{0, 0};
   const void* p = filters.empty() ? static_cast<const void*>(&all) : raw.data();
-  const auto len = static_cast<socklen_t>(sizeof(can_filter) * (filters.empty() ? 1 : filters.size()));
+  const auto len =
+      static_cast<socklen_t>(sizeof(can_filter) * (filters.empty() ? 1 : filters.size()));
   if (::setsockopt(m_fd, SOL_CAN_RAW, CAN_RAW_FILTER, p, len) < 0) {
     return osError();
   }
@@ -131,7 +134,8 @@ Status SocketCanPort::receive(CanFrame& out, std::int64_t timeoutUs) noexcept {
   ssize_t n = ::read(m_fd, &raw, sizeof raw);
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK) && timeoutUs > 0) {
     pollfd pfd{m_fd, POLLIN, 0};
-    timespec ts{static_cast<time_t>(timeoutUs / 1000000), static_cast<long>(timeoutUs % 1000000) * 1000};
+    timespec ts{static_cast<time_t>(timeoutUs / 1000000),
+                static_cast<long>(timeoutUs % 1000000) * 1000};
     const int r = ::ppoll(&pfd, 1, &ts, nullptr);
     if (r < 0) {
       return errno == EINTR ? Status::kTimeout : osError();

@@ -12,14 +12,17 @@
 
 namespace syncarm::hil::can {
 
-UdpCanPort::~UdpCanPort() { close(); }
+UdpCanPort::~UdpCanPort() {
+  close();
+}
 
 Status UdpCanPort::osError() noexcept {
   m_stats.lastErrno = errno;
   return Status::kOsError;
 }
 
-Status UdpCanPort::open(const char* ip, std::uint16_t localPort, std::uint16_t remotePort) noexcept {
+Status UdpCanPort::open(const char* ip, std::uint16_t localPort,
+                        std::uint16_t remotePort) noexcept {
   in_addr a{};
   if (ip == nullptr || ::inet_pton(AF_INET, ip, &a) != 1) {
     return Status::kBadArgument;
@@ -96,7 +99,8 @@ Status UdpCanPort::send(const CanFrame& frame) noexcept {
   to.sin_family = AF_INET;
   to.sin_addr.s_addr = m_ip;
   to.sin_port = htons(m_remotePort);
-  const ssize_t n = ::sendto(m_fd, pkt.data(), size, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+  const ssize_t n =
+      ::sendto(m_fd, pkt.data(), size, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
   if (n == static_cast<ssize_t>(size)) {
     ++m_txSeq;
     ++m_stats.txFrames;
@@ -120,7 +124,8 @@ Status UdpCanPort::readDatagram(std::int64_t timeoutUs) noexcept {
   ssize_t n = ::recv(m_fd, m_buf.data(), m_buf.size(), 0);
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK) && timeoutUs > 0) {
     pollfd pfd{m_fd, POLLIN, 0};
-    timespec ts{static_cast<time_t>(timeoutUs / 1000000), static_cast<long>(timeoutUs % 1000000) * 1000};
+    timespec ts{static_cast<time_t>(timeoutUs / 1000000),
+                static_cast<long>(timeoutUs % 1000000) * 1000};
     const int r = ::ppoll(&pfd, 1, &ts, nullptr);
     if (r < 0) {
       return errno == EINTR ? Status::kTimeout : osError();
@@ -139,8 +144,8 @@ Status UdpCanPort::readDatagram(std::int64_t timeoutUs) noexcept {
   std::size_t count = 0;
   std::uint8_t seq = 0;
   // Decode straight into the (empty) queue: receive() only reads when it is empty.
-  const Status s = cannelloni::decode(std::span(m_buf.data(), static_cast<std::size_t>(n)),
-                                      m_queue, count, seq);
+  const Status s =
+      cannelloni::decode(std::span(m_buf.data(), static_cast<std::size_t>(n)), m_queue, count, seq);
   if (s != Status::kOk) {
     ++m_stats.malformed;
     return Status::kMalformed;

@@ -49,11 +49,11 @@ class CanJointBus final : public io::JointBus {
  private:
   Master& m_master;
   std::int64_t m_waitUs;
-  std::uint64_t m_sync = 0;      ///< tick of the last SYNC on the bus (master's count)
-  std::uint32_t m_episode = 0;   ///< stamp of the tick the last SYNC opened
+  std::uint64_t m_sync = 0;     ///< tick of the last SYNC on the bus (master's count)
+  std::uint32_t m_episode = 0;  ///< stamp of the tick the last SYNC opened
   std::uint32_t m_tick = 0;
-  bool m_collected = false;      ///< collect() already ran for the last SYNC
-  bool m_delivered = false;      ///< its measurement was handed out
+  bool m_collected = false;  ///< collect() already ran for the last SYNC
+  bool m_delivered = false;  ///< its measurement was handed out
 };
 
 }  // namespace syncarm::hil::canopen

@@ -16,7 +16,8 @@ inline constexpr std::uint16_t kCobNmt = 0x000;        ///< NMT command, master 
 inline constexpr std::uint16_t kCobSync = 0x080;       ///< SYNC, master, every tick
 inline constexpr std::uint16_t kCobEmcyBase = 0x080;   ///< EMCY 0x080 + node
 inline constexpr std::uint16_t kCobTpdo1Base = 0x180;  ///< TPDO1 0x180 + node (position, velocity)
-inline constexpr std::uint16_t kCobRpdo1Base = 0x200;  ///< RPDO1 0x200 + node (torque, control word)
+inline constexpr std::uint16_t kCobRpdo1Base =
+    0x200;  ///< RPDO1 0x200 + node (torque, control word)
 inline constexpr std::uint16_t kCobHeartbeatBase = 0x700;  ///< heartbeat 0x700 + node
 
 /// NMT command specifiers (byte 0 of an NMT frame; byte 1 = node, 0 = all).
@@ -86,11 +87,17 @@ inline constexpr std::uint32_t kHeartbeatTimeoutTicks = kHeartbeatPeriodTicks * 
 inline constexpr std::uint32_t kTpdoMissLimit = 2;
 
 /// COB-ID helpers.
-[[nodiscard]] constexpr std::uint16_t tpdo1Cob(std::uint8_t node) noexcept { return kCobTpdo1Base + node; }
-[[nodiscard]] constexpr std::uint16_t rpdo1Cob(std::uint8_t node) noexcept { return kCobRpdo1Base + node; }
+[[nodiscard]] constexpr std::uint16_t tpdo1Cob(std::uint8_t node) noexcept {
+  return kCobTpdo1Base + node;
+}
+[[nodiscard]] constexpr std::uint16_t rpdo1Cob(std::uint8_t node) noexcept {
+  return kCobRpdo1Base + node;
+}
 [[nodiscard]] constexpr std::uint16_t heartbeatCob(std::uint8_t node) noexcept {
   return kCobHeartbeatBase + node;
 }
-[[nodiscard]] constexpr std::uint16_t emcyCob(std::uint8_t node) noexcept { return kCobEmcyBase + node; }
+[[nodiscard]] constexpr std::uint16_t emcyCob(std::uint8_t node) noexcept {
+  return kCobEmcyBase + node;
+}
 
 }  // namespace syncarm::hil::canopen

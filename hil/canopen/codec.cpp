@@ -27,11 +27,16 @@ CanFrame frame(std::uint16_t cob, std::uint8_t dlc) noexcept {
   return f;
 }
 // A standard data frame whose id has no bits above the 11-bit identifier.
-bool plainData(const CanFrame& f) noexcept { return (f.id & ~can::kSffMask) == 0; }
-bool validNode(std::uint8_t n) noexcept { return n >= 1 && n <= kNodes; }
+bool plainData(const CanFrame& f) noexcept {
+  return (f.id & ~can::kSffMask) == 0;
+}
+bool validNode(std::uint8_t n) noexcept {
+  return n >= 1 && n <= kNodes;
+}
 
 // Decodes the node of a per-node COB-ID of `kind`, checking id and DLC.
-CodecStatus nodeFrame(const CanFrame& f, MessageKind kind, std::uint8_t dlc, std::uint8_t& node) noexcept {
+CodecStatus nodeFrame(const CanFrame& f, MessageKind kind, std::uint8_t dlc,
+                      std::uint8_t& node) noexcept {
   node = 0;
   const Classified c = classify(f);
   if (c.kind != kind) {
@@ -47,11 +52,16 @@ CodecStatus nodeFrame(const CanFrame& f, MessageKind kind, std::uint8_t dlc, std
 
 const char* toString(CodecStatus s) noexcept {
   switch (s) {
-    case CodecStatus::kOk: return "kOk";
-    case CodecStatus::kWrongDlc: return "kWrongDlc";
-    case CodecStatus::kWrongId: return "kWrongId";
-    case CodecStatus::kBadValue: return "kBadValue";
-    case CodecStatus::kOutOfRange: return "kOutOfRange";
+    case CodecStatus::kOk:
+      return "kOk";
+    case CodecStatus::kWrongDlc:
+      return "kWrongDlc";
+    case CodecStatus::kWrongId:
+      return "kWrongId";
+    case CodecStatus::kBadValue:
+      return "kBadValue";
+    case CodecStatus::kOutOfRange:
+      return "kOutOfRange";
   }
   return "unknown";
 }
@@ -69,11 +79,16 @@ Classified classify(const CanFrame& f) noexcept {
     return {};
   }
   switch (base) {
-    case kCobEmcyBase: return {MessageKind::kEmcy, node};
-    case kCobTpdo1Base: return {MessageKind::kTpdo1, node};
-    case kCobRpdo1Base: return {MessageKind::kRpdo1, node};
-    case kCobHeartbeatBase: return {MessageKind::kHeartbeat, node};
-    default: return {};
+    case kCobEmcyBase:
+      return {MessageKind::kEmcy, node};
+    case kCobTpdo1Base:
+      return {MessageKind::kTpdo1, node};
+    case kCobRpdo1Base:
+      return {MessageKind::kRpdo1, node};
+    case kCobHeartbeatBase:
+      return {MessageKind::kHeartbeat, node};
+    default:
+      return {};
   }
 }
 
@@ -124,8 +139,10 @@ CodecStatus decodeNmt(const CanFrame& f, NmtMsg& out) noexcept {
     case NmtCommand::kStop:
     case NmtCommand::kEnterPreOperational:
     case NmtCommand::kResetNode:
-    case NmtCommand::kResetCommunication: break;
-    default: return CodecStatus::kBadValue;
+    case NmtCommand::kResetCommunication:
+      break;
+    default:
+      return CodecStatus::kBadValue;
   }
   if (f.data[1] > 127) return CodecStatus::kBadValue;
   out.command = static_cast<NmtCommand>(f.data[0]);
@@ -168,8 +185,11 @@ CodecStatus decodeHeartbeat(const CanFrame& f, std::uint8_t& node, HeartbeatMsg&
     case NmtState::kBootUp:
     case NmtState::kStopped:
     case NmtState::kOperational:
-    case NmtState::kPreOperational: break;
-    default: node = 0; return CodecStatus::kBadValue;
+    case NmtState::kPreOperational:
+      break;
+    default:
+      node = 0;
+      return CodecStatus::kBadValue;
   }
   out.state = static_cast<NmtState>(f.data[0]);
   return CodecStatus::kOk;

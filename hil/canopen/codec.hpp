@@ -15,17 +15,23 @@ using can::CanFrame;
 /// Result of a codec call.
 enum class [[nodiscard]] CodecStatus : std::uint8_t{
     kOk = 0,
-    kWrongDlc,      ///< the COB-ID is known but the payload length is not its own
-    kWrongId,       ///< the frame is not of the asked kind (or RTR / extended / error)
-    kBadValue,      ///< a field holds a value the subset does not define
-    kOutOfRange,    ///< (encode) a value does not fit its integer; saturated
+    kWrongDlc,    ///< the COB-ID is known but the payload length is not its own
+    kWrongId,     ///< the frame is not of the asked kind (or RTR / extended / error)
+    kBadValue,    ///< a field holds a value the subset does not define
+    kOutOfRange,  ///< (encode) a value does not fit its integer; saturated
 };
 
 const char* toString(CodecStatus s) noexcept;
 
 /// What a frame is, by COB-ID only (node = 1..kNodes where it applies, else 0).
 enum class MessageKind : std::uint8_t {
-  kUnknown = 0, kNmt, kSync, kEmcy, kTpdo1, kRpdo1, kHeartbeat,
+  kUnknown = 0,
+  kNmt,
+  kSync,
+  kEmcy,
+  kTpdo1,
+  kRpdo1,
+  kHeartbeat,
 };
 struct Classified {
   MessageKind kind = MessageKind::kUnknown;
@@ -35,11 +41,24 @@ struct Classified {
 /// with bits set above the 11-bit COB-ID, are kUnknown.
 [[nodiscard]] Classified classify(const CanFrame& f) noexcept;
 
-struct NmtMsg { NmtCommand command = NmtCommand::kStart; std::uint8_t node = 0; };  ///< node 0: all
-struct SyncMsg { std::uint8_t counter = 1; };  ///< 1..240
-struct Tpdo1 { std::int32_t position = 0; std::int32_t velocity = 0; };  ///< counts
-struct Rpdo1 { std::int32_t torque = 0; std::uint16_t controlWord = 0; };  ///< µN·m, 0x6040
-struct HeartbeatMsg { NmtState state = NmtState::kBootUp; };
+struct NmtMsg {
+  NmtCommand command = NmtCommand::kStart;
+  std::uint8_t node = 0;
+};  ///< node 0: all
+struct SyncMsg {
+  std::uint8_t counter = 1;
+};  ///< 1..240
+struct Tpdo1 {
+  std::int32_t position = 0;
+  std::int32_t velocity = 0;
+};  ///< counts
+struct Rpdo1 {
+  std::int32_t torque = 0;
+  std::uint16_t controlWord = 0;
+};  ///< µN·m, 0x6040
+struct HeartbeatMsg {
+  NmtState state = NmtState::kBootUp;
+};
 struct EmcyMsg {
   std::uint16_t code = 0;
   std::uint8_t errorRegister = 0;

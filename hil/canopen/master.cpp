@@ -7,11 +7,16 @@ namespace syncarm::hil::canopen {
 
 const char* toString(MasterStatus s) noexcept {
   switch (s) {
-    case MasterStatus::kOk: return "kOk";
-    case MasterStatus::kNodeFault: return "kNodeFault";
-    case MasterStatus::kBusOff: return "kBusOff";
-    case MasterStatus::kPortError: return "kPortError";
-    case MasterStatus::kBadArgument: return "kBadArgument";
+    case MasterStatus::kOk:
+      return "kOk";
+    case MasterStatus::kNodeFault:
+      return "kNodeFault";
+    case MasterStatus::kBusOff:
+      return "kBusOff";
+    case MasterStatus::kPortError:
+      return "kPortError";
+    case MasterStatus::kBadArgument:
+      return "kBadArgument";
   }
   return "unknown";
 }
@@ -28,7 +33,9 @@ MasterStatus Master::configure() noexcept {
 MasterStatus Master::send(const CanFrame& f) noexcept {
   const can::Status s = m_port.send(f);
   switch (s) {
-    case can::Status::kOk: ++m_counters.txFrames; return MasterStatus::kOk;
+    case can::Status::kOk:
+      ++m_counters.txFrames;
+      return MasterStatus::kOk;
     case can::Status::kBusOff:
       if (!m_busOff) {
         m_busOff = true;
@@ -36,7 +43,9 @@ MasterStatus Master::send(const CanFrame& f) noexcept {
         ++m_counters.busOff;
       }
       return MasterStatus::kBusOff;
-    default: m_portStatus = s; return MasterStatus::kPortError;
+    default:
+      m_portStatus = s;
+      return MasterStatus::kPortError;
   }
 }
 
@@ -101,10 +110,18 @@ MasterStatus Master::pump(std::int64_t timeoutUs, bool late) noexcept {
     CanFrame f{};
     const can::Status s = m_port.receive(f, waiting ? timeoutUs : 0);
     switch (s) {
-      case can::Status::kOk: ++m_counters.rxFrames; handle(f, late); break;
-      case can::Status::kTimeout: return result;
-      case can::Status::kMalformed: ++m_counters.malformed; break;
-      case can::Status::kErrorFrame: ++m_counters.errorFrames; break;
+      case can::Status::kOk:
+        ++m_counters.rxFrames;
+        handle(f, late);
+        break;
+      case can::Status::kTimeout:
+        return result;
+      case can::Status::kMalformed:
+        ++m_counters.malformed;
+        break;
+      case can::Status::kErrorFrame:
+        ++m_counters.errorFrames;
+        break;
       case can::Status::kBusOff:
         ++m_counters.errorFrames;
         if (!m_busOff) {
@@ -114,7 +131,9 @@ MasterStatus Master::pump(std::int64_t timeoutUs, bool late) noexcept {
         }
         result = MasterStatus::kBusOff;
         break;
-      default: m_portStatus = s; return MasterStatus::kPortError;
+      default:
+        m_portStatus = s;
+        return MasterStatus::kPortError;
     }
     // A controller restart (error frame reporting error-active) ends bus-off.
     if (s == can::Status::kErrorFrame && m_busOff &&
@@ -195,8 +214,12 @@ void Master::handle(const CanFrame& f, bool late) noexcept {
     }
     case MessageKind::kSync:
     case MessageKind::kNmt:
-    case MessageKind::kRpdo1: ++m_counters.unexpected; return;
-    case MessageKind::kUnknown: ++m_counters.unknownCob; return;
+    case MessageKind::kRpdo1:
+      ++m_counters.unexpected;
+      return;
+    case MessageKind::kUnknown:
+      ++m_counters.unknownCob;
+      return;
   }
 }
 

@@ -31,10 +31,10 @@ const char* toString(MasterStatus s) noexcept;
 
 /// Fault bits of one node (NodeHealth::faults).
 enum NodeFaultBit : std::uint8_t {
-  kFaultTpdoLost = 0x01,       ///< no TPDO1 for kTpdoMissLimit consecutive SYNCs
-  kFaultHeartbeatLost = 0x02,  ///< no heartbeat for kHeartbeatTimeoutTicks
-  kFaultEmcy = 0x04,           ///< an EMCY with a non-zero code is active
-  kFaultNotOperational = 0x08, ///< heartbeat reports a state other than operational (after start)
+  kFaultTpdoLost = 0x01,        ///< no TPDO1 for kTpdoMissLimit consecutive SYNCs
+  kFaultHeartbeatLost = 0x02,   ///< no heartbeat for kHeartbeatTimeoutTicks
+  kFaultEmcy = 0x04,            ///< an EMCY with a non-zero code is active
+  kFaultNotOperational = 0x08,  ///< heartbeat reports a state other than operational (after start)
 };
 
 /// What the master knows about one drive.
@@ -44,13 +44,13 @@ struct NodeHealth {
   bool heartbeatSinceStart = false;    ///< a heartbeat arrived after the last NMT start
   std::uint64_t lastTpdoTick = 0;      ///< tick of the last TPDO1 (valid when tpdoSeen)
   bool tpdoSeen = false;
-  std::uint64_t lastHeartbeatTick = 0; ///< tick during which the last heartbeat arrived
-  std::uint32_t missedTpdo = 0;        ///< consecutive SYNCs without TPDO1
+  std::uint64_t lastHeartbeatTick = 0;  ///< tick during which the last heartbeat arrived
+  std::uint32_t missedTpdo = 0;         ///< consecutive SYNCs without TPDO1
   std::uint32_t emcyCount = 0;
   std::uint16_t lastEmcyCode = 0;
   std::int32_t lastEmcyDetail = 0;
-  std::uint8_t faults = 0;             ///< NodeFaultBit set
-  std::uint64_t faultTick = 0;         ///< tick at which `faults` last gained a bit
+  std::uint8_t faults = 0;      ///< NodeFaultBit set
+  std::uint64_t faultTick = 0;  ///< tick at which `faults` last gained a bit
 };
 
 /// One joint's state from its last TPDO1, SI units.
@@ -72,7 +72,7 @@ struct MasterCounters {
   std::uint64_t duplicateTpdo = 0;
   std::uint64_t errorFrames = 0;
   std::uint64_t busOff = 0;
-  std::uint64_t malformed = 0;   ///< transport-level decode failures
+  std::uint64_t malformed = 0;  ///< transport-level decode failures
   std::uint64_t emcy = 0;
   std::uint64_t torqueSaturated = 0;  ///< torque commands clipped to the int32 range
 };
@@ -97,8 +97,9 @@ class Master {
 
   /// Receives until every node answered the last SYNC (each wait up to
   /// `timeoutUs`; the window ends at the first empty wait), then takes what
-  /// else is already queued (heartbeats, EMCY, error frames), then updates health. Joint samples of nodes that did not answer keep
-  /// their last value with fresh = false. Returns kOk, kNodeFault, kBusOff, kPortError.
+  /// else is already queued (heartbeats, EMCY, error frames), then updates health. Joint samples of
+  /// nodes that did not answer keep their last value with fresh = false. Returns kOk, kNodeFault,
+  /// kBusOff, kPortError.
   MasterStatus collect(std::int64_t timeoutUs) noexcept;
 
   /// RPDO1 to node i+1 with tau[i] (N·m) and `controlWord`. tau.size() must be
@@ -109,7 +110,9 @@ class Master {
   /// Joint i (0-based) as last received.
   [[nodiscard]] const JointSample& joint(std::size_t i) const noexcept { return m_joints[i]; }
   /// Node i (1-based node id) health.
-  [[nodiscard]] const NodeHealth& health(std::uint8_t node) const noexcept { return m_health[node - 1]; }
+  [[nodiscard]] const NodeHealth& health(std::uint8_t node) const noexcept {
+    return m_health[node - 1];
+  }
   [[nodiscard]] const MasterCounters& counters() const noexcept { return m_counters; }
   /// True when any node has a fault bit or the bus is off: the FSW goes HOLD.
   [[nodiscard]] bool faulted() const noexcept;

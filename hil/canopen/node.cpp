@@ -34,11 +34,21 @@ void Node::onNmt(const NmtMsg& m, NodeOutputs& out) noexcept {
     return;
   }
   switch (m.command) {
-    case NmtCommand::kStart: m_state = NmtState::kOperational; break;
-    case NmtCommand::kStop: m_state = NmtState::kStopped; m_applied = 0.0; break;
-    case NmtCommand::kEnterPreOperational: m_state = NmtState::kPreOperational; m_applied = 0.0; break;
+    case NmtCommand::kStart:
+      m_state = NmtState::kOperational;
+      break;
+    case NmtCommand::kStop:
+      m_state = NmtState::kStopped;
+      m_applied = 0.0;
+      break;
+    case NmtCommand::kEnterPreOperational:
+      m_state = NmtState::kPreOperational;
+      m_applied = 0.0;
+      break;
     case NmtCommand::kResetNode:
-    case NmtCommand::kResetCommunication: boot(out); break;
+    case NmtCommand::kResetCommunication:
+      boot(out);
+      break;
   }
 }
 
@@ -50,7 +60,8 @@ void Node::onRpdo(const Rpdo1& r, NodeOutputs& out) noexcept {
     m_pending = {0, r.controlWord};
     if (!m_refusing) {
       m_refusing = true;
-      push(out, encodeEmcy(m_id, {kEmcyExcessTorque, kErrRegGeneric | kErrRegManufacturer, r.torque}));
+      push(out,
+           encodeEmcy(m_id, {kEmcyExcessTorque, kErrRegGeneric | kErrRegManufacturer, r.torque}));
     }
     return;
   }
@@ -102,7 +113,8 @@ NodeEvent Node::handle(const CanFrame& f, NodeOutputs& out) noexcept {
       }
       return NodeEvent::kNone;
     }
-    default: return NodeEvent::kNone;
+    default:
+      return NodeEvent::kNone;
   }
 }
 

@@ -24,9 +24,9 @@ struct NodeOutputs {
 
 /// What handle() saw.
 enum class NodeEvent : std::uint8_t {
-  kNone = 0,     ///< not for this node, or consumed with no further action
-  kSync,         ///< SYNC in OPERATIONAL: call latch(), step the joint, then sample()
-  kIgnored,      ///< for this node but refused (wrong DLC / value): counted
+  kNone = 0,  ///< not for this node, or consumed with no further action
+  kSync,      ///< SYNC in OPERATIONAL: call latch(), step the joint, then sample()
+  kIgnored,   ///< for this node but refused (wrong DLC / value): counted
 };
 
 /// Switches for fault-injection tests (a drive that dies, a muted heartbeat).
@@ -40,8 +40,8 @@ struct NodeFaultInjection {
 struct NodeCounters {
   std::uint64_t syncs = 0;
   std::uint64_t rpdos = 0;
-  std::uint64_t refused = 0;   ///< RPDO1 torques beyond the limit
-  std::uint64_t ignored = 0;   ///< frames for this node with a wrong DLC / value
+  std::uint64_t refused = 0;  ///< RPDO1 torques beyond the limit
+  std::uint64_t ignored = 0;  ///< frames for this node with a wrong DLC / value
 };
 
 /// One virtual joint drive. Construct, boot(), then handle() every frame.
@@ -79,8 +79,8 @@ class Node {
   std::uint8_t m_id;
   std::int32_t m_limitCounts;
   NmtState m_state = NmtState::kBootUp;
-  Rpdo1 m_pending{};       ///< last accepted RPDO1 (CiA 301: PDO data persists)
-  bool m_refusing = false; ///< the last RPDO1 was refused; EMCY sent, not yet reset
+  Rpdo1 m_pending{};        ///< last accepted RPDO1 (CiA 301: PDO data persists)
+  bool m_refusing = false;  ///< the last RPDO1 was refused; EMCY sent, not yet reset
   double m_applied = 0.0;
   std::uint64_t m_syncCount = 0;
   NodeCounters m_counters;

@@ -34,7 +34,8 @@ void roundTrip(const can::CanFrame& f) {
   co::Rpdo1 r{};
   if (co::decodeRpdo1(f, node, r) == co::CodecStatus::kOk) check(co::encodeRpdo1(node, r) == f);
   co::HeartbeatMsg hb{};
-  if (co::decodeHeartbeat(f, node, hb) == co::CodecStatus::kOk) check(co::encodeHeartbeat(node, hb) == f);
+  if (co::decodeHeartbeat(f, node, hb) == co::CodecStatus::kOk)
+    check(co::encodeHeartbeat(node, hb) == f);
   co::EmcyMsg e{};
   if (co::decodeEmcy(f, node, e) == co::CodecStatus::kOk) check(co::encodeEmcy(node, e) == f);
 }

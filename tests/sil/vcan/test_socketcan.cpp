@@ -10,11 +10,11 @@
 
 #include <array>
 #include <atomic>
-#include <thread>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hil/can/candump_log.hpp"
@@ -34,13 +34,13 @@ const char* ifName() {
   return e != nullptr ? e : "vcan0";
 }
 
-#define REQUIRE_VCAN(port)                                                     \
-  do {                                                                         \
-    const can::Status s_ = (port).open(ifName());                              \
-    if (s_ != can::Status::kOk) {                                              \
+#define REQUIRE_VCAN(port)                                                        \
+  do {                                                                            \
+    const can::Status s_ = (port).open(ifName());                                 \
+    if (s_ != can::Status::kOk) {                                                 \
       GTEST_SKIP() << "no " << ifName() << " (errno " << (port).stats().lastErrno \
-                   << "): run through tests/sil/vcan/run_vcan.sh";             \
-    }                                                                          \
+                   << "): run through tests/sil/vcan/run_vcan.sh";                \
+    }                                                                             \
   } while (0)
 
 can::CanFrame frame(std::uint32_t id, std::uint8_t dlc, std::uint8_t fill) {
@@ -85,8 +85,8 @@ struct VcanRig {
   }
   /// configure, boot, NMT start, SYNC(0), with the drive thread running.
   bool start() {
-    if (rig->drives.configure() != can::Status::kOk || rig->master.configure() != MasterStatus::kOk ||
-        rig->drives.boot() != can::Status::kOk) {
+    if (rig->drives.configure() != can::Status::kOk ||
+        rig->master.configure() != MasterStatus::kOk || rig->drives.boot() != can::Status::kOk) {
       return false;
     }
     bridge = std::thread([this] {
@@ -136,7 +136,8 @@ TEST(SocketCan, PerNodeRawFilterPassesOnlyItsCobIds) {
   constexpr std::uint32_t kExact = can::kSffMask | can::kEffFlag | can::kRtrFlag;
   const std::array<can::CanFilter, 3> flt{{{0x000, kExact}, {0x080, kExact}, {0x203, kExact}}};
   ASSERT_EQ(node3.setFilters(flt), can::Status::kOk);
-  for (std::uint32_t id : {0x202u, 0x183u, 0x080u, 0x203u, 0x703u, 0x000u, can::kEffFlag | 0x203u}) {
+  for (std::uint32_t id :
+       {0x202u, 0x183u, 0x080u, 0x203u, 0x703u, 0x000u, can::kEffFlag | 0x203u}) {
     ASSERT_EQ(master.send(frame(id, id == 0x080u ? 1 : 2, 0)), can::Status::kOk);
   }
   std::vector<std::uint32_t> seen;
@@ -179,12 +180,15 @@ TEST(VcanRig, MasterAndSevenDrivesOnSeparateSocketsFollowTheAnalyticMotion) {
   VcanRig v;
   if (!v.open()) GTEST_SKIP() << "no " << ifName();
   ASSERT_TRUE(v.start());
-  const std::uint64_t ticks = std::getenv("SYNCARM_VCAN_TICKS") ? std::strtoull(std::getenv("SYNCARM_VCAN_TICKS"), nullptr, 10) : 100;
+  const std::uint64_t ticks = std::getenv("SYNCARM_VCAN_TICKS")
+                                  ? std::strtoull(std::getenv("SYNCARM_VCAN_TICKS"), nullptr, 10)
+                                  : 100;
   for (std::uint64_t k = 0; k < ticks; ++k) {
     ASSERT_EQ(v.rig->master.collect(1000000), MasterStatus::kOk) << k;
     for (std::size_t i = 0; i < co::kNodes; ++i) {
       ASSERT_TRUE(v.rig->master.joint(i).fresh);
-      EXPECT_NEAR(v.rig->master.joint(i).position, analyticQ(kTau[i], k), 0.5 / co::kPositionCountsPerRad + 1e-12);
+      EXPECT_NEAR(v.rig->master.joint(i).position, analyticQ(kTau[i], k),
+                  0.5 / co::kPositionCountsPerRad + 1e-12);
     }
     ASSERT_EQ(v.rig->master.sendTorques(kTau, co::kCwEnable), MasterStatus::kOk);
     ASSERT_EQ(v.rig->master.sendSync(k + 1), MasterStatus::kOk);
@@ -247,7 +251,9 @@ TEST(VcanInterop, CansendFramesAreDecodedByTheMaster) {
 TEST(VcanInterop, CandumpRecordingOfTheRigDecodes) {
   const char* path = std::getenv("SYNCARM_CANDUMP_LOG");
   if (path == nullptr) GTEST_SKIP() << "SYNCARM_CANDUMP_LOG not set (the harness sets it)";
-  const std::uint64_t ticks = std::getenv("SYNCARM_VCAN_TICKS") ? std::strtoull(std::getenv("SYNCARM_VCAN_TICKS"), nullptr, 10) : 100;
+  const std::uint64_t ticks = std::getenv("SYNCARM_VCAN_TICKS")
+                                  ? std::strtoull(std::getenv("SYNCARM_VCAN_TICKS"), nullptr, 10)
+                                  : 100;
   std::ifstream in(path);
   ASSERT_TRUE(in.good()) << path;
   std::string line;
@@ -259,10 +265,18 @@ TEST(VcanInterop, CandumpRecordingOfTheRigDecodes) {
     ASSERT_EQ(can::parseCandumpLine(line, f, ifn), can::Status::kOk) << line;
     const co::Classified c = co::classify(f);
     switch (c.kind) {
-      case co::MessageKind::kSync: ++sync; break;
-      case co::MessageKind::kRpdo1: ++rpdo; break;
-      case co::MessageKind::kHeartbeat: ++hb; break;
-      case co::MessageKind::kNmt: ++nmt; break;
+      case co::MessageKind::kSync:
+        ++sync;
+        break;
+      case co::MessageKind::kRpdo1:
+        ++rpdo;
+        break;
+      case co::MessageKind::kHeartbeat:
+        ++hb;
+        break;
+      case co::MessageKind::kNmt:
+        ++nmt;
+        break;
       case co::MessageKind::kTpdo1: {
         ++tpdo;
         std::uint8_t node = 0;
@@ -271,7 +285,8 @@ TEST(VcanInterop, CandumpRecordingOfTheRigDecodes) {
         lastPos[node - 1u] = t.position;
         break;
       }
-      default: ++other;
+      default:
+        ++other;
     }
   }
   // SYNC(0..ticks), RPDO1 and TPDO1 per node per tick (the TPDO1s answering SYNC(ticks) too).

@@ -10,7 +10,8 @@ namespace can = syncarm::hil::can;
 TEST(CandumpLog, ParsesStandardExtendedRemoteAndEmpty) {
   can::CanFrame f{};
   std::string_view ifn;
-  ASSERT_EQ(can::parseCandumpLine("(1700000000.000100) vcan0 181#0000400001000000", f, ifn), can::Status::kOk);
+  ASSERT_EQ(can::parseCandumpLine("(1700000000.000100) vcan0 181#0000400001000000", f, ifn),
+            can::Status::kOk);
   EXPECT_EQ(ifn, "vcan0");
   EXPECT_EQ(f.id, 0x181u);
   EXPECT_EQ(f.dlc, 8);
@@ -22,7 +23,8 @@ TEST(CandumpLog, ParsesStandardExtendedRemoteAndEmpty) {
   EXPECT_TRUE(f.isRemote());
   ASSERT_EQ(can::parseCandumpLine("(1.0) vcan0 080#", f, ifn), can::Status::kOk);
   EXPECT_EQ(f.dlc, 0);
-  ASSERT_EQ(can::parseCandumpLine("(1.0) vcan0 20000040#0000000000000000", f, ifn), can::Status::kOk);
+  ASSERT_EQ(can::parseCandumpLine("(1.0) vcan0 20000040#0000000000000000", f, ifn),
+            can::Status::kOk);
   EXPECT_TRUE(f.isError());
   EXPECT_FALSE(f.isExtended());
 }
@@ -30,8 +32,9 @@ TEST(CandumpLog, ParsesStandardExtendedRemoteAndEmpty) {
 TEST(CandumpLog, RefusesBadLines) {
   can::CanFrame f{};
   std::string_view ifn;
-  for (const char* l : {"", "vcan0 181#00", "(1.0) vcan0", "(1.0) vcan0 18#00", "(1.0) vcan0 181#0",
-                        "(1.0) vcan0 181#000000000000000000", "(1.0) vcan0 1G1#00", "(1.0) vcan0 181#ZZ"}) {
+  for (const char* l :
+       {"", "vcan0 181#00", "(1.0) vcan0", "(1.0) vcan0 18#00", "(1.0) vcan0 181#0",
+        "(1.0) vcan0 181#000000000000000000", "(1.0) vcan0 1G1#00", "(1.0) vcan0 181#ZZ"}) {
     EXPECT_EQ(can::parseCandumpLine(l, f, ifn), can::Status::kMalformed) << l;
   }
 }

@@ -25,9 +25,10 @@ TEST(Cannelloni, EncodesOneFrameAsTheDocumentSays) {
   std::array<std::uint8_t, 64> buf{};
   std::size_t n = 0;
   ASSERT_EQ(cn::encode(std::span(&f, 1), 7, buf, n), can::Status::kOk);
-  const std::vector<std::uint8_t> want = {2, 0, 7, 0x00, 0x01,              // version, DATA, seq, count 1
-                                          0x00, 0x00, 0x01, 0x81, 8,        // can_id BE, len
-                                          0x00, 0x00, 0x40, 0x00, 0xFF, 0xFF, 0xFF, 0xFF};
+  const std::vector<std::uint8_t> want = {
+      2,    0,    7,    0x00, 0x01,  // version, DATA, seq, count 1
+      0x00, 0x00, 0x01, 0x81, 8,     // can_id BE, len
+      0x00, 0x00, 0x40, 0x00, 0xFF, 0xFF, 0xFF, 0xFF};
   EXPECT_EQ(std::vector<std::uint8_t>(buf.begin(), buf.begin() + static_cast<long>(n)), want);
 }
 
@@ -58,10 +59,8 @@ TEST(Cannelloni, RemoteFramesCarryNoDataBytes) {
 
 TEST(Cannelloni, DecodesABatchedPacket) {
   // Three frames as cannelloni batches them: SYNC (dlc 1), heartbeat, empty frame.
-  const std::vector<std::uint8_t> pkt = {2, 0, 200, 0, 3,
-                                         0, 0, 0, 0x80, 1, 0x05,
-                                         0, 0, 0x07, 0x03, 1, 0x7F,
-                                         0, 0, 0x01, 0x23, 0};
+  const std::vector<std::uint8_t> pkt = {2, 0, 200,  0,    3, 0,    0, 0, 0x80, 1,    0x05,
+                                         0, 0, 0x07, 0x03, 1, 0x7F, 0, 0, 0x01, 0x23, 0};
   std::array<can::CanFrame, 8> out{};
   std::size_t count = 0;
   std::uint8_t seq = 0;
@@ -96,12 +95,12 @@ TEST(Cannelloni, RefusesMalformedPackets) {
   std::size_t count = 9;
   std::uint8_t seq = 0;
   const std::vector<std::vector<std::uint8_t>> bad = {
-      {},                                        // empty
-      {2, 0, 0, 0},                              // short header
-      {1, 0, 0, 0, 0},                           // version 1
-      {2, 1, 0, 0, 0},                           // ACK op code
-      {2, 0, 0, 0, 1, 0, 0, 1},                  // truncated frame header
-      {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 4, 1, 2},   // truncated data
+      {},                                                            // empty
+      {2, 0, 0, 0},                                                  // short header
+      {1, 0, 0, 0, 0},                                               // version 1
+      {2, 1, 0, 0, 0},                                               // ACK op code
+      {2, 0, 0, 0, 1, 0, 0, 1},                                      // truncated frame header
+      {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 4, 1, 2},                       // truncated data
       {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 9, 1, 2, 3, 4, 5, 6, 7, 8, 9},  // dlc 9
       {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 0x81, 0, 1},                    // CAN FD
       {2, 0, 0, 0, 0, 0xEE},                                         // trailing byte
@@ -110,7 +109,8 @@ TEST(Cannelloni, RefusesMalformedPackets) {
     EXPECT_EQ(cn::decode(p, out, count, seq), can::Status::kMalformed) << p.size();
     EXPECT_EQ(count, 0u);
   }
-  const std::vector<std::uint8_t> three = {2, 0, 0, 0, 3, 0, 0, 0, 1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0};
+  const std::vector<std::uint8_t> three = {2, 0, 0, 0, 3, 0, 0, 0, 1, 0,
+                                           0, 0, 0, 2, 0, 0, 0, 0, 3, 0};
   EXPECT_EQ(cn::decode(three, out, count, seq), can::Status::kFull);
   EXPECT_EQ(count, 0u);
 }

@@ -32,7 +32,8 @@ TEST(LoopBus, FiltersAndCountsDrops) {
   can::CanFrame got{};
   EXPECT_EQ(bus.port(1).receive(got, 0), can::Status::kTimeout);
   EXPECT_EQ(bus.port(1).stats().rxFiltered, 1u);
-  for (std::size_t i = 0; i < can::kLoopQueue + 3; ++i) ASSERT_EQ(bus.port(0).send(f), can::Status::kOk);
+  for (std::size_t i = 0; i < can::kLoopQueue + 3; ++i)
+    ASSERT_EQ(bus.port(0).send(f), can::Status::kOk);
   EXPECT_EQ(bus.port(2).stats().dropped, 4u);  // 1 + 515 sent, 512 fit
 }
 

@@ -36,8 +36,9 @@ void sendRaw(std::uint16_t port, const std::vector<std::uint8_t>& bytes) {
   to.sin_family = AF_INET;
   to.sin_port = htons(port);
   ASSERT_EQ(::inet_pton(AF_INET, "127.0.0.1", &to.sin_addr), 1);
-  ASSERT_EQ(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to),
-            static_cast<ssize_t>(bytes.size()));
+  ASSERT_EQ(
+      ::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to),
+      static_cast<ssize_t>(bytes.size()));
   ::close(fd);
 }
 }  // namespace

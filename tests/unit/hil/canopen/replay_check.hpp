@@ -7,10 +7,10 @@
 //   183 pos 0x01000000 =  2^24        ->  2pi rad            vel 0
 //   184 pos -1, vel -1 counts         -> -2pi/2^24
 //   185 pos 1 count, vel -2 counts
-//   186 pos 0x80000000 = -2^31        -> -256 pi rad         vel 0xC0000000 = -2^30 -> -128 pi rad/s
-//   187 pos 0xFF000000 = -2^24        -> -2pi rad            vel 0x05F5E100 = 1e8 counts
-//   705#05 heartbeat operational; 086 EMCY 0x8311, error register 0x81, detail bytes 80 51 F0 08 = 0x08F05180 ; 123 unknown;
-//   183 with dlc 2: wrong DLC (node 3 keeps the first TPDO1).
+//   186 pos 0x80000000 = -2^31        -> -256 pi rad         vel 0xC0000000 = -2^30 -> -128 pi
+//   rad/s 187 pos 0xFF000000 = -2^24        -> -2pi rad            vel 0x05F5E100 = 1e8 counts
+//   705#05 heartbeat operational; 086 EMCY 0x8311, error register 0x81, detail bytes 80 51 F0 08 =
+//   0x08F05180 ; 123 unknown; 183 with dlc 2: wrong DLC (node 3 keeps the first TPDO1).
 
 #include <gtest/gtest.h>
 

@@ -42,7 +42,8 @@ struct LockstepRig {
   }
   /// configure, boot, NMT start, SYNC(0). Returns false on any failure.
   bool start() {
-    if (drives.configure() != can::Status::kOk || master.configure() != co::MasterStatus::kOk) return false;
+    if (drives.configure() != can::Status::kOk || master.configure() != co::MasterStatus::kOk)
+      return false;
     if (drives.boot() != can::Status::kOk) return false;
     if (master.sendNmt(co::NmtCommand::kStart, 0) != co::MasterStatus::kOk) return false;
     if (drives.service(0) != can::Status::kOk) return false;

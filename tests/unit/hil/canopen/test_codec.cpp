@@ -60,7 +60,8 @@ TEST(CanopenCodec, Rpdo1TorqueInMicroNewtonMetres) {
   EXPECT_EQ(encodeRpdo1(7, {c, kCwEnable}), bytes(0x207, {0x00, 0xE1, 0xF5, 0x05, 0x0F, 0x00}));
   std::uint8_t node = 0;
   Rpdo1 r{};
-  ASSERT_EQ(decodeRpdo1(bytes(0x201, {0x00, 0x1F, 0x0A, 0xFA, 0x06, 0x00}), node, r), CodecStatus::kOk);
+  ASSERT_EQ(decodeRpdo1(bytes(0x201, {0x00, 0x1F, 0x0A, 0xFA, 0x06, 0x00}), node, r),
+            CodecStatus::kOk);
   EXPECT_EQ(r.torque, -100000000);
   EXPECT_EQ(r.controlWord, 0x0006);
   EXPECT_EQ(decodeRpdo1(bytes(0x201, {0, 0, 0, 0, 0, 0, 0, 0}), node, r), CodecStatus::kWrongDlc);
@@ -114,6 +115,7 @@ TEST(CanopenCodec, CountsRoundToNearestAndSaturate) {
   // Quantization of the position scaling: the round trip error is at most half a count.
   for (double q : {0.1, -1.234567, 4.97, 100.0}) {
     ASSERT_EQ(toCounts(q, kPositionCountsPerRad, c), CodecStatus::kOk);
-    EXPECT_LE(std::abs(fromCounts(c, kPositionCountsPerRad) - q), 0.5 / kPositionCountsPerRad + 1e-15);
+    EXPECT_LE(std::abs(fromCounts(c, kPositionCountsPerRad) - q),
+              0.5 / kPositionCountsPerRad + 1e-15);
   }
 }

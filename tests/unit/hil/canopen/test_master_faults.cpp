@@ -38,7 +38,8 @@ TEST(CanopenMaster, JointStatesMatchTheAnalyticMotionWithinQuantization) {
       const co::JointSample& j = r.rig.master.joint(i);
       ASSERT_TRUE(j.fresh);
       EXPECT_NEAR(j.position, analyticQ(kTau[i], k), 0.5 / co::kPositionCountsPerRad + 1e-12) << k;
-      EXPECT_NEAR(j.velocity, analyticQd(kTau[i], k), 0.5 / co::kVelocityCountsPerRadPerSec + 1e-12);
+      EXPECT_NEAR(j.velocity, analyticQd(kTau[i], k),
+                  0.5 / co::kVelocityCountsPerRadPerSec + 1e-12);
     }
   }
   EXPECT_FALSE(r.rig.master.faulted());
@@ -151,11 +152,13 @@ TEST(CanopenMasterFaults, GarbageWrongDlcAndUnknownCobIdsAreIgnoredAndCounted) {
   };
   const std::uint64_t k = r.rig.k;
   // After the drives answered SYNC(k) and before the master collects tick k:
-  const can::CanFrame unknown[] = {frame(0x123, 8, 0xAA), frame(0x188, 8, 0x55),           // node 8
-                                   frame(0x581, 8, 0), frame(can::kEffFlag | 0x181, 8, 1),  // SDO, 29-bit
+  const can::CanFrame unknown[] = {frame(0x123, 8, 0xAA), frame(0x188, 8, 0x55),  // node 8
+                                   frame(0x581, 8, 0),
+                                   frame(can::kEffFlag | 0x181, 8, 1),  // SDO, 29-bit
                                    frame(can::kRtrFlag | 0x183, 0, 0)};
   const can::CanFrame wrongDlc[] = {frame(0x183, 4, 0x11), frame(0x705, 2, 5), frame(0x082, 3, 0)};
-  const can::CanFrame unexpected[] = {frame(0x080, 1, 9), frame(0x000, 2, 1), frame(0x203, 6, 0x7F)};
+  const can::CanFrame unexpected[] = {frame(0x080, 1, 9), frame(0x000, 2, 1),
+                                      frame(0x203, 6, 0x7F)};
   const can::CanFrame badValue[] = {frame(0x703, 1, 0x33)};
   for (const auto& f : unknown) ASSERT_EQ(r.bus.inject(f), can::Status::kOk);
   for (const auto& f : wrongDlc) ASSERT_EQ(r.bus.inject(f), can::Status::kOk);
@@ -180,7 +183,7 @@ TEST(CanopenMasterFaults, OutOfLimitTorqueIsRefusedByTheDriveAndReportedByEmcyWi
   LoopRig r;
   ASSERT_EQ(r.runUntil(20), -1);
   std::array<double, co::kNodes> tau = kTau;
-  tau[2] = 150.0;  // node 3, limit 100 N m
+  tau[2] = 150.0;                      // node 3, limit 100 N m
   const std::uint64_t sent = r.rig.k;  // the RPDO1 goes out in this tick
   EXPECT_EQ(r.rig.tick(tau), MasterStatus::kOk);
   EXPECT_EQ(r.rig.tick(kTau), MasterStatus::kNodeFault);  // reported at the next collect
@@ -214,6 +217,7 @@ TEST(CanopenMaster, RejectsNonFiniteTorquesAndSendsNothing) {
   tau[5] = std::nan("");
   const std::uint64_t before = r.bus.framesOnBus();
   EXPECT_EQ(r.rig.master.sendTorques(tau, co::kCwEnable), MasterStatus::kBadArgument);
-  EXPECT_EQ(r.rig.master.sendTorques(std::span(tau.data(), 6), co::kCwEnable), MasterStatus::kBadArgument);
+  EXPECT_EQ(r.rig.master.sendTorques(std::span(tau.data(), 6), co::kCwEnable),
+            MasterStatus::kBadArgument);
   EXPECT_EQ(r.bus.framesOnBus(), before);
 }

@@ -89,6 +89,7 @@ TEST(CanopenOverUdp, LockstepExchangeMatchesTheInMemoryBusBitForBit) {
   }
   // The PD law moved the joints: the data is not trivially zero.
   EXPECT_GT(std::abs(udpTrace[99][6]), 0.3);
-  EXPECT_EQ(master.counters().unknownCob + master.counters().wrongDlc + master.counters().malformed, 0u);
+  EXPECT_EQ(master.counters().unknownCob + master.counters().wrongDlc + master.counters().malformed,
+            0u);
   EXPECT_FALSE(master.faulted());
 }
