@@ -5,6 +5,7 @@
 //
 //   syncarm-fsw-mission [--seed S] [--episode I] [--campaign C]
 //                       [--threading single|per-group] [--steps N] [--config F] [--check]
+//                       [--guidance dls|policy --image POLICY.img]
 //
 // Ground-side entry point: exceptions from the config loaders are caught here.
 // Exit: 0 ok (and hashes equal with --check), 1 failure, 2 bad arguments.
@@ -21,6 +22,7 @@
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
+#include "sim/mc/policy_guidance.hpp"
 
 namespace {
 
@@ -34,40 +36,52 @@ struct Options {
   int steps = 1400;
   std::string config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
   bool check = false;
+  std::string guidance = "dls";
+  std::string image;  ///< policy image (--guidance policy), structure-checked (no keys)
 };
 
 bool parse(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool v = i + 1 < argc;
-    if (a == "--seed" && v)
+    if (a == "--seed" && v) {
       o.seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--episode" && v)
+    } else if (a == "--episode" && v) {
       o.episode = std::atoi(argv[++i]);
-    else if (a == "--campaign" && v)
+    } else if (a == "--campaign" && v) {
       o.campaign = argv[++i];
-    else if (a == "--steps" && v)
+    } else if (a == "--steps" && v) {
       o.steps = std::atoi(argv[++i]);
-    else if (a == "--config" && v)
+    } else if (a == "--config" && v) {
       o.config = argv[++i];
-    else if (a == "--check")
+    } else if (a == "--check") {
       o.check = true;
-    else if (a == "--threading" && v) {
+    } else if (a == "--guidance" && v) {
+      o.guidance = argv[++i];
+    } else if (a == "--image" && v) {
+      o.image = argv[++i];
+    } else if (a == "--threading" && v) {
       const std::string t = argv[++i];
-      if (t == "single")
+      if (t == "single") {
         o.threading = exec::Threading::kSingle;
-      else if (t == "per-group")
+      } else if (t == "per-group") {
         o.threading = exec::Threading::kPerGroup;
-      else
+      } else {
         return false;
+      }
     } else {
       return false;
     }
   }
-  return o.steps > 0;
+  return o.steps > 0 && (o.guidance == "dls" || (o.guidance == "policy" && !o.image.empty()));
 }
 
-std::unique_ptr<gnc::DlsGuidance> makeDls(const sim::EpisodeConfig& ec) {
+/// The selected guidance law: the DLS baseline, or the network of a policy image.
+std::unique_ptr<gnc::GuidanceLaw> makeLaw(const Options& o, const sim::EpisodeConfig& ec) {
+  if (o.guidance == "policy") {
+    static const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, nullptr);
+    return std::make_unique<sim::PolicyGuidance>(net);
+  }
   auto g = std::make_unique<gnc::DlsGuidance>();
   gnc::DlsParams p;
   p.rateLimit = ec.limits.jointRateCmd;
@@ -91,8 +105,8 @@ int run(const Options& o) {
   }
   const sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   const sim::ScenarioSample sample = sim::sampleEpisode(cfg, campaign, o.seed, o.episode);
-  auto dls = makeDls(ec);
-  auto mission = std::make_unique<app::LockstepMission>(ec, *dls);
+  auto law = makeLaw(o, ec);
+  auto mission = std::make_unique<app::LockstepMission>(ec, *law);
   if (mission->configure(o.threading) != exec::Status::kOk ||
       mission->start(sample) != exec::Status::kOk) {
     std::fprintf(stderr, "syncarm-fsw-mission: executive failed to configure/start\n");
@@ -108,6 +122,7 @@ int run(const Options& o) {
   std::printf("| quantity | value |\n| --- | --- |\n");
   std::printf("| campaign / seed / episode | %s / %llu / %d |\n", o.campaign.c_str(),
               static_cast<unsigned long long>(o.seed), o.episode);
+  std::printf("| guidance | %s |\n", o.guidance.c_str());
   std::printf("| threading | %s |\n",
               o.threading == exec::Threading::kSingle ? "single" : "per-group");
   std::printf("| agent steps / ticks | %d / %llu |\n", r.steps,
@@ -122,8 +137,8 @@ int run(const Options& o) {
   std::printf("| final mode | %s |\n", exec::toString(r.finalMode));
   std::printf("| trajectory hash | %016llx |\n", static_cast<unsigned long long>(r.hash));
   if (!o.check) return 0;
-  auto dlsRef = makeDls(ec);
-  const app::ReferenceResult ref = app::runLetReference(ec, *dlsRef, sample, o.steps);
+  auto refLaw = makeLaw(o, ec);
+  const app::ReferenceResult ref = app::runLetReference(ec, *refLaw, sample, o.steps);
   const bool same = ref.hash == r.hash && ref.steps == r.steps;
   std::printf("| in-process reference (LET schedule) hash | %016llx (%s) |\n",
               static_cast<unsigned long long>(ref.hash), same ? "equal" : "DIFFERENT");
@@ -137,7 +152,8 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, o)) {
     std::fprintf(stderr,
                  "usage: syncarm-fsw-mission [--seed S] [--episode I] [--campaign C] "
-                 "[--threading single|per-group] [--steps N] [--config F] [--check]\n");
+                 "[--threading single|per-group] [--steps N] [--config F] [--check] "
+                 "[--guidance dls|policy --image F]\n");
     return 2;
   }
   try {

@@ -3,6 +3,8 @@
 //   - its trajectory hash, step count and success report equal, bit for bit,
 //     those of sim/mc's EpisodeRunner driven on the same LET schedule, for
 //     the same seed, in one thread and one thread per group;
+//   - the same with the flight NN engine as the guidance law;
+//   - HOLD freezes the arm while the base keeps synchronizing;
 //   - zero heap allocations over >= 10,000 ticks after start().
 // Runs from the repository root (ctest sets the working directory).
 
@@ -10,13 +12,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "fsw/app/let_reference.hpp"
 #include "fsw/app/lockstep_mission.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
+#include "sim/mc/policy_guidance.hpp"
 #include "tests/support/alloc_counter.hpp"
+#include "tests/unit/fsw/nn/policy_fixtures.hpp"
 
 namespace syncarm::test {
 namespace {
@@ -124,6 +130,34 @@ TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
   EXPECT_NEAR(s.u(0), sample.spinRate + sample.spinError, 1e-3);
   EXPECT_NEAR(s.u(1), 0.0, 1e-3);
   EXPECT_NEAR(s.u(2), 0.0, 1e-3);
+}
+
+TEST(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
+  // The flight NN engine (a random 32-300-300-300-14 network in a signed
+  // image; no trained policy ships yet) selected as the guidance law.
+  const auto bytes = signedImage(defaultSpec(5));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "syncarm_app_policy.img").string();
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+  const auto net = sim::loadPolicy(path, nullptr);
+  const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 11, 0);
+  sim::PolicyGuidance refLaw(net), law(net);
+  const app::ReferenceResult ref = app::runLetReference(episodeConfig(), refLaw, sample, 400);
+  auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), law);
+  ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
+  ASSERT_EQ(mission->start(sample), exec::Status::kOk);
+  std::uint64_t allocations = 0;
+  {
+    AllocationScope scope;
+    mission->runSteps(400);  // 12,000 ticks
+    allocations = scope.count();
+  }
+  const app::MissionResult r = mission->finish();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(r.steps, ref.steps);
+  EXPECT_EQ(r.hash, ref.hash);
 }
 
 TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
