@@ -127,6 +127,7 @@ CanFrame encodeEmcy(std::uint8_t node, const EmcyMsg& m) noexcept {
   f.data[1] = static_cast<std::uint8_t>(m.code >> 8);
   f.data[2] = m.errorRegister;
   putLe32(f, 3, m.detail);
+  f.data[7] = m.last;
   return f;
 }
 
@@ -202,6 +203,7 @@ CodecStatus decodeEmcy(const CanFrame& f, std::uint8_t& node, EmcyMsg& out) noex
   out.code = static_cast<std::uint16_t>(f.data[0] | (f.data[1] << 8));
   out.errorRegister = f.data[2];
   out.detail = getLe32(f, 3);
+  out.last = f.data[7];
   return CodecStatus::kOk;
 }
 

@@ -63,6 +63,7 @@ struct EmcyMsg {
   std::uint16_t code = 0;
   std::uint8_t errorRegister = 0;
   std::int32_t detail = 0;  ///< manufacturer bytes 3..6: the refused torque, µN·m
+  std::uint8_t last = 0;    ///< manufacturer byte 7 (0 from our drives; kept for others')
 };
 
 CanFrame encodeNmt(const NmtMsg& m) noexcept;
