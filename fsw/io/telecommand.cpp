@@ -74,6 +74,19 @@ TcResult TelecommandHandler::handle(const syncarm_msg_Telecommand& tc,
   TcResult r;
   if (tc.run_id != m_runId) return r;  // another run's command: not ours to answer
   r.reply = true;
+  if (tc.kind == static_cast<std::uint8_t>(TcKind::kPing) && tc.seq != 0) {
+    // PING is outside the seq order: a new ground session learns last_seq from it.
+    std::memset(&ack, 0, sizeof(ack));
+    ack.run_id = m_runId;
+    ack.seq = tc.seq;
+    ack.kind = tc.kind;
+    ack.accepted = 1;
+    ack.image_version = m_tables.activeVersion();
+    ack.bytes_received = m_tables.bytesReceived();
+    ack.last_seq = m_lastSeq;
+    std::snprintf(ack.reason, sizeof(ack.reason), "%s", toString(TcStatus::kOk));
+    return r;
+  }
   if (tc.seq != 0 && tc.seq == m_lastSeq) {  // a resend: answer again, do not execute twice
     ack = m_lastAck;
     return r;
@@ -94,6 +107,7 @@ TcResult TelecommandHandler::handle(const syncarm_msg_Telecommand& tc,
   ack.table_status = static_cast<std::uint16_t>(ts);
   ack.image_version = m_tables.activeVersion();
   ack.bytes_received = m_tables.bytesReceived();
+  ack.last_seq = m_lastSeq;
   const char* why = s == TcStatus::kTableRejected ? tables::toString(ts) : toString(s);
   std::snprintf(ack.reason, sizeof(ack.reason), "%s", why);
   if (s == TcStatus::kOk) {

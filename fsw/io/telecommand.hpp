@@ -3,7 +3,9 @@
 // sample, execute it (mode change, policy upload chunk / commit / rollback,
 // ping, shutdown) and fill its acknowledgement with a status. A repeat of
 // the last seq is not executed again: its acknowledgement is sent again
-// (the ground resends until acknowledged). Runs in the FSW's I/O thread
+// (the ground resends until acknowledged). PING is outside the seq order:
+// always answered, never recorded; its ack's last_seq tells a new ground
+// session where to continue. Runs in the FSW's I/O thread
 // between ticks (the table service's command context). No heap.
 #include <cstdint>
 

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -117,7 +118,9 @@ syncarm_msg_TelecommandAck Ground::command(std::uint8_t kind, std::uint32_t arg0
 }
 
 void Ground::waitFsw(double timeoutS) {
-  (void)command(static_cast<std::uint8_t>(io::TcKind::kPing), 0, nullptr, 0, {}, timeoutS);
+  const syncarm_msg_TelecommandAck a =
+      command(static_cast<std::uint8_t>(io::TcKind::kPing), 0, nullptr, 0, {}, timeoutS);
+  m_seq = std::max(m_seq, a.last_seq);  // continue above what the FSW executed last
 }
 
 syncarm_msg_TelecommandAck Ground::upload(const std::vector<std::uint8_t>& image, std::uint32_t chunk) {

@@ -10,6 +10,9 @@
 namespace syncarm::tools {
 
 void progressBar(const syncarm_msg_EpisodeStatus& s, double wallS) {
+  static double lastDraw = -1.0;
+  if (s.state == 1 && wallS - lastDraw < 0.2) return;  // redraw 5 times a second at most
+  lastDraw = wallS;
   const double total = s.total_steps > 0 ? s.total_steps * 30.0 : 1.0;
   const double frac = std::min(1.0, s.tick / total);
   const int width = 40, fill = static_cast<int>(frac * width);
