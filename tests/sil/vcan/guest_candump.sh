@@ -12,7 +12,15 @@ dump=$!
 sleep 1   # candump binds its socket
 "$bin" --gtest_filter='VcanRig.MasterAndSevenDrives*'
 rc=$?
-sleep 1
+# candump shares the one guest CPU and may still be draining its socket
+# queue: stop it only once its log has stopped growing for 2 s (60 s at most).
+last=-1
+for i in $(seq 1 60); do
+  now=$(wc -c <"$rec")
+  [ "$now" = "$last" ] && break
+  last=$now
+  sleep 2
+done
 kill -TERM $dump
 wait $dump
 [ $rc -ne 0 ] && exit $rc
