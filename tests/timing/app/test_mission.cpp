@@ -52,6 +52,10 @@ std::unique_ptr<gnc::DlsGuidance> makeDls() {
   return g;
 }
 
+std::string threadingName(const ::testing::TestParamInfo<Threading>& info) {
+  return info.param == Threading::kSingle ? "Single" : "PerGroup";
+}
+
 class MissionVsReference : public ::testing::TestWithParam<Threading> {};
 
 TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
@@ -88,7 +92,8 @@ TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threading, MissionVsReference,
-                         ::testing::Values(Threading::kSingle, Threading::kPerGroup));
+                         ::testing::Values(Threading::kSingle, Threading::kPerGroup),
+                         threadingName);
 
 TEST(LetSchedule, MattersToTheBits) {
   // The comparison is not vacuous: the runner's own zero-delay run() (guidance

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fsw/exec/event_log.hpp"
@@ -56,6 +57,11 @@ inline std::vector<exec::Event> withId(const std::vector<exec::Event>& evs, exec
     if (e.id == id) out.push_back(e);
   }
   return out;
+}
+
+/// gtest parameter name of a threading mode ("Single", "PerGroup").
+inline std::string threadingName(const ::testing::TestParamInfo<exec::Threading>& info) {
+  return info.param == exec::Threading::kSingle ? "Single" : "PerGroup";
 }
 
 inline std::int32_t packModes(exec::Mode from, exec::Mode to) {

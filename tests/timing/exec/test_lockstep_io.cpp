@@ -87,7 +87,8 @@ TEST_P(LockstepIo, ExternalPlantLoopMatchesZeroDelayReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threading, LockstepIo,
-                         ::testing::Values(Threading::kSingle, Threading::kPerGroup));
+                         ::testing::Values(Threading::kSingle, Threading::kPerGroup),
+                         threadingName);
 
 }  // namespace
 }  // namespace syncarm::test

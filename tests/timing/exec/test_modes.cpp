@@ -99,7 +99,8 @@ TEST_P(TaskRequest, AppliedAtTheJobsDeadline) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threading, TaskRequest,
-                         ::testing::Values(exec::Threading::kSingle, exec::Threading::kPerGroup));
+                         ::testing::Values(exec::Threading::kSingle, exec::Threading::kPerGroup),
+                         threadingName);
 
 }  // namespace
 }  // namespace syncarm::test

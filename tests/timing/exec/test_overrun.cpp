@@ -146,7 +146,11 @@ TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
 INSTANTIATE_TEST_SUITE_P(
     PoliciesAndThreading, GuidanceOverrun,
     ::testing::Combine(::testing::Values(OverrunPolicy::kSkipNext, OverrunPolicy::kHold),
-                       ::testing::Values(Threading::kSingle, Threading::kPerGroup)));
+                       ::testing::Values(Threading::kSingle, Threading::kPerGroup)),
+    [](const auto& info) {
+      return std::string(std::get<0>(info.param) == OverrunPolicy::kSkipNext ? "Skip" : "Hold") +
+             (std::get<1>(info.param) == Threading::kSingle ? "Single" : "PerGroup");
+    });
 
 TEST(ControlOverrun, DetectedOnTheNextTickAndHolds) {
   // Control (divisor 1, flight policy kHold) overruns at release 50 = tick 50;

@@ -77,7 +77,8 @@ TEST_P(LetPorts, ReaderSeesWriterOutputExactlyAtWriterNextRelease) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threading, LetPorts,
-                         ::testing::Values(Threading::kSingle, Threading::kPerGroup));
+                         ::testing::Values(Threading::kSingle, Threading::kPerGroup),
+                         threadingName);
 
 }  // namespace
 }  // namespace syncarm::test

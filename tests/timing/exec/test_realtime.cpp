@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "fsw/exec/realtime_clock.hpp"
+#include "tests/timing/exec/rig.hpp"
 #include "tests/timing/exec/synthetic_mission.hpp"
 
 namespace syncarm::test {
@@ -46,7 +47,8 @@ TEST_P(RealtimeRun, ReleasesEveryGroupOnItsTicks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threading, RealtimeRun,
-                         ::testing::Values(Threading::kSingle, Threading::kPerGroup));
+                         ::testing::Values(Threading::kSingle, Threading::kPerGroup),
+                         threadingName);
 
 }  // namespace
 }  // namespace syncarm::test
