@@ -150,73 +150,81 @@ void Master::setFault(NodeHealth& h, std::uint8_t bit) noexcept {
   }
 }
 
+void Master::onTpdo(const CanFrame& f, bool late) noexcept {
+  std::uint8_t node = 0;
+  Tpdo1 t{};
+  if (decodeTpdo1(f, node, t) != CodecStatus::kOk) {
+    ++m_counters.wrongDlc;
+    return;
+  }
+  if (late || !m_syncSent) {
+    ++m_counters.lateTpdo;
+    return;
+  }
+  const std::size_t i = node - 1u;
+  if (m_answered[i]) {
+    ++m_counters.duplicateTpdo;
+    return;
+  }
+  m_answered[i] = true;
+  ++m_answeredCount;
+  m_joints[i] = {fromCounts(t.position, kPositionCountsPerRad),
+                 fromCounts(t.velocity, kVelocityCountsPerRadPerSec), true};
+  m_health[i].lastTpdoTick = m_tick;
+  m_health[i].tpdoSeen = true;
+}
+
+void Master::onHeartbeat(const CanFrame& f) noexcept {
+  std::uint8_t node = 0;
+  HeartbeatMsg hb{};
+  const CodecStatus s = decodeHeartbeat(f, node, hb);
+  if (s != CodecStatus::kOk) {
+    ++(s == CodecStatus::kWrongDlc ? m_counters.wrongDlc : m_counters.badValue);
+    return;
+  }
+  NodeHealth& h = m_health[node - 1u];
+  h.state = hb.state;
+  h.seen = true;
+  h.lastHeartbeatTick = m_tick;
+  h.heartbeatSinceStart = true;
+  h.faults &= static_cast<std::uint8_t>(~kFaultHeartbeatLost);
+}
+
+void Master::onEmcy(const CanFrame& f) noexcept {
+  std::uint8_t node = 0;
+  EmcyMsg e{};
+  if (decodeEmcy(f, node, e) != CodecStatus::kOk) {
+    ++m_counters.wrongDlc;
+    return;
+  }
+  ++m_counters.emcy;
+  NodeHealth& h = m_health[node - 1u];
+  ++h.emcyCount;
+  h.lastEmcyCode = e.code;
+  h.lastEmcyDetail = e.detail;
+  if (e.code == kEmcyNoError) {
+    h.faults &= static_cast<std::uint8_t>(~kFaultEmcy);
+  } else {
+    setFault(h, kFaultEmcy);
+  }
+}
+
 void Master::handle(const CanFrame& f, bool late) noexcept {
-  const Classified c = classify(f);
-  switch (c.kind) {
-    case MessageKind::kTpdo1: {
-      std::uint8_t node = 0;
-      Tpdo1 t{};
-      if (decodeTpdo1(f, node, t) != CodecStatus::kOk) {
-        ++m_counters.wrongDlc;
-        return;
-      }
-      if (late || !m_syncSent) {
-        ++m_counters.lateTpdo;
-        return;
-      }
-      const std::size_t i = node - 1u;
-      if (m_answered[i]) {
-        ++m_counters.duplicateTpdo;
-        return;
-      }
-      m_answered[i] = true;
-      ++m_answeredCount;
-      m_joints[i] = {fromCounts(t.position, kPositionCountsPerRad),
-                     fromCounts(t.velocity, kVelocityCountsPerRadPerSec), true};
-      m_health[i].lastTpdoTick = m_tick;
-      m_health[i].tpdoSeen = true;
+  switch (classify(f).kind) {
+    case MessageKind::kTpdo1:
+      onTpdo(f, late);
       return;
-    }
-    case MessageKind::kHeartbeat: {
-      std::uint8_t node = 0;
-      HeartbeatMsg hb{};
-      const CodecStatus s = decodeHeartbeat(f, node, hb);
-      if (s != CodecStatus::kOk) {
-        ++(s == CodecStatus::kWrongDlc ? m_counters.wrongDlc : m_counters.badValue);
-        return;
-      }
-      NodeHealth& h = m_health[node - 1u];
-      h.state = hb.state;
-      h.seen = true;
-      h.lastHeartbeatTick = m_tick;
-      h.heartbeatSinceStart = true;
-      h.faults &= static_cast<std::uint8_t>(~kFaultHeartbeatLost);
+    case MessageKind::kHeartbeat:
+      onHeartbeat(f);
       return;
-    }
-    case MessageKind::kEmcy: {
-      std::uint8_t node = 0;
-      EmcyMsg e{};
-      if (decodeEmcy(f, node, e) != CodecStatus::kOk) {
-        ++m_counters.wrongDlc;
-        return;
-      }
-      ++m_counters.emcy;
-      NodeHealth& h = m_health[node - 1u];
-      ++h.emcyCount;
-      h.lastEmcyCode = e.code;
-      h.lastEmcyDetail = e.detail;
-      if (e.code == kEmcyNoError) {
-        h.faults &= static_cast<std::uint8_t>(~kFaultEmcy);
-      } else {
-        setFault(h, kFaultEmcy);
-      }
+    case MessageKind::kEmcy:
+      onEmcy(f);
       return;
-    }
     case MessageKind::kSync:
     case MessageKind::kNmt:
     case MessageKind::kRpdo1:
       ++m_counters.unexpected;
-      return;
+      return;  // another master on the bus
     case MessageKind::kUnknown:
       ++m_counters.unknownCob;
       return;

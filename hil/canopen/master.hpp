@@ -128,6 +128,9 @@ class Master {
   MasterStatus send(const CanFrame& f) noexcept;
   MasterStatus pump(std::int64_t timeoutUs, bool late) noexcept;
   void handle(const CanFrame& f, bool late) noexcept;
+  void onTpdo(const CanFrame& f, bool late) noexcept;
+  void onHeartbeat(const CanFrame& f) noexcept;
+  void onEmcy(const CanFrame& f) noexcept;
   void setFault(NodeHealth& h, std::uint8_t bit) noexcept;
   MasterStatus evaluate() noexcept;
 
