@@ -22,8 +22,9 @@ void useLoopbackConfig(const std::string& path);
 /// A domain id in 1..232 derived from a name (FNV-1a), for parallel tests.
 std::uint32_t domainFor(const std::string& name);
 
-/// FNV-1a over the deterministic fields of a telemetry frame (all but the
-/// execution-time fields exec_mean_us / exec_max_us), chained into h.
+/// FNV-1a over the deterministic fields of a telemetry frame, chained into h:
+/// every field but the wall-clock-dependent ones (exec_mean_us, exec_max_us,
+/// overruns, deadline_misses, events_stored, events_suppressed), zeroed.
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t);
 inline constexpr std::uint64_t kHashSeed = 0xCBF29CE484222325ULL;
 

@@ -1,6 +1,6 @@
 // syncarm-sil: the SIL mission launcher (issue 7), reached as `toolchain/syncarm sil`.
 //   syncarm sil --seed S --campaign C [--image IMAGE] [--guidance dls|policy]
-//               [--out DIR] [--domain D] [--trust KEY.pub] [--steps N] [--no-reference]
+//               [--out DIR] [--domain D] [--trust KEY.pub] [--steps N] [--no-reference] [--free-run]
 //   syncarm upload IMAGE [--domain D] [--run-id R]
 // `sil` writes a loopback-only Cyclone config, starts syncarm-fsw and
 // syncarm-sim on a private domain, uploads the image (if any), commands
@@ -41,6 +41,7 @@ struct Options {
   std::string config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
   std::uint32_t steps = 0;
   bool reference = true;
+  bool freeRun = false;
 };
 
 fs::path binDir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
@@ -100,7 +101,7 @@ int runSil(Options o) {
   const syncarm_msg_TelecommandAck m = g.command(static_cast<std::uint8_t>(io::TcKind::kMode), 1);
   if (!m.accepted) throw std::runtime_error("SYNC refused: " + std::string(m.reason));
   const auto t0 = std::chrono::steady_clock::now();
-  g.startEpisode(o.seed, static_cast<std::uint8_t>(campaign), o.steps);
+  g.startEpisode(o.seed, static_cast<std::uint8_t>(campaign), o.steps, !o.freeRun);
   const syncarm_msg_EpisodeStatus r = g.waitEpisode([&](const syncarm_msg_EpisodeStatus& s) {
     tools::progressBar(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   });
@@ -159,6 +160,7 @@ int main(int argc, char** argv) {
     app.add_option("--config", o.config, "scenario file")->capture_default_str();
     app.add_option("--steps", o.steps, "agent steps (default: the campaign's 1400)");
     app.add_flag("!--no-reference", o.reference, "skip the in-process reference run");
+    app.add_flag("--free-run", o.freeRun, "free-running real time (sim ticks every 10 ms, commands held)");
     CLI11_PARSE(app, argc, argv);
     return runSil(o);
   } catch (const std::exception& e) {
