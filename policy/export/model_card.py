@@ -28,9 +28,17 @@ def fmt(x, nd=3):
     return ("%." + str(nd) + "g") % x
 
 
+def mc_files(d):
+    """A `syncarm mc` output folder, or a docs/results prefix (PREFIX_episodes.csv, PREFIX_summary.json)."""
+    if os.path.isdir(d) and os.path.exists(os.path.join(d, "summary.json")):
+        return os.path.join(d, "summary.json"), os.path.join(d, "episodes.csv")
+    return d + "_summary.json", d + "_episodes.csv"
+
+
 def eval_line(d):
-    s = json.load(open(os.path.join(d, "summary.json")))
-    ep = rows(os.path.join(d, "episodes.csv"))
+    sp, ep_path = mc_files(d)
+    s = json.load(open(sp))
+    ep = rows(ep_path)
     n = len(ep)
     succ = sum(int(r["success"]) for r in ep)
     fe = [float(r["first_entry_s"]) for r in ep if float(r["first_entry_s"]) >= 0]

@@ -333,11 +333,12 @@ class Trainer:
 
     def run(self):
         a = self.args
-        if a.resume and os.path.exists(os.path.join(a.out, "checkpoint.pt")):
+        resumed = a.resume and os.path.exists(os.path.join(a.out, "checkpoint.pt"))
+        if resumed:
             self.load()
         with open(os.path.join(a.out, "config.json"), "w") as f:
             json.dump({"args": vars(a), "torch": torch.__version__, "numpy": np.__version__}, f, indent=2)
-        mode = "a" if a.resume else "w"
+        mode = "a" if resumed else "w"
         epf = open(os.path.join(a.out, "episodes.csv"), mode, newline="")
         epw = csv.writer(epf)
         prf = open(os.path.join(a.out, "progress.csv"), mode, newline="")
