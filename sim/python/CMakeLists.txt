@@ -1,5 +1,15 @@
 # syncarm_env: the pybind11 training environment (issue 6). Needs Debian's
 # python3-dev + pybind11-dev (toolchain/bootstrap --python); skipped without.
+# Debian's python3-torch/numpy live under /usr/bin/python3 (a python3 first on
+# PATH may be another interpreter without them): prefer it.
+if(NOT DEFINED SYNCARM_PYTHON)
+  if(EXISTS /usr/bin/python3)
+    set(SYNCARM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with Debian's torch and numpy")
+  endif()
+endif()
+if(SYNCARM_PYTHON AND NOT DEFINED Python_EXECUTABLE)
+  set(Python_EXECUTABLE ${SYNCARM_PYTHON})
+endif()
 find_package(Python 3.11 EXACT COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG)
 if(NOT Python_FOUND OR NOT pybind11_FOUND)

@@ -3,8 +3,13 @@ find_package(Python 3.11 EXACT COMPONENTS Interpreter)
 if(NOT TARGET syncarm_env OR NOT Python_FOUND)
   return()
 endif()
+# SYNCARM_PYTHON: /usr/bin/python3 (Debian's torch, numpy), set in sim/python.
+set(_syncarm_py ${Python_EXECUTABLE})
+if(SYNCARM_PYTHON)
+  set(_syncarm_py ${SYNCARM_PYTHON})
+endif()
 add_test(NAME policy_smoke
-         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py --build-dir ${CMAKE_BINARY_DIR})
+         COMMAND ${_syncarm_py} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(policy_smoke PROPERTIES LABELS unit TIMEOUT 300)
 
 # The shipped image: the flight engine reproduces its actor (golden from export.py).
