@@ -48,7 +48,10 @@ dds_qos_t* makeQos(QosProfile p) noexcept {
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
   switch (p) {
-    case QosProfile::kStream: dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1); break;
+    case QosProfile::kStream:
+      dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+      break;
     case QosProfile::kCommand: dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16); break;
     case QosProfile::kTelemetry: dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 512); break;
   }

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"syncarm-sim: the SIL simulator process (plant, target, scenario) on DDS"};
   syncarm::sim::SimOptions o;
   o.config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
-  int resendMs = 100;
+  int resendMs = 50;
   app.add_option("--domain", o.domainId, "DDS domain id (0..232)")->required()->check(CLI::Range(0, 232));
   app.add_option("--run-id", o.runId, "run id (the key of every topic)")->capture_default_str();
   app.add_option("--config", o.config, "scenario file")->capture_default_str();

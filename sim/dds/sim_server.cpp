@@ -90,6 +90,7 @@ void SimServer::status(std::uint8_t state, std::uint32_t tick, const EpisodeResu
   s.exchange_median_us = percentile(m_exchangeUs, 0.5);
   s.exchange_p99_us = percentile(m_exchangeUs, 0.99);
   s.wall_s = m_wallS;
+  s.resends = m_resends;
   (void)m_statusW.write(s);  // a lost status is resent on the next one / command resend
 }
 
@@ -163,6 +164,7 @@ bool SimServer::awaitCommands(std::uint32_t tick, model::VectorU& tau) {
     if (now - t0 > m_o.abortNs) return false;
     if (now - lastSend >= m_o.resendNs) {  // the first samples after discovery can be lost
       publishTick(tick, false);
+      ++m_resends;
       lastSend = now;
     }
   }
@@ -188,6 +190,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
   ++m_episode;
   m_stop = false;
   m_exchangeUs.clear();
+  m_resends = 0;
   m_exchangeUs.reserve(static_cast<std::size_t>(run.stepsPerEpisode * run.ticksPerStep + 1));
   const bool lockstep = cmd.lockstep != 0;
   const auto wall0 = std::chrono::steady_clock::now();

@@ -27,7 +27,7 @@ struct SimOptions {
   std::uint32_t domainId = 0;
   std::uint32_t runId = 1;
   std::string config;                       ///< scenario file
-  std::int64_t resendNs = 100'000'000;      ///< lockstep: resend a tick not answered within this
+  std::int64_t resendNs = 50'000'000;       ///< lockstep: resend a tick not answered within this
   std::int64_t abortNs = 20'000'000'000;    ///< lockstep: give up a tick after this
 };
 
@@ -73,6 +73,7 @@ class SimServer {
   std::uint32_t m_totalSteps = 0;
   std::vector<double> m_exchangeUs;
   double m_wallS = 0.0;
+  std::uint32_t m_resends = 0;
 };
 
 }  // namespace syncarm::sim

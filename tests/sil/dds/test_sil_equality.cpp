@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <thread>
 
 #include "tests/sil/dds/sil_fixture.hpp"
 
@@ -116,6 +117,31 @@ TEST(SilDomains, TestNamesMapToDistinctDomainsInRange) {
     EXPECT_LE(d, 232U);
     EXPECT_TRUE(seen.insert(d).second) << n << " shares domain " << d;
   }
+}
+
+}  // namespace
+}  // namespace syncarm::test
+
+namespace syncarm::test {
+namespace {
+
+TEST(SilParallel, TwoPairsAtOnceDoNotCrossTalk) {
+  // Two SIL pairs on two domains, episodes running at the same time with
+  // different seeds: each must equal its own reference.
+  SilPair a("dls", "#a");
+  SilPair b("dls", "#b");
+  ASSERT_NE(a.domain(), b.domain());
+  a.start(21, sim::Campaign::kNominal, 200);
+  b.start(22, sim::Campaign::kSpinError, 200);
+  syncarm_msg_EpisodeStatus sb{};
+  std::thread tb([&] { sb = b.finish(); });
+  const syncarm_msg_EpisodeStatus sa = a.finish();
+  tb.join();
+  ASSERT_EQ(sa.state, 2);
+  ASSERT_EQ(sb.state, 2);
+  EXPECT_EQ(sa.hash, referenceRun(21, sim::Campaign::kNominal, 200).hash);
+  EXPECT_EQ(sb.hash, referenceRun(22, sim::Campaign::kSpinError, 200).hash);
+  EXPECT_NE(sa.hash, sb.hash);
 }
 
 }  // namespace

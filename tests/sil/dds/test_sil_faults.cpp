@@ -2,7 +2,9 @@
 // bad policy uploads during an episode.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstring>
+#include <thread>
 
 #include "fsw/tables/table_service.hpp"
 #include "tests/sil/dds/sil_fixture.hpp"
@@ -34,7 +36,8 @@ TEST(SilFaults, SimKilledMidEpisodeFswHoldsOnStaleNav) {
   // The FSW, alone now, ticks on stale data every stale timeout (250 ms):
   // wait for its HOLD frame.
   const syncarm_msg_Telemetry* hold = nullptr;
-  for (int i = 0; i < 100 && hold == nullptr; ++i) {
+  for (int i = 0; i < 200 && hold == nullptr; ++i) {  // up to ~10 s
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
     (void)p.ground().command(k(TcKind::kPing));  // also pumps telemetry
     for (const syncarm_msg_Telemetry& t : p.ground().telemetry()) {
       if (t.mode == 2) {
@@ -50,7 +53,7 @@ TEST(SilFaults, SimKilledMidEpisodeFswHoldsOnStaleNav) {
   // deadline): the HOLD frame is the 4th stale tick.
   EXPECT_EQ(hold->nav_age, 4U);
   EXPECT_EQ(hold->nav_stale, 4U);
-  EXPECT_GE(hold->episode_tick, 2000U);  // the last fresh tick before the kill
+  EXPECT_GE(hold->episode_tick + 1, killedAt);  // the last fresh tick: just before the kill
   (void)s;
 }
 

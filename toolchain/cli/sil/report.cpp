@@ -94,6 +94,7 @@ void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r, const std::vec
   std::fprintf(f, "%-28s %22s\n", "x real time", num(r.wall_s > 0 ? sim_s / r.wall_s : 0, "%.1f").c_str());
   std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p50 (us)", num(r.exchange_median_us, "%.1f").c_str());
   std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p99 (us)", num(r.exchange_p99_us, "%.1f").c_str());
+  std::fprintf(f, "%-28s %22u\n", "ticks resent (no answer)", r.resends);
 }
 
 void plot(const std::string& out) {
