@@ -18,7 +18,8 @@ for ((i = 1; i <= runs; i++)); do
   xrt=$(awk '/^x real time/ {print $NF}' "$out/run$i.txt")
   p50=$(awk '/exchange\/tick p50/ {print $NF}' "$out/run$i.txt")
   p99=$(awk '/exchange\/tick p99/ {print $NF}' "$out/run$i.txt")
-  echo "run $i: 420 s simulated in $wall s wall = ${xrt}x real time; DDS exchange/tick p50 $p50 us, p99 $p99 us"
+  res=$(awk '/ticks resent/ {print $NF}' "$out/run$i.txt")
+  echo "run $i: 420 s simulated in $wall s wall = ${xrt}x real time; DDS exchange/tick p50 $p50 us, p99 $p99 us; $res ticks resent"
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 rm -rf "$out"
