@@ -9,9 +9,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "export"))
 from model_card import eval_line  # noqa: E402
 
-print("| guidance | campaign | episodes | success | first entry mean / max [s] | longest inside mean [s] "
+print("| guidance | campaign | episodes | success | success gate | first entry mean / max [s] | longest inside mean [s] "
       "| tightest 100 % pos (hold 30 s) | tightest 100 % theta | singular stops |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 notes = []
 for d in sys.argv[1:]:
     line, extra, s, two = eval_line(d)

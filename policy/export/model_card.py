@@ -44,8 +44,11 @@ def eval_line(d):
     fe = [float(r["first_entry_s"]) for r in ep if float(r["first_entry_s"]) >= 0]
     li = [float(r["longest_inside_s"]) for r in ep]
     t30 = s.get("tightest_thresholds_100pct", {}).get("30s", {})
-    line = "| %s | %s | %d | %.1f %% (%d/%d) | %s / %s | %.1f | %s m | %s deg | %d |" % (
-        s.get("guidance", "?"), s["campaign"], n, 100.0 * succ / max(n, 1), succ, n,
+    th = s.get("thresholds", {})
+    gate = "%g cm / %g deg / %g s" % (100 * th.get("position_m", float("nan")), th.get("theta_deg", float("nan")),
+                                      th.get("hold_s", float("nan")))
+    line = "| %s | %s | %d | %.1f %% (%d/%d) | %s | %s / %s | %.1f | %s m | %s deg | %d |" % (
+        s.get("guidance", "?"), s["campaign"], n, 100.0 * succ / max(n, 1), succ, n, gate,
         fmt(sum(fe) / len(fe)) if fe else "-", fmt(max(fe)) if fe else "-", sum(li) / max(n, 1),
         fmt(t30.get("position_m", float("nan"))), fmt(t30.get("theta_deg", float("nan"))),
         sum(int(r["terminated_singular"]) for r in ep))
@@ -71,6 +74,7 @@ def main():
     p.add_argument("--baseline", nargs="*", default=[])
     p.add_argument("--build-dir", required=True)
     p.add_argument("--notes", default="", help="a file of extra Markdown (findings) to append")
+    p.add_argument("--config-note", default="", help="a remark on config.json (e.g. from a finalizing call)")
     p.add_argument("--out", required=True)
     a = p.parse_args()
 
@@ -115,7 +119,8 @@ def main():
         100 * t["update"] / summ["wall_s"], 100 * t["bc"] / summ["wall_s"]))
     L.append("| env steps/s | %.0f in the env alone; %.0f overall (all env steps / wall) |" % (
         summ["env_steps_per_s_env_only"], summ["env_steps_per_s_overall"]))
-    L.append("\nEvery hyperparameter (the command line's full argument set, `config.json`):\n")
+    L.append("\nEvery hyperparameter (the command line's full argument set, `config.json`)%s:\n" % (
+        (" — " + a.config_note) if a.config_note else ""))
     L.append("| parameter | value | source |\n| --- | --- | --- |")
     paper = {"clip", "gamma", "ent_coef", "minibatch", "epochs"}
     for k in sorted(cfg):
@@ -134,14 +139,14 @@ def main():
                                                        float(r["mean_abs_err"]), float(r["wall_s"])))
     if prog:
         last = prog[-1]
-        L.append("\nLast PPO iteration: mean return of the last 64 training episodes %s, their success "
-                 "rate %s, approx KL %.3g, clip fraction %.3g, mean std %.3g. Curve: `%s` (paper Figure 4).\n" % (
-                     last["mean_return_64"], last["success_rate_64"], float(last["approx_kl"]),
+        L.append("\nLast PPO iteration: mean return of the last 64 training episodes %.2f, their success "
+                 "rate %.2f, approx KL %.3g, clip fraction %.3g, mean std %.3g. Curve: `%s` (paper Figure 4).\n" % (
+                     float(last["mean_return_64"]), float(last["success_rate_64"]), float(last["approx_kl"]),
                      float(last["clipfrac"]), float(last["std_mean"]), name.replace(".img", ".reward.png")))
     L.append("## Evaluation with the flight engine\n")
     L.append("`syncarm mc --guidance policy --image %s` (the fsw/nn engine in the `sim/mc` loop); "
              "DLS baseline (issue 3) beside it.\n" % name)
-    L.append("| guidance | campaign | episodes | success | first entry mean / max [s] | longest inside mean [s] | tightest 100 %% pos (hold 30 s) | tightest 100 %% theta | singular stops |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    L.append("| guidance | campaign | episodes | success | success gate | first entry mean / max [s] | longest inside mean [s] | tightest 100 % pos (hold 30 s) | tightest 100 % theta | singular stops |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     extras = []
     for d in a.eval + a.baseline:
         line, extra, s, two = eval_line(d)

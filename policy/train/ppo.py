@@ -336,7 +336,8 @@ class Trainer:
         resumed = a.resume and os.path.exists(os.path.join(a.out, "checkpoint.pt"))
         if resumed:
             self.load()
-        with open(os.path.join(a.out, "config.json"), "w") as f:
+        # The first call's arguments stay in config.json; a resuming call writes its own beside it.
+        with open(os.path.join(a.out, "config_resume.json" if resumed else "config.json"), "w") as f:
             json.dump({"args": vars(a), "torch": torch.__version__, "numpy": np.__version__}, f, indent=2)
         mode = "a" if resumed else "w"
         epf = open(os.path.join(a.out, "episodes.csv"), mode, newline="")
