@@ -4,24 +4,31 @@ namespace syncarm::io {
 
 const char* toString(IoStatus s) noexcept {
   switch (s) {
-    case IoStatus::kOk: return "kOk";
-    case IoStatus::kTimeout: return "kTimeout";
-    case IoStatus::kDdsError: return "kDdsError";
-    case IoStatus::kBadConfig: return "kBadConfig";
-    case IoStatus::kNotPrepared: return "kNotPrepared";
+    case IoStatus::kOk:
+      return "kOk";
+    case IoStatus::kTimeout:
+      return "kTimeout";
+    case IoStatus::kDdsError:
+      return "kDdsError";
+    case IoStatus::kBadConfig:
+      return "kBadConfig";
+    case IoStatus::kNotPrepared:
+      return "kNotPrepared";
   }
   return "unknown";
 }
 
 bool ddsOk(dds_return_t rc, int site, exec::EventSink* events) noexcept {
   if (rc >= 0) return true;
-  if (events != nullptr) events->report(events::kDdsCallFailed, exec::Severity::kWarningHi, site, rc);
+  if (events != nullptr)
+    events->report(events::kDdsCallFailed, exec::Severity::kWarningHi, site, rc);
   return false;
 }
 
 DdsDomain::~DdsDomain() {
   // Deleting the participant deletes every entity under it.
-  if (m_participant > 0) (void)dds_delete(m_participant);  // teardown: nothing left to do on failure
+  if (m_participant > 0)
+    (void)dds_delete(m_participant);  // teardown: nothing left to do on failure
 }
 
 IoStatus DdsDomain::prepare(std::uint32_t domainId, exec::EventSink* events) noexcept {
@@ -52,8 +59,12 @@ dds_qos_t* makeQos(QosProfile p) noexcept {
       dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
       dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
       break;
-    case QosProfile::kCommand: dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16); break;
-    case QosProfile::kTelemetry: dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 512); break;
+    case QosProfile::kCommand:
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16);
+      break;
+    case QosProfile::kTelemetry:
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 512);
+      break;
   }
   return q;
 }

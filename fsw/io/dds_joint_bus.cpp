@@ -7,7 +7,8 @@ namespace syncarm::io {
 IoStatus DdsJointBus::prepare(DdsDomain& d, const Topics& t, std::uint32_t runId) noexcept {
   m_domain = &d;
   m_runId = runId;
-  if (const IoStatus s = m_reader.prepare(d, t.joint, QosProfile::kStream, true); s != IoStatus::kOk) {
+  if (const IoStatus s = m_reader.prepare(d, t.joint, QosProfile::kStream, true);
+      s != IoStatus::kOk) {
     return s;
   }
   return m_writer.prepare(d, t.torques, QosProfile::kStream);
@@ -25,8 +26,10 @@ IoStatus DdsJointBus::pollStates(JointMeasurement& out) noexcept {
   bool got = false;
   const int n = m_reader.take([&](const syncarm_msg_JointState& s) {
     int reason = 0;
-    if (s.run_id != m_runId) reason = events::kWrongRun;
-    else if (!allFinite(s.qm, 7) || !allFinite(s.qmdot, 7)) reason = events::kNonFinite;
+    if (s.run_id != m_runId)
+      reason = events::kWrongRun;
+    else if (!allFinite(s.qm, 7) || !allFinite(s.qmdot, 7))
+      reason = events::kNonFinite;
     if (reason != 0) {
       ++m_rejected;
       if (m_domain->events() != nullptr) {

@@ -15,9 +15,10 @@ class TableEventBridge final : public tables::EventSink {
  public:
   explicit TableEventBridge(exec::EventSink& out) noexcept : m_out(out) {}
   void report(const tables::Event& e) noexcept override {
-    const exec::Severity s = e.severity == tables::EventSeverity::kInfo ? exec::Severity::kActivityLo
-                             : e.severity == tables::EventSeverity::kWarningLo ? exec::Severity::kWarningLo
-                                                                               : exec::Severity::kWarningHi;
+    const exec::Severity s =
+        e.severity == tables::EventSeverity::kInfo        ? exec::Severity::kActivityLo
+        : e.severity == tables::EventSeverity::kWarningLo ? exec::Severity::kWarningLo
+                                                          : exec::Severity::kWarningHi;
     m_out.report(static_cast<exec::EventId>(exec::event_range::kTables + static_cast<int>(e.id)), s,
                  static_cast<std::int32_t>(e.arg0), static_cast<std::int32_t>(e.arg1));
   }

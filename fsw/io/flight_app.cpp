@@ -26,8 +26,12 @@ constexpr std::int64_t kIdleWaitNs = 50'000'000;
 }  // namespace
 
 FlightApp::FlightApp() noexcept
-    : m_clock(m_log), m_ex(m_log), m_tableEvents(m_log), m_guidance(m_tables),
-      m_gnc(m_navPort, m_actPort, m_statusPort), m_tmTask(m_statusPort, m_ex.telemetryPort(), m_tmPort),
+    : m_clock(m_log),
+      m_ex(m_log),
+      m_tableEvents(m_log),
+      m_guidance(m_tables),
+      m_gnc(m_navPort, m_actPort, m_statusPort),
+      m_tmTask(m_statusPort, m_ex.telemetryPort(), m_tmPort),
       m_tc(0, m_ex, m_tables, m_log) {}
 
 int FlightApp::init(const FlightOptions& o) noexcept {
@@ -72,7 +76,8 @@ int FlightApp::init(const FlightOptions& o) noexcept {
     return 2;
   }
   // DDS entities, in the ICD's order (docs/icd/dds.md).
-  if (m_dds.prepare(o.domainId, &m_log) != IoStatus::kOk || m_topics.create(m_dds) != IoStatus::kOk ||
+  if (m_dds.prepare(o.domainId, &m_log) != IoStatus::kOk ||
+      m_topics.create(m_dds) != IoStatus::kOk ||
       m_navReader.prepare(m_dds, m_topics.nav, QosProfile::kStream, true) != IoStatus::kOk ||
       m_bus.prepare(m_dds, m_topics, o.runId) != IoStatus::kOk ||
       m_wrenchWriter.prepare(m_dds, m_topics.wrench, QosProfile::kStream) != IoStatus::kOk ||
@@ -103,13 +108,15 @@ void FlightApp::handleTelecommands() noexcept {
 void FlightApp::pollSensors() noexcept {
   (void)m_navReader.take([&](const syncarm_msg_NavState& s) {
     int reason = 0;
-    if (s.run_id != m_o.runId) reason = events::kWrongRun;
+    if (s.run_id != m_o.runId)
+      reason = events::kWrongRun;
     else if (!allFinite(s.r0, 3) || !allFinite(s.q0, 4) || !allFinite(s.w0, 3) ||
              !allFinite(s.r0dot, 3) || !allFinite(s.ee_R, 9) || !allFinite(s.ee_p, 3) ||
              !allFinite(s.ee_w, 3) || !allFinite(s.ee_v, 3)) {
       reason = events::kNonFinite;
     } else {
-      const double n2 = s.q0[0] * s.q0[0] + s.q0[1] * s.q0[1] + s.q0[2] * s.q0[2] + s.q0[3] * s.q0[3];
+      const double n2 =
+          s.q0[0] * s.q0[0] + s.q0[1] * s.q0[1] + s.q0[2] * s.q0[2] + s.q0[3] * s.q0[3];
       if (n2 < 0.98 || n2 > 1.02) reason = events::kBadQuaternion;
     }
     if (reason != 0) {
@@ -216,8 +223,8 @@ int FlightApp::run() noexcept {
     if (w == IoStatus::kDdsError) return 3;
     handleTelecommands();
     pollSensors();
-    const bool pair = m_haveNav && m_haveJoint && m_nav.episode == m_joint.episode &&
-                      m_nav.tick == m_joint.tick;
+    const bool pair =
+        m_haveNav && m_haveJoint && m_nav.episode == m_joint.episode && m_nav.tick == m_joint.tick;
     if (pair && m_answered && m_nav.episode == m_lastEpisode && m_nav.tick == m_lastTick) {
       sendCommands(m_lastCommands);  // a resend of the tick we answered: our reply was lost
       m_haveNav = m_haveJoint = false;

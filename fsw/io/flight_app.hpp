@@ -31,11 +31,11 @@ namespace syncarm::io {
 struct FlightOptions {
   std::uint32_t domainId = 0;
   std::uint32_t runId = 1;
-  bool policy = false;                   ///< guidance: network (true) or DLS baseline
-  GncTaskConfig gnc;                     ///< model, gains, limits, ... (guidance/tables/events set here)
+  bool policy = false;  ///< guidance: network (true) or DLS baseline
+  GncTaskConfig gnc;    ///< model, gains, limits, ... (guidance/tables/events set here)
   gnc::DlsParams dls;
   nn::TrustedKeys keys;
-  const char* storePath = nullptr;       ///< last good image (persisted, loaded at boot)
+  const char* storePath = nullptr;            ///< last good image (persisted, loaded at boot)
   std::int64_t staleTimeoutNs = 250'000'000;  ///< lockstep: silence that counts as one missed tick
   bool verbose = false;
 };
@@ -82,10 +82,10 @@ class FlightApp {
   syncarm_msg_NavState m_nav{};
   JointMeasurement m_joint{};
   bool m_haveNav = false, m_haveJoint = false;
-  bool m_answered = false;          ///< the last processed (episode, tick) is known
+  bool m_answered = false;  ///< the last processed (episode, tick) is known
   std::uint32_t m_lastEpisode = 0, m_lastTick = 0;
   ActuatorFrame m_lastCommands{};
-  bool m_inEpisode = false;         ///< between a first tick and the last-tick flag
+  bool m_inEpisode = false;  ///< between a first tick and the last-tick flag
   std::int64_t m_lastActivityNs = 0;
   std::uint64_t m_execTick = 0;
   std::uint64_t m_navSeq = 0;

@@ -10,10 +10,10 @@ namespace syncarm::io {
 /// The sensor data of one tick (nav state + joint states), written by the
 /// ingress adapter before release(k) (an external input of the executive).
 struct NavFrame {
-  std::uint64_t seq = 0;       ///< fresh samples received since boot (0: none yet)
-  std::uint32_t episode = 0;   ///< sim episode counter
-  std::uint32_t tick = 0;      ///< tick within the episode
-  std::uint32_t flags = 0;     ///< NavState.flags
+  std::uint64_t seq = 0;      ///< fresh samples received since boot (0: none yet)
+  std::uint32_t episode = 0;  ///< sim episode counter
+  std::uint32_t tick = 0;     ///< tick within the episode
+  std::uint32_t flags = 0;    ///< NavState.flags
   std::array<double, 3> r0{}, w0{}, r0dot{};
   std::array<double, 4> q0{1.0, 0.0, 0.0, 0.0};  ///< [w, x, y, z]
   std::array<double, 7> qm{}, qmdot{};
@@ -23,16 +23,22 @@ struct NavFrame {
 
 /// Why the FSW is in HOLD (telemetry hold_reason).
 enum class HoldReason : std::uint8_t {
-  kNone = 0, kCommand = 1, kNavStale = 2, kOverrun = 3, kDeadlineMiss = 4, kWatchdog = 5,
-  kNoPolicy = 6, kGuidanceFault = 7,
+  kNone = 0,
+  kCommand = 1,
+  kNavStale = 2,
+  kOverrun = 3,
+  kDeadlineMiss = 4,
+  kWatchdog = 5,
+  kNoPolicy = 6,
+  kGuidanceFault = 7,
 };
 
 /// The control group's command output for one tick.
 struct ActuatorFrame {
   std::uint32_t episode = 0;
   std::uint32_t tick = 0;
-  std::uint32_t valid = 0;          ///< 0: no command (stale nav): send nothing
-  std::array<double, 13> tau{};     ///< [n0 (B), f0 (I), taum], saturated
+  std::uint32_t valid = 0;       ///< 0: no command (stale nav): send nothing
+  std::array<double, 13> tau{};  ///< [n0 (B), f0 (I), taum], saturated
 };
 
 /// GNC state for telemetry, written by the control group every tick.
@@ -44,9 +50,9 @@ struct GncStatus {
   std::uint32_t guidanceFaults = 0;
   std::uint32_t imageVersion = 0;
   std::uint32_t imageSwitchTick = 0xFFFFFFFFu;
-  std::uint8_t holdRequest = 0;     ///< HoldReason of the last HOLD this task asked for
+  std::uint8_t holdRequest = 0;  ///< HoldReason of the last HOLD this task asked for
   std::uint8_t inside = 0;
-  std::uint8_t guidance = 0;        ///< 0 dls, 1 policy
+  std::uint8_t guidance = 0;  ///< 0 dls, 1 policy
   std::uint8_t pad = 0;
   double rAx = 0.0, rTx = 0.0, theta = 0.0, sigmaMin = 0.0;
   double firstEntry = -1.0, longestInside = 0.0, totalInside = 0.0;

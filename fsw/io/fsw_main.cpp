@@ -18,14 +18,15 @@ namespace {
 
 using namespace syncarm;
 
-io::FlightApp g_app;          // static storage: ~4 MB of slots, ports, health
-model::RobotModel g_model;    // the controller's model (outlives the app)
+io::FlightApp g_app;        // static storage: ~4 MB of slots, ports, health
+model::RobotModel g_model;  // the controller's model (outlives the app)
 
 int usage(const char* why) {
-  std::fprintf(stderr,
-               "syncarm-fsw: %s\nusage: syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] "
-               "--trust KEY.pub [--store FILE] [--config FILE] [--stale-timeout-ms MS]\n",
-               why);
+  std::fprintf(
+      stderr,
+      "syncarm-fsw: %s\nusage: syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] "
+      "--trust KEY.pub [--store FILE] [--config FILE] [--stale-timeout-ms MS]\n",
+      why);
   return 2;
 }
 
@@ -47,8 +48,10 @@ int main(int argc, char** argv) {
       } else if (a == "--run-id") {
         o.runId = static_cast<std::uint32_t>(std::stoul(v));
       } else if (a == "--guidance") {
-        if (std::strcmp(v, "policy") == 0) o.policy = true;
-        else if (std::strcmp(v, "dls") != 0) return usage("--guidance must be dls or policy");
+        if (std::strcmp(v, "policy") == 0)
+          o.policy = true;
+        else if (std::strcmp(v, "dls") != 0)
+          return usage("--guidance must be dls or policy");
       } else if (a == "--trust") {
         if (o.keys.count == nn::TrustedKeys::kCapacity) return usage("too many --trust keys");
         o.keys.keys[o.keys.count++] = image::readPublicKey(v);

@@ -7,7 +7,9 @@
 namespace syncarm::io {
 namespace {
 
-Eigen::Quaterniond quat(const std::array<double, 4>& q) { return {q[0], q[1], q[2], q[3]}; }
+Eigen::Quaterniond quat(const std::array<double, 4>& q) {
+  return {q[0], q[1], q[2], q[3]};
+}
 
 gnc::EeState desiredOf(const NavFrame& n) {
   gnc::EeState d;
@@ -29,7 +31,8 @@ gnc::Status GncTask::configure(const GncTaskConfig& c) {
   }
   m_c = c;
   m_data.emplace(*c.model);
-  if (const gnc::Status s = m_controller.configure(*c.model, c.gains, c.limits); s != gnc::Status::kOk) {
+  if (const gnc::Status s = m_controller.configure(*c.model, c.gains, c.limits);
+      s != gnc::Status::kOk) {
     return s;
   }
   if (const gnc::Status s = m_monitor.configure(c.thresholds, c.controlPeriod * c.ticksPerStep);
@@ -92,7 +95,8 @@ void GncTask::guidanceBoundary(exec::TaskContext& ctx, const NavFrame& n, double
   const gnc::EeErrors e = gnc::eeErrors(m_x.q.q0, measured, desired);
   const gnc::Observation obs = gnc::buildObservation(m_x, measured, desired);
   m_s.sigmaMin = gnc::sigmaMin(gnc::armJacobian(m_data->Jee));
-  if (n.tick > 0) m_s.inside = m_monitor.update(t, e) ? 1 : 0;  // the runner samples after each step
+  if (n.tick > 0)
+    m_s.inside = m_monitor.update(t, e) ? 1 : 0;  // the runner samples after each step
   const gnc::SuccessReport& r = m_monitor.report();
   m_s.rAx = e.rAx;
   m_s.rTx = e.rTx;

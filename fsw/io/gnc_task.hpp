@@ -37,9 +37,9 @@ struct GncTaskConfig {
   gnc::SuccessThresholds thresholds;
   double controlPeriod = 0.01;  ///< s
   std::uint32_t ticksPerStep = 30;
-  std::uint32_t staleLimit = 3;        ///< ticks without fresh nav before HOLD
+  std::uint32_t staleLimit = 3;  ///< ticks without fresh nav before HOLD
   gnc::GuidanceLaw* guidance = nullptr;
-  bool policy = false;                 ///< guidance is the network (no image -> HOLD)
+  bool policy = false;                     ///< guidance is the network (no image -> HOLD)
   tables::TableService* tables = nullptr;  ///< swap point at guidance boundaries (may be null)
   exec::EventSink* events = nullptr;
 };

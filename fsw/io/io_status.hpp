@@ -6,12 +6,12 @@
 namespace syncarm::io {
 
 /// Result of an adapter call. Each function lists the values it returns.
-enum class [[nodiscard]] IoStatus : std::uint8_t {
-  kOk = 0,
-  kTimeout,        ///< nothing arrived within the wait bound
-  kDdsError,       ///< a DDS call returned an error (code in the event)
-  kBadConfig,      ///< a domain id out of 0..232, an entity not created
-  kNotPrepared,    ///< a call before prepare()
+enum class [[nodiscard]] IoStatus : std::uint8_t{
+    kOk = 0,
+    kTimeout,      ///< nothing arrived within the wait bound
+    kDdsError,     ///< a DDS call returned an error (code in the event)
+    kBadConfig,    ///< a domain id out of 0..232, an entity not created
+    kNotPrepared,  ///< a call before prepare()
 };
 
 /// Printable name ("kTimeout", ...). Never null.

@@ -21,8 +21,8 @@ struct JointMeasurement {
 /// Torque set-points of one tick.
 struct JointCommand {
   std::uint32_t episode = 0;
-  std::uint32_t tick = 0;        ///< the measurement tick it answers
-  std::array<double, 7> tau{};   ///< N m (already saturated)
+  std::uint32_t tick = 0;       ///< the measurement tick it answers
+  std::array<double, 7> tau{};  ///< N m (already saturated)
 };
 
 class JointBus {

@@ -10,14 +10,22 @@ namespace syncarm::io {
 
 const char* toString(TcStatus s) noexcept {
   switch (s) {
-    case TcStatus::kOk: return "ok";
-    case TcStatus::kBadSeq: return "bad-seq";
-    case TcStatus::kStaleSeq: return "stale-seq";
-    case TcStatus::kBadKind: return "bad-kind";
-    case TcStatus::kBadArgument: return "bad-argument";
-    case TcStatus::kBadLength: return "bad-length";
-    case TcStatus::kModeRejected: return "mode-rejected";
-    case TcStatus::kTableRejected: return "table-rejected";
+    case TcStatus::kOk:
+      return "ok";
+    case TcStatus::kBadSeq:
+      return "bad-seq";
+    case TcStatus::kStaleSeq:
+      return "stale-seq";
+    case TcStatus::kBadKind:
+      return "bad-kind";
+    case TcStatus::kBadArgument:
+      return "bad-argument";
+    case TcStatus::kBadLength:
+      return "bad-length";
+    case TcStatus::kModeRejected:
+      return "mode-rejected";
+    case TcStatus::kTableRejected:
+      return "table-rejected";
   }
   return "unknown";
 }
@@ -59,12 +67,23 @@ TcStatus TelecommandHandler::execute(const syncarm_msg_Telecommand& tc, tables::
       r.mode = to;
       return TcStatus::kOk;
     }
-    case TcKind::kBeginUpload: ts = m_tables.beginUpload(tc.arg0); break;
-    case TcKind::kChunk: ts = m_tables.writeChunk(tc.arg0, tc.data, tc.length, tc.crc); break;
-    case TcKind::kCommit: ts = m_tables.commit(); break;
-    case TcKind::kRollback: ts = m_tables.rollback(); break;
-    case TcKind::kShutdown: r.shutdown = true; return TcStatus::kOk;
-    case TcKind::kPing: return TcStatus::kOk;
+    case TcKind::kBeginUpload:
+      ts = m_tables.beginUpload(tc.arg0);
+      break;
+    case TcKind::kChunk:
+      ts = m_tables.writeChunk(tc.arg0, tc.data, tc.length, tc.crc);
+      break;
+    case TcKind::kCommit:
+      ts = m_tables.commit();
+      break;
+    case TcKind::kRollback:
+      ts = m_tables.rollback();
+      break;
+    case TcKind::kShutdown:
+      r.shutdown = true;
+      return TcStatus::kOk;
+    case TcKind::kPing:
+      return TcStatus::kOk;
   }
   return ts == tables::TableStatus::kOk ? TcStatus::kOk : TcStatus::kTableRejected;
 }

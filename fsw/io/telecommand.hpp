@@ -18,19 +18,25 @@ namespace syncarm::io {
 
 /// Telecommand kinds (Telecommand.kind).
 enum class TcKind : std::uint8_t {
-  kMode = 1, kBeginUpload = 2, kChunk = 3, kCommit = 4, kRollback = 5, kShutdown = 6, kPing = 7,
+  kMode = 1,
+  kBeginUpload = 2,
+  kChunk = 3,
+  kCommit = 4,
+  kRollback = 5,
+  kShutdown = 6,
+  kPing = 7,
 };
 
 /// Acknowledgement statuses (TelecommandAck.status), docs/icd/dds.md.
 enum class TcStatus : std::uint16_t {
   kOk = 0,
-  kBadSeq = 1,          ///< seq 0
-  kStaleSeq = 2,        ///< seq below the last one executed
-  kBadKind = 3,         ///< unknown kind
-  kBadArgument = 4,     ///< mode out of 0..2, or an argument that must be 0 is not
-  kBadLength = 5,       ///< length above 4096, or data on a command that takes none
-  kModeRejected = 6,    ///< the transition is not allowed from the current mode
-  kTableRejected = 7,   ///< the table service refused (table_status says why)
+  kBadSeq = 1,         ///< seq 0
+  kStaleSeq = 2,       ///< seq below the last one executed
+  kBadKind = 3,        ///< unknown kind
+  kBadArgument = 4,    ///< mode out of 0..2, or an argument that must be 0 is not
+  kBadLength = 5,      ///< length above 4096, or data on a command that takes none
+  kModeRejected = 6,   ///< the transition is not allowed from the current mode
+  kTableRejected = 7,  ///< the table service refused (table_status says why)
 };
 
 /// Short stable name ("ok", "bad-seq", ...). Never null.
@@ -59,7 +65,8 @@ class TelecommandHandler {
 
  private:
   TcStatus validate(const syncarm_msg_Telecommand& tc) const noexcept;
-  TcStatus execute(const syncarm_msg_Telecommand& tc, tables::TableStatus& ts, TcResult& r) noexcept;
+  TcStatus execute(const syncarm_msg_Telecommand& tc, tables::TableStatus& ts,
+                   TcResult& r) noexcept;
 
   std::uint32_t m_runId;
   exec::Executive& m_ex;

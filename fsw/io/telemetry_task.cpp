@@ -2,7 +2,8 @@
 
 namespace syncarm::io {
 
-void fillTelemetry(const GncStatus& g, const exec::ExecTelemetry& e, syncarm_msg_Telemetry& t) noexcept {
+void fillTelemetry(const GncStatus& g, const exec::ExecTelemetry& e,
+                   syncarm_msg_Telemetry& t) noexcept {
   t.exec_tick = e.tick;
   t.episode = g.episode;
   t.episode_tick = g.episodeTick;

@@ -13,7 +13,8 @@ namespace syncarm::io {
 
 /// Fills the GNC and executive parts of a telemetry frame (all but run_id,
 /// seq and the I/O thread's counters).
-void fillTelemetry(const GncStatus& g, const exec::ExecTelemetry& e, syncarm_msg_Telemetry& t) noexcept;
+void fillTelemetry(const GncStatus& g, const exec::ExecTelemetry& e,
+                   syncarm_msg_Telemetry& t) noexcept;
 
 class TelemetryTask final : public exec::Task {
  public:

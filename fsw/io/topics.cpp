@@ -14,7 +14,8 @@ IoStatus Topics::create(DdsDomain& d) noexcept {
   ack = d.topic(&syncarm_msg_TelecommandAck_desc, "syncarm_TelecommandAck");
   episodeCmd = d.topic(&syncarm_msg_EpisodeCommand_desc, "syncarm_EpisodeCommand");
   episodeStatus = d.topic(&syncarm_msg_EpisodeStatus_desc, "syncarm_EpisodeStatus");
-  for (dds_entity_t t : {nav, joint, wrench, torques, telemetry, tc, ack, episodeCmd, episodeStatus}) {
+  for (dds_entity_t t :
+       {nav, joint, wrench, torques, telemetry, tc, ack, episodeCmd, episodeStatus}) {
     if (t < 0) return IoStatus::kDdsError;
   }
   return IoStatus::kOk;

@@ -27,8 +27,9 @@ void fnv(std::uint64_t& h, const double* v, int n) {
 }  // namespace
 
 EpisodeTruth::EpisodeTruth(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
-  SYNCARM_ASSERT(m_monitor.configure(config.thresholds, config.controlPeriod * config.ticksPerStep) ==
-                 gnc::Status::kOk);
+  SYNCARM_ASSERT(
+      m_monitor.configure(config.thresholds, config.controlPeriod * config.ticksPerStep) ==
+      gnc::Status::kOk);
   m_reward = gnc::Reward(config.reward);
 }
 

@@ -12,10 +12,13 @@ int main(int argc, char** argv) {
   syncarm::sim::SimOptions o;
   o.config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
   int resendMs = 50;
-  app.add_option("--domain", o.domainId, "DDS domain id (0..232)")->required()->check(CLI::Range(0, 232));
+  app.add_option("--domain", o.domainId, "DDS domain id (0..232)")
+      ->required()
+      ->check(CLI::Range(0, 232));
   app.add_option("--run-id", o.runId, "run id (the key of every topic)")->capture_default_str();
   app.add_option("--config", o.config, "scenario file")->capture_default_str();
-  app.add_option("--resend-ms", resendMs, "lockstep: resend an unanswered tick after")->capture_default_str();
+  app.add_option("--resend-ms", resendMs, "lockstep: resend an unanswered tick after")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   o.resendNs = static_cast<std::int64_t>(resendMs) * 1'000'000;
   try {

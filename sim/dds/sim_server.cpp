@@ -31,7 +31,8 @@ SimServer::SimServer(const SimOptions& o) : m_o(o), m_cfg(loadScenarioConfig(o.c
   using io::IoStatus;
   using io::QosProfile;
   // DDS entities, in the ICD's order (docs/icd/dds.md).
-  if (m_dds.prepare(o.domainId, nullptr) != IoStatus::kOk || m_topics.create(m_dds) != IoStatus::kOk ||
+  if (m_dds.prepare(o.domainId, nullptr) != IoStatus::kOk ||
+      m_topics.create(m_dds) != IoStatus::kOk ||
       m_navW.prepare(m_dds, m_topics.nav, QosProfile::kStream) != IoStatus::kOk ||
       m_jointW.prepare(m_dds, m_topics.joint, QosProfile::kStream) != IoStatus::kOk ||
       m_wrenchR.prepare(m_dds, m_topics.wrench, QosProfile::kStream, true) != IoStatus::kOk ||
@@ -113,9 +114,15 @@ void SimServer::publishTick(std::uint32_t tick, bool last) {
     for (int j = 0; j < 3; ++j) n.ee_R[3 * i + j] = m_desired.R(i, j);
   }
   const Eigen::Quaterniond& q = x.q.q0;
-  n.q0[0] = q.w(); n.q0[1] = q.x(); n.q0[2] = q.y(); n.q0[3] = q.z();
+  n.q0[0] = q.w();
+  n.q0[1] = q.x();
+  n.q0[2] = q.y();
+  n.q0[3] = q.z();
   const Eigen::Quaterniond& qt = x.target.q;
-  n.target_q[0] = qt.w(); n.target_q[1] = qt.x(); n.target_q[2] = qt.y(); n.target_q[3] = qt.z();
+  n.target_q[0] = qt.w();
+  n.target_q[1] = qt.x();
+  n.target_q[2] = qt.y();
+  n.target_q[3] = qt.z();
   syncarm_msg_JointState j{};
   j.run_id = m_o.runId;
   j.episode = m_episode;
@@ -218,7 +225,8 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
     if (last) break;
     m_plant.step(tau, run.controlPeriod);
     ++k;
-    if (k % static_cast<std::uint32_t>(run.ticksPerStep) == 0) last = truth.endOfStep(k, m_plant.state());
+    if (k % static_cast<std::uint32_t>(run.ticksPerStep) == 0)
+      last = truth.endOfStep(k, m_plant.state());
     if (k % 100 == 0) status(1, k, &truth.result());
   }
   m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

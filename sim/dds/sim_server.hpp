@@ -26,9 +26,9 @@ namespace syncarm::sim {
 struct SimOptions {
   std::uint32_t domainId = 0;
   std::uint32_t runId = 1;
-  std::string config;                       ///< scenario file
-  std::int64_t resendNs = 50'000'000;       ///< lockstep: resend a tick not answered within this
-  std::int64_t abortNs = 20'000'000'000;    ///< lockstep: give up a tick after this
+  std::string config;                     ///< scenario file
+  std::int64_t resendNs = 50'000'000;     ///< lockstep: resend a tick not answered within this
+  std::int64_t abortNs = 20'000'000'000;  ///< lockstep: give up a tick after this
 };
 
 class SimServer {

@@ -23,7 +23,8 @@ std::string currentTestName() {
 SilPair::SilPair(const std::string& guidance, const std::string& tag) {
   const std::string name = currentTestName() + tag;
   m_domain = ground::domainFor(name);
-  m_out = (fs::temp_directory_path() / ("syncarm-sil-" + name + "-" + std::to_string(getpid()))).string();
+  m_out = (fs::temp_directory_path() / ("syncarm-sil-" + name + "-" + std::to_string(getpid())))
+              .string();
   fs::remove_all(m_out);
   fs::create_directories(m_out);
   ground::useLoopbackConfig(m_out + "/cyclonedds.xml");
@@ -35,8 +36,8 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag) {
                                SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub", "--store",
                                m_out + "/policy.img"},
       m_out + "/fsw.log");
-  m_sim = std::make_unique<ground::Child>(bin + "/syncarm-sim", std::vector<std::string>{"--domain", d},
-                                          m_out + "/sim.log");
+  m_sim = std::make_unique<ground::Child>(
+      bin + "/syncarm-sim", std::vector<std::string>{"--domain", d}, m_out + "/sim.log");
   m_ground = std::make_unique<ground::Ground>(m_domain, 1);
   m_ground->waitFsw();
 }
@@ -50,12 +51,14 @@ SilPair::~SilPair() {
 }
 
 void SilPair::start(std::uint64_t seed, sim::Campaign c, std::uint32_t steps) {
-  const syncarm_msg_TelecommandAck a = m_ground->command(static_cast<std::uint8_t>(io::TcKind::kMode), 1);
+  const syncarm_msg_TelecommandAck a =
+      m_ground->command(static_cast<std::uint8_t>(io::TcKind::kMode), 1);
   ASSERT_EQ(a.accepted, 1) << a.reason;
   m_ground->startEpisode(seed, static_cast<std::uint8_t>(c), steps);
 }
 
-syncarm_msg_EpisodeStatus SilPair::finish(const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus) {
+syncarm_msg_EpisodeStatus SilPair::finish(
+    const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus) {
   return m_ground->waitEpisode(onStatus, {}, 900.0);
 }
 
@@ -67,14 +70,16 @@ std::uint64_t SilPair::telemetryHash() const {
 
 sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32_t steps,
                                 const std::vector<std::uint8_t>& policyImage) {
-  const sim::ScenarioConfig cfg = sim::loadScenarioConfig(SYNCARM_SOURCE_DIR "/sim/models/scenario.json");
+  const sim::ScenarioConfig cfg =
+      sim::loadScenarioConfig(SYNCARM_SOURCE_DIR "/sim/models/scenario.json");
   model::RobotModel robot;
   EXPECT_TRUE(model::loadUrdfFile(cfg.urdfPath.c_str(), robot).ok());
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, c);
   if (steps > 0) ec.stepsPerEpisode = static_cast<int>(steps);
   std::unique_ptr<gnc::GuidanceLaw> g;
   if (!policyImage.empty()) {
-    const fs::path p = fs::temp_directory_path() / ("syncarm-ref-" + std::to_string(getpid()) + ".img");
+    const fs::path p =
+        fs::temp_directory_path() / ("syncarm-ref-" + std::to_string(getpid()) + ".img");
     image::writeFile(p, policyImage);
     const nn::TrustedKeys keys = trustedKeys();
     g = std::make_unique<sim::PolicyGuidance>(sim::loadPolicy(p.string(), &keys));
@@ -93,10 +98,13 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
 image::PolicySpec gentleSpec(std::uint32_t version) {
   image::PolicySpec spec = defaultSpec(17 + version, version);
   const std::size_t last = 14 * 300 + 14;  // the output layer's W and b (the last parameters)
-  for (std::size_t i = spec.params.size() - last; i < spec.params.size(); ++i) spec.params[i] *= 0.05f;
+  for (std::size_t i = spec.params.size() - last; i < spec.params.size(); ++i)
+    spec.params[i] *= 0.05f;
   return spec;
 }
 
-std::vector<std::uint8_t> gentlePolicy(std::uint32_t version) { return signedImage(gentleSpec(version)); }
+std::vector<std::uint8_t> gentlePolicy(std::uint32_t version) {
+  return signedImage(gentleSpec(version));
+}
 
 }  // namespace syncarm::test

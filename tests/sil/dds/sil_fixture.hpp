@@ -28,7 +28,8 @@ class SilPair {
   /// Commands SYNC (asserting the ack) and starts an episode.
   void start(std::uint64_t seed, sim::Campaign c, std::uint32_t steps);
   /// Waits for the end; poll() runs between waits.
-  syncarm_msg_EpisodeStatus finish(const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus = {});
+  syncarm_msg_EpisodeStatus finish(
+      const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus = {});
   /// Telemetry hash of every frame received.
   std::uint64_t telemetryHash() const;
 

@@ -16,7 +16,9 @@ namespace {
 using io::TcKind;
 using io::TcStatus;
 
-std::uint8_t k(TcKind kind) { return static_cast<std::uint8_t>(kind); }
+std::uint8_t k(TcKind kind) {
+  return static_cast<std::uint8_t>(kind);
+}
 
 TEST(SilFaults, SimKilledMidEpisodeFswHoldsOnStaleNav) {
   SilPair p;
@@ -109,19 +111,23 @@ TEST(SilFaults, MalformedTelecommandsAndBadUploadsRejectedEpisodeUnharmed) {
       {}, 600.0);
   ASSERT_TRUE(done);
   ASSERT_EQ(acks.size(), 11U);
-  const TcStatus expected[] = {TcStatus::kBadKind,     TcStatus::kBadArgument,   TcStatus::kBadLength,
-                               TcStatus::kBadLength,   TcStatus::kBadSeq,        TcStatus::kStaleSeq,
-                               TcStatus::kTableRejected, TcStatus::kTableRejected, TcStatus::kTableRejected,
-                               TcStatus::kOk,          TcStatus::kTableRejected};
+  const TcStatus expected[] = {TcStatus::kBadKind,       TcStatus::kBadArgument,
+                               TcStatus::kBadLength,     TcStatus::kBadLength,
+                               TcStatus::kBadSeq,        TcStatus::kStaleSeq,
+                               TcStatus::kTableRejected, TcStatus::kTableRejected,
+                               TcStatus::kTableRejected, TcStatus::kOk,
+                               TcStatus::kTableRejected};
   for (std::size_t i = 0; i < acks.size(); ++i) {
-    EXPECT_EQ(acks[i].status, static_cast<std::uint16_t>(expected[i])) << "ack " << i << ": " << acks[i].reason;
+    EXPECT_EQ(acks[i].status, static_cast<std::uint16_t>(expected[i]))
+        << "ack " << i << ": " << acks[i].reason;
     EXPECT_EQ(acks[i].accepted, expected[i] == TcStatus::kOk ? 1 : 0) << "ack " << i;
     EXPECT_EQ(acks[i].image_version, 0U);
   }
   EXPECT_STREQ(acks[0].reason, "bad-kind");
   EXPECT_EQ(acks[6].table_status, static_cast<std::uint16_t>(tables::TableStatus::kNoUpload));
   EXPECT_EQ(acks[7].table_status, static_cast<std::uint16_t>(tables::TableStatus::kImageBadCrc));
-  EXPECT_EQ(acks[8].table_status, static_cast<std::uint16_t>(tables::TableStatus::kImageUnknownKey));
+  EXPECT_EQ(acks[8].table_status,
+            static_cast<std::uint16_t>(tables::TableStatus::kImageUnknownKey));
   EXPECT_EQ(acks[10].table_status, static_cast<std::uint16_t>(tables::TableStatus::kChunkBadCrc));
   // The episode went on unharmed: the result is the reference's, to the bit.
   ASSERT_EQ(s.state, 2);

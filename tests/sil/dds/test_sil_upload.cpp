@@ -7,7 +7,9 @@
 namespace syncarm::test {
 namespace {
 
-std::uint8_t k(io::TcKind kind) { return static_cast<std::uint8_t>(kind); }
+std::uint8_t k(io::TcKind kind) {
+  return static_cast<std::uint8_t>(kind);
+}
 
 TEST(SilUpload, PolicySwitchesAtGuidanceBoundary) {
   SilPair p("policy");
@@ -40,7 +42,8 @@ TEST(SilUpload, PolicySwitchesAtGuidanceBoundary) {
   // Every frame before the swap tick shows version 1, every one from it on version 2.
   for (const syncarm_msg_Telemetry& t : tm) {
     if (t.episode != last.episode || t.episode_tick == 0) continue;
-    EXPECT_EQ(t.image_version, t.episode_tick < last.image_switch_tick ? 1U : 2U) << "tick " << t.episode_tick;
+    EXPECT_EQ(t.image_version, t.episode_tick < last.image_switch_tick ? 1U : 2U)
+        << "tick " << t.episode_tick;
   }
   // Rollback between episodes, then a short episode: version 1 is back.
   const syncarm_msg_TelecommandAck rb = p.ground().command(k(io::TcKind::kRollback));

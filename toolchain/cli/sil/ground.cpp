@@ -73,7 +73,8 @@ std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {
 Ground::Ground(std::uint32_t domainId, std::uint32_t runId) : m_runId(runId) {
   using io::IoStatus;
   using io::QosProfile;
-  if (m_dds.prepare(domainId, nullptr) != IoStatus::kOk || m_topics.create(m_dds) != IoStatus::kOk ||
+  if (m_dds.prepare(domainId, nullptr) != IoStatus::kOk ||
+      m_topics.create(m_dds) != IoStatus::kOk ||
       m_tcW.prepare(m_dds, m_topics.tc, QosProfile::kCommand) != IoStatus::kOk ||
       m_ackR.prepare(m_dds, m_topics.ack, QosProfile::kCommand, true) != IoStatus::kOk ||
       m_tmR.prepare(m_dds, m_topics.telemetry, QosProfile::kTelemetry, true) != IoStatus::kOk ||
@@ -94,7 +95,8 @@ syncarm_msg_TelecommandAck Ground::commandRaw(const syncarm_msg_Telecommand& tc,
   double lastSend = -1.0;
   while (nowS() - t0 < timeoutS) {
     if (lastSend < 0.0 || nowS() - lastSend > 0.2) {
-      if (m_tcW.write(tc) != io::IoStatus::kOk) throw std::runtime_error("ground: telecommand write failed");
+      if (m_tcW.write(tc) != io::IoStatus::kOk)
+        throw std::runtime_error("ground: telecommand write failed");
       lastSend = nowS();
     }
     (void)m_dds.wait(20'000'000);
@@ -105,12 +107,13 @@ syncarm_msg_TelecommandAck Ground::commandRaw(const syncarm_msg_Telecommand& tc,
     pumpTelemetry();
     if (got) return *got;
   }
-  throw std::runtime_error("ground: no acknowledgement for telecommand seq " + std::to_string(tc.seq));
+  throw std::runtime_error("ground: no acknowledgement for telecommand seq " +
+                           std::to_string(tc.seq));
 }
 
-syncarm_msg_TelecommandAck Ground::command(std::uint8_t kind, std::uint32_t arg0, const std::uint8_t* data,
-                                           std::uint32_t length, std::optional<std::uint32_t> crc,
-                                           double timeoutS) {
+syncarm_msg_TelecommandAck Ground::command(std::uint8_t kind, std::uint32_t arg0,
+                                           const std::uint8_t* data, std::uint32_t length,
+                                           std::optional<std::uint32_t> crc, double timeoutS) {
   auto tc = std::make_unique<syncarm_msg_Telecommand>();
   std::memset(tc.get(), 0, sizeof(*tc));
   tc->run_id = m_runId;
@@ -118,7 +121,8 @@ syncarm_msg_TelecommandAck Ground::command(std::uint8_t kind, std::uint32_t arg0
   tc->kind = kind;
   tc->arg0 = arg0;
   tc->length = length;
-  if (data != nullptr && length > 0) std::memcpy(tc->data, data, std::min<std::size_t>(length, sizeof(tc->data)));
+  if (data != nullptr && length > 0)
+    std::memcpy(tc->data, data, std::min<std::size_t>(length, sizeof(tc->data)));
   tc->crc = crc ? *crc : (data != nullptr ? nn::crc32c(data, length) : 0U);
   return commandRaw(*tc, timeoutS);
 }
@@ -129,9 +133,10 @@ void Ground::waitFsw(double timeoutS) {
   m_seq = std::max(m_seq, a.last_seq);  // continue above what the FSW executed last
 }
 
-syncarm_msg_TelecommandAck Ground::upload(const std::vector<std::uint8_t>& image, std::uint32_t chunk) {
-  syncarm_msg_TelecommandAck a =
-      command(static_cast<std::uint8_t>(io::TcKind::kBeginUpload), static_cast<std::uint32_t>(image.size()));
+syncarm_msg_TelecommandAck Ground::upload(const std::vector<std::uint8_t>& image,
+                                          std::uint32_t chunk) {
+  syncarm_msg_TelecommandAck a = command(static_cast<std::uint8_t>(io::TcKind::kBeginUpload),
+                                         static_cast<std::uint32_t>(image.size()));
   if (!a.accepted) return a;
   for (std::size_t off = 0; off < image.size(); off += chunk) {
     const auto n = static_cast<std::uint32_t>(std::min<std::size_t>(chunk, image.size() - off));
@@ -142,7 +147,8 @@ syncarm_msg_TelecommandAck Ground::upload(const std::vector<std::uint8_t>& image
   return command(static_cast<std::uint8_t>(io::TcKind::kCommit));
 }
 
-void Ground::startEpisode(std::uint64_t seed, std::uint8_t campaign, std::uint32_t steps, bool lockstep) {
+void Ground::startEpisode(std::uint64_t seed, std::uint8_t campaign, std::uint32_t steps,
+                          bool lockstep) {
   syncarm_msg_EpisodeCommand c{};
   c.run_id = m_runId;
   c.seq = ++m_episodeSeq;
@@ -170,8 +176,8 @@ void Ground::startEpisode(std::uint64_t seed, std::uint8_t campaign, std::uint32
 }
 
 syncarm_msg_EpisodeStatus Ground::waitEpisode(
-    const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus, const std::function<bool()>& poll,
-    double timeoutS) {
+    const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus,
+    const std::function<bool()>& poll, double timeoutS) {
   const double t0 = nowS();
   while (nowS() - t0 < timeoutS) {
     (void)m_dds.wait(50'000'000);
@@ -210,7 +216,8 @@ void Ground::shutdown() {
   }
 }
 
-Child::Child(const std::string& exe, const std::vector<std::string>& args, const std::string& logPath) {
+Child::Child(const std::string& exe, const std::vector<std::string>& args,
+             const std::string& logPath) {
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(exe.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));

@@ -42,14 +42,17 @@ class Ground {
   void waitFsw(double timeoutS = 20.0);
   /// Uploads `image` (begin, chunks of `chunk` bytes, commit). Returns the
   /// first rejecting ack, or the commit's ack.
-  syncarm_msg_TelecommandAck upload(const std::vector<std::uint8_t>& image, std::uint32_t chunk = 4096);
+  syncarm_msg_TelecommandAck upload(const std::vector<std::uint8_t>& image,
+                                    std::uint32_t chunk = 4096);
   /// Starts an episode; waits until the sim confirms. Throws on timeout.
-  void startEpisode(std::uint64_t seed, std::uint8_t campaign, std::uint32_t steps, bool lockstep = true);
+  void startEpisode(std::uint64_t seed, std::uint8_t campaign, std::uint32_t steps,
+                    bool lockstep = true);
   /// Serves DDS (telemetry, status) until the episode ends; `onStatus` sees
   /// every status; `poll` runs between waits (return false to stop waiting).
   /// Returns the final status (state 2 done or 3 aborted).
-  syncarm_msg_EpisodeStatus waitEpisode(const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus,
-                                        const std::function<bool()>& poll = {}, double timeoutS = 3600.0);
+  syncarm_msg_EpisodeStatus waitEpisode(
+      const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus,
+      const std::function<bool()>& poll = {}, double timeoutS = 3600.0);
   /// Takes pending telemetry into telemetry().
   void pumpTelemetry();
   /// Shuts the sim and the FSW down (best effort).

@@ -1,6 +1,7 @@
 // syncarm-sil: the SIL mission launcher (issue 7), reached as `toolchain/syncarm sil`.
 //   syncarm sil --seed S --campaign C [--image IMAGE] [--guidance dls|policy]
-//               [--out DIR] [--domain D] [--trust KEY.pub] [--steps N] [--no-reference] [--free-run]
+//               [--out DIR] [--domain D] [--trust KEY.pub] [--steps N] [--no-reference]
+//               [--free-run]
 //   syncarm upload IMAGE [--domain D] [--run-id R]
 // `sil` writes a loopback-only Cyclone config, starts syncarm-fsw and
 // syncarm-sim on a private domain, uploads the image (if any), commands
@@ -8,8 +9,8 @@
 // table (beside the in-process reference runner's result for the same seed),
 // writes the telemetry CSV and its hash, then shuts both processes down.
 // Ground tool: exceptions are caught here and turned into a message + exit 1.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -44,13 +45,16 @@ struct Options {
   bool freeRun = false;
 };
 
-fs::path binDir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
+fs::path binDir() {
+  return fs::read_symlink("/proc/self/exe").parent_path();
+}
 
 /// The in-process reference runner's result for the same seed and guidance.
 sim::EpisodeResult reference(const Options& o, sim::Campaign campaign) {
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
   model::RobotModel robot;
-  if (!model::loadUrdfFile(cfg.urdfPath.c_str(), robot).ok()) throw std::runtime_error("URDF load failed");
+  if (!model::loadUrdfFile(cfg.urdfPath.c_str(), robot).ok())
+    throw std::runtime_error("URDF load failed");
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   if (o.steps > 0) ec.stepsPerEpisode = static_cast<int>(o.steps);
   std::unique_ptr<gnc::GuidanceLaw> g;
@@ -72,21 +76,24 @@ sim::EpisodeResult reference(const Options& o, sim::Campaign campaign) {
 
 int runSil(Options o) {
   sim::Campaign campaign;
-  if (!sim::parseCampaign(o.campaign, campaign)) throw std::runtime_error("unknown campaign " + o.campaign);
+  if (!sim::parseCampaign(o.campaign, campaign))
+    throw std::runtime_error("unknown campaign " + o.campaign);
   if (o.guidance.empty()) o.guidance = o.image.empty() ? "dls" : "policy";
-  if (o.guidance == "policy" && o.image.empty()) throw std::runtime_error("--guidance policy needs --image");
+  if (o.guidance == "policy" && o.image.empty())
+    throw std::runtime_error("--guidance policy needs --image");
   fs::create_directories(o.out);
   const std::string out = fs::absolute(o.out).string();
   if (o.domain == 0) o.domain = 1 + static_cast<std::uint32_t>(getpid()) % 232;
   ground::useLoopbackConfig(out + "/cyclonedds.xml");
   std::ofstream(out + "/domain") << o.domain << "\n";
   fs::remove(out + "/policy.img");
-  std::fprintf(stderr, "syncarm sil: domain %u (loopback only), seed %llu, campaign %s, guidance %s\n",
-               o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(), o.guidance.c_str());
+  std::fprintf(
+      stderr, "syncarm sil: domain %u (loopback only), seed %llu, campaign %s, guidance %s\n",
+      o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(), o.guidance.c_str());
   const std::string d = std::to_string(o.domain);
   ground::Child fsw((binDir() / "syncarm-fsw").string(),
-                    {"--domain", d, "--guidance", o.guidance, "--trust", o.trust, "--store", out + "/policy.img",
-                     "--config", o.config},
+                    {"--domain", d, "--guidance", o.guidance, "--trust", o.trust, "--store",
+                     out + "/policy.img", "--config", o.config},
                     out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(), {"--domain", d, "--config", o.config},
                      out + "/sim.log");
@@ -94,8 +101,8 @@ int runSil(Options o) {
   g.waitFsw();
   if (!o.image.empty()) {
     const syncarm_msg_TelecommandAck a = g.upload(image::readFile(o.image));
-    std::fprintf(stderr, "syncarm sil: upload %s: %s (active image version %u)\n", o.image.c_str(), a.reason,
-                 a.image_version);
+    std::fprintf(stderr, "syncarm sil: upload %s: %s (active image version %u)\n", o.image.c_str(),
+                 a.reason, a.image_version);
     if (!a.accepted) throw std::runtime_error("policy image rejected: " + std::string(a.reason));
   }
   const syncarm_msg_TelecommandAck m = g.command(static_cast<std::uint8_t>(io::TcKind::kMode), 1);
@@ -103,7 +110,8 @@ int runSil(Options o) {
   const auto t0 = std::chrono::steady_clock::now();
   g.startEpisode(o.seed, static_cast<std::uint8_t>(campaign), o.steps, !o.freeRun);
   const syncarm_msg_EpisodeStatus r = g.waitEpisode([&](const syncarm_msg_EpisodeStatus& s) {
-    tools::progressBar(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    tools::progressBar(
+        s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   });
   std::fprintf(stderr, "\n");
   g.shutdown();
@@ -118,18 +126,21 @@ int runSil(Options o) {
   return r.state == 2 ? 0 : 1;
 }
 
-int runUpload(const std::string& imagePath, std::uint32_t domain, std::uint32_t runId, const std::string& out) {
+int runUpload(const std::string& imagePath, std::uint32_t domain, std::uint32_t runId,
+              const std::string& out) {
   if (domain == 0) {
     std::ifstream in(out + "/domain");
-    if (!(in >> domain)) throw std::runtime_error("no --domain and no " + out + "/domain (is `syncarm sil` running?)");
+    if (!(in >> domain))
+      throw std::runtime_error("no --domain and no " + out + "/domain (is `syncarm sil` running?)");
   }
   ground::useLoopbackConfig(fs::absolute(out).string() + "/cyclonedds.xml");
   ground::Ground g(domain, runId);
   g.waitFsw(10.0);
   const syncarm_msg_TelecommandAck a = g.upload(image::readFile(imagePath));
-  std::printf("upload %s to domain %u: %s, status %u (%s), table status %u, active image version %u\n",
-              imagePath.c_str(), domain, a.accepted ? "ACCEPTED" : "REJECTED", a.status,
-              a.reason, a.table_status, a.image_version);
+  std::printf(
+      "upload %s to domain %u: %s, status %u (%s), table status %u, active image version %u\n",
+      imagePath.c_str(), domain, a.accepted ? "ACCEPTED" : "REJECTED", a.status, a.reason,
+      a.table_status, a.image_version);
   return a.accepted ? 0 : 1;
 }
 
@@ -150,17 +161,22 @@ int main(int argc, char** argv) {
     }
     CLI::App app{"syncarm sil: one SIL episode over DDS (syncarm-sim + syncarm-fsw)"};
     Options o;
-    app.add_option("--seed", o.seed, "scenario seed (episode 0 of syncarm mc --seed S)")->capture_default_str();
-    app.add_option("--campaign", o.campaign, "nominal, spin-error, large-target, mismatch")->capture_default_str();
+    app.add_option("--seed", o.seed, "scenario seed (episode 0 of syncarm mc --seed S)")
+        ->capture_default_str();
+    app.add_option("--campaign", o.campaign, "nominal, spin-error, large-target, mismatch")
+        ->capture_default_str();
     app.add_option("--image", o.image, "signed policy image to upload before the episode");
-    app.add_option("--guidance", o.guidance, "dls or policy (default: policy with --image, else dls)");
+    app.add_option("--guidance", o.guidance,
+                   "dls or policy (default: policy with --image, else dls)");
     app.add_option("--out", o.out, "output folder")->capture_default_str();
-    app.add_option("--domain", o.domain, "DDS domain 1..232 (default: from the pid)")->check(CLI::Range(1, 232));
+    app.add_option("--domain", o.domain, "DDS domain 1..232 (default: from the pid)")
+        ->check(CLI::Range(1, 232));
     app.add_option("--trust", o.trust, "public key the FSW trusts")->capture_default_str();
     app.add_option("--config", o.config, "scenario file")->capture_default_str();
     app.add_option("--steps", o.steps, "agent steps (default: the campaign's 1400)");
     app.add_flag("!--no-reference", o.reference, "skip the in-process reference run");
-    app.add_flag("--free-run", o.freeRun, "free-running real time (sim ticks every 10 ms, commands held)");
+    app.add_flag("--free-run", o.freeRun,
+                 "free-running real time (sim ticks every 10 ms, commands held)");
     CLI11_PARSE(app, argc, argv);
     return runSil(o);
   } catch (const std::exception& e) {

@@ -17,16 +17,19 @@ void progressBar(const syncarm_msg_EpisodeStatus& s, double wallS) {
   const double frac = std::min(1.0, s.tick / total);
   const int width = 40, fill = static_cast<int>(frac * width);
   std::fprintf(stderr, "\r[%.*s%*s] %6.1f / %.0f s simulated, %.1f s wall", fill,
-               "========================================", width - fill, "", s.tick * 0.01, total * 0.01,
-               wallS);
+               "========================================", width - fill, "", s.tick * 0.01,
+               total * 0.01, wallS);
   std::fflush(stderr);
 }
 
-std::uint64_t writeTelemetryCsv(const std::string& path, const std::vector<syncarm_msg_Telemetry>& tm) {
+std::uint64_t writeTelemetryCsv(const std::string& path,
+                                const std::vector<syncarm_msg_Telemetry>& tm) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
-  f << "seq,exec_tick,episode,episode_tick,t_s,mode,hold_reason,guidance,image_version,image_switch_tick,"
-       "nav_age,r_ax_m,r_tx_m,theta_deg,sigma_min,inside,first_entry_s,longest_inside_s,total_inside_s,"
+  f << "seq,exec_tick,episode,episode_tick,t_s,mode,hold_reason,guidance,image_version,image_"
+       "switch_tick,"
+       "nav_age,r_ax_m,r_tx_m,theta_deg,sigma_min,inside,first_entry_s,longest_inside_s,total_"
+       "inside_s,"
        "sat_base_torque,sat_base_force,sat_joint_torque,sat_components,nav_stale,nav_rejected,"
        "tc_accepted,tc_rejected,guidance_faults,control_mean_us,control_max_us,guidance_mean_us,"
        "telemetry_mean_us,overruns_control,deadline_misses_control\n";
@@ -35,20 +38,22 @@ std::uint64_t writeTelemetryCsv(const std::string& path, const std::vector<synca
   for (const syncarm_msg_Telemetry& t : tm) {
     h = ground::hashTelemetry(h, t);
     f << t.seq << ',' << t.exec_tick << ',' << t.episode << ',' << t.episode_tick << ','
-      << t.episode_tick * 0.01 << ',' << int(t.mode) << ',' << int(t.hold_reason) << ',' << int(t.guidance)
-      << ',' << t.image_version << ',' << t.image_switch_tick << ',' << t.nav_age << ',' << t.r_ax << ','
-      << t.r_tx << ',' << t.theta * 180.0 / M_PI << ',' << t.sigma_min << ',' << int(t.inside) << ','
-      << t.first_entry << ',' << t.longest_inside << ',' << t.total_inside << ',' << t.sat_base_torque << ','
-      << t.sat_base_force << ',' << t.sat_joint_torque << ',' << t.sat_components << ',' << t.nav_stale
-      << ',' << t.nav_rejected << ',' << t.tc_accepted << ',' << t.tc_rejected << ',' << t.guidance_faults
+      << t.episode_tick * 0.01 << ',' << int(t.mode) << ',' << int(t.hold_reason) << ','
+      << int(t.guidance) << ',' << t.image_version << ',' << t.image_switch_tick << ',' << t.nav_age
+      << ',' << t.r_ax << ',' << t.r_tx << ',' << t.theta * 180.0 / M_PI << ',' << t.sigma_min
+      << ',' << int(t.inside) << ',' << t.first_entry << ',' << t.longest_inside << ','
+      << t.total_inside << ',' << t.sat_base_torque << ',' << t.sat_base_force << ','
+      << t.sat_joint_torque << ',' << t.sat_components << ',' << t.nav_stale << ','
+      << t.nav_rejected << ',' << t.tc_accepted << ',' << t.tc_rejected << ',' << t.guidance_faults
       << ',' << t.exec_mean_us[0] << ',' << t.exec_max_us[0] << ',' << t.exec_mean_us[1] << ','
       << t.exec_mean_us[3] << ',' << t.overruns[0] << ',' << t.deadline_misses[0] << '\n';
   }
   return h;
 }
 
-void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r, const std::vector<syncarm_msg_Telemetry>& tm,
-                std::uint64_t tmHash, const sim::EpisodeResult* ref) {
+void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
+                const std::vector<syncarm_msg_Telemetry>& tm, std::uint64_t tmHash,
+                const sim::EpisodeResult* ref) {
   const double sim_s = r.steps * 0.3;
   std::fprintf(f, "\n%-28s %22s %22s\n", "", "SIL (DDS, 2 processes)", "in-process reference");
   auto row = [&](const char* name, const std::string& a, const std::string& b) {
@@ -67,11 +72,16 @@ void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r, const std::vec
   row("episode state", r.state == 2 ? "done" : "ABORTED", "done");
   row("success (30 s hold)", r.success ? "YES" : "no", ref && ref->success.success ? "YES" : "no");
   row("agent steps", std::to_string(r.steps), ref ? std::to_string(ref->steps) : "");
-  row("first entry (s)", num(r.first_entry, "%.1f"), ref ? num(ref->success.firstEntryTime, "%.1f") : "");
-  row("longest inside (s)", num(r.longest_inside, "%.1f"), ref ? num(ref->success.longestInside, "%.1f") : "");
-  row("total inside (s)", num(r.total_inside, "%.1f"), ref ? num(ref->success.totalInside, "%.1f") : "");
-  row("final r~_ax (cm)", num(r.final_r_ax * 100, "%.3f"), ref ? num(ref->success.final.rAx * 100, "%.3f") : "");
-  row("final r~_tx (cm)", num(r.final_r_tx * 100, "%.3f"), ref ? num(ref->success.final.rTx * 100, "%.3f") : "");
+  row("first entry (s)", num(r.first_entry, "%.1f"),
+      ref ? num(ref->success.firstEntryTime, "%.1f") : "");
+  row("longest inside (s)", num(r.longest_inside, "%.1f"),
+      ref ? num(ref->success.longestInside, "%.1f") : "");
+  row("total inside (s)", num(r.total_inside, "%.1f"),
+      ref ? num(ref->success.totalInside, "%.1f") : "");
+  row("final r~_ax (cm)", num(r.final_r_ax * 100, "%.3f"),
+      ref ? num(ref->success.final.rAx * 100, "%.3f") : "");
+  row("final r~_tx (cm)", num(r.final_r_tx * 100, "%.3f"),
+      ref ? num(ref->success.final.rTx * 100, "%.3f") : "");
   row("final theta~ (deg)", num(r.final_theta * 180 / M_PI, "%.3f"),
       ref ? num(ref->success.final.theta * 180 / M_PI, "%.3f") : "");
   row("reward sum", num(r.reward_sum, "%.6f"), ref ? num(ref->rewardSum, "%.6f") : "");
@@ -91,9 +101,12 @@ void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r, const std::vec
   std::fprintf(f, "%-28s %22s\n", "telemetry hash", hex(tmHash).c_str());
   std::fprintf(f, "%-28s %22zu\n", "telemetry frames", tm.size());
   std::fprintf(f, "%-28s %22s\n", "wall time (s)", num(r.wall_s, "%.2f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "x real time", num(r.wall_s > 0 ? sim_s / r.wall_s : 0, "%.1f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p50 (us)", num(r.exchange_median_us, "%.1f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p99 (us)", num(r.exchange_p99_us, "%.1f").c_str());
+  std::fprintf(f, "%-28s %22s\n", "x real time",
+               num(r.wall_s > 0 ? sim_s / r.wall_s : 0, "%.1f").c_str());
+  std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p50 (us)",
+               num(r.exchange_median_us, "%.1f").c_str());
+  std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p99 (us)",
+               num(r.exchange_p99_us, "%.1f").c_str());
   std::fprintf(f, "%-28s %22u\n", "ticks resent (no answer)", r.resends);
 }
 
@@ -101,7 +114,8 @@ void plot(const std::string& out) {
   const std::string script = SYNCARM_SOURCE_DIR "/toolchain/cli/sil/plot_telemetry.py";
   const std::string cmd = "/usr/bin/python3 " + script + " " + out + "/telemetry.csv " + out +
                           "/telemetry.png > " + out + "/plot.log 2>&1";
-  if (std::system(cmd.c_str()) == 0) std::fprintf(stderr, "syncarm sil: plot %s/telemetry.png\n", out.c_str());
+  if (std::system(cmd.c_str()) == 0)
+    std::fprintf(stderr, "syncarm sil: plot %s/telemetry.png\n", out.c_str());
 }
 
 }  // namespace syncarm::tools
