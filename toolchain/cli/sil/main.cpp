@@ -101,7 +101,7 @@ int runSil(Options o) {
   g.waitFsw();
   if (!o.image.empty()) {
     const syncarm_msg_TelecommandAck a = g.upload(image::readFile(o.image));
-    std::fprintf(stderr, "syncarm sil: upload %s: %s (active image version %u)\n", o.image.c_str(),
+    std::fprintf(stderr, "syncarm sil: upload %s: %s (active version %u; a committed image swaps in at the next guidance boundary)\n", o.image.c_str(),
                  a.reason, a.image_version);
     if (!a.accepted) throw std::runtime_error("policy image rejected: " + std::string(a.reason));
   }
