@@ -12,5 +12,5 @@ build=${SYNCARM_BUILD:-$root/build/default}
 for c in "$@"; do
   "$build/bin/syncarm-mc" --guidance policy --image "$img" --public "$root/tests/data/keys/policy_test.pub" \
     --campaign "$c" --episodes "$n" --seed 1 --jobs "$jobs" --series "$n" --series-stride 10 --out "$out/$c"
-  /usr/bin/python3 "$root/policy/plots/plot_mc.py" "$out/$c" --out "$out/$c/plots" --table
+  /usr/bin/python3 "$root/policy/plots/plot_mc.py" "$out/$c" --out "$out/$c/plots"
 done
