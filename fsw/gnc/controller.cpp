@@ -37,8 +37,8 @@ void FeedbackLinearizationController::pdAccelerations(const RobotState& x,
       m_gains.baseKp * out.attitudeError + m_gains.baseKd * (w0Star - x.u.segment<3>(0));
   out.accelCmd.segment<3>(3) =
       m_gains.baseKp * (base.r0 - x.q.r0) + m_gains.baseKd * (base.r0dot - x.u.segment<3>(3));
-  out.accelCmd.segment<kArmJoints>(6) = m_gains.armKp * (qmStar - x.q.qm) +
-                                        m_gains.armKd * (qmdotStar - x.u.segment<kArmJoints>(6));
+  out.accelCmd.segment<kArmJoints>(6) =
+      m_gains.armKp * (qmStar - x.q.qm) + m_gains.armKd * (qmdotStar - x.u.segment<kArmJoints>(6));
 }
 
 Status FeedbackLinearizationController::step(const RobotState& x, const BaseReference& base,

@@ -26,8 +26,8 @@ struct RobotState {
 
 /// What one control tick produced (for telemetry and tests).
 struct ControlOutput {
-  model::VectorU tau;          ///< saturated generalized force (size 13)
-  model::VectorU accelCmd;     ///< the PD accelerations fed to H (size 13)
+  model::VectorU tau;       ///< saturated generalized force (size 13)
+  model::VectorU accelCmd;  ///< the PD accelerations fed to H (size 13)
   Eigen::Vector3d attitudeError = Eigen::Vector3d::Zero();  ///< rad, in B
   bool saturated = false;
 };

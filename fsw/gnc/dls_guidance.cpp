@@ -64,7 +64,8 @@ ArmVector DlsGuidance::nullSpaceGradient(const model::Configuration& q, double l
 Status DlsGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
   qmdotCmd.setZero();
   if (m_model == nullptr) return Status::kNotConfigured;
-  if (!in.observation.allFinite() || !in.state.u.allFinite() || in.state.q.qm.size() != kArmJoints) {
+  if (!in.observation.allFinite() || !in.state.u.allFinite() ||
+      in.state.q.qm.size() != kArmJoints) {
     return Status::kBadArgument;
   }
   const model::Jacobian6U& Jee = model::eeJacobian(*m_model, *m_data, in.state.q);
@@ -83,7 +84,8 @@ Status DlsGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
   ArmVector qmdot = Jm.transpose() * damped.solve(xi);
 
   if (m_params.kNull > 0.0) {
-    const ArmVector z = m_params.kNull * nullSpaceGradient(in.state.q, std::log(std::max(w0, 1e-300)));
+    const ArmVector z =
+        m_params.kNull * nullSpaceGradient(in.state.q, std::log(std::max(w0, 1e-300)));
     // Exact projector I - J^+ J (J^+ = J^T (J J^T)^-1); the tiny diagonal only
     // keeps the factorization defined at an exact singularity.
     const Eigen::LDLT<Matrix6> plain(JJt + 1e-12 * Matrix6::Identity());

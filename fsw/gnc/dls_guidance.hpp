@@ -20,13 +20,13 @@
 namespace syncarm::gnc {
 
 struct DlsParams {
-  double kPos = 0.2;             ///< 1/s, position error gain
-  double kRot = 0.2;             ///< 1/s, attitude error gain
-  double lambda0 = 1e-3;         ///< always-on damping (Jacobian units)
-  double lambdaMax = 0.05;       ///< damping at sigma_min = 0
-  double epsilon = 0.05;         ///< sigma_min below which damping grows
-  double kNull = 0.002;          ///< rad/s per unit of grad log(manipulability)
-  double fdStep = 1e-5;          ///< rad, finite-difference step of the gradient
+  double kPos = 0.2;                       ///< 1/s, position error gain
+  double kRot = 0.2;                       ///< 1/s, attitude error gain
+  double lambda0 = 1e-3;                   ///< always-on damping (Jacobian units)
+  double lambdaMax = 0.05;                 ///< damping at sigma_min = 0
+  double epsilon = 0.05;                   ///< sigma_min below which damping grows
+  double kNull = 0.002;                    ///< rad/s per unit of grad log(manipulability)
+  double fdStep = 1e-5;                    ///< rad, finite-difference step of the gradient
   double rateLimit = 0.05235987755982988;  ///< rad/s (3 deg/s)
 };
 

@@ -14,9 +14,9 @@ double potential(const EeErrors& e);
 
 /// Parameters of the shaped reward (SPEC §6 defaults).
 struct RewardParams {
-  double negativeScale = 1.5;            ///< Eq. 13
-  double bonus = 0.01;                   ///< per step inside the thresholds
-  SuccessThresholds bonusThresholds{};   ///< position and angle used for the bonus
+  double negativeScale = 1.5;           ///< Eq. 13
+  double bonus = 0.01;                  ///< per step inside the thresholds
+  SuccessThresholds bonusThresholds{};  ///< position and angle used for the bonus
 };
 
 /// Stateful reward: remembers U_{k-1}.

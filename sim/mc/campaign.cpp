@@ -51,7 +51,8 @@ CampaignResult runCampaign(const ScenarioConfig& cfg, const EpisodeConfig& ec,
     EpisodeRunner runner(ec);
     std::unique_ptr<gnc::GuidanceLaw> guidance = makeGuidance(ec);
     for (int i = next++; i < spec.episodes; i = next++) {
-      const ScenarioSample s = sampleEpisode(cfg, spec.campaign, spec.seed, static_cast<std::uint64_t>(i));
+      const ScenarioSample s =
+          sampleEpisode(cfg, spec.campaign, spec.seed, static_cast<std::uint64_t>(i));
       const auto k = static_cast<std::size_t>(i);
       if (k < result.series.size()) {
         SeriesRecorder rec(runner, result.series[k], spec.seriesStride);

@@ -38,8 +38,8 @@ struct CampaignSpec {
 };
 
 struct CampaignResult {
-  std::vector<EpisodeResult> episodes;          ///< by index
-  std::vector<std::vector<SeriesRow>> series;   ///< by index, first seriesEpisodes
+  std::vector<EpisodeResult> episodes;         ///< by index
+  std::vector<std::vector<SeriesRow>> series;  ///< by index, first seriesEpisodes
 };
 
 /// Makes one guidance law per worker.

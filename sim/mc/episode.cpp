@@ -54,8 +54,9 @@ gnc::EeState desiredEeState(const ScenarioSample& sample, const model::TargetSta
 EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
   SYNCARM_ASSERT(m_controller.configure(config.model, config.gains, config.limits) ==
                  gnc::Status::kOk);
-  SYNCARM_ASSERT(m_monitor.configure(config.thresholds, config.controlPeriod * config.ticksPerStep) ==
-                 gnc::Status::kOk);
+  SYNCARM_ASSERT(
+      m_monitor.configure(config.thresholds, config.controlPeriod * config.ticksPerStep) ==
+      gnc::Status::kOk);
   m_reward = gnc::Reward(config.reward);
   m_plant.configure(config.model, config.targetInertia, config.plantSubsteps);
 }
@@ -110,8 +111,8 @@ void EpisodeRunner::controlTick() {
   m_x.u = s.u;
   const gnc::BaseReference ref =
       m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
-  const gnc::Status st = m_controller.step(m_x, ref, m_integrator.qmStar(),
-                                           m_integrator.qmdotStar(), m_control);
+  const gnc::Status st =
+      m_controller.step(m_x, ref, m_integrator.qmStar(), m_integrator.qmdotStar(), m_control);
   SYNCARM_ASSERT(st == gnc::Status::kOk);  // the plant's own state: a failure is a bug
   m_plant.step(m_control.tau, m_config.controlPeriod);
   m_integrator.advance(m_config.controlPeriod);

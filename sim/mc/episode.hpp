@@ -24,7 +24,7 @@ namespace syncarm::sim {
 
 /// Everything fixed for a campaign: built once, shared read-only by workers.
 struct EpisodeConfig {
-  model::RobotModel model;  ///< the controller's (nominal) model
+  model::RobotModel model;                                  ///< the controller's (nominal) model
   Eigen::Vector3d targetInertia = Eigen::Vector3d::Ones();  ///< kg m^2, principal
   double faceZ = -0.4;                                      ///< m, z_T of the SR-facing face
   gnc::ControllerGains gains;
@@ -36,7 +36,7 @@ struct EpisodeConfig {
   int stepsPerEpisode = 1400;   ///< agent steps
   int plantSubsteps = 1;        ///< RK4 steps per control tick
   double singularityThreshold = gnc::kDefaultSingularityThreshold;
-  bool mismatch = false;        ///< perturb the plant's inertias by the sample's factors
+  bool mismatch = false;  ///< perturb the plant's inertias by the sample's factors
 };
 
 /// Builds the campaign config from the scenario file and the loaded URDF model.
@@ -45,8 +45,8 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
 
 /// What one agent step produced.
 struct StepRecord {
-  int step = 0;          ///< agent steps completed (0 after reset)
-  double t = 0.0;        ///< s, at the end of the step
+  int step = 0;    ///< agent steps completed (0 after reset)
+  double t = 0.0;  ///< s, at the end of the step
   gnc::Observation observation = gnc::Observation::Zero();
   gnc::EeErrors errors;
   gnc::ArmVector command = gnc::ArmVector::Zero();  ///< rad/s, applied during the step
@@ -62,13 +62,13 @@ struct EpisodeResult {
   ScenarioSample sample;
   gnc::SuccessReport success;
   gnc::SaturationCounters saturation;
-  int steps = 0;                 ///< agent steps run
+  int steps = 0;  ///< agent steps run
   bool terminatedSingular = false;
   double rewardSum = 0.0;
   double minSigma = 1e300;
-  std::uint64_t hash = 0;        ///< FNV-1a of the state after every step
-  std::vector<double> posErr;    ///< max(r~_ax, r~_tx) per step, m
-  std::vector<double> angErr;    ///< theta~ per step, rad
+  std::uint64_t hash = 0;      ///< FNV-1a of the state after every step
+  std::vector<double> posErr;  ///< max(r~_ax, r~_tx) per step, m
+  std::vector<double> angErr;  ///< theta~ per step, rad
 };
 
 /// Receives every step of an episode (time series output, training env).

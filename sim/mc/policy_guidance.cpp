@@ -22,10 +22,12 @@ gnc::Status PolicyGuidance::step(const gnc::GuidanceInput& in, gnc::ArmVector& q
   return gnc::Status::kOk;
 }
 
-std::shared_ptr<const nn::MlpModel> loadPolicy(const std::string& path, const nn::TrustedKeys* keys) {
+std::shared_ptr<const nn::MlpModel> loadPolicy(const std::string& path,
+                                               const nn::TrustedKeys* keys) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("cannot read policy image " + path);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
+                                        std::istreambuf_iterator<char>());
   nn::ImageLayout layout;
   const nn::ImageStatus st = keys != nullptr && keys->count > 0
                                  ? nn::verifyImage(bytes.data(), bytes.size(), *keys, layout)

@@ -30,6 +30,7 @@ class PolicyGuidance final : public gnc::GuidanceLaw {
 /// With keys (non-empty), the full flight acceptance check (CRC, Ed25519)
 /// runs; without, the structure only. Ground side: throws
 /// std::runtime_error naming the file and the ImageStatus.
-std::shared_ptr<const nn::MlpModel> loadPolicy(const std::string& path, const nn::TrustedKeys* keys);
+std::shared_ptr<const nn::MlpModel> loadPolicy(const std::string& path,
+                                               const nn::TrustedKeys* keys);
 
 }  // namespace syncarm::sim

@@ -4,7 +4,8 @@
 
 namespace syncarm::sim {
 
-void perturbInertias(model::RobotModel& model, const std::array<double, model::kMaxBodies>& massFactor,
+void perturbInertias(model::RobotModel& model,
+                     const std::array<double, model::kMaxBodies>& massFactor,
                      const std::array<double, model::kMaxBodies>& inertiaFactor) {
   for (int i = 0; i <= model.n; ++i) {
     const model::Inertia& I = model.inertia[static_cast<std::size_t>(i)];

@@ -16,14 +16,15 @@ namespace syncarm::sim {
 
 /// The true state of the simulated world.
 struct PlantState {
-  model::Configuration q;    ///< r0 (I, m), q0 = q_IB, qm (rad)
-  model::VectorU u;          ///< [w0 (B), r0dot (I), qmdot] (rad/s, m/s)
-  model::TargetState target; ///< q_IT and w_T (in T)
+  model::Configuration q;     ///< r0 (I, m), q0 = q_IB, qm (rad)
+  model::VectorU u;           ///< [w0 (B), r0dot (I), qmdot] (rad/s, m/s)
+  model::TargetState target;  ///< q_IT and w_T (in T)
 };
 
 /// Scales body i's mass by massFactor[i] and its rotational inertia about its
 /// own CoM by inertiaFactor[i], keeping the CoM (the mismatch campaign).
-void perturbInertias(model::RobotModel& model, const std::array<double, model::kMaxBodies>& massFactor,
+void perturbInertias(model::RobotModel& model,
+                     const std::array<double, model::kMaxBodies>& massFactor,
                      const std::array<double, model::kMaxBodies>& inertiaFactor);
 
 class Plant {

@@ -27,20 +27,29 @@ Eigen::Quaterniond ScenarioSample::baseAttitude0() {
 }
 
 bool parseCampaign(const std::string& name, Campaign& out) {
-  if (name == "nominal") out = Campaign::kNominal;
-  else if (name == "spin-error") out = Campaign::kSpinError;
-  else if (name == "large-target") out = Campaign::kLargeTarget;
-  else if (name == "mismatch") out = Campaign::kMismatch;
-  else return false;
+  if (name == "nominal")
+    out = Campaign::kNominal;
+  else if (name == "spin-error")
+    out = Campaign::kSpinError;
+  else if (name == "large-target")
+    out = Campaign::kLargeTarget;
+  else if (name == "mismatch")
+    out = Campaign::kMismatch;
+  else
+    return false;
   return true;
 }
 
 const char* campaignName(Campaign c) {
   switch (c) {
-    case Campaign::kNominal: return "nominal";
-    case Campaign::kSpinError: return "spin-error";
-    case Campaign::kLargeTarget: return "large-target";
-    case Campaign::kMismatch: return "mismatch";
+    case Campaign::kNominal:
+      return "nominal";
+    case Campaign::kSpinError:
+      return "spin-error";
+    case Campaign::kLargeTarget:
+      return "large-target";
+    case Campaign::kMismatch:
+      return "mismatch";
   }
   return "?";
 }

@@ -36,16 +36,16 @@ const char* campaignName(Campaign c);
 /// One episode's initial conditions and goal, all SI.
 struct ScenarioSample {
   std::uint64_t seed = 0;
-  double spinRate = 0.0;    ///< wT, rad/s about z_T
-  double spinError = 0.0;   ///< w_err, rad/s (Eq. 16)
-  gnc::ArmVector qm0 = gnc::ArmVector::Zero();  ///< rad, initial joints
-  double distance = 0.0;    ///< m, SR CoM to target CoM
-  Eigen::Vector3d graspPointT = Eigen::Vector3d::Zero();  ///< m, on the SR-facing disc, in T
-  Eigen::Vector3d eePositionT = Eigen::Vector3d::Zero();  ///< m, desired EE origin, in T
+  double spinRate = 0.0;                                      ///< wT, rad/s about z_T
+  double spinError = 0.0;                                     ///< w_err, rad/s (Eq. 16)
+  gnc::ArmVector qm0 = gnc::ArmVector::Zero();                ///< rad, initial joints
+  double distance = 0.0;                                      ///< m, SR CoM to target CoM
+  Eigen::Vector3d graspPointT = Eigen::Vector3d::Zero();      ///< m, on the SR-facing disc, in T
+  Eigen::Vector3d eePositionT = Eigen::Vector3d::Zero();      ///< m, desired EE origin, in T
   Eigen::Matrix3d eeRotationT = Eigen::Matrix3d::Identity();  ///< R_T,EE*
-  double tilt = 0.0, tiltAzimuth = 0.0, roll = 0.0;       ///< rad
-  std::array<double, model::kMaxBodies> massFactor{};     ///< plant / model, per body
-  std::array<double, model::kMaxBodies> inertiaFactor{};  ///< plant / model, per body
+  double tilt = 0.0, tiltAzimuth = 0.0, roll = 0.0;           ///< rad
+  std::array<double, model::kMaxBodies> massFactor{};         ///< plant / model, per body
+  std::array<double, model::kMaxBodies> inertiaFactor{};      ///< plant / model, per body
 
   /// Base attitude at t = 0 (X_B = z_T).
   static Eigen::Quaterniond baseAttitude0();

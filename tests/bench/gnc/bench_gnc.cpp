@@ -40,8 +40,8 @@ void BM_AgentStep(benchmark::State& state) {
     if (runner.step(cmd).done) runner.reset(s);
     benchmark::DoNotOptimize(runner.hash());
   }
-  state.counters["agent_steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                           benchmark::Counter::kIsRate);
+  state.counters["agent_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AgentStep)->Unit(benchmark::kMicrosecond);
 
@@ -60,8 +60,8 @@ void BM_AgentStepWithDls(benchmark::State& state) {
     rec = &runner.step(cmd);
     if (rec->done) rec = &runner.reset(s);
   }
-  state.counters["agent_steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                           benchmark::Counter::kIsRate);
+  state.counters["agent_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AgentStepWithDls)->Unit(benchmark::kMicrosecond);
 

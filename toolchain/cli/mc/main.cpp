@@ -4,8 +4,8 @@
 //              [--image POLICY.img [--public KEY.pub]]   (for --guidance policy)
 // Ground tool: exceptions are caught here and turned into a message + exit 1.
 
-#include <CLI/CLI.hpp>
 #include <sodium.h>
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -35,7 +35,7 @@ struct Options {
   int series = 5;
   int seriesStride = 1;
   int substeps = 1;
-  std::string image;                ///< policy image (--guidance policy)
+  std::string image;                    ///< policy image (--guidance policy)
   std::vector<std::string> publicKeys;  ///< trusted keys: full acceptance check
 };
 
@@ -62,8 +62,9 @@ void progress(const std::atomic<int>& done, int total, const std::atomic<bool>& 
 int run(const Options& o) {
   sim::Campaign campaign;
   if (!sim::parseCampaign(o.campaign, campaign)) {
-    std::fprintf(stderr, "syncarm mc: unknown campaign '%s' (nominal, spin-error, large-target, mismatch)\n",
-                 o.campaign.c_str());
+    std::fprintf(
+        stderr, "syncarm mc: unknown campaign '%s' (nominal, spin-error, large-target, mismatch)\n",
+        o.campaign.c_str());
     return 2;
   }
   if (o.guidance != "dls" && o.guidance != "policy") {
@@ -71,8 +72,9 @@ int run(const Options& o) {
     return 2;
   }
   if (o.guidance == "policy" && o.image.empty()) {
-    std::fprintf(stderr, "syncarm mc: --guidance policy needs --image FILE (a policy image; "
-                         "no trained policy ships yet)\n");
+    std::fprintf(stderr,
+                 "syncarm mc: --guidance policy needs --image FILE (a policy image; "
+                 "no trained policy ships yet)\n");
     return 2;
   }
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
@@ -97,7 +99,8 @@ int run(const Options& o) {
     nn::TrustedKeys keys;
     if (!o.publicKeys.empty() && sodium_init() < 0) throw std::runtime_error("sodium_init failed");
     for (const std::string& k : o.publicKeys) {
-      if (keys.count == nn::TrustedKeys::kCapacity) throw std::runtime_error("too many --public keys");
+      if (keys.count == nn::TrustedKeys::kCapacity)
+        throw std::runtime_error("too many --public keys");
       keys.keys[keys.count++] = image::readPublicKey(k);
     }
     if (keys.count == 0) {
@@ -128,7 +131,8 @@ int run(const Options& o) {
   tools::writeSeries(o.out + "/series.csv", result);
   tools::writeSummary(o.out + "/summary.json", result, ec,
                       {o.guidance, o.campaign, o.seed, o.jobs, wall});
-  std::fprintf(stderr, "syncarm mc: wrote %s/{episodes.csv,series.csv,summary.json}\n", o.out.c_str());
+  std::fprintf(stderr, "syncarm mc: wrote %s/{episodes.csv,series.csv,summary.json}\n",
+               o.out.c_str());
   return 0;
 }
 
@@ -137,18 +141,31 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"syncarm mc: Monte Carlo campaigns of the in-process closed loop"};
   Options o;
-  app.add_option("--guidance", o.guidance, "dls (classical baseline) or policy")->capture_default_str();
-  app.add_option("--campaign", o.campaign, "nominal, spin-error, large-target, mismatch")->capture_default_str();
-  app.add_option("--episodes", o.episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--guidance", o.guidance, "dls (classical baseline) or policy")
+      ->capture_default_str();
+  app.add_option("--campaign", o.campaign, "nominal, spin-error, large-target, mismatch")
+      ->capture_default_str();
+  app.add_option("--episodes", o.episodes, "number of episodes")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--seed", o.seed, "64-bit master seed")->capture_default_str();
-  app.add_option("--jobs", o.jobs, "worker threads")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--jobs", o.jobs, "worker threads")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--out", o.out, "output folder")->capture_default_str();
   app.add_option("--config", o.config, "scenario file")->capture_default_str();
-  app.add_option("--series", o.series, "episodes 0..K-1 get a time series")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--series-stride", o.seriesStride, "keep every M-th agent step")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--series", o.series, "episodes 0..K-1 get a time series")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--series-stride", o.seriesStride, "keep every M-th agent step")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--image", o.image, "policy image file (--guidance policy)");
-  app.add_option("--public", o.publicKeys, "trusted public key file(s): full image acceptance check");
-  app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--public", o.publicKeys,
+                 "trusted public key file(s): full image acceptance check");
+  app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);

@@ -46,7 +46,8 @@ void writeEpisodes(const std::string& path, const sim::CampaignResult& r,
     const sim::EpisodeResult& e = r.episodes[i];
     const gnc::SuccessReport& s = e.success;
     std::fprintf(out.f,
-                 "%zu,%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.9g,"
+                 "%zu,%" PRIu64
+                 ",%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.9g,"
                  "%.9g,%" PRIu64 ",%" PRIu64 ",%" PRIu64,
                  i, e.sample.seed, e.sample.graspPointT.x(), e.sample.graspPointT.y(),
                  e.sample.spinRate * kDeg, e.sample.spinError * kDeg, s.success ? 1 : 0,
@@ -102,8 +103,8 @@ Stats computeStats(const sim::CampaignResult& r, const sim::EpisodeConfig& ec) {
     s.singular += e.terminatedSingular ? 1 : 0;
     s.longestSum += e.success.longestInside;
     s.steps += e.steps;
-    s.satTicks += e.saturation.baseTorqueTicks + e.saturation.baseForceTicks +
-                  e.saturation.jointTorqueTicks;
+    s.satTicks +=
+        e.saturation.baseTorqueTicks + e.saturation.baseForceTicks + e.saturation.jointTorqueTicks;
     if (e.success.entered) {
       ++s.entered;
       s.firstSum += e.success.firstEntryTime;
@@ -122,7 +123,8 @@ Stats computeStats(const sim::CampaignResult& r, const sim::EpisodeConfig& ec) {
   return s;
 }
 
-void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run, const char* hash) {
+void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run,
+                  const char* hash) {
   std::printf("syncarm mc: %s guidance, campaign %s, %.0f episodes, seed %" PRIu64 ", %d jobs\n",
               run.guidance.c_str(), run.campaign.c_str(), s.n, run.seed, run.jobs);
   std::printf("  success (r_ax, r_tx < %.3g m, theta < %.3g deg, held %.3g s): %.1f %% (%d/%.0f)\n",
@@ -131,8 +133,9 @@ void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run
   std::printf("  first entry: mean %.1f s, max %.1f s (%d entered)\n",
               s.entered > 0 ? s.firstSum / s.entered : -1.0, s.firstMax, s.entered);
   std::printf("  longest consecutive time in threshold: mean %.1f s\n", s.longestSum / s.n);
-  std::printf("  tightest thresholds still at 100 %% (hold 30 s): position %.3g m, theta %.3g deg\n",
-              s.tight["30s"]["position_m"].get<double>(), s.tight["30s"]["theta_deg"].get<double>());
+  std::printf(
+      "  tightest thresholds still at 100 %% (hold 30 s): position %.3g m, theta %.3g deg\n",
+      s.tight["30s"]["position_m"].get<double>(), s.tight["30s"]["theta_deg"].get<double>());
   std::printf("  singular terminations %d, saturated ticks %" PRIu64 ", campaign hash %s\n",
               s.singular, s.satTicks, hash);
   std::printf("  wall %.1f s, %.0f agent steps/s\n", run.wallSeconds,
@@ -146,18 +149,26 @@ void writeSummary(const std::string& path, const sim::CampaignResult& r,
   const Stats s = computeStats(r, ec);
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016" PRIx64, sim::campaignHash(r));
-  const nlohmann::json j = {
-      {"guidance", run.guidance}, {"campaign", run.campaign}, {"seed", run.seed},
-      {"episodes", r.episodes.size()}, {"jobs", run.jobs},
-      {"thresholds", {{"position_m", ec.thresholds.position},
-                      {"theta_deg", ec.thresholds.angle * kDeg}, {"hold_s", ec.thresholds.hold}}},
-      {"success_rate", s.successes / s.n}, {"entered", s.entered},
-      {"first_entry_mean_s", s.entered > 0 ? s.firstSum / s.entered : -1.0},
-      {"first_entry_max_s", s.entered > 0 ? s.firstMax : -1.0},
-      {"longest_inside_mean_s", s.longestSum / s.n}, {"terminated_singular", s.singular},
-      {"saturated_ticks", s.satTicks}, {"tightest_thresholds_100pct", s.tight},
-      {"campaign_hash", hash}, {"wall_s", run.wallSeconds},
-      {"agent_steps_per_s", s.steps / std::max(run.wallSeconds, 1e-9)}};
+  const nlohmann::json j = {{"guidance", run.guidance},
+                            {"campaign", run.campaign},
+                            {"seed", run.seed},
+                            {"episodes", r.episodes.size()},
+                            {"jobs", run.jobs},
+                            {"thresholds",
+                             {{"position_m", ec.thresholds.position},
+                              {"theta_deg", ec.thresholds.angle * kDeg},
+                              {"hold_s", ec.thresholds.hold}}},
+                            {"success_rate", s.successes / s.n},
+                            {"entered", s.entered},
+                            {"first_entry_mean_s", s.entered > 0 ? s.firstSum / s.entered : -1.0},
+                            {"first_entry_max_s", s.entered > 0 ? s.firstMax : -1.0},
+                            {"longest_inside_mean_s", s.longestSum / s.n},
+                            {"terminated_singular", s.singular},
+                            {"saturated_ticks", s.satTicks},
+                            {"tightest_thresholds_100pct", s.tight},
+                            {"campaign_hash", hash},
+                            {"wall_s", run.wallSeconds},
+                            {"agent_steps_per_s", s.steps / std::max(run.wallSeconds, 1e-9)}};
   std::ofstream(path) << j.dump(2) << "\n";
   printSummary(s, ec, run, hash);
 }

@@ -14,7 +14,8 @@ using test::kDeg;
 
 TEST(AttitudeError, SmallRotationAboutBodyXIsTwiceTheVectorPart) {
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
-  const Eigen::Quaterniond qStar = q * Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+  const Eigen::Quaterniond qStar =
+      q * Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
   const Eigen::Vector3d e = attitudeError(q, qStar);
   EXPECT_NEAR(e.x(), 2.0 * std::sin(0.05), 1e-15);
   EXPECT_NEAR(e.y(), 0.0, 1e-15);
@@ -31,7 +32,8 @@ TEST(BaseTrajectory, SpinsAboutTheBodyAxisAtTheCommandedRate) {
   traj.configure(Eigen::Vector3d(0, 0, -5), q0, Eigen::Vector3d(0.02, 0, 0));
   const BaseReference r = traj.at(50.0);
   // Body X = inertial z: a body-X spin is a rotation about I's z by 1 rad.
-  const Eigen::Quaterniond expected = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ())) * q0;
+  const Eigen::Quaterniond expected =
+      Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ())) * q0;
   EXPECT_NEAR(r.q0.angularDistance(expected), 0.0, 1e-12);
   EXPECT_EQ(r.r0, Eigen::Vector3d(0, 0, -5));
   EXPECT_EQ(r.r0dot, Eigen::Vector3d::Zero());
@@ -86,7 +88,8 @@ TEST_F(ControllerTest, TorqueIsHTimesThePdAccelerationPlusCu) {
   x.q.r0 += Eigen::Vector3d(0.002, -0.001, 0.003);
   BaseReference ref;
   ref.r0 = Eigen::Vector3d(0, 0, -5);
-  ref.q0 = x.q.q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.002, Eigen::Vector3d(0, 1, 1).normalized()));
+  ref.q0 =
+      x.q.q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.002, Eigen::Vector3d(0, 1, 1).normalized()));
   ref.w0 = Eigen::Vector3d(0.03, 0, 0);
   const ArmVector qmStar = x.q.qm.head<7>() + ArmVector::Constant(0.3 * kDeg);
   const ArmVector qmdotStar = ArmVector::Constant(1.0 * kDeg);
@@ -98,7 +101,8 @@ TEST_F(ControllerTest, TorqueIsHTimesThePdAccelerationPlusCu) {
   const Eigen::Quaterniond qe = x.q.q0.conjugate() * ref.q0;
   a.head<3>() = gains.baseKp * 2.0 * qe.vec() + gains.baseKd * (qe * ref.w0 - x.u.head<3>());
   a.segment<3>(3) = gains.baseKp * (ref.r0 - x.q.r0) - gains.baseKd * x.u.segment<3>(3);
-  a.tail<7>() = gains.armKp * (qmStar - x.q.qm.head<7>()) + gains.armKd * (qmdotStar - x.u.tail<7>());
+  a.tail<7>() =
+      gains.armKp * (qmStar - x.q.qm.head<7>()) + gains.armKd * (qmdotStar - x.u.tail<7>());
   const model::MatrixU H = model::crba(model, data, x.q);
   const model::VectorU expected = H * a + model::nonlinearEffects(model, data, x.q, x.u);
   ASSERT_LT(expected.cwiseAbs().maxCoeff(), 20.0);  // the case stays unsaturated

@@ -62,8 +62,11 @@ TEST(Observation, HandComputedCase) {
 }
 
 TEST(RotationAngle, AccurateNearZeroAndPi) {
-  EXPECT_NEAR(rotationAngle(Eigen::AngleAxisd(1e-9, Eigen::Vector3d::UnitY()).toRotationMatrix()), 1e-9, 1e-20);
-  EXPECT_NEAR(rotationAngle(Eigen::AngleAxisd(std::numbers::pi - 1e-6, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix()),
+  EXPECT_NEAR(rotationAngle(Eigen::AngleAxisd(1e-9, Eigen::Vector3d::UnitY()).toRotationMatrix()),
+              1e-9, 1e-20);
+  EXPECT_NEAR(rotationAngle(
+                  Eigen::AngleAxisd(std::numbers::pi - 1e-6, Eigen::Vector3d(1, 1, 0).normalized())
+                      .toRotationMatrix()),
               std::numbers::pi - 1e-6, 1e-9);
 }
 
@@ -134,8 +137,8 @@ TEST(SuccessMonitor, ThirtySecondsIsExactlyOneHundredSteps) {
 
 TEST(Singularity, SigmaMinMatchesSvdAndDetectsTheStretchedArm) {
   ArmJacobian J;
-  J << 1, 2, 0, 0, 1, 0, 3, 0, 1, 0.5, 0, 0, 2, 0, 0, 0, 1, 0.2, 0, 0, 1, 4, 0, 0, 1, 0, 0, 2, 0, 1, 0, 0,
-      3, 0, 1, 0, 0, 1, 0, 0, 0.5, 0.1;
+  J << 1, 2, 0, 0, 1, 0, 3, 0, 1, 0.5, 0, 0, 2, 0, 0, 0, 1, 0.2, 0, 0, 1, 4, 0, 0, 1, 0, 0, 2, 0, 1,
+      0, 0, 3, 0, 1, 0, 0, 1, 0, 0, 0.5, 0.1;
   const Eigen::JacobiSVD<ArmJacobian> svd(J);
   EXPECT_NEAR(sigmaMin(J), svd.singularValues()(5), 1e-12);
   double prod = 1.0;

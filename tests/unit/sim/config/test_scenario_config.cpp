@@ -61,7 +61,8 @@ TEST(ScenarioConfig, BadFilesNameTheirProblem) {
   };
   expectError("{", "scenario config");
   expectError("{}", "target");
-  expectError(R"({"target": {"body": {"radius_m": -1, "height_m": 1, "mass_kg": 1}}})", "target.body.radius_m");
+  expectError(R"({"target": {"body": {"radius_m": -1, "height_m": 1, "mass_kg": 1}}})",
+              "target.body.radius_m");
   std::remove(path.c_str());
 }
 

@@ -45,7 +45,8 @@ TEST(ClosedLoop, JointStepFollowsTheContinuousPdWithinOnePercent) {
     double worst = 0.0;
     for (int k = 0; k < 2000; ++k) {  // 20 s
       const gnc::RobotState x{plant.state().q, plant.state().u};
-      ASSERT_EQ(ctrl.step(x, traj.at(0.01 * k), qmStar, gnc::ArmVector::Zero(), out), gnc::Status::kOk);
+      ASSERT_EQ(ctrl.step(x, traj.at(0.01 * k), qmStar, gnc::ArmVector::Zero(), out),
+                gnc::Status::kOk);
       plant.step(out.tau, ec.controlPeriod);
       const double t = 0.01 * (k + 1);
       const double expected = qmStar(j) - pdResponse(ec.gains.armKp, ec.gains.armKd, step, t);
@@ -82,12 +83,15 @@ TEST(ClosedLoop, BaseStaysSynchronizedWhileTheArmMoves) {
   auto dls = test::makeDls(ec);
   for (std::uint64_t i = 0; i < 2; ++i) {
     BaseSync sync(runner);
-    const EpisodeResult r = runner.run(sampleEpisode(test::scenario(), Campaign::kNominal, 1, i), *dls, &sync);
+    const EpisodeResult r =
+        runner.run(sampleEpisode(test::scenario(), Campaign::kNominal, 1, i), *dls, &sync);
     EXPECT_GT(sync.armTravel, 0.5);  // rad of joint motion: the arm really moved
     EXPECT_LT(sync.worst, 0.01 * kDeg);
     EXPECT_EQ(r.saturation.baseTorqueTicks, 0U);
-    std::printf("episode %d: max base attitude error %.2e deg, position drift %.2e m, arm travel %.2f rad\n",
-                static_cast<int>(i), sync.worst / kDeg, sync.positionDrift, sync.armTravel);
+    std::printf(
+        "episode %d: max base attitude error %.2e deg, position drift %.2e m, arm travel %.2f "
+        "rad\n",
+        static_cast<int>(i), sync.worst / kDeg, sync.positionDrift, sync.armTravel);
   }
 }
 

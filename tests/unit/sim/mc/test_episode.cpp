@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim/scenario/rng.hpp"
 #include "tests/unit/sim/mc/mc_fixtures.hpp"
 
@@ -14,7 +16,8 @@ TEST(Episode, DlsBaselineSucceedsOnANominalEpisode) {
   const EpisodeConfig ec = test::episodeConfig();
   EpisodeRunner runner(ec);
   auto dls = test::makeDls(ec);
-  const EpisodeResult r = runner.run(sampleEpisode(test::scenario(), Campaign::kNominal, 1, 3), *dls);
+  const EpisodeResult r =
+      runner.run(sampleEpisode(test::scenario(), Campaign::kNominal, 1, 3), *dls);
   EXPECT_EQ(r.steps, 1400);
   EXPECT_FALSE(r.terminatedSingular);
   EXPECT_TRUE(r.success.success);
@@ -53,7 +56,8 @@ TEST(Episode, ResetStepFormReproducesRun) {
   gb->reset();
   double rewardSum = 0.0;
   while (!rec->done) {
-    const gnc::GuidanceInput in{rec->observation, b.measuredState(), b.desiredEe(), b.measuredEe(), rec->t};
+    const gnc::GuidanceInput in{rec->observation, b.measuredState(), b.desiredEe(), b.measuredEe(),
+                                rec->t};
     gnc::ArmVector cmd;
     ASSERT_EQ(gb->step(in, cmd), gnc::Status::kOk);
     rec = &b.step(cmd);
@@ -83,12 +87,31 @@ TEST(Episode, HashesDoNotDependOnTheJobCount) {
   EXPECT_EQ(r1.series[1].back().errors.rAx, r3.series[1].back().errors.rAx);
 }
 
+TEST(TightestThresholds, HandComputedWindows) {
+  EpisodeResult r;
+  // position error per step (m) and angle error per step (rad)
+  r.posErr = {0.5, 0.04, 0.02, 0.03, 0.01, 0.2, 0.005, 0.006};
+  r.angErr = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+  // 2-step windows with angle < 0.5: [0.04 0.02] 0.04, [0.02 0.03] 0.03, [0.03 0.01] 0.03,
+  // [0.01 0.2] 0.2, ...; the windows with step 6 (angle 1.0) do not qualify.
+  EXPECT_EQ(tightestPosition(r, 2, 0.5), 0.03);
+  EXPECT_EQ(tightestPosition(r, 1, 0.5), 0.006);
+  EXPECT_EQ(tightestPosition(r, 1, 2.0), 0.005);
+  EXPECT_EQ(tightestPosition(r, 3, 0.5), 0.03);
+  EXPECT_TRUE(std::isinf(tightestPosition(r, 9, 0.5)));
+  // Angle with the position gate 0.1: steps 0 and 5 break the windows.
+  r.angErr = {0.3, 0.2, 0.1, 0.05, 0.07, 0.0, 0.01, 0.02};
+  EXPECT_EQ(tightestAngle(r, 2, 0.1), 0.02);
+  EXPECT_EQ(tightestAngle(r, 4, 0.1), 0.2);
+}
+
 TEST(Episode, TerminatesEarlyOnASingularArm) {
   EpisodeConfig ec = test::episodeConfig();
   ec.singularityThreshold = 1e6;  // every configuration counts as singular
   EpisodeRunner runner(ec);
   auto dls = test::makeDls(ec);
-  const EpisodeResult r = runner.run(sampleEpisode(test::scenario(), Campaign::kNominal, 1, 0), *dls);
+  const EpisodeResult r =
+      runner.run(sampleEpisode(test::scenario(), Campaign::kNominal, 1, 0), *dls);
   EXPECT_TRUE(r.terminatedSingular);
   EXPECT_EQ(r.steps, 1);
 }

@@ -15,9 +15,11 @@ namespace syncarm::sim {
 namespace {
 
 std::string writeImage(const std::vector<std::uint8_t>& bytes) {
-  const std::string path = (std::filesystem::temp_directory_path() / "syncarm_test_policy.img").string();
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                              static_cast<std::streamsize>(bytes.size()));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "syncarm_test_policy.img").string();
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
   return path;
 }
 
@@ -34,7 +36,8 @@ TEST(PolicyGuidance, MatchesTheEngineAndClosesTheLoop) {
                               runner.measuredEe(), 0.0};
   ASSERT_EQ(g.step(in, cmd), gnc::Status::kOk);
   std::array<float, nn::kObsDim> obs{};
-  for (std::size_t i = 0; i < obs.size(); ++i) obs[i] = static_cast<float>(rec.observation(static_cast<int>(i)));
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    obs[i] = static_cast<float>(rec.observation(static_cast<int>(i)));
   nn::MlpData data;
   std::array<float, nn::kActionDim> action{};
   ASSERT_EQ(nn::evaluate(*net, data, obs, action), nn::EvalStatus::kOk);
@@ -50,8 +53,8 @@ TEST(PolicyGuidance, MatchesTheEngineAndClosesTheLoop) {
   // The full acceptance check with the trusted test key, and a rejection.
   const nn::TrustedKeys keys = syncarm::test::trustedKeys();
   EXPECT_NE(loadPolicy(path, &keys), nullptr);
-  const std::string bad = writeImage(syncarm::test::signedImage(syncarm::test::defaultSpec(5),
-                                                                syncarm::test::untrustedKey()));
+  const std::string bad = writeImage(
+      syncarm::test::signedImage(syncarm::test::defaultSpec(5), syncarm::test::untrustedKey()));
   EXPECT_THROW(loadPolicy(bad, &keys), std::runtime_error);
 }
 

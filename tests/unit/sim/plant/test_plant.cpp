@@ -92,7 +92,8 @@ TEST(Perturbation, ScalesMassAndInertiaAboutTheComKeepingTheCom) {
   for (int i = 0; i <= m.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     EXPECT_NEAR(m.inertia[k].m, 1.1 * ref.inertia[k].m, 1e-12);
-    EXPECT_TRUE((m.inertia[k].h / m.inertia[k].m).isApprox(ref.inertia[k].h / ref.inertia[k].m, 1e-12));
+    EXPECT_TRUE(
+        (m.inertia[k].h / m.inertia[k].m).isApprox(ref.inertia[k].h / ref.inertia[k].m, 1e-12));
   }
   // The base's inertia is about its CoM: it scales directly.
   EXPECT_TRUE(m.inertia[0].Io.isApprox(0.9 * ref.inertia[0].Io, 1e-12));

@@ -12,7 +12,9 @@ namespace {
 class EeTrace final : public EpisodeObserver {
  public:
   explicit EeTrace(const EpisodeRunner& r) : m_runner(r) {}
-  void onStep(const StepRecord&, const PlantState&) override { p.push_back(m_runner.measuredEe().p); }
+  void onStep(const StepRecord&, const PlantState&) override {
+    p.push_back(m_runner.measuredEe().p);
+  }
   std::vector<Eigen::Vector3d> p;
 
  private:

@@ -30,7 +30,7 @@ TEST(Rng, UniformMapsTo53BitGridInTheHalfOpenInterval) {
     ASSERT_EQ(u * 0x1.0p53, std::floor(u * 0x1.0p53));
     sum += u;
   }
-  EXPECT_NEAR(sum / kN, 0.5, 0.005);  // 7 sigma of the mean's 1/sqrt(12 N)
+  EXPECT_NEAR(sum / kN, 0.5, 0.005);                      // 7 sigma of the mean's 1/sqrt(12 N)
   EXPECT_EQ(Xoshiro256(0).next(), Xoshiro256(0).next());  // seed 0 is valid and deterministic
 }
 

@@ -32,7 +32,8 @@ TEST_F(ScenarioTest, NominalDrawsStayInTheirRanges) {
     ASSERT_LE(std::abs(s.spinRate), 3.0 * kDeg);
     ASSERT_EQ(s.spinError, 0.0);
     for (int j = 0; j < 7; ++j) {
-      ASSERT_LE(std::abs(s.qm0(j) - cfg.nominalQm[static_cast<std::size_t>(j)]), 15.0 * kDeg + 1e-12);
+      ASSERT_LE(std::abs(s.qm0(j) - cfg.nominalQm[static_cast<std::size_t>(j)]),
+                15.0 * kDeg + 1e-12);
     }
     ASSERT_LE(std::abs(s.distance - 5.0), 0.25);
     const double rho = s.graspPointT.head<2>().norm();
