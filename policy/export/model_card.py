@@ -25,6 +25,8 @@ def rows(path):
 
 
 def fmt(x, nd=3):
+    if x is None:  # summary.json writes an infinite threshold (no qualifying window) as null
+        return "inf"
     return ("%." + str(nd) + "g") % x
 
 
