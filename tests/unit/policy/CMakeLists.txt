@@ -23,8 +23,11 @@ foreach(img IN LISTS _shipped)
   set_tests_properties(policy_image_golden_${_name} PROPERTIES LABELS unit)
 endforeach()
 
-# Full training of the shipped policy (about an hour on 2 cores): not run by CI.
+# Full training of the shipped policy (about 25-45 min on 2 cores), label slow.
+# The CI command (toolchain/syncarm test) runs every label, so the test skips
+# (return code 77) unless SYNCARM_RUN_SLOW=1:  SYNCARM_RUN_SLOW=1 ctest -L slow
 add_test(NAME policy_train_full
-         COMMAND ${PROJECT_SOURCE_DIR}/policy/train/train_shipped.sh ${CMAKE_BINARY_DIR}/policy-train-full
+         COMMAND sh -c "[ -n \"$SYNCARM_RUN_SLOW\" ] || exit 77; exec \"$0\" \"$1\" \"$2\""
+                 ${PROJECT_SOURCE_DIR}/policy/train/train_shipped.sh ${CMAKE_BINARY_DIR}/policy-train-full
                  ${CMAKE_BINARY_DIR})
-set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800)
+set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800 SKIP_RETURN_CODE 77)
