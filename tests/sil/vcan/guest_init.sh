@@ -36,7 +36,17 @@ mount -t 9p -o trans=virtio,version=9p2000.L,ro,msize=512000,cache=loose hostfs 
   { echo "vcan-guest: 9p mount failed"; rc=92; finish; }
 mount -t proc proc /host/proc
 mount -o bind /dev /host/dev
-mount -t tmpfs tmpfs /host/tmp
+# A scratch tmpfs over /tmp; a checkout that lives under /tmp (CI clones may)
+# is bound back into it first, or the guest would not see it.
+case "$SYNCARM_ROOT" in
+  /tmp/*)
+    mkdir -p /repo && mount -o bind "/host$SYNCARM_ROOT" /repo ||
+      { echo "vcan-guest: cannot bind $SYNCARM_ROOT"; rc=94; finish; }
+    mount -t tmpfs tmpfs /host/tmp
+    mkdir -p "/host$SYNCARM_ROOT" && mount -o bind /repo "/host$SYNCARM_ROOT" ||
+      { echo "vcan-guest: cannot rebind $SYNCARM_ROOT"; rc=94; finish; } ;;
+  *) mount -t tmpfs tmpfs /host/tmp ;;
+esac
 if [ -n "$SYNCARM_OUT" ]; then
   mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000 outfs "/host$SYNCARM_OUT" ||
     { echo "vcan-guest: out mount failed"; rc=93; finish; }

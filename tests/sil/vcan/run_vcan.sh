@@ -49,7 +49,7 @@ fi
   printf ' %q' "$@"
   echo
 } >"$scratch/run.sh"
-case "$scratch$out" in *' '*) echo "run_vcan: paths with spaces are not supported" >&2; exit 125 ;; esac
+case "$scratch$out$root" in *' '*) echo "run_vcan: paths with spaces are not supported" >&2; exit 125 ;; esac
 
 qemu=(qemu-system-x86_64 -accel kvm -accel tcg -m 512 -smp 1 -nodefaults -no-reboot
       -display none -serial stdio -device isa-debug-exit,iobase=0xf4,iosize=0x04
@@ -59,7 +59,7 @@ qemu=(qemu-system-x86_64 -accel kvm -accel tcg -m 512 -smp 1 -nodefaults -no-reb
 if [[ -n "$out" ]]; then
   qemu+=(-fsdev "local,id=o,path=$out,security_model=none" -device virtio-9p-pci,fsdev=o,mount_tag=outfs)
 fi
-append="console=ttyS0 quiet panic=-1 SYNCARM_SCRIPT=$scratch/run.sh"
+append="console=ttyS0 quiet panic=-1 SYNCARM_SCRIPT=$scratch/run.sh SYNCARM_ROOT=$root"
 [[ -n "$out" ]] && append+=" SYNCARM_OUT=$out"
 start=$(date +%s.%N)
 set +e
