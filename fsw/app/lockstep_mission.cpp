@@ -1,6 +1,7 @@
 #include "fsw/app/lockstep_mission.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "fsw/core/assert.hpp"
@@ -12,6 +13,18 @@ namespace {
 constexpr std::uint64_t kFnvOffset = 0xCBF29CE484222325ULL;
 constexpr std::uint64_t kFnvPrime = 0x100000001B3ULL;
 constexpr std::int64_t kJobWaitNs = 5'000'000'000;  // a control job never takes this long
+
+/// The flight table's divisors, offsets, priorities and budgets with overruns
+/// counted and logged only (kLog), as in the SIL: on a shared ground host a
+/// budget overrun is the host's, not the flight computer's, and a HOLD on it
+/// would make a lockstep mission's result depend on the machine's load.
+constexpr std::array<exec::RateGroupSpec, 4> kLockstepRateGroups{{
+    {"control", 1, 0, 80, 2'000, exec::OverrunPolicy::kLog},
+    {"guidance", 30, 0, 60, 20'000, exec::OverrunPolicy::kLog},
+    {"health", 10, 3, 70, 1'000, exec::OverrunPolicy::kLog},
+    {"telemetry", 100, 7, 50, 5'000, exec::OverrunPolicy::kLog},
+}};
+static_assert(exec::isValidTable(kLockstepRateGroups));
 
 /// FNV-1a over doubles' bytes, as sim/mc/episode.cpp hashes the state.
 void fnv(std::uint64_t& h, const double* v, int n) {
@@ -40,6 +53,7 @@ LockstepMission::~LockstepMission() = default;
 
 exec::Status LockstepMission::configure(exec::Threading threading) {
   exec::ExecConfig cfg;
+  cfg.table = kLockstepRateGroups;
   cfg.threading = threading;
   const double dt = m_config.controlPeriod;
   SYNCARM_ASSERT(m_config.ticksPerStep ==
