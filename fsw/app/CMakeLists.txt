@@ -6,7 +6,4 @@ add_library(syncarm_app STATIC control_task.cpp guidance_task.cpp lockstep_missi
 target_link_libraries(syncarm_app PUBLIC syncarm_exec syncarm_gnc syncarm_plant syncarm_mc
                                   PRIVATE syncarm_warnings)
 
-# bin/syncarm-fsw-mission: one lockstep episode through the executive.
-add_executable(syncarm-fsw-mission main_mission.cpp)
-target_link_libraries(syncarm-fsw-mission PRIVATE syncarm_app syncarm_warnings)
-target_compile_definitions(syncarm-fsw-mission PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# bin/syncarm-fsw-mission (its ground-side main) lives in toolchain/cli/mission.

@@ -76,17 +76,15 @@ bool parse(int argc, char** argv, Options& o) {
   return o.steps > 0 && (o.guidance == "dls" || (o.guidance == "policy" && !o.image.empty()));
 }
 
-/// The selected guidance law: the DLS baseline, or the network of a policy image.
-std::unique_ptr<gnc::GuidanceLaw> makeLaw(const Options& o, const sim::EpisodeConfig& ec) {
-  if (o.guidance == "policy") {
-    static const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, nullptr);
-    return std::make_unique<sim::PolicyGuidance>(net);
-  }
+/// The selected guidance law: the network `net` (loaded once by the caller), or
+/// the DLS baseline when `net` is null. Null when DLS refuses the model.
+std::unique_ptr<gnc::GuidanceLaw> makeLaw(const std::shared_ptr<const nn::MlpModel>& net,
+                                          const sim::EpisodeConfig& ec) {
+  if (net) return std::make_unique<sim::PolicyGuidance>(net);
   auto g = std::make_unique<gnc::DlsGuidance>();
   gnc::DlsParams p;
   p.rateLimit = ec.limits.jointRateCmd;
-  if (g->configure(ec.model, p) != gnc::Status::kOk)
-    throw std::runtime_error("DLS configure failed");
+  if (g->configure(ec.model, p) != gnc::Status::kOk) return nullptr;
   return g;
 }
 
@@ -105,7 +103,14 @@ int run(const Options& o) {
   }
   const sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   const sim::ScenarioSample sample = sim::sampleEpisode(cfg, campaign, o.seed, o.episode);
-  auto law = makeLaw(o, ec);
+  const std::shared_ptr<const nn::MlpModel> net =
+      o.guidance == "policy" ? sim::loadPolicy(o.image, nullptr) : nullptr;
+  auto law = makeLaw(net, ec);
+  auto refLaw = o.check ? makeLaw(net, ec) : nullptr;
+  if (!law || (o.check && !refLaw)) {
+    std::fprintf(stderr, "syncarm-fsw-mission: DLS guidance refused the model\n");
+    return 1;
+  }
   auto mission = std::make_unique<app::LockstepMission>(ec, *law);
   if (mission->configure(o.threading) != exec::Status::kOk ||
       mission->start(sample) != exec::Status::kOk) {
@@ -137,7 +142,6 @@ int run(const Options& o) {
   std::printf("| final mode | %s |\n", exec::toString(r.finalMode));
   std::printf("| trajectory hash | %016llx |\n", static_cast<unsigned long long>(r.hash));
   if (!o.check) return 0;
-  auto refLaw = makeLaw(o, ec);
   const app::ReferenceResult ref = app::runLetReference(ec, *refLaw, sample, o.steps);
   const bool same = ref.hash == r.hash && ref.steps == r.steps;
   std::printf("| in-process reference (LET schedule) hash | %016llx (%s) |\n",
