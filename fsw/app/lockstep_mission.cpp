@@ -6,12 +6,11 @@
 
 #include "fsw/core/assert.hpp"
 #include "fsw/gnc/singularity.hpp"
+#include "sim/plant/state_hash.hpp"
 
 namespace syncarm::app {
 namespace {
 
-constexpr std::uint64_t kFnvOffset = 0xCBF29CE484222325ULL;
-constexpr std::uint64_t kFnvPrime = 0x100000001B3ULL;
 constexpr std::int64_t kJobWaitNs = 5'000'000'000;  // a control job never takes this long
 
 /// The flight table's divisors, offsets, priorities and budgets with overruns
@@ -25,24 +24,6 @@ constexpr std::array<exec::RateGroupSpec, 4> kLockstepRateGroups{{
     {"telemetry", 100, 7, 50, 5'000, exec::OverrunPolicy::kLog},
 }};
 static_assert(exec::isValidTable(kLockstepRateGroups));
-
-/// FNV-1a over doubles' bytes, as sim/mc/episode.cpp hashes the state.
-void fnv(std::uint64_t& h, const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    unsigned char b[sizeof(double)];
-    std::memcpy(b, &v[i], sizeof(double));
-    for (unsigned char c : b) h = (h ^ c) * kFnvPrime;
-  }
-}
-
-void hashState(std::uint64_t& h, const sim::PlantState& s) {
-  fnv(h, s.q.r0.data(), 3);
-  fnv(h, s.q.q0.coeffs().data(), 4);
-  fnv(h, s.q.qm.data(), static_cast<int>(s.q.qm.size()));
-  fnv(h, s.u.data(), static_cast<int>(s.u.size()));
-  fnv(h, s.target.q.coeffs().data(), 4);
-  fnv(h, s.target.w.data(), 3);
-}
 
 }  // namespace
 
@@ -97,7 +78,7 @@ exec::Status LockstepMission::start(const sim::ScenarioSample& sample) {
   m_plant.reset(init.plantState());
   m_monitor.reset();
   m_result = MissionResult{};
-  m_result.hash = kFnvOffset;
+  m_result.hash = sim::kStateHashSeed;
   m_tick = 0;
   m_done = false;
   senseStep();  // sigma_min of the initial state, as the runner's reset does
@@ -132,7 +113,7 @@ void LockstepMission::senseStep() {
   ++m_result.steps;
   m_result.terminatedSingular = sigma < m_config.singularityThreshold;
   m_done = m_result.steps >= m_config.stepsPerEpisode || m_result.terminatedSingular;
-  hashState(m_result.hash, s);
+  sim::hashState(m_result.hash, s);
 }
 
 void LockstepMission::runSteps(int steps) {

@@ -5,26 +5,9 @@
 
 #include "fsw/core/assert.hpp"
 #include "fsw/gnc/singularity.hpp"
+#include "sim/plant/state_hash.hpp"
 
 namespace syncarm::sim {
-namespace {
-
-constexpr std::uint64_t kFnvOffset = 0xCBF29CE484222325ULL;
-constexpr std::uint64_t kFnvPrime = 0x100000001B3ULL;
-
-/// The reference runner's FNV-1a over doubles (sim/mc/episode.cpp).
-void fnv(std::uint64_t& h, const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    unsigned char b[sizeof(double)];
-    std::memcpy(b, &v[i], sizeof(double));
-    for (unsigned char c : b) {
-      h ^= c;
-      h *= kFnvPrime;
-    }
-  }
-}
-
-}  // namespace
 
 EpisodeTruth::EpisodeTruth(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
   SYNCARM_ASSERT(
@@ -43,13 +26,7 @@ gnc::EeErrors EpisodeTruth::sense(const PlantState& s, double& sigma) {
 }
 
 void EpisodeTruth::hash(const PlantState& s) {
-  std::uint64_t& h = m_result.hash;
-  fnv(h, s.q.r0.data(), 3);
-  fnv(h, s.q.q0.coeffs().data(), 4);
-  fnv(h, s.q.qm.data(), static_cast<int>(s.q.qm.size()));
-  fnv(h, s.u.data(), static_cast<int>(s.u.size()));
-  fnv(h, s.target.q.coeffs().data(), 4);
-  fnv(h, s.target.w.data(), 3);
+  hashState(m_result.hash, s);
 }
 
 void EpisodeTruth::reset(const ScenarioSample& sample, const PlantState& s) {
@@ -57,7 +34,7 @@ void EpisodeTruth::reset(const ScenarioSample& sample, const PlantState& s) {
   m_monitor.reset();
   m_result = EpisodeResult{};
   m_result.sample = sample;
-  m_result.hash = kFnvOffset;
+  m_result.hash = kStateHashSeed;
   double sigma = 0.0;
   const gnc::EeErrors e = sense(s, sigma);
   m_reward.reset(e);

@@ -8,23 +8,10 @@
 #include "fsw/core/assert.hpp"
 #include "fsw/gnc/observation.hpp"
 #include "fsw/gnc/singularity.hpp"
+#include "sim/plant/state_hash.hpp"
 
 namespace syncarm::sim {
 namespace {
-
-constexpr std::uint64_t kFnvOffset = 0xCBF29CE484222325ULL;
-constexpr std::uint64_t kFnvPrime = 0x100000001B3ULL;
-
-void fnv(std::uint64_t& h, const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    unsigned char b[sizeof(double)];
-    std::memcpy(b, &v[i], sizeof(double));
-    for (unsigned char c : b) {
-      h ^= c;
-      h *= kFnvPrime;
-    }
-  }
-}
 
 /// The synchronized initial state of SPEC §4 for a sample.
 PlantState initialState(const ScenarioSample& s, int n) {
@@ -75,12 +62,7 @@ void EpisodeRunner::sense() {
 
 void EpisodeRunner::hashState() {
   const PlantState& s = m_plant.state();
-  fnv(m_hash, s.q.r0.data(), 3);
-  fnv(m_hash, s.q.q0.coeffs().data(), 4);
-  fnv(m_hash, s.q.qm.data(), static_cast<int>(s.q.qm.size()));
-  fnv(m_hash, s.u.data(), static_cast<int>(s.u.size()));
-  fnv(m_hash, s.target.q.coeffs().data(), 4);
-  fnv(m_hash, s.target.w.data(), 3);
+  sim::hashState(m_hash, s);
 }
 
 const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
@@ -94,7 +76,7 @@ const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
   m_integrator.reset(x0.q.qm.head<gnc::kArmJoints>());
   m_monitor.reset();
   m_tick = 0;
-  m_hash = kFnvOffset;
+  m_hash = kStateHashSeed;
   m_record = StepRecord{};
   sense();
   m_reward.reset(m_record.errors);
