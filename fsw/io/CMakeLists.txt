@@ -24,5 +24,5 @@ target_link_libraries(syncarm_fsw_app PUBLIC syncarm_io syncarm_gnc syncarm_nn s
 
 add_executable(syncarm-fsw fsw_main.cpp)
 target_compile_definitions(syncarm-fsw PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(syncarm-fsw PRIVATE syncarm_fsw_app syncarm_sim_config syncarm_image_writer
+target_link_libraries(syncarm-fsw PRIVATE syncarm_fsw_app syncarm_can_joint_bus syncarm_sim_config syncarm_image_writer
                                           syncarm_warnings)

@@ -40,6 +40,8 @@ IoStatus DdsJointBus::pollStates(JointMeasurement& out) noexcept {
     }
     out.episode = s.episode;
     out.tick = s.tick;
+    out.flags = s.flags;
+    out.missing = 0;
     std::memcpy(out.qm.data(), s.qm, sizeof(s.qm));
     std::memcpy(out.qmdot.data(), s.qmdot, sizeof(s.qmdot));
     got = true;

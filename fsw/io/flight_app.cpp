@@ -36,6 +36,7 @@ FlightApp::FlightApp() noexcept
 
 int FlightApp::init(const FlightOptions& o) noexcept {
   m_o = o;
+  if (o.jointBus != nullptr) m_bus = o.jointBus;
   m_tc.setRunId(o.runId);
   tables::TableService::Config tc{o.keys, o.storePath, &m_tableEvents};
   if (m_tables.configure(tc) != tables::TableStatus::kOk) {
@@ -79,7 +80,7 @@ int FlightApp::init(const FlightOptions& o) noexcept {
   if (m_dds.prepare(o.domainId, &m_log) != IoStatus::kOk ||
       m_topics.create(m_dds) != IoStatus::kOk ||
       m_navReader.prepare(m_dds, m_topics.nav, QosProfile::kStream, true) != IoStatus::kOk ||
-      m_bus.prepare(m_dds, m_topics, o.runId) != IoStatus::kOk ||
+      (o.jointBus == nullptr && m_ddsBus.prepare(m_dds, m_topics, o.runId) != IoStatus::kOk) ||
       m_wrenchWriter.prepare(m_dds, m_topics.wrench, QosProfile::kStream) != IoStatus::kOk ||
       m_tcReader.prepare(m_dds, m_topics.tc, QosProfile::kCommand, true) != IoStatus::kOk ||
       m_ackWriter.prepare(m_dds, m_topics.ack, QosProfile::kCommand) != IoStatus::kOk ||
@@ -127,14 +128,19 @@ void FlightApp::pollSensors() noexcept {
     m_nav = s;
     m_haveNav = true;
   });
+  // A bus that cycles on its own (CAN) opens a new episode's first tick.
+  if (m_haveNav && m_nav.episode != m_busEpisode) {
+    m_busEpisode = m_nav.episode;
+    (void)m_bus->beginEpisode(m_nav.episode, m_nav.tick);  // a failure shows as faulted()
+  }
   JointMeasurement j;
-  if (m_bus.pollStates(j) == IoStatus::kOk) {
+  if (m_bus->pollStates(j) == IoStatus::kOk) {
     m_joint = j;
     m_haveJoint = true;
   }
 }
 
-void FlightApp::sendCommands(const ActuatorFrame& a) noexcept {
+void FlightApp::sendCommands(const ActuatorFrame& a, bool resend) noexcept {
   if (a.valid == 0) return;
   m_wrench.run_id = m_o.runId;
   m_wrench.episode = a.episode;
@@ -147,8 +153,9 @@ void FlightApp::sendCommands(const ActuatorFrame& a) noexcept {
   JointCommand jc;
   jc.episode = a.episode;
   jc.tick = a.tick;
+  jc.last = (m_nav.flags & 1U) != 0;
   for (std::size_t i = 0; i < 7; ++i) jc.tau[i] = a.tau[6 + i];
-  (void)m_bus.sendTorques(jc);  // as above
+  (void)(resend ? m_bus->resendTorques(jc) : m_bus->sendTorques(jc));  // as above
 }
 
 HoldReason FlightApp::holdReason() const noexcept {
@@ -167,7 +174,7 @@ void FlightApp::publishTelemetry(const syncarm_msg_Telemetry& base) noexcept {
   m_tm.seq = ++m_tmSeq;
   m_tm.mode = static_cast<std::uint8_t>(m_ex.mode());
   m_tm.hold_reason = static_cast<std::uint8_t>(holdReason());
-  m_tm.nav_rejected = m_navRejected + m_bus.rejected();
+  m_tm.nav_rejected = m_navRejected + m_bus->rejected();
   m_tm.tc_accepted = m_tc.accepted();
   m_tm.tc_rejected = m_tc.rejected();
   (void)m_tmWriter.write(m_tm);  // failure logged; telemetry is best effort
@@ -186,6 +193,13 @@ void FlightApp::processTick(bool fresh) noexcept {
     std::memcpy(f.r0dot.data(), m_nav.r0dot, sizeof(m_nav.r0dot));
     f.qm = m_joint.qm;
     f.qmdot = m_joint.qmdot;
+    f.jointMissing = m_joint.missing;
+    f.jointFault = m_bus->faulted() ? 1U : 0U;
+    if (f.jointFault != 0 && !m_busFaultReported) {
+      m_log.report(events::kJointBusFault, exec::Severity::kWarningHi,
+                   static_cast<std::int32_t>(m_joint.missing), static_cast<std::int32_t>(f.tick));
+    }
+    m_busFaultReported = f.jointFault != 0;
     std::memcpy(f.eeR.data(), m_nav.ee_R, sizeof(m_nav.ee_R));
     std::memcpy(f.eeP.data(), m_nav.ee_p, sizeof(m_nav.ee_p));
     std::memcpy(f.eeW.data(), m_nav.ee_w, sizeof(m_nav.ee_w));
@@ -198,7 +212,7 @@ void FlightApp::processTick(bool fresh) noexcept {
   }
   if (m_ex.waitForJob(exec::kControl, kJobWaitNs) == exec::Status::kOk && fresh) {
     m_lastCommands = m_actPort.pending();
-    sendCommands(m_lastCommands);
+    sendCommands(m_lastCommands, false);
   }
   const bool lastTick = fresh && (m_nav.flags & 1U) != 0;
   if (exec::isReleaseTick(kSilRateGroups[exec::kTelemetry], k) &&
@@ -225,9 +239,14 @@ int FlightApp::run() noexcept {
     pollSensors();
     const bool pair =
         m_haveNav && m_haveJoint && m_nav.episode == m_joint.episode && m_nav.tick == m_joint.tick;
-    if (pair && m_answered && m_nav.episode == m_lastEpisode && m_nav.tick == m_lastTick) {
-      sendCommands(m_lastCommands);  // a resend of the tick we answered: our reply was lost
-      m_haveNav = m_haveJoint = false;
+    const bool repeat =
+        m_haveNav && m_answered && m_nav.episode == m_lastEpisode && m_nav.tick == m_lastTick;
+    if (repeat) {
+      // A resend of the tick we answered: our reply was lost. The nav alone
+      // tells (a CAN joint bus answers each SYNC once, never a resend).
+      sendCommands(m_lastCommands, true);
+      m_haveNav = false;
+      if (pair) m_haveJoint = false;
       m_lastActivityNs = exec::monotonicNs();
     } else if (pair) {
       m_answered = true;

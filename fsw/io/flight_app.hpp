@@ -37,6 +37,9 @@ struct FlightOptions {
   nn::TrustedKeys keys;
   const char* storePath = nullptr;            ///< last good image (persisted, loaded at boot)
   std::int64_t staleTimeoutNs = 250'000'000;  ///< lockstep: silence that counts as one missed tick
+  /// The joint bus (CAN: hil/canopen/can_joint_bus.hpp), owned by the caller;
+  /// nullptr: JointState / JointTorques over DDS straight to the sim.
+  JointBus* jointBus = nullptr;
   bool verbose = false;
 };
 
@@ -53,7 +56,7 @@ class FlightApp {
   void handleTelecommands() noexcept;
   void pollSensors() noexcept;
   void processTick(bool fresh) noexcept;
-  void sendCommands(const ActuatorFrame& a) noexcept;
+  void sendCommands(const ActuatorFrame& a, bool resend) noexcept;
   void publishTelemetry(const syncarm_msg_Telemetry& base) noexcept;
   HoldReason holdReason() const noexcept;
 
@@ -72,7 +75,10 @@ class FlightApp {
   TelemetryTask m_tmTask;
   DdsDomain m_dds;
   Topics m_topics;
-  DdsJointBus m_bus;
+  DdsJointBus m_ddsBus;
+  JointBus* m_bus = &m_ddsBus;
+  std::uint32_t m_busEpisode = 0;  ///< the episode the joint bus was last started for
+  bool m_busFaultReported = false;
   Reader<syncarm_msg_NavState> m_navReader;
   Reader<syncarm_msg_Telecommand, 2> m_tcReader;
   Writer<syncarm_msg_BaseWrench> m_wrenchWriter;

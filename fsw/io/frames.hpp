@@ -17,6 +17,8 @@ struct NavFrame {
   std::array<double, 3> r0{}, w0{}, r0dot{};
   std::array<double, 4> q0{1.0, 0.0, 0.0, 0.0};  ///< [w, x, y, z]
   std::array<double, 7> qm{}, qmdot{};
+  std::uint32_t jointMissing = 0;  ///< bit i: joint i did not answer this tick (last value kept)
+  std::uint32_t jointFault = 0;    ///< 1: the joint bus reports a drive or bus fault
   std::array<double, 9> eeR{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< desired R_I,EE*, row-major
   std::array<double, 3> eeP{}, eeW{}, eeV{};
 };
@@ -31,6 +33,7 @@ enum class HoldReason : std::uint8_t {
   kWatchdog = 5,
   kNoPolicy = 6,
   kGuidanceFault = 7,
+  kJointBus = 8,  ///< a joint drive lost / in EMCY / not operational, or bus-off
 };
 
 /// The control group's command output for one tick.

@@ -145,6 +145,7 @@ void GncTask::step(exec::TaskContext& ctx) noexcept {
     m_x.u(6 + i) = n.qmdot[static_cast<std::size_t>(i)];
   }
   if (!m_started || n.episode != m_s.episode || n.tick == 0) resetEpisode(n);
+  if (n.jointFault != 0) hold(ctx, HoldReason::kJointBus);  // FlightApp reported the event
   m_s.episodeTick = n.tick;
   const double t = static_cast<double>(n.tick) * m_c.controlPeriod;
   if (n.tick % m_c.ticksPerStep == 0) guidanceBoundary(ctx, n, t);

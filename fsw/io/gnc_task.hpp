@@ -13,7 +13,8 @@
 //
 // Faults: no fresh nav for `staleLimit` consecutive ticks -> HOLD (reason
 // nav-stale, event kNavStale); a failed guidance step -> zero command,
-// counter, event; policy guidance with no active image -> HOLD (no-policy).
+// counter, event; policy guidance with no active image -> HOLD (no-policy);
+// the joint bus reporting a fault (NavFrame::jointFault) -> HOLD (joint-bus).
 // HOLD and STANDBY command zero joint rates; the base keeps synchronizing.
 #include <optional>
 

@@ -16,6 +16,8 @@ inline constexpr EventId kTcAccepted = exec::event_range::kIo + 4;    ///< a0 = 
 inline constexpr EventId kEpisodeStart = exec::event_range::kIo + 5;  ///< a0 = episode, a1 = 0
 inline constexpr EventId kGuidanceFault =
     exec::event_range::kIo + 6;  ///< a0 = guidance status, a1 = episode tick
+inline constexpr EventId kJointBusFault =
+    exec::event_range::kIo + 7;  ///< a0 = joints missing this tick (bits), a1 = episode tick
 
 /// Topics named in kSampleRejected.
 enum TopicId : int { kTopicNav = 1, kTopicJoint = 2, kTopicTc = 3 };

@@ -1,8 +1,8 @@
 #pragma once
 // The joint bus (SPEC §8): how the FSW talks to the seven joint drives.
-// Torque set-points out, joint measurements in, one exchange per tick. The
-// first transport is DDS straight to the simulator (dds_joint_bus.hpp); the
-// CAN issue puts CANopen (SocketCAN / CAN-over-UDP) behind this interface.
+// Torque set-points out, joint measurements in, one exchange per tick. Two
+// transports: DDS straight to the simulator (dds_joint_bus.hpp) and CANopen
+// over SocketCAN / CAN-over-UDP to the drives (hil/canopen/can_joint_bus.hpp).
 #include <array>
 #include <cstdint>
 
@@ -14,6 +14,8 @@ namespace syncarm::io {
 struct JointMeasurement {
   std::uint32_t episode = 0;
   std::uint32_t tick = 0;
+  std::uint32_t flags = 0;        ///< bit 0: the episode's last tick (DDS only; CAN: 0)
+  std::uint32_t missing = 0;      ///< bit i: joint i did not answer this tick (value kept)
   std::array<double, 7> qm{};     ///< rad
   std::array<double, 7> qmdot{};  ///< rad/s
 };
@@ -22,19 +24,30 @@ struct JointMeasurement {
 struct JointCommand {
   std::uint32_t episode = 0;
   std::uint32_t tick = 0;       ///< the measurement tick it answers
+  bool last = false;            ///< tick is the episode's last: no measurement follows
   std::array<double, 7> tau{};  ///< N m (already saturated)
 };
 
 class JointBus {
  public:
+  /// A new episode's first measurement (episode, tick) is due: a bus that
+  /// cycles on its own (CAN: NMT start + the SYNC opening `tick`) starts it.
+  virtual IoStatus beginEpisode(std::uint32_t /*episode*/, std::uint32_t /*tick*/) noexcept {
+    return IoStatus::kOk;
+  }
   /// Sends one tick's set-points. Returns kOk or kDdsError / a transport error.
   virtual IoStatus sendTorques(const JointCommand& cmd) noexcept = 0;
+  /// The peer asked for tick `cmd.tick` again (our reply was lost). DDS sends
+  /// it again; a SYNC-driven bus must not (a second SYNC is a new tick).
+  virtual IoStatus resendTorques(const JointCommand& cmd) noexcept { return sendTorques(cmd); }
   /// Newest valid measurement received since the last call, into `out`.
   /// Returns kOk (out filled), kTimeout (nothing new), or a transport error.
   /// Invalid measurements are dropped, counted and reported.
   virtual IoStatus pollStates(JointMeasurement& out) noexcept = 0;
   /// Measurements dropped as invalid since boot.
   virtual std::uint32_t rejected() const noexcept = 0;
+  /// True while the drives or the bus report a fault (the FSW holds).
+  virtual bool faulted() const noexcept { return false; }
 
  protected:
   ~JointBus() = default;

@@ -3,16 +3,18 @@
 
 namespace syncarm::hil::canopen {
 
-io::IoStatus CanJointBus::start(std::uint32_t episode) noexcept {
+io::IoStatus CanJointBus::start(std::uint32_t episode, std::uint32_t tick) noexcept {
   if (m_master.configure() != MasterStatus::kOk ||
       m_master.sendNmt(NmtCommand::kStart, 0) != MasterStatus::kOk) {
     return io::IoStatus::kDdsError;
   }
-  m_sync = 0;
+  m_sync = m_started ? m_sync + 1 : 0;
+  m_started = true;
   m_episode = episode;
-  m_tick = 0;
-  m_collected = m_delivered = false;
-  return m_master.sendSync(0) == MasterStatus::kOk ? io::IoStatus::kOk : io::IoStatus::kDdsError;
+  m_tick = tick;
+  m_open = true;
+  return m_master.sendSync(m_sync) == MasterStatus::kOk ? io::IoStatus::kOk
+                                                        : io::IoStatus::kDdsError;
 }
 
 io::IoStatus CanJointBus::sendTorques(const io::JointCommand& cmd) noexcept {
@@ -24,7 +26,8 @@ io::IoStatus CanJointBus::sendTorques(const io::JointCommand& cmd) noexcept {
   }
   m_episode = cmd.episode;
   m_tick = cmd.tick + 1;
-  m_collected = m_delivered = false;
+  m_open = !cmd.last;
+  m_started = true;
   const MasterStatus s = m_master.sendSync(++m_sync);
   return (s == MasterStatus::kOk && t != MasterStatus::kPortError && t != MasterStatus::kBusOff)
              ? io::IoStatus::kOk
@@ -32,14 +35,12 @@ io::IoStatus CanJointBus::sendTorques(const io::JointCommand& cmd) noexcept {
 }
 
 io::IoStatus CanJointBus::pollStates(io::JointMeasurement& out) noexcept {
-  if (m_delivered) {
+  if (!m_open) {
     return io::IoStatus::kTimeout;  // nothing new until the next SYNC
   }
-  if (!m_collected) {
-    m_collected = true;
-    if (m_master.collect(m_waitUs) == MasterStatus::kPortError) {
-      return io::IoStatus::kDdsError;
-    }
+  m_open = false;
+  if (m_master.collect(m_waitUs) == MasterStatus::kPortError) {
+    return io::IoStatus::kDdsError;
   }
   io::JointMeasurement m;
   m.episode = m_episode;
@@ -47,13 +48,12 @@ io::IoStatus CanJointBus::pollStates(io::JointMeasurement& out) noexcept {
   for (std::size_t i = 0; i < kNodes; ++i) {
     const JointSample& j = m_master.joint(i);
     if (!j.fresh) {
-      return io::IoStatus::kTimeout;
+      m.missing |= 1U << i;
     }
     m.qm[i] = j.position;
     m.qmdot[i] = j.velocity;
   }
   out = m;
-  m_delivered = true;
   return io::IoStatus::kOk;
 }
 

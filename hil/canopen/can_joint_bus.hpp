@@ -4,11 +4,11 @@
 // and the SYNC that closes it; pollStates() collects the TPDO1s answering
 // the last SYNC once (a second collect in the same tick would count the
 // same silence twice) and stamps them with the (episode, tick) that SYNC
-// opened. faulted() is the master's HOLD condition (node lost, heartbeat
-// lost, EMCY, bus-off). No heap, no exceptions.
-//
-// Not yet wired into syncarm-fsw (FlightApp holds a DdsJointBus); see
-// hil/bridge/README.md for what the SIL-over-CAN integration still needs.
+// opened. A tick whose collection window closed with joints missing is still
+// delivered (their last values, `missing` bits set): the bus keeps cycling,
+// so the master can count the silence and faulted() rises in 2 ticks.
+// faulted() is the master's HOLD condition (node lost, heartbeat lost, EMCY,
+// bus-off). No heap, no exceptions. Timing: docs/icd/can.md §Timing.
 
 #include <cstdint>
 
@@ -23,37 +23,45 @@ class CanJointBus final : public io::JointBus {
   CanJointBus(Master& master, std::int64_t tpdoWaitUs) noexcept
       : m_master(master), m_waitUs(tpdoWaitUs) {}
 
-  /// Configures the master, starts every node (NMT) and sends SYNC(0),
-  /// opening tick 0 of `episode`. Returns kOk, or kDdsError when the bus
-  /// refused (port error or bus-off; the joint bus has no other transport
-  /// error code): see master().portStatus() and faulted().
-  io::IoStatus start(std::uint32_t episode) noexcept;
+  /// Configures the master, starts every node (NMT) and sends the SYNC
+  /// opening `tick` of `episode`. The SYNC counter runs on across episodes
+  /// (the heartbeat consumer counts SYNCs). Returns kOk, or kDdsError when
+  /// the bus refused (port error or bus-off; the joint bus has no other
+  /// transport error code): see master().portStatus() and faulted().
+  io::IoStatus start(std::uint32_t episode, std::uint32_t tick = 0) noexcept;
+  io::IoStatus beginEpisode(std::uint32_t episode, std::uint32_t tick) noexcept override {
+    return start(episode, tick);
+  }
 
   /// RPDO1s with cmd.tau (control word "enable operation"), then the SYNC
-  /// opening tick cmd.tick + 1 of cmd.episode. Returns kOk, kDdsError (as above).
+  /// closing tick cmd.tick (it opens cmd.tick + 1; after an episode's last
+  /// tick it opens nothing: no answer is collected). Returns kOk, kDdsError (as above).
   io::IoStatus sendTorques(const io::JointCommand& cmd) noexcept override;
+  /// The tick's SYNC is on the bus already; the drives answer only SYNCs.
+  io::IoStatus resendTorques(const io::JointCommand&) noexcept override { return io::IoStatus::kOk; }
 
-  /// When all seven TPDO1s answering the last SYNC are in: `out` stamped with
-  /// the (episode, tick) it opened, kOk. Otherwise kTimeout (and, on a later
-  /// call in the same tick, kTimeout without waiting again). kDdsError for a
-  /// port failure.
+  /// Once per SYNC: the TPDO1s answering it, `out` stamped with the
+  /// (episode, tick) it opened, kOk; joints that stayed silent through the
+  /// window keep their last value with their `missing` bit set. kTimeout when
+  /// there is nothing new (already delivered, or no SYNC open); kDdsError for
+  /// a port failure.
   io::IoStatus pollStates(io::JointMeasurement& out) noexcept override;
 
   /// Frames from outside refused (unknown COB-ID, wrong DLC, bad value, malformed).
   std::uint32_t rejected() const noexcept override;
 
   /// True while the master reports a fault: the FSW goes HOLD.
-  [[nodiscard]] bool faulted() const noexcept { return m_master.faulted(); }
+  [[nodiscard]] bool faulted() const noexcept override { return m_master.faulted(); }
   [[nodiscard]] const Master& master() const noexcept { return m_master; }
 
  private:
   Master& m_master;
   std::int64_t m_waitUs;
   std::uint64_t m_sync = 0;     ///< tick of the last SYNC on the bus (master's count)
+  bool m_started = false;       ///< a SYNC was ever sent
   std::uint32_t m_episode = 0;  ///< stamp of the tick the last SYNC opened
   std::uint32_t m_tick = 0;
-  bool m_collected = false;  ///< collect() already ran for the last SYNC
-  bool m_delivered = false;  ///< its measurement was handed out
+  bool m_open = false;  ///< the last SYNC expects an answer not yet delivered
 };
 
 }  // namespace syncarm::hil::canopen

@@ -72,7 +72,6 @@ MasterStatus Master::sendSync(std::uint64_t tick) noexcept {
   }
   m_tick = tick;
   m_answered.fill(false);
-  m_answeredCount = 0;
   m_syncSent = true;
   const MasterStatus s = send(encodeSync({syncCounter(tick)}));
   return s != MasterStatus::kOk ? s : drained;
@@ -106,7 +105,9 @@ MasterStatus Master::pump(std::int64_t timeoutUs, bool late) noexcept {
   MasterStatus result = MasterStatus::kOk;
   for (;;) {
     // Wait while TPDO1s are missing; once all answered, take only what is queued.
-    const bool waiting = !late && m_answeredCount < kNodes;
+    // A node already flagged lost is not waited for (a dead drive must not
+    // stretch every tick; its TPDO1 is still taken if it comes).
+    const bool waiting = !late && !allExpectedAnswered();
     CanFrame f{};
     const can::Status s = m_port.receive(f, waiting ? timeoutUs : 0);
     switch (s) {
@@ -143,6 +144,15 @@ MasterStatus Master::pump(std::int64_t timeoutUs, bool late) noexcept {
   }
 }
 
+bool Master::allExpectedAnswered() const noexcept {
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    if (!m_answered[i] && (m_health[i].faults & kFaultTpdoLost) == 0) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void Master::setFault(NodeHealth& h, std::uint8_t bit) noexcept {
   if ((h.faults & bit) == 0) {
     h.faults |= bit;
@@ -167,7 +177,6 @@ void Master::onTpdo(const CanFrame& f, bool late) noexcept {
     return;
   }
   m_answered[i] = true;
-  ++m_answeredCount;
   m_joints[i] = {fromCounts(t.position, kPositionCountsPerRad),
                  fromCounts(t.velocity, kVelocityCountsPerRadPerSec), true};
   m_health[i].lastTpdoTick = m_tick;

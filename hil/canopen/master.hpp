@@ -96,7 +96,8 @@ class Master {
   MasterStatus sendSync(std::uint64_t tick) noexcept;
 
   /// Receives until every node answered the last SYNC (each wait up to
-  /// `timeoutUs`; the window ends at the first empty wait), then takes what
+  /// `timeoutUs`; the window ends at the first empty wait; nodes already
+  /// flagged lost are not waited for), then takes what
   /// else is already queued (heartbeats, EMCY, error frames), then updates health. Joint samples of
   /// nodes that did not answer keep their last value with fresh = false. Returns kOk, kNodeFault,
   /// kBusOff, kPortError.
@@ -127,6 +128,7 @@ class Master {
  private:
   MasterStatus send(const CanFrame& f) noexcept;
   MasterStatus pump(std::int64_t timeoutUs, bool late) noexcept;
+  [[nodiscard]] bool allExpectedAnswered() const noexcept;
   void handle(const CanFrame& f, bool late) noexcept;
   void onTpdo(const CanFrame& f, bool late) noexcept;
   void onHeartbeat(const CanFrame& f) noexcept;
@@ -138,7 +140,6 @@ class Master {
   std::array<JointSample, kNodes> m_joints{};
   std::array<NodeHealth, kNodes> m_health{};
   std::array<bool, kNodes> m_answered{};
-  std::uint32_t m_answeredCount = 0;
   MasterCounters m_counters;
   std::uint64_t m_tick = 0;
   bool m_started = false;  ///< NMT start sent: heartbeat states other than operational are faults

@@ -127,6 +127,7 @@ void SimServer::publishTick(std::uint32_t tick, bool last) {
   j.run_id = m_o.runId;
   j.episode = m_episode;
   j.tick = tick;
+  j.flags = last ? 1U : 0U;
   for (int i = 0; i < 7; ++i) {
     j.qm[i] = x.q.qm(i);
     j.qmdot[i] = x.u(6 + i);

@@ -1,9 +1,13 @@
 # SIL over DDS (issue 7): syncarm-sim + syncarm-fsw as real processes on a
 # private loopback domain per test, driven by the ground library.
+add_library(syncarm_sil_fixture STATIC sil_fixture.cpp)
+target_link_libraries(syncarm_sil_fixture PUBLIC syncarm_ground syncarm_policy_fixtures GTest::gtest
+                      PRIVATE syncarm_warnings)
+target_compile_definitions(syncarm_sil_fixture PUBLIC SYNCARM_BIN_DIR="$<TARGET_FILE_DIR:syncarm-fsw>"
+                                                      SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(syncarm_sil_fixture syncarm-fsw syncarm-sim syncarm-bridge)
+
 syncarm_add_gtest(test_sil_dds
-  SOURCES sil_fixture.cpp test_sil_equality.cpp test_sil_faults.cpp test_sil_upload.cpp
-  LIBS syncarm_ground syncarm_policy_fixtures
+  SOURCES test_sil_equality.cpp test_sil_faults.cpp test_sil_upload.cpp
+  LIBS syncarm_sil_fixture
   LABELS sil)
-target_compile_definitions(test_sil_dds PRIVATE SYNCARM_BIN_DIR="$<TARGET_FILE_DIR:syncarm-fsw>"
-                                                SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(test_sil_dds syncarm-fsw syncarm-sim)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
@@ -20,7 +22,8 @@ std::string currentTestName() {
   return std::string(info->test_suite_name()) + "." + info->name();
 }
 
-SilPair::SilPair(const std::string& guidance, const std::string& tag) {
+SilPair::SilPair(const std::string& guidance, const std::string& tag,
+                 const ground::JointPath& joints) {
   const std::string name = currentTestName() + tag;
   m_domain = ground::domainFor(name);
   m_out = (fs::temp_directory_path() / ("syncarm-sil-" + name + "-" + std::to_string(getpid())))
@@ -30,22 +33,42 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag) {
   ground::useLoopbackConfig(m_out + "/cyclonedds.xml");
   const std::string d = std::to_string(m_domain);
   const std::string bin = SYNCARM_BIN_DIR;
-  m_fsw = std::make_unique<ground::Child>(
-      bin + "/syncarm-fsw",
-      std::vector<std::string>{"--domain", d, "--guidance", guidance, "--trust",
-                               SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub", "--store",
-                               m_out + "/policy.img"},
-      m_out + "/fsw.log");
+  std::vector<std::string> fswArgs = {"--domain", d, "--guidance", guidance, "--trust",
+                                      SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
+                                      "--store", m_out + "/policy.img"};
+  for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
+  m_fsw = std::make_unique<ground::Child>(bin + "/syncarm-fsw", fswArgs, m_out + "/fsw.log");
   m_sim = std::make_unique<ground::Child>(
       bin + "/syncarm-sim", std::vector<std::string>{"--domain", d}, m_out + "/sim.log");
+  if (joints.can) {
+    m_bridge = std::make_unique<ground::Child>(bin + "/syncarm-bridge",
+                                               ground::bridgeArgs(joints, m_domain),
+                                               m_out + "/bridge.log");
+    ground::waitForLine(m_out + "/bridge.log", "syncarm-bridge: up");
+  }
   m_ground = std::make_unique<ground::Ground>(m_domain, 1);
   m_ground->waitFsw();
 }
 
-SilPair::~SilPair() {
+void SilPair::stop() {
+  if (m_stopped) return;
+  m_stopped = true;
   m_ground->shutdown();
+  for (ground::Child* c : {m_fsw.get(), m_sim.get(), m_bridge.get()})
+    if (c != nullptr) (void)c->wait(5.0);
+}
+
+std::string SilPair::bridgeLog() const {
+  std::ifstream in(m_out + "/bridge.log");
+  return {(std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()};
+}
+
+SilPair::~SilPair() {
+  stop();
   m_fsw.reset();
   m_sim.reset();
+  m_bridge.reset();
+  if (std::getenv("SYNCARM_KEEP_SIL") != nullptr) return;  // logs for a post-mortem
   std::error_code ec;
   fs::remove_all(m_out, ec);
 }

@@ -1,5 +1,6 @@
 #pragma once
-// One SIL pair for a test: syncarm-fsw and syncarm-sim as child processes on
+// One SIL pair for a test: syncarm-fsw and syncarm-sim (and, for a CAN joint
+// path, syncarm-bridge) as child processes on
 // a domain derived from the test's name (ground::domainFor, 1..232), a
 // loopback-only Cyclone config, and a ground station. Plus the in-process
 // reference runner for the same seed (the independent result to compare).
@@ -20,10 +21,21 @@ std::string currentTestName();
 class SilPair {
  public:
   /// guidance: "dls" or "policy". `tag` distinguishes pairs of one test.
-  explicit SilPair(const std::string& guidance = "dls", const std::string& tag = "");
+  /// `joints`: the joint path (default: DDS straight to the sim, no bridge).
+  explicit SilPair(const std::string& guidance = "dls", const std::string& tag = "",
+                   const ground::JointPath& joints = ddsJoints());
+  static ground::JointPath ddsJoints() {
+    ground::JointPath p;
+    p.can = false;
+    return p;
+  }
   ~SilPair();
   ground::Ground& ground() { return *m_ground; }
   ground::Child& sim() { return *m_sim; }
+  /// The bridge's log (its counters are printed at exit), "" without a bridge.
+  std::string bridgeLog() const;
+  /// Shuts the processes down and waits for them (the bridge prints its counters).
+  void stop();
   std::uint32_t domain() const { return m_domain; }
   /// Commands SYNC (asserting the ack) and starts an episode.
   void start(std::uint64_t seed, sim::Campaign c, std::uint32_t steps);
@@ -36,7 +48,8 @@ class SilPair {
  private:
   std::uint32_t m_domain = 0;
   std::string m_out;
-  std::unique_ptr<ground::Child> m_fsw, m_sim;
+  std::unique_ptr<ground::Child> m_fsw, m_sim, m_bridge;
+  bool m_stopped = false;
   std::unique_ptr<ground::Ground> m_ground;
 };
 

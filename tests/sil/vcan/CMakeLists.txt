@@ -19,3 +19,9 @@ add_test(NAME vcan.candump
                  -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_candump.sh $<TARGET_FILE:test_hil_socketcan>)
 set_tests_properties(vcan.socketcan vcan.candump PROPERTIES LABELS vcan TIMEOUT 600
                      RESOURCE_LOCK vcan_kernel_cache)
+# One SIL episode over vcan0 and over CAN-over-UDP inside the guest
+# (tests/sil/can/test_sil_vcan.cpp), the vcan0 run recorded with candump.
+add_test(NAME vcan.sil
+         COMMAND ${_vcan_run} --cache ${_vcan_cache} --timeout 540 --out ${CMAKE_CURRENT_BINARY_DIR}/sil
+                 -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_sil.sh $<TARGET_FILE:test_sil_vcan>)
+set_tests_properties(vcan.sil PROPERTIES LABELS vcan TIMEOUT 600 RESOURCE_LOCK vcan_kernel_cache)

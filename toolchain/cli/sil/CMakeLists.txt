@@ -8,4 +8,4 @@ add_executable(syncarm-sil main.cpp)
 target_compile_definitions(syncarm-sil PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(syncarm-sil PRIVATE syncarm_ground syncarm_image_writer CLI11::CLI11 syncarm_warnings)
 # The launcher starts these two.
-add_dependencies(syncarm-sil syncarm-fsw syncarm-sim)
+add_dependencies(syncarm-sil syncarm-fsw syncarm-sim syncarm-bridge)

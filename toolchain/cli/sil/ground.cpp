@@ -34,6 +34,54 @@ double nowS() {
 
 }  // namespace
 
+namespace {
+// Below Cyclone's port ranges (7400 + 250 d + ...) and the kernel's ephemeral
+// range (32768+), so neither a DDS domain nor an OS-picked port can hold it.
+std::uint32_t canUdpPort(std::uint32_t domain) { return 6000 + 2 * domain; }
+}  // namespace
+
+std::vector<std::string> fswJointArgs(const JointPath& p, std::uint32_t domain) {
+  if (!p.can) return {"--joint-bus", "dds"};
+  const std::uint32_t port = canUdpPort(domain);
+  if (p.udp)
+    return {"--joint-bus", "can", "--can-transport", "udp", "--can-udp-ports",
+            std::to_string(port) + ":" + std::to_string(port + 1)};
+  return {"--joint-bus", "can", "--can-transport", "socketcan", "--can-if", p.canIf};
+}
+
+std::vector<std::string> bridgeArgs(const JointPath& p, std::uint32_t domain) {
+  if (!p.can) return {};
+  const std::uint32_t port = canUdpPort(domain);
+  std::vector<std::string> a = {"--domain", std::to_string(domain)};
+  if (p.udp) {
+    a.insert(a.end(), {"--can-transport", "udp", "--can-udp-ports",
+                       std::to_string(port + 1) + ":" + std::to_string(port)});
+  } else {
+    a.insert(a.end(), {"--can-transport", "socketcan", "--can-if", p.canIf});
+  }
+  a.insert(a.end(), p.bridgeExtra.begin(), p.bridgeExtra.end());
+  return a;
+}
+
+std::string describe(const JointPath& p) {
+  if (!p.can) return "DDS";
+  return p.udp ? "CAN-over-UDP" : "SocketCAN " + p.canIf;
+}
+
+void waitForLine(const std::string& path, const std::string& text, double timeoutS) {
+  const double end = nowS() + timeoutS;
+  while (nowS() < end) {
+    std::ifstream in(path);
+    const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (all.find(text) != std::string::npos) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::ifstream in(path);
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  throw std::runtime_error("no '" + text + "' in " + path + " within " + std::to_string(timeoutS) +
+                           " s; it says: " + all);
+}
+
 std::string loopbackConfigXml() {
   return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><General>"
          "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"

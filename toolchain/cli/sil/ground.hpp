@@ -22,6 +22,24 @@ void useLoopbackConfig(const std::string& path);
 /// A domain id in 1..232 derived from a name (FNV-1a), for parallel tests.
 std::uint32_t domainFor(const std::string& name);
 
+/// How the SIL's joint path runs (SPEC §8, docs/icd/can.md).
+struct JointPath {
+  bool can = true;             ///< through syncarm-bridge over CAN (false: DDS straight to the sim)
+  bool udp = true;             ///< CAN-over-UDP on loopback (false: SocketCAN on `canIf`)
+  std::string canIf = "vcan0";
+  std::vector<std::string> bridgeExtra;  ///< more bridge arguments (fault injection)
+};
+/// syncarm-fsw's joint-bus arguments. CAN-over-UDP ports follow from the
+/// domain (6000 + 2 d for the FSW, + 1 for the bridge): parallel runs never
+/// share one, and they stay clear of DDS's and the kernel's ephemeral ports.
+std::vector<std::string> fswJointArgs(const JointPath& p, std::uint32_t domain);
+/// syncarm-bridge's arguments (empty when the path is DDS: no bridge runs).
+std::vector<std::string> bridgeArgs(const JointPath& p, std::uint32_t domain);
+/// "DDS", "CAN-over-UDP" or "SocketCAN vcan0", for logs.
+std::string describe(const JointPath& p);
+/// Waits until the file at `path` contains `text` (a child's "up" line). Throws on timeout.
+void waitForLine(const std::string& path, const std::string& text, double timeoutS = 20.0);
+
 /// FNV-1a over the deterministic fields of a telemetry frame, chained into h:
 /// every field but the wall-clock-dependent ones (exec_mean_us, exec_max_us,
 /// overruns, deadline_misses, events_stored, events_suppressed), zeroed.

@@ -1,10 +1,10 @@
 // syncarm-sil: the SIL mission launcher (issue 7), reached as `toolchain/syncarm sil`.
 //   syncarm sil --seed S --campaign C [--image IMAGE] [--guidance dls|policy]
 //               [--out DIR] [--domain D] [--trust KEY.pub] [--steps N] [--no-reference]
-//               [--free-run]
+//               [--free-run] [--joint-bus can|dds] [--can-transport udp|socketcan] [--can-if IF]
 //   syncarm upload IMAGE [--domain D] [--run-id R]
-// `sil` writes a loopback-only Cyclone config, starts syncarm-fsw and
-// syncarm-sim on a private domain, uploads the image (if any), commands
+// `sil` writes a loopback-only Cyclone config, starts syncarm-fsw,
+// syncarm-sim and (joint bus over CAN, the default) syncarm-bridge on a private domain, uploads the image (if any), commands
 // SYNC, runs one episode in lockstep with a progress bar, prints the success
 // table (beside the in-process reference runner's result for the same seed),
 // writes the telemetry CSV and its hash, then shuts both processes down.
@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/io/telecommand.hpp"
@@ -43,6 +44,7 @@ struct Options {
   std::uint32_t steps = 0;
   bool reference = true;
   bool freeRun = false;
+  ground::JointPath joints;
 };
 
 fs::path binDir() {
@@ -87,16 +89,28 @@ int runSil(Options o) {
   ground::useLoopbackConfig(out + "/cyclonedds.xml");
   std::ofstream(out + "/domain") << o.domain << "\n";
   fs::remove(out + "/policy.img");
-  std::fprintf(
-      stderr, "syncarm sil: domain %u (loopback only), seed %llu, campaign %s, guidance %s\n",
-      o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(), o.guidance.c_str());
+  fs::remove(out + "/bridge.log");  // a DDS run has no bridge: no stale log
+  if (o.freeRun && o.joints.can)
+    throw std::runtime_error("--free-run needs --joint-bus dds (the CAN path is lockstep)");
+  std::fprintf(stderr,
+               "syncarm sil: domain %u (loopback only), seed %llu, campaign %s, guidance %s, "
+               "joint bus %s\n",
+               o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(),
+               o.guidance.c_str(), ground::describe(o.joints).c_str());
   const std::string d = std::to_string(o.domain);
-  ground::Child fsw((binDir() / "syncarm-fsw").string(),
-                    {"--domain", d, "--guidance", o.guidance, "--trust", o.trust, "--store",
-                     out + "/policy.img", "--config", o.config},
-                    out + "/fsw.log");
+  std::vector<std::string> fswArgs = {"--domain", d, "--guidance", o.guidance, "--trust", o.trust,
+                                      "--store", out + "/policy.img", "--config", o.config};
+  for (const std::string& a : ground::fswJointArgs(o.joints, o.domain)) fswArgs.push_back(a);
+  ground::Child fsw((binDir() / "syncarm-fsw").string(), fswArgs, out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(), {"--domain", d, "--config", o.config},
                      out + "/sim.log");
+  std::optional<ground::Child> bridge;
+  if (o.joints.can) {
+    std::vector<std::string> b = ground::bridgeArgs(o.joints, o.domain);
+    b.insert(b.end(), {"--config", o.config});
+    bridge.emplace((binDir() / "syncarm-bridge").string(), b, out + "/bridge.log");
+    ground::waitForLine(out + "/bridge.log", "syncarm-bridge: up");
+  }
   ground::Ground g(o.domain, 1);
   g.waitFsw();
   if (!o.image.empty()) {
@@ -118,11 +132,14 @@ int runSil(Options o) {
   const std::uint64_t tmHash = tools::writeTelemetryCsv(out + "/telemetry.csv", g.telemetry());
   std::optional<sim::EpisodeResult> ref;
   if (o.reference) ref = reference(o, campaign);
-  tools::printTable(stdout, r, g.telemetry(), tmHash, ref ? &*ref : nullptr);
+  tools::printTable(stdout, r, g.telemetry(), tmHash, ref ? &*ref : nullptr,
+                    "SIL, joints " + (o.joints.can ? std::string(o.joints.udp ? "CAN/UDP" : "vcan")
+                                                   : std::string("DDS")));
   std::fflush(stdout);
   tools::plot(out);
   (void)fsw.wait(5.0);
   (void)simp.wait(5.0);
+  if (bridge) (void)bridge->wait(5.0);
   return r.state == 2 ? 0 : 1;
 }
 
@@ -159,7 +176,7 @@ int main(int argc, char** argv) {
       CLI11_PARSE(app, argc - 1, argv + 1);
       return runUpload(imagePath, domain, runId, out);
     }
-    CLI::App app{"syncarm sil: one SIL episode over DDS (syncarm-sim + syncarm-fsw)"};
+    CLI::App app{"syncarm sil: one SIL episode (syncarm-sim + syncarm-fsw + syncarm-bridge)"};
     Options o;
     app.add_option("--seed", o.seed, "scenario seed (episode 0 of syncarm mc --seed S)")
         ->capture_default_str();
@@ -177,7 +194,18 @@ int main(int argc, char** argv) {
     app.add_flag("!--no-reference", o.reference, "skip the in-process reference run");
     app.add_flag("--free-run", o.freeRun,
                  "free-running real time (sim ticks every 10 ms, commands held)");
+    std::string jointBus = "can", transport = "udp";
+    app.add_option("--joint-bus", jointBus, "joint path: can (through syncarm-bridge) or dds")
+        ->check(CLI::IsMember({"can", "dds"}))
+        ->capture_default_str();
+    app.add_option("--can-transport", transport,
+                   "udp (CAN-over-UDP on loopback) or socketcan (needs --can-if)")
+        ->check(CLI::IsMember({"udp", "socketcan"}))
+        ->capture_default_str();
+    app.add_option("--can-if", o.joints.canIf, "SocketCAN interface")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
+    o.joints.can = jointBus == "can";
+    o.joints.udp = transport == "udp";
     return runSil(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nsyncarm sil: %s\n", e.what());

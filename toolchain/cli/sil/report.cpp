@@ -53,9 +53,9 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
 
 void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
                 const std::vector<syncarm_msg_Telemetry>& tm, std::uint64_t tmHash,
-                const sim::EpisodeResult* ref) {
+                const sim::EpisodeResult* ref, const std::string& label) {
   const double sim_s = r.steps * 0.3;
-  std::fprintf(f, "\n%-28s %22s %22s\n", "", "SIL (DDS, 2 processes)", "in-process reference");
+  std::fprintf(f, "\n%-28s %22s %22s\n", "", label.c_str(), "in-process reference");
   auto row = [&](const char* name, const std::string& a, const std::string& b) {
     std::fprintf(f, "%-28s %22s %22s\n", name, a.c_str(), ref ? b.c_str() : "-");
   };

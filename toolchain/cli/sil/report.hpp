@@ -16,10 +16,11 @@ void progressBar(const syncarm_msg_EpisodeStatus& s, double wallS);
 /// Writes one row per frame; returns the telemetry hash (ground::hashTelemetry chain).
 std::uint64_t writeTelemetryCsv(const std::string& path,
                                 const std::vector<syncarm_msg_Telemetry>& tm);
-/// The success table: SIL (sim truth + FSW telemetry) beside the reference (if any).
+/// The success table: SIL (sim truth + FSW telemetry, column `label`) beside
+/// the reference (if any).
 void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
                 const std::vector<syncarm_msg_Telemetry>& tm, std::uint64_t tmHash,
-                const sim::EpisodeResult* ref);
+                const sim::EpisodeResult* ref, const std::string& label);
 /// Runs toolchain/cli/sil/plot_telemetry.py on OUT/telemetry.csv (best effort).
 void plot(const std::string& out);
 

@@ -54,9 +54,9 @@ TEST(CanJointBus, AStoppedDriveRaisesTheHoldFlagWithinTwoTicksEvenWhenPolledOfte
   auto tick = [&](bool expectMeasurement) {
     io::JointMeasurement m;
     const io::IoStatus s = r.jb.pollStates(m);
-    if (expectMeasurement) {
-      EXPECT_EQ(s, io::IoStatus::kOk) << k;
-    }
+    // Every tick is delivered, a silent joint flagged (the bus keeps cycling).
+    EXPECT_EQ(s, io::IoStatus::kOk) << k;
+    EXPECT_EQ(m.missing, expectMeasurement ? 0u : 1u << 6) << k;
     for (int extra = 0; extra < 5; ++extra) (void)r.jb.pollStates(m);  // FSW wakes up often
     io::JointCommand c;
     c.episode = 4;
@@ -77,4 +77,30 @@ TEST(CanJointBus, AStoppedDriveRaisesTheHoldFlagWithinTwoTicksEvenWhenPolledOfte
   }
   ASSERT_NE(flagged, 0u);
   EXPECT_EQ(flagged - firstMissed + 1, 2u) << "latency in ticks";
+}
+
+TEST(CanJointBus, EpisodesRestartTheStampAndTheLastTickExpectsNoAnswer) {
+  BusRig r;
+  io::JointMeasurement m;
+  ASSERT_EQ(r.jb.pollStates(m), io::IoStatus::kOk);
+  io::JointCommand c;
+  c.episode = 4;
+  c.tick = 0;
+  c.last = true;  // a one-tick episode
+  c.tau = kTau;
+  ASSERT_EQ(r.jb.sendTorques(c), io::IoStatus::kOk);
+  EXPECT_EQ(r.jb.pollStates(m), io::IoStatus::kTimeout) << "no tick follows the last";
+  (void)r.drives.service(0);
+  EXPECT_EQ(r.jb.resendTorques(c), io::IoStatus::kOk);  // a resend sends no second SYNC
+  const std::uint64_t syncs = r.drives.counters().syncs;
+  ASSERT_EQ(r.jb.beginEpisode(5, 0), io::IoStatus::kOk);
+  (void)r.drives.service(0);
+  EXPECT_EQ(r.drives.counters().syncs, syncs + 1);
+  ASSERT_EQ(r.jb.pollStates(m), io::IoStatus::kOk);
+  EXPECT_EQ(m.episode, 5u);
+  EXPECT_EQ(m.tick, 0u);
+  EXPECT_EQ(m.missing, 0u);
+  // The SYNC counter ran on: the master's tick is 2 (SYNCs 0, 1, 2), not restarted.
+  EXPECT_EQ(r.master.tick(), 2u);
+  EXPECT_FALSE(r.jb.faulted());
 }

@@ -1,0 +1,145 @@
+// The SIL with the joint path over CAN (CAN-over-UDP through syncarm-bridge)
+// against the same SIL over DDS: the CAN path quantizes the joint state and
+// torque (docs/icd/can.md §Scaling), so the episode is close, not
+// bit-identical; against itself it is bit-identical (lockstep, same seed).
+// Faults: each with its detection latency asserted in ticks.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "fsw/io/frames.hpp"
+#include "tests/sil/dds/sil_fixture.hpp"
+
+namespace syncarm::test {
+namespace {
+
+ground::JointPath udpJoints(std::vector<std::string> extra = {}) {
+  ground::JointPath p;
+  p.bridgeExtra = std::move(extra);
+  return p;
+}
+
+/// The first telemetry frame in HOLD, or nullptr.
+const syncarm_msg_Telemetry* firstHold(const std::vector<syncarm_msg_Telemetry>& tm) {
+  for (const syncarm_msg_Telemetry& t : tm)
+    if (t.mode == 2) return &t;
+  return nullptr;
+}
+
+constexpr std::uint32_t kSteps = 300;  // 90 s of mission time, 9000 ticks
+
+TEST(SilCan, UdpJointPathMatchesDdsWithinTheQuantization) {
+  syncarm_msg_EpisodeStatus dds{}, can{};
+  std::vector<syncarm_msg_Telemetry> tmCan;
+  {
+    SilPair p("dls", "#dds");
+    p.start(1, sim::Campaign::kNominal, kSteps);
+    dds = p.finish();
+  }
+  {
+    SilPair p("dls", "#can", udpJoints());
+    p.start(1, sim::Campaign::kNominal, kSteps);
+    can = p.finish();
+    tmCan = p.ground().telemetry();
+    p.stop();
+    EXPECT_NE(p.bridgeLog().find(" 0 unanswered SYNCs"), std::string::npos) << p.bridgeLog();
+  }
+  ASSERT_EQ(dds.state, 2);
+  ASSERT_EQ(can.state, 2);
+  EXPECT_EQ(can.steps, dds.steps);
+  EXPECT_EQ(can.success, dds.success);
+  EXPECT_EQ(can.entered, dds.entered);
+  EXPECT_EQ(can.singular, dds.singular);
+  EXPECT_NE(can.hash, dds.hash) << "the CAN path quantizes: bit equality would mean it was bypassed";
+  // Quantization: 2^24 counts/rev (3.7e-7 rad, 3.7e-7 rad/s), 1e-6 N m. Over
+  // 9000 closed-loop ticks it moves the metrics by far less than these bounds
+  // (measured figures in docs/hil.md).
+  EXPECT_NEAR(can.final_r_ax, dds.final_r_ax, 1e-4);
+  EXPECT_NEAR(can.final_r_tx, dds.final_r_tx, 1e-4);
+  EXPECT_NEAR(can.final_theta, dds.final_theta, 1e-4);
+  EXPECT_NEAR(can.min_sigma, dds.min_sigma, 1e-4);
+  EXPECT_NEAR(can.reward_sum, dds.reward_sum, 1e-3 * std::abs(dds.reward_sum) + 1e-6);
+  EXPECT_NEAR(can.first_entry, dds.first_entry, 0.30 + 1e-9);  // at most one agent step
+  EXPECT_NEAR(can.total_inside, dds.total_inside, 0.60 + 1e-9);
+  ASSERT_FALSE(tmCan.empty());
+  EXPECT_EQ(tmCan.back().mode, 1);  // SYNC throughout: no drive fault, no stale nav
+  EXPECT_EQ(tmCan.back().nav_stale, 0U);
+  EXPECT_EQ(tmCan.back().nav_rejected, 0U);
+  EXPECT_EQ(tmCan.back().episode_tick, kSteps * 30);
+}
+
+TEST(SilCan, SameSeedTwiceOverUdpIsBitIdenticalAndASecondEpisodeRuns) {
+  std::uint64_t state[2] = {0, 0}, tm[2] = {0, 0};
+  for (int run = 0; run < 2; ++run) {
+    SilPair p("dls", "#" + std::to_string(run), udpJoints());
+    p.start(11, sim::Campaign::kNominal, 100);
+    const syncarm_msg_EpisodeStatus s = p.finish();
+    ASSERT_EQ(s.state, 2);
+    state[run] = s.hash;
+    tm[run] = p.telemetryHash();
+    if (run == 1) {
+      // A second episode on the same bus: NMT start + SYNC open it again.
+      p.ground().startEpisode(12, static_cast<std::uint8_t>(sim::Campaign::kSpinError), 50);
+      const syncarm_msg_EpisodeStatus s2 = p.finish();
+      ASSERT_EQ(s2.state, 2);
+      EXPECT_EQ(s2.episode, 2U);
+      EXPECT_EQ(p.ground().telemetry().back().mode, 1);
+      EXPECT_EQ(p.ground().telemetry().back().episode_tick, 50U * 30);
+    }
+  }
+  EXPECT_EQ(state[0], state[1]);
+  EXPECT_EQ(tm[0], tm[1]);
+}
+
+/// Runs `steps` agent steps with a bridge fault; returns the first HOLD frame's
+/// episode tick (or -1) and checks the reason.
+long holdTickWith(const std::vector<std::string>& bridgeExtra, std::uint32_t steps,
+                  std::string* bridgeLog = nullptr) {
+  SilPair p("dls", "", udpJoints(bridgeExtra));
+  p.start(3, sim::Campaign::kNominal, steps);
+  const syncarm_msg_EpisodeStatus s = p.finish();
+  EXPECT_EQ(s.state, 2) << "the FSW keeps answering in HOLD: the episode runs to its end";
+  const syncarm_msg_Telemetry* h = firstHold(p.ground().telemetry());
+  p.stop();
+  if (bridgeLog != nullptr) *bridgeLog = p.bridgeLog();
+  if (h == nullptr) return -1;
+  EXPECT_EQ(h->hold_reason, static_cast<std::uint8_t>(io::HoldReason::kJointBus));
+  std::printf("first HOLD frame: episode tick %u, hold reason %u\n", h->episode_tick,
+              h->hold_reason);
+  return static_cast<long>(h->episode_tick);
+}
+
+TEST(SilCanFaults, ADriveThatStopsPutsTheFswInHoldWithinTwoTicks) {
+  // Node 3 answers nothing (no TPDO1, no heartbeat) from the SYNC of tick 150 on.
+  const long hold = holdTickWith({"--fault", "silent", "--fault-node", "3", "--fault-tick", "150"}, 20);
+  // TPDO1 missing at ticks 150 and 151: flagged in the 2nd, HOLD in force
+  // from the next tick boundary (measured: the HOLD frame is tick 152).
+  ASSERT_GE(hold, 151);
+  EXPECT_LE(hold - 150, 2) << "first HOLD frame at tick " << hold;
+}
+
+TEST(SilCanFaults, AMutedHeartbeatPutsTheFswInHoldWithinOneAndAHalfPeriods) {
+  // TPDO1s continue; the heartbeat (every 10 SYNCs) stops: consumer time 15 ticks.
+  const long hold =
+      holdTickWith({"--fault", "no-heartbeat", "--fault-node", "5", "--fault-tick", "150"}, 20);
+  // The last heartbeat came at tick <= 150: lost 15 ticks after it, HOLD at
+  // the next boundary (measured: tick 165).
+  ASSERT_GE(hold, 150 + 6);  // not before the consumer time could run out
+  EXPECT_LE(hold - 150, 15 + 1) << "first HOLD frame at tick " << hold;
+}
+
+TEST(SilCanFaults, TorqueBeyondTheDriveLimitIsRefusedByEmcyAndHolds) {
+  // Drives limited to 0.05 N m: the DLS command of the first ticks exceeds it.
+  std::string log;
+  const long hold = holdTickWith({"--torque-limit", "0.05"}, 5, &log);
+  // RPDO1 of tick 0 refused, its EMCY taken before SYNC(1): flagged in tick 1,
+  // HOLD from tick 2.
+  ASSERT_GE(hold, 0) << "no HOLD";
+  EXPECT_LE(hold, 2);
+  const auto at = log.find("torque commands refused");
+  ASSERT_NE(at, std::string::npos) << log;
+  EXPECT_EQ(log.find(" 0 torque commands refused"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace syncarm::test
