@@ -103,9 +103,9 @@ void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
   std::fprintf(f, "%-28s %22s\n", "wall time (s)", num(r.wall_s, "%.2f").c_str());
   std::fprintf(f, "%-28s %22s\n", "x real time",
                num(r.wall_s > 0 ? sim_s / r.wall_s : 0, "%.1f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p50 (us)",
+  std::fprintf(f, "%-28s %22s\n", "exchange/tick p50 (us)",
                num(r.exchange_median_us, "%.1f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "DDS exchange/tick p99 (us)",
+  std::fprintf(f, "%-28s %22s\n", "exchange/tick p99 (us)",
                num(r.exchange_p99_us, "%.1f").c_str());
   std::fprintf(f, "%-28s %22u\n", "ticks resent (no answer)", r.resends);
 }
