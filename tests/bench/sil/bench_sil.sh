@@ -32,7 +32,7 @@ for ((i = 1; i <= runs; i++)); do
     p50=$(awk '/exchange\/tick p50/ {print $NF}' "$r.txt")
     p99=$(awk '/exchange\/tick p99/ {print $NF}' "$r.txt")
     res=$(awk '/ticks resent/ {print $NF}' "$r.txt")
-    hash=$(awk '/^state hash/ {print $NF}' "$r.txt")
+    hash=$(awk '/^state hash/ {print $(NF-1)}' "$r.txt")
     echo "run $i $p: 420 s simulated in $wall s wall = ${xrt}x real time; exchange/tick p50 $p50 us, p99 $p99 us; $res ticks resent; state hash $hash"
   done
 done

@@ -46,6 +46,12 @@ TEST(SilCan, UdpJointPathMatchesDdsWithinTheQuantization) {
   }
   ASSERT_EQ(dds.state, 2);
   ASSERT_EQ(can.state, 2);
+  std::printf("CAN - DDS: final r_ax %.3g m, r_tx %.3g m, theta %.3g rad, min sigma %.3g, "
+              "reward %.3g, first entry %.3g s, total inside %.3g s\n",
+              can.final_r_ax - dds.final_r_ax, can.final_r_tx - dds.final_r_tx,
+              can.final_theta - dds.final_theta, can.min_sigma - dds.min_sigma,
+              can.reward_sum - dds.reward_sum, can.first_entry - dds.first_entry,
+              can.total_inside - dds.total_inside);
   EXPECT_EQ(can.steps, dds.steps);
   EXPECT_EQ(can.success, dds.success);
   EXPECT_EQ(can.entered, dds.entered);

@@ -134,7 +134,8 @@ int runSil(Options o) {
   if (o.reference) ref = reference(o, campaign);
   tools::printTable(stdout, r, g.telemetry(), tmHash, ref ? &*ref : nullptr,
                     "SIL, joints " + (o.joints.can ? std::string(o.joints.udp ? "CAN/UDP" : "vcan")
-                                                   : std::string("DDS")));
+                                                   : std::string("DDS")),
+                    o.joints.can);
   std::fflush(stdout);
   tools::plot(out);
   (void)fsw.wait(5.0);

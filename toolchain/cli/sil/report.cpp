@@ -53,7 +53,7 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
 
 void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
                 const std::vector<syncarm_msg_Telemetry>& tm, std::uint64_t tmHash,
-                const sim::EpisodeResult* ref, const std::string& label) {
+                const sim::EpisodeResult* ref, const std::string& label, bool quantized) {
   const double sim_s = r.steps * 0.3;
   std::fprintf(f, "\n%-28s %22s %22s\n", "", label.c_str(), "in-process reference");
   auto row = [&](const char* name, const std::string& a, const std::string& b) {
@@ -95,8 +95,16 @@ void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
         ref ? std::to_string(ref->saturation.baseForceTicks) : "");
   }
   row("state hash", hex(r.hash), ref ? hex(ref->hash) : "");
-  if (ref) {
+  if (ref && !quantized) {
     std::fprintf(f, "%-28s %22s\n", "SIL == reference (bits)", r.hash == ref->hash ? "yes" : "NO");
+  } else if (ref) {
+    // The CAN joint path rounds q, qdot (3.7e-7) and tau (1e-6 N m): not the
+    // same bits, but the same outcome (docs/icd/can.md § Scalings).
+    const bool same = (r.success != 0) == ref->success.success &&
+                      (r.entered != 0) == ref->success.entered &&
+                      static_cast<int>(r.steps) == ref->steps &&
+                      std::abs(r.first_entry - ref->success.firstEntryTime) <= 0.3 + 1e-9;
+    std::fprintf(f, "%-28s %22s\n", "SIL ~ reference (CAN)", same ? "yes, quantized" : "NO");
   }
   std::fprintf(f, "%-28s %22s\n", "telemetry hash", hex(tmHash).c_str());
   std::fprintf(f, "%-28s %22zu\n", "telemetry frames", tm.size());

@@ -17,10 +17,11 @@ void progressBar(const syncarm_msg_EpisodeStatus& s, double wallS);
 std::uint64_t writeTelemetryCsv(const std::string& path,
                                 const std::vector<syncarm_msg_Telemetry>& tm);
 /// The success table: SIL (sim truth + FSW telemetry, column `label`) beside
-/// the reference (if any).
+/// the reference (if any). `quantized`: the joint path was CAN (compare the
+/// outcome, not the bits).
 void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
                 const std::vector<syncarm_msg_Telemetry>& tm, std::uint64_t tmHash,
-                const sim::EpisodeResult* ref, const std::string& label);
+                const sim::EpisodeResult* ref, const std::string& label, bool quantized);
 /// Runs toolchain/cli/sil/plot_telemetry.py on OUT/telemetry.csv (best effort).
 void plot(const std::string& out);
 
