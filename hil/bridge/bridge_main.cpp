@@ -32,7 +32,7 @@ struct Options {
   std::string fault;
   int faultNode = 1;
   std::uint32_t faultTick = 0;
-  int stateWaitMs = 5000;
+  int stateWaitMs = 20000;  // as the sim's abort time: a loaded host must not drop a SYNC
 };
 
 /// Fault injection for the SIL fault tests: from the state of `tick` on,
