@@ -3,7 +3,7 @@
 // the simulator's joints over DDS on the other (sim_joints.hpp).
 //   syncarm-bridge --domain D [--run-id R] [--can-transport socketcan|udp] [--can-if IF]
 //                  [--can-udp-ports LOCAL:REMOTE] [--torque-limit NM] [--config FILE]
-//                  [--fault silent|no-heartbeat --fault-node N --fault-tick K]
+//                  [--fault silent|no-heartbeat|bus-off|garbage --fault-node N --fault-tick K]
 // Runs until an EpisodeCommand SHUTDOWN or SIGTERM; prints its counters at exit.
 // Ground-side process around flight-style parts: exceptions only in option parsing.
 #include <CLI/CLI.hpp>
@@ -35,29 +35,54 @@ struct Options {
   int stateWaitMs = 20000;  // as the sim's abort time: a loaded host must not drop a SYNC
 };
 
-/// Fault injection for the SIL fault tests: from the state of `tick` on,
-/// node `node` goes silent or stops its heartbeat (decorates the sim joints).
+/// Fault injection for the SIL fault tests (decorates the sim joints), from
+/// the state of `faultTick` on: node `faultNode` goes silent or stops its
+/// heartbeat; or a bus-off error frame is tunneled once (CAN-over-UDP carries
+/// error frames); or every SYNC is followed by three frames the master must
+/// ignore and count (unknown COB-ID, TPDO1 with a wrong DLC, extended id).
 class FaultAt final : public hil::bridge::JointIo {
  public:
   FaultAt(hil::bridge::SimJoints& sim, const Options& o) : m_sim(sim), m_o(o) {}
-  void attach(hil::bridge::DriveSet& d) { m_drives = &d; }
+  void attach(hil::bridge::DriveSet& d, can::CanPort& port) {
+    m_drives = &d;
+    m_port = &port;
+  }
   bool step(std::span<const double> tau, std::span<double> q,
             std::span<double> qd) noexcept override {
     const bool ok = m_sim.step(tau, q, qd);
-    if (ok && !m_o.fault.empty() && m_sim.last().tick >= m_o.faultTick && !m_fired) {
-      m_fired = true;
-      co::NodeFaultInjection& f = m_drives->node(static_cast<std::uint8_t>(m_o.faultNode)).inject();
-      (m_o.fault == "silent" ? f.silent : f.noHeartbeat) = true;
-      std::fprintf(stderr, "syncarm-bridge: fault %s injected on node %d at episode %u tick %u\n",
+    if (!ok || m_o.fault.empty() || m_sim.last().tick < m_o.faultTick) return ok;
+    if (m_o.fault == "garbage") {
+      for (const can::CanFrame& f : kGarbage) (void)m_port->send(f);  // refusals don't matter
+    } else if (!m_fired) {
+      if (m_o.fault == "bus-off") {
+        can::CanFrame e{};
+        e.id = can::kErrFlag | can::kErrBusOff;
+        e.dlc = can::kMaxDlc;
+        (void)m_port->send(e);
+      } else {
+        co::NodeFaultInjection& f =
+            m_drives->node(static_cast<std::uint8_t>(m_o.faultNode)).inject();
+        (m_o.fault == "silent" ? f.silent : f.noHeartbeat) = true;
+      }
+    }
+    if (!m_fired) {
+      std::fprintf(stderr, "syncarm-bridge: fault %s injected (node %d) at episode %u tick %u\n",
                    m_o.fault.c_str(), m_o.faultNode, m_sim.last().episode, m_sim.last().tick);
     }
+    m_fired = true;
     return ok;
   }
 
  private:
+  static constexpr std::array<can::CanFrame, 3> kGarbage{{
+      {0x5A5, 2, {0xDE, 0xAD}},                                // SDO range, node 37: unknown
+      {0x182, 3, {1, 2, 3}},                                   // TPDO1 of node 2, DLC 3
+      {can::kEffFlag | 0x18FF0001u, 8, {1, 2, 3, 4, 5, 6, 7, 8}},  // 29-bit id: not in the subset
+  }};
   hil::bridge::SimJoints& m_sim;
   const Options& m_o;
   hil::bridge::DriveSet* m_drives = nullptr;
+  can::CanPort* m_port = nullptr;
   bool m_fired = false;
 };
 
@@ -88,7 +113,6 @@ int run(const Options& o) {
   hil::bridge::SimJoints sim(g_dds, g_simBus, static_cast<std::int64_t>(o.stateWaitMs) * 1'000'000);
   FaultAt joints(sim, o);
   hil::bridge::DriveSet drives(joints, limit);
-  joints.attach(drives);
   if (o.transport == "udp") {
     unsigned local = 0, remote = 0;
     if (std::sscanf(o.ports.c_str(), "%u:%u", &local, &remote) != 2 || local == 0 ||
@@ -100,7 +124,13 @@ int run(const Options& o) {
                                      static_cast<std::uint16_t>(remote));
     if (s != can::Status::kOk) return fail("CAN-over-UDP open", s);
     drives.attachShared(g_udp);
+    joints.attach(drives, g_udp);
   } else {
+    if (o.fault == "bus-off") {
+      std::fprintf(stderr, "syncarm-bridge: --fault bus-off needs CAN-over-UDP (the kernel owns "
+                           "SocketCAN error frames)\n");
+      return 2;
+    }
     std::array<can::CanPort*, co::kNodes> ports{};
     for (std::size_t i = 0; i < co::kNodes; ++i) {
       const can::Status s = g_socketcan[i].open(o.ifName.c_str());
@@ -108,6 +138,7 @@ int run(const Options& o) {
       ports[i] = &g_socketcan[i];
     }
     drives.attachPerNode(ports);
+    joints.attach(drives, g_socketcan[0]);
   }
   if (const can::Status s = drives.configure(); s != can::Status::kOk) return fail("filters", s);
   if (const can::Status s = drives.boot(); s != can::Status::kOk) return fail("boot-up", s);
@@ -163,8 +194,8 @@ int main(int argc, char** argv) {
   app.add_option("--can-udp-ports", o.ports, "CAN-over-UDP: LOCAL:REMOTE ports on 127.0.0.1");
   app.add_option("--torque-limit", o.torqueLimit, "drive torque limit, N m (default: the scenario's)");
   app.add_option("--config", o.config, "scenario file")->capture_default_str();
-  app.add_option("--fault", o.fault, "inject: silent or no-heartbeat")
-      ->check(CLI::IsMember({"silent", "no-heartbeat"}));
+  app.add_option("--fault", o.fault, "inject: silent, no-heartbeat (node), bus-off, garbage")
+      ->check(CLI::IsMember({"silent", "no-heartbeat", "bus-off", "garbage"}));
   app.add_option("--fault-node", o.faultNode, "node 1..7")->check(CLI::Range(1, 7));
   app.add_option("--fault-tick", o.faultTick, "first episode tick of the fault");
   app.add_option("--state-wait-ms", o.stateWaitMs, "most a SYNC waits for the sim's state")

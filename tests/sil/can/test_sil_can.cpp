@@ -149,3 +149,41 @@ TEST(SilCanFaults, TorqueBeyondTheDriveLimitIsRefusedByEmcyAndHolds) {
 
 }  // namespace
 }  // namespace syncarm::test
+
+namespace syncarm::test {
+namespace {
+
+TEST(SilCanFaults, ABusOffTunneledFromTheBridgeHoldsInTheTickItArrives) {
+  // An error frame with CAN_ERR_BUSOFF ahead of tick 150's TPDO1s: taken in
+  // tick 150's collection, flagged there, HOLD from the next boundary.
+  const long hold = holdTickWith({"--fault", "bus-off", "--fault-tick", "150"}, 20);
+  ASSERT_GE(hold, 150);
+  EXPECT_LE(hold - 150, 1) << "first HOLD frame at tick " << hold;
+}
+
+TEST(SilCanFaults, GarbageFramesAreIgnoredCountedAndChangeNothing) {
+  // Every tick, three frames outside the subset (unknown COB-ID, a TPDO1 with
+  // DLC 3, a 29-bit id) ahead of the drives' TPDO1s: same bits as a clean bus.
+  constexpr std::uint32_t kGarbageSteps = 20;
+  std::uint64_t hash[2] = {0, 0};
+  std::uint32_t rejected[2] = {0, 0};
+  for (int run = 0; run < 2; ++run) {
+    SilPair p("dls", run == 0 ? "#clean" : "#garbage",
+              udpJoints(run == 0 ? std::vector<std::string>{}
+                                 : std::vector<std::string>{"--fault", "garbage"}));
+    p.start(4, sim::Campaign::kNominal, kGarbageSteps);
+    const syncarm_msg_EpisodeStatus s = p.finish();
+    ASSERT_EQ(s.state, 2);
+    hash[run] = s.hash;
+    ASSERT_FALSE(p.ground().telemetry().empty());
+    const syncarm_msg_Telemetry& t = p.ground().telemetry().back();
+    EXPECT_EQ(t.mode, 1) << "garbage must not cause a HOLD";
+    rejected[run] = t.nav_rejected;
+  }
+  EXPECT_EQ(hash[0], hash[1]);
+  EXPECT_EQ(rejected[0], 0U);
+  EXPECT_EQ(rejected[1], 3U * (kGarbageSteps * 30 + 1)) << "3 per tick, ticks 0..600";
+}
+
+}  // namespace
+}  // namespace syncarm::test
