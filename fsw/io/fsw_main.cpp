@@ -47,6 +47,7 @@ int openCanBus(const CanOptions& c, io::FlightOptions& o) {
   hil::can::Status s;
   if (c.udp) {
     s = g_udp.open("127.0.0.1", c.localPort, c.remotePort);
+    if (s == hil::can::Status::kOk) s = g_udp.setTxBatching(true);  // a tick's frames: 1 datagram
     port = &g_udp;
   } else {
     s = g_socketcan.open(c.ifName.c_str());

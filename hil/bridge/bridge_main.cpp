@@ -120,8 +120,9 @@ int run(const Options& o) {
       std::fprintf(stderr, "syncarm-bridge: --can-udp-ports must be LOCAL:REMOTE\n");
       return 2;
     }
-    const can::Status s = g_udp.open("127.0.0.1", static_cast<std::uint16_t>(local),
-                                     static_cast<std::uint16_t>(remote));
+    can::Status s = g_udp.open("127.0.0.1", static_cast<std::uint16_t>(local),
+                               static_cast<std::uint16_t>(remote));
+    if (s == can::Status::kOk) s = g_udp.setTxBatching(true);  // a SYNC's answers: 1 datagram
     if (s != can::Status::kOk) return fail("CAN-over-UDP open", s);
     drives.attachShared(g_udp);
     joints.attach(drives, g_udp);

@@ -84,6 +84,20 @@ can::Status DriveSet::sendOutputs(std::size_t nodeIndex, const co::NodeOutputs& 
   return first;
 }
 
+// Sends what batching ports queued (one datagram per port; a no-op elsewhere).
+can::Status DriveSet::flush(std::size_t lo, std::size_t hi) noexcept {
+  can::Status first = can::Status::kOk;
+  for (std::size_t i = lo; i < hi; ++i) {
+    if (m_shared && i > lo) break;  // one port behind every node
+    const can::Status s = portOf(i).flush();
+    if (s != can::Status::kOk) {
+      ++m_counters.txErrors;
+      if (first == can::Status::kOk) first = s;
+    }
+  }
+  return first;
+}
+
 can::Status DriveSet::boot() noexcept {
   can::Status first = can::Status::kOk;
   for (std::size_t i = 0; i < co::kNodes; ++i) {
@@ -92,7 +106,8 @@ can::Status DriveSet::boot() noexcept {
     const can::Status s = sendOutputs(i, out);
     if (first == can::Status::kOk) first = s;
   }
-  return first;
+  const can::Status f = flush(0, co::kNodes);
+  return first != can::Status::kOk ? first : f;
 }
 
 can::Status DriveSet::onSync() noexcept {
@@ -104,7 +119,7 @@ can::Status DriveSet::onSync() noexcept {
     tau[i] = m_nodes[i].latch();
   }
   if (!m_io.step(tau, q, qd)) {
-    return can::Status::kOk;
+    return flush(0, co::kNodes);  // no answer; whatever was queued still goes
   }
   can::Status first = can::Status::kOk;
   for (std::size_t i = 0; i < co::kNodes; ++i) {
@@ -113,7 +128,8 @@ can::Status DriveSet::onSync() noexcept {
     const can::Status s = sendOutputs(i, out);
     if (first == can::Status::kOk) first = s;
   }
-  return first;
+  const can::Status f = flush(0, co::kNodes);  // the tick's TPDO1s (+ heartbeats) together
+  return first != can::Status::kOk ? first : f;
 }
 
 // Hands a frame received on port `portIndex` to the node(s) behind it and
@@ -133,7 +149,8 @@ can::Status DriveSet::dispatch(std::size_t portIndex, const can::CanFrame& f) no
     const can::Status s = sendOutputs(i, out);
     if (first == can::Status::kOk) first = s;
   }
-  return first;
+  const can::Status flushed = flush(lo, hi);
+  return first != can::Status::kOk ? first : flushed;
 }
 
 can::Status DriveSet::service(std::int64_t timeoutUs) noexcept {

@@ -81,6 +81,7 @@ class DriveSet {
 
  private:
   can::Status sendOutputs(std::size_t nodeIndex, const co::NodeOutputs& out) noexcept;
+  can::Status flush(std::size_t lo, std::size_t hi) noexcept;
   can::Status dispatch(std::size_t portIndex, const can::CanFrame& f) noexcept;
   can::Status onSync() noexcept;
   can::CanPort& portOf(std::size_t nodeIndex) noexcept;

@@ -31,6 +31,11 @@ class CanPort {
   /// kBusOff (the controller is bus-off), kWrongState, kOsError.
   virtual Status send(const CanFrame& frame) noexcept = 0;
 
+  /// Transmits what send() queued, where the transport batches frames
+  /// (CAN-over-UDP with batching on: one datagram per flush). Returns kOk or
+  /// send()'s statuses; a no-op returning kOk where frames go out at once.
+  virtual Status flush() noexcept { return Status::kOk; }
+
   /// Waits up to timeoutUs microseconds (0: poll) for one frame.
   /// Returns kOk (a data frame in `out`), kErrorFrame (error frame in `out`),
   /// kBusOff (an error frame reporting bus-off, in `out`), kTimeout,

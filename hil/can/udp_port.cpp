@@ -82,6 +82,12 @@ Status UdpCanPort::setFilters(std::span<const CanFilter> filters) noexcept {
   return Status::kOk;
 }
 
+Status UdpCanPort::setTxBatching(bool on) noexcept {
+  const Status s = on ? Status::kOk : flush();
+  m_batching = on;
+  return s;
+}
+
 Status UdpCanPort::send(const CanFrame& frame) noexcept {
   if (frame.dlc > kMaxDlc) {
     return Status::kBadArgument;
@@ -89,9 +95,30 @@ Status UdpCanPort::send(const CanFrame& frame) noexcept {
   if (m_fd < 0) {
     return Status::kWrongState;
   }
-  std::array<std::uint8_t, cannelloni::kHeaderSize + cannelloni::kMaxFrameSize> pkt{};
+  if (!m_batching) {
+    return sendDatagram(std::span(&frame, 1));
+  }
+  m_tx[m_txCount++] = frame;
+  return m_txCount == m_tx.size() ? flush() : Status::kOk;
+}
+
+Status UdpCanPort::flush() noexcept {
+  if (m_txCount == 0) {
+    return Status::kOk;
+  }
+  const std::size_t n = m_txCount;
+  m_txCount = 0;  // sent or lost together, as one datagram
+  return sendDatagram(std::span(m_tx.data(), n));
+}
+
+Status UdpCanPort::sendDatagram(std::span<const CanFrame> frames) noexcept {
+  if (m_fd < 0) {
+    return Status::kWrongState;
+  }
+  std::array<std::uint8_t, cannelloni::kHeaderSize + kUdpTxBatch * cannelloni::kMaxFrameSize>
+      pkt{};
   std::size_t size = 0;
-  const Status s = cannelloni::encode(std::span(&frame, 1), m_txSeq, pkt, size);
+  const Status s = cannelloni::encode(frames, m_txSeq, pkt, size);
   if (s != Status::kOk) {
     return s;
   }
@@ -103,7 +130,7 @@ Status UdpCanPort::send(const CanFrame& frame) noexcept {
       ::sendto(m_fd, pkt.data(), size, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
   if (n == static_cast<ssize_t>(size)) {
     ++m_txSeq;
-    ++m_stats.txFrames;
+    m_stats.txFrames += frames.size();
     return Status::kOk;
   }
   ++m_stats.txErrors;

@@ -31,10 +31,20 @@ MasterStatus Master::configure() noexcept {
 }
 
 MasterStatus Master::send(const CanFrame& f) noexcept {
-  const can::Status s = m_port.send(f);
+  const MasterStatus s = portResult(m_port.send(f));
+  if (s == MasterStatus::kOk) {
+    ++m_counters.txFrames;
+  }
+  return s;
+}
+
+MasterStatus Master::flush() noexcept {
+  return portResult(m_port.flush());
+}
+
+MasterStatus Master::portResult(can::Status s) noexcept {
   switch (s) {
     case can::Status::kOk:
-      ++m_counters.txFrames;
       return MasterStatus::kOk;
     case can::Status::kBusOff:
       if (!m_busOff) {
@@ -61,7 +71,9 @@ MasterStatus Master::sendNmt(NmtCommand command, std::uint8_t node) noexcept {
       h.heartbeatSinceStart = false;  // the state heard before start is stale now
     }
   }
-  return send(encodeNmt({command, node}));
+  const MasterStatus s = send(encodeNmt({command, node}));
+  const MasterStatus f = flush();
+  return s != MasterStatus::kOk ? s : f;
 }
 
 MasterStatus Master::sendSync(std::uint64_t tick) noexcept {
@@ -74,7 +86,9 @@ MasterStatus Master::sendSync(std::uint64_t tick) noexcept {
   m_answered.fill(false);
   m_syncSent = true;
   const MasterStatus s = send(encodeSync({syncCounter(tick)}));
-  return s != MasterStatus::kOk ? s : drained;
+  const MasterStatus f = flush();  // this tick's RPDO1s and the SYNC, batched where the port can
+  if (s != MasterStatus::kOk) return s;
+  return f != MasterStatus::kOk ? f : drained;
 }
 
 MasterStatus Master::sendTorques(std::span<const double> tau, std::uint16_t controlWord) noexcept {

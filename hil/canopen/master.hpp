@@ -104,7 +104,7 @@ class Master {
   MasterStatus collect(std::int64_t timeoutUs) noexcept;
 
   /// RPDO1 to node i+1 with tau[i] (N·m) and `controlWord`. tau.size() must be
-  /// kNodes. Returns kOk, kBadArgument (size / non-finite, nothing sent),
+  /// kNodes. A batching port sends them with the next sendSync() (one datagram). Returns kOk, kBadArgument (size / non-finite, nothing sent),
   /// kBusOff, kPortError.
   MasterStatus sendTorques(std::span<const double> tau, std::uint16_t controlWord) noexcept;
 
@@ -127,6 +127,8 @@ class Master {
 
  private:
   MasterStatus send(const CanFrame& f) noexcept;
+  MasterStatus flush() noexcept;
+  MasterStatus portResult(can::Status s) noexcept;
   MasterStatus pump(std::int64_t timeoutUs, bool late) noexcept;
   [[nodiscard]] bool allExpectedAnswered() const noexcept;
   void handle(const CanFrame& f, bool late) noexcept;

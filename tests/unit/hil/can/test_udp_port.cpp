@@ -146,3 +146,62 @@ TEST(SocketCanPortOnHost, OpenOfAMissingInterfaceIsAnOsError) {
   EXPECT_EQ(p.receive(f, 0), can::Status::kWrongState);
   EXPECT_EQ(p.setFilters({}), can::Status::kWrongState);
 }
+
+namespace {
+/// A plain UDP socket on loopback: sees the datagrams exactly as sent.
+struct RawPeer {
+  int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+  std::uint16_t port = 0;
+  RawPeer() {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    EXPECT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len), 0);
+    port = ntohs(a.sin_port);
+  }
+  ~RawPeer() { ::close(fd); }
+  /// Frame count of the next datagram (cannelloni header bytes 3-4), -1 if none.
+  int nextDatagramFrames() {
+    std::array<std::uint8_t, 2048> buf{};
+    const ssize_t n = ::recv(fd, buf.data(), buf.size(), 0);
+    if (n < 5) return -1;
+    return (buf[3] << 8) | buf[4];
+  }
+};
+}  // namespace
+
+TEST(UdpCanPort, BatchingSendsTheQueueAsOneDatagramOnFlush) {
+  RawPeer peer;
+  can::UdpCanPort a;
+  ASSERT_EQ(a.open("127.0.0.1", 0, peer.port), can::Status::kOk);
+  ASSERT_EQ(a.setTxBatching(true), can::Status::kOk);
+  for (std::uint8_t i = 0; i < 8; ++i) ASSERT_EQ(a.send(frame(0x201 + i, 6, i)), can::Status::kOk);
+  EXPECT_EQ(peer.nextDatagramFrames(), -1) << "queued, not sent";
+  ASSERT_EQ(a.flush(), can::Status::kOk);
+  EXPECT_EQ(peer.nextDatagramFrames(), 8);
+  EXPECT_EQ(a.flush(), can::Status::kOk);  // nothing queued: nothing sent
+  EXPECT_EQ(peer.nextDatagramFrames(), -1);
+  // A full queue goes out by itself; switching batching off sends the rest.
+  for (std::uint32_t i = 0; i < can::kUdpTxBatch + 1; ++i)
+    ASSERT_EQ(a.send(frame(0x80, 1, 0)), can::Status::kOk);
+  EXPECT_EQ(peer.nextDatagramFrames(), static_cast<int>(can::kUdpTxBatch));
+  ASSERT_EQ(a.setTxBatching(false), can::Status::kOk);
+  EXPECT_EQ(peer.nextDatagramFrames(), 1);
+  ASSERT_EQ(a.send(frame(0x80, 1, 0)), can::Status::kOk);  // unbatched: at once
+  EXPECT_EQ(peer.nextDatagramFrames(), 1);
+  EXPECT_EQ(a.stats().txFrames, 8u + can::kUdpTxBatch + 2);
+}
+
+TEST(UdpCanPort, BatchedFramesArriveInOrderAtAPort) {
+  Pair p;
+  ASSERT_EQ(p.a.setTxBatching(true), can::Status::kOk);
+  for (std::uint8_t i = 0; i < 8; ++i) ASSERT_EQ(p.a.send(frame(0x181 + i % 7, 8, i)), can::Status::kOk);
+  ASSERT_EQ(p.a.flush(), can::Status::kOk);
+  for (std::uint8_t i = 0; i < 8; ++i) {
+    can::CanFrame got{};
+    ASSERT_EQ(p.b.receive(got, 1000000), can::Status::kOk);
+    EXPECT_EQ(got, frame(0x181 + i % 7, 8, i));
+  }
+}
