@@ -174,7 +174,10 @@ void FlightApp::publishTelemetry(const syncarm_msg_Telemetry& base) noexcept {
   m_tm.seq = ++m_tmSeq;
   m_tm.mode = static_cast<std::uint8_t>(m_ex.mode());
   m_tm.hold_reason = static_cast<std::uint8_t>(holdReason());
-  m_tm.nav_rejected = m_navRejected + m_bus->rejected();
+  m_tm.nav_rejected = m_navRejected;
+  m_tm.joint_rejected = m_bus->rejected();
+  m_tm.joint_missing = m_jointMissingTicks;
+  m_tm.joint_faults = m_bus->faultBits();
   m_tm.tc_accepted = m_tc.accepted();
   m_tm.tc_rejected = m_tc.rejected();
   (void)m_tmWriter.write(m_tm);  // failure logged; telemetry is best effort
@@ -194,6 +197,7 @@ void FlightApp::processTick(bool fresh) noexcept {
     f.qm = m_joint.qm;
     f.qmdot = m_joint.qmdot;
     f.jointMissing = m_joint.missing;
+    if (m_joint.missing != 0) ++m_jointMissingTicks;
     f.jointFault = m_bus->faulted() ? 1U : 0U;
     if (f.jointFault != 0 && !m_busFaultReported) {
       m_log.report(events::kJointBusFault, exec::Severity::kWarningHi,

@@ -79,6 +79,7 @@ class FlightApp {
   JointBus* m_bus = &m_ddsBus;
   std::uint32_t m_busEpisode = 0;  ///< the episode the joint bus was last started for
   bool m_busFaultReported = false;
+  std::uint32_t m_jointMissingTicks = 0;
   Reader<syncarm_msg_NavState> m_navReader;
   Reader<syncarm_msg_Telecommand, 2> m_tcReader;
   Writer<syncarm_msg_BaseWrench> m_wrenchWriter;

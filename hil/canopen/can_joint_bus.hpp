@@ -52,6 +52,7 @@ class CanJointBus final : public io::JointBus {
 
   /// True while the master reports a fault: the FSW goes HOLD.
   [[nodiscard]] bool faulted() const noexcept override { return m_master.faulted(); }
+  [[nodiscard]] std::uint8_t faultBits() const noexcept override;
   [[nodiscard]] const Master& master() const noexcept { return m_master; }
 
  private:

@@ -3,6 +3,7 @@
 //    answering SYNC(k), send 7 RPDO1s, send SYNC(k+1); the drives answer from
 //    their own thread (in-memory bus: same thread). Counter frames_per_tick =
 //    frames the master sent and received per tick.
+//    BM_Tick_Udp/1 batches each side's frames of a tick into one datagram.
 //  BM_FrameRoundTrip/<transport>: one frame out, echoed back by a thread.
 // SocketCAN variants need vcan0 and are skipped without it (run them in the
 // guest: tests/sil/vcan/run_vcan.sh -- tests/bench/hil/guest_bench.sh <bench_hil>).
@@ -83,7 +84,9 @@ void BM_Tick_Udp(benchmark::State& state) {
   can::UdpCanPort a, b;
   if (a.open("127.0.0.1", 0, 0) != can::Status::kOk ||
       b.open("127.0.0.1", 0, a.localPort()) != can::Status::kOk ||
-      a.setRemotePort(b.localPort()) != can::Status::kOk) {
+      a.setRemotePort(b.localPort()) != can::Status::kOk ||
+      a.setTxBatching(state.range(0) != 0) != can::Status::kOk ||
+      b.setTxBatching(state.range(0) != 0) != can::Status::kOk) {
     state.SkipWithError("udp open");
     return;
   }
@@ -92,7 +95,8 @@ void BM_Tick_Udp(benchmark::State& state) {
   d.set.attachShared(b);
   tickLoop(state, master, &d, nullptr);
 }
-BENCHMARK(BM_Tick_Udp)->UseRealTime();
+// Arg: 0 one frame per datagram, 1 batched (a tick's frames per side in one datagram).
+BENCHMARK(BM_Tick_Udp)->Arg(0)->Arg(1)->UseRealTime();
 
 void BM_Tick_SocketCan(benchmark::State& state) {
   can::SocketCanPort m;

@@ -71,6 +71,9 @@ TEST(SilCan, UdpJointPathMatchesDdsWithinTheQuantization) {
   EXPECT_EQ(tmCan.back().mode, 1);  // SYNC throughout: no drive fault, no stale nav
   EXPECT_EQ(tmCan.back().nav_stale, 0U);
   EXPECT_EQ(tmCan.back().nav_rejected, 0U);
+  EXPECT_EQ(tmCan.back().joint_rejected, 0U);
+  EXPECT_EQ(tmCan.back().joint_missing, 0U);
+  EXPECT_EQ(tmCan.back().joint_faults, 0U);
   EXPECT_EQ(tmCan.back().episode_tick, kSteps * 30);
 }
 
@@ -97,6 +100,8 @@ TEST(SilCan, SameSeedTwiceOverUdpIsBitIdenticalAndASecondEpisodeRuns) {
   EXPECT_EQ(tm[0], tm[1]);
 }
 
+std::uint8_t g_lastFaultBits = 0;  ///< joint_faults of the last holdTickWith's HOLD frame
+
 /// Runs `steps` agent steps with a bridge fault; returns the first HOLD frame's
 /// episode tick (or -1) and checks the reason.
 long holdTickWith(const std::vector<std::string>& bridgeExtra, std::uint32_t steps,
@@ -110,6 +115,8 @@ long holdTickWith(const std::vector<std::string>& bridgeExtra, std::uint32_t ste
   if (bridgeLog != nullptr) *bridgeLog = p.bridgeLog();
   if (h == nullptr) return -1;
   EXPECT_EQ(h->hold_reason, static_cast<std::uint8_t>(io::HoldReason::kJointBus));
+  EXPECT_NE(h->joint_faults, 0) << "the HOLD frame names the faulty drive or bus-off";
+  g_lastFaultBits = h->joint_faults;
   std::printf("first HOLD frame: episode tick %u, hold reason %u\n", h->episode_tick,
               h->hold_reason);
   return static_cast<long>(h->episode_tick);
@@ -122,6 +129,7 @@ TEST(SilCanFaults, ADriveThatStopsPutsTheFswInHoldWithinTwoTicks) {
   // from the next tick boundary (measured: the HOLD frame is tick 152).
   ASSERT_GE(hold, 151);
   EXPECT_LE(hold - 150, 2) << "first HOLD frame at tick " << hold;
+  EXPECT_EQ(g_lastFaultBits, 1U << 2) << "drive 3";
 }
 
 TEST(SilCanFaults, AMutedHeartbeatPutsTheFswInHoldWithinOneAndAHalfPeriods) {
@@ -132,6 +140,7 @@ TEST(SilCanFaults, AMutedHeartbeatPutsTheFswInHoldWithinOneAndAHalfPeriods) {
   // the next boundary (measured: tick 165).
   ASSERT_GE(hold, 150 + 6);  // not before the consumer time could run out
   EXPECT_LE(hold - 150, 15 + 1) << "first HOLD frame at tick " << hold;
+  EXPECT_EQ(g_lastFaultBits, 1U << 4) << "drive 5";
 }
 
 TEST(SilCanFaults, TorqueBeyondTheDriveLimitIsRefusedByEmcyAndHolds) {
@@ -159,6 +168,7 @@ TEST(SilCanFaults, ABusOffTunneledFromTheBridgeHoldsInTheTickItArrives) {
   const long hold = holdTickWith({"--fault", "bus-off", "--fault-tick", "150"}, 20);
   ASSERT_GE(hold, 150);
   EXPECT_LE(hold - 150, 1) << "first HOLD frame at tick " << hold;
+  EXPECT_EQ(g_lastFaultBits & 0x80, 0x80) << "bus-off";
 }
 
 TEST(SilCanFaults, GarbageFramesAreIgnoredCountedAndChangeNothing) {
@@ -178,7 +188,9 @@ TEST(SilCanFaults, GarbageFramesAreIgnoredCountedAndChangeNothing) {
     ASSERT_FALSE(p.ground().telemetry().empty());
     const syncarm_msg_Telemetry& t = p.ground().telemetry().back();
     EXPECT_EQ(t.mode, 1) << "garbage must not cause a HOLD";
-    rejected[run] = t.nav_rejected;
+    EXPECT_EQ(t.nav_rejected, 0U);
+    EXPECT_EQ(t.joint_faults, 0U);
+    rejected[run] = t.joint_rejected;
   }
   EXPECT_EQ(hash[0], hash[1]);
   EXPECT_EQ(rejected[0], 0U);

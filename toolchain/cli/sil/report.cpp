@@ -32,7 +32,8 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
        "inside_s,"
        "sat_base_torque,sat_base_force,sat_joint_torque,sat_components,nav_stale,nav_rejected,"
        "tc_accepted,tc_rejected,guidance_faults,control_mean_us,control_max_us,guidance_mean_us,"
-       "telemetry_mean_us,overruns_control,deadline_misses_control\n";
+       "telemetry_mean_us,overruns_control,deadline_misses_control,joint_rejected,joint_missing,"
+       "joint_faults\n";
   std::uint64_t h = ground::kHashSeed;
   f.precision(17);
   for (const syncarm_msg_Telemetry& t : tm) {
@@ -46,7 +47,8 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
       << t.sat_joint_torque << ',' << t.sat_components << ',' << t.nav_stale << ','
       << t.nav_rejected << ',' << t.tc_accepted << ',' << t.tc_rejected << ',' << t.guidance_faults
       << ',' << t.exec_mean_us[0] << ',' << t.exec_max_us[0] << ',' << t.exec_mean_us[1] << ','
-      << t.exec_mean_us[3] << ',' << t.overruns[0] << ',' << t.deadline_misses[0] << '\n';
+      << t.exec_mean_us[3] << ',' << t.overruns[0] << ',' << t.deadline_misses[0] << ','
+      << t.joint_rejected << ',' << t.joint_missing << ',' << int(t.joint_faults) << '\n';
   }
   return h;
 }
