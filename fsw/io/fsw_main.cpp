@@ -64,6 +64,12 @@ int openCanBus(const CanOptions& c, io::FlightOptions& o) {
   return 0;
 }
 
+/// `v` is `first` (isFirst = true) or `second` (false); returns false for anything else.
+bool oneOf(const char* v, const char* first, const char* second, bool& isFirst) {
+  isFirst = std::strcmp(v, first) == 0;
+  return isFirst || std::strcmp(v, second) == 0;
+}
+
 bool parsePorts(const char* v, CanOptions& c) {
   unsigned local = 0, remote = 0;
   char tail = 0;
@@ -106,10 +112,7 @@ int main(int argc, char** argv) {
       } else if (a == "--run-id") {
         o.runId = static_cast<std::uint32_t>(std::stoul(v));
       } else if (a == "--guidance") {
-        if (std::strcmp(v, "policy") == 0)
-          o.policy = true;
-        else if (std::strcmp(v, "dls") != 0)
-          return usage("--guidance must be dls or policy");
+        if (!oneOf(v, "policy", "dls", o.policy)) return usage("--guidance must be dls or policy");
       } else if (a == "--trust") {
         if (o.keys.count == nn::TrustedKeys::kCapacity) return usage("too many --trust keys");
         o.keys.keys[o.keys.count++] = image::readPublicKey(v);
@@ -120,14 +123,9 @@ int main(int argc, char** argv) {
       } else if (a == "--stale-timeout-ms") {
         o.staleTimeoutNs = static_cast<std::int64_t>(std::stol(v)) * 1'000'000;
       } else if (a == "--joint-bus") {
-        if (std::strcmp(v, "can") == 0)
-          can.enabled = true;
-        else if (std::strcmp(v, "dds") != 0)
-          return usage("--joint-bus must be dds or can");
+        if (!oneOf(v, "can", "dds", can.enabled)) return usage("--joint-bus must be dds or can");
       } else if (a == "--can-transport") {
-        if (std::strcmp(v, "socketcan") == 0)
-          can.udp = false;
-        else if (std::strcmp(v, "udp") != 0)
+        if (!oneOf(v, "udp", "socketcan", can.udp))
           return usage("--can-transport must be socketcan or udp");
       } else if (a == "--can-if") {
         can.ifName = v;

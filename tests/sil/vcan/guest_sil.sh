@@ -2,24 +2,14 @@
 # In the guest: one SIL episode over vcan0 (SocketCAN, one socket per drive)
 # recorded with candump, the same episode over CAN-over-UDP, then the
 # recording decoded. $1: test_sil_vcan.
+. "$(dirname "$0")/candump_record.sh"
 bin=$1
 dir=${SYNCARM_OUT:-/tmp}
 rec=$dir/sil.candump.log
-candump -L -r 8388608 vcan0 >"$rec" &
-dump=$!
-sleep 1   # candump binds its socket
+candump_start "$rec"
 "$bin" --gtest_filter='VcanSil.SocketCan*'
 rc=$?
-# Let candump drain its queue (log stops growing for 2 s; 60 s at most).
-last=-1
-for i in $(seq 1 60); do
-  now=$(wc -c <"$rec")
-  [ "$now" = "$last" ] && break
-  last=$now
-  sleep 2
-done
-kill -TERM $dump
-wait $dump
+candump_stop
 [ $rc -ne 0 ] && exit $rc
 echo "guest_sil: $(wc -l <"$rec") frames recorded in $rec"
 SYNCARM_CANDUMP_LOG=$rec "$bin" --gtest_filter='VcanSil.CandumpRecording*'
