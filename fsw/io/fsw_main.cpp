@@ -54,8 +54,10 @@ int openCanBus(const CanOptions& c, io::FlightOptions& o) {
     port = &g_socketcan;
   }
   if (s != hil::can::Status::kOk) {
-    std::fprintf(stderr, "syncarm-fsw: CAN %s open failed: %s\n",
-                 c.udp ? "CAN-over-UDP" : c.ifName.c_str(), hil::can::toString(s));
+    std::fprintf(stderr, "syncarm-fsw: CAN %s open failed: %s (%s)%s\n",
+                 c.udp ? "CAN-over-UDP" : c.ifName.c_str(), hil::can::toString(s),
+                 std::strerror(port->stats().lastErrno),
+                 c.udp ? "" : "; without CAN in the kernel use --can-transport udp");
     return 3;
   }
   g_master.emplace(*port);

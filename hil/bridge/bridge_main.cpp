@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 
 #include "fsw/io/dds_joint_bus.hpp"
 #include "hil/bridge/sim_joints.hpp"
@@ -135,7 +136,13 @@ int run(const Options& o) {
     std::array<can::CanPort*, co::kNodes> ports{};
     for (std::size_t i = 0; i < co::kNodes; ++i) {
       const can::Status s = g_socketcan[i].open(o.ifName.c_str());
-      if (s != can::Status::kOk) return fail(o.ifName.c_str(), s);
+      if (s != can::Status::kOk) {
+        std::fprintf(stderr,
+                     "syncarm-bridge: SocketCAN %s: %s (%s); without CAN in the kernel use "
+                     "--can-transport udp\n",
+                     o.ifName.c_str(), can::toString(s), std::strerror(g_socketcan[i].stats().lastErrno));
+        return 3;
+      }
       ports[i] = &g_socketcan[i];
     }
     drives.attachPerNode(ports);

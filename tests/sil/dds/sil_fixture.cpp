@@ -37,6 +37,10 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
                                       SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
                                       "--store", m_out + "/policy.img"};
   for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
+  // An emulated guest (tests/sil/vcan) can stall longer than the 250 ms that
+  // count as a stale tick; a stale tick would change the telemetry, not the physics.
+  if (const char* ms = std::getenv("SYNCARM_SIL_STALE_MS"); ms != nullptr)
+    fswArgs.insert(fswArgs.end(), {"--stale-timeout-ms", ms});
   m_fsw = std::make_unique<ground::Child>(bin + "/syncarm-fsw", fswArgs, m_out + "/fsw.log");
   m_sim = std::make_unique<ground::Child>(
       bin + "/syncarm-sim", std::vector<std::string>{"--domain", d}, m_out + "/sim.log");
@@ -44,7 +48,7 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
     m_bridge = std::make_unique<ground::Child>(bin + "/syncarm-bridge",
                                                ground::bridgeArgs(joints, m_domain),
                                                m_out + "/bridge.log");
-    ground::waitForLine(m_out + "/bridge.log", "syncarm-bridge: up");
+    ground::waitForLine(m_out + "/bridge.log", "syncarm-bridge: up", *m_bridge);
   }
   m_ground = std::make_unique<ground::Ground>(m_domain, 1);
   m_ground->waitFsw();

@@ -4,6 +4,7 @@
 # recording decoded. $1: test_sil_vcan.
 . "$(dirname "$0")/candump_record.sh"
 bin=$1
+export SYNCARM_SIL_STALE_MS=5000  # TCG: a slow tick is not a stale one
 dir=${SYNCARM_OUT:-/tmp}
 rec=$dir/sil.candump.log
 candump_start "$rec"

@@ -68,18 +68,21 @@ std::string describe(const JointPath& p) {
   return p.udp ? "CAN-over-UDP" : "SocketCAN " + p.canIf;
 }
 
-void waitForLine(const std::string& path, const std::string& text, double timeoutS) {
+void waitForLine(const std::string& path, const std::string& text, Child& child,
+                 double timeoutS) {
+  const auto log = [&] {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
   const double end = nowS() + timeoutS;
   while (nowS() < end) {
-    std::ifstream in(path);
-    const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (all.find(text) != std::string::npos) return;
+    if (log().find(text) != std::string::npos) return;
+    if (const int rc = child.wait(0.0); rc >= 0)
+      throw std::runtime_error(path + ": exited with status " + std::to_string(rc) + ": " + log());
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::ifstream in(path);
-  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   throw std::runtime_error("no '" + text + "' in " + path + " within " + std::to_string(timeoutS) +
-                           " s; it says: " + all);
+                           " s; it says: " + log());
 }
 
 std::string loopbackConfigXml() {
@@ -290,15 +293,15 @@ void Child::kill() {
 int Child::wait(double timeoutS) {
   if (m_pid <= 0 || m_reaped) return -1;
   const double t0 = nowS();
-  while (nowS() - t0 < timeoutS) {
+  for (;;) {  // polls at least once: wait(0) tells whether it has exited
     int st = 0;
     if (waitpid(m_pid, &st, WNOHANG) == m_pid) {
       m_reaped = true;
       return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
     }
+    if (nowS() - t0 >= timeoutS) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return -1;
 }
 
 Child::~Child() {

@@ -37,8 +37,6 @@ std::vector<std::string> fswJointArgs(const JointPath& p, std::uint32_t domain);
 std::vector<std::string> bridgeArgs(const JointPath& p, std::uint32_t domain);
 /// "DDS", "CAN-over-UDP" or "SocketCAN vcan0", for logs.
 std::string describe(const JointPath& p);
-/// Waits until the file at `path` contains `text` (a child's "up" line). Throws on timeout.
-void waitForLine(const std::string& path, const std::string& text, double timeoutS = 20.0);
 
 /// FNV-1a over the deterministic fields of a telemetry frame, chained into h:
 /// every field but the wall-clock-dependent ones (exec_mean_us, exec_max_us,
@@ -93,6 +91,12 @@ class Ground {
   std::vector<syncarm_msg_Telemetry> m_tm;
 };
 
+class Child;
+/// Waits until the log at `path` contains `text` (`child`'s "up" line).
+/// Throws with the log's text when the child exits first or on timeout.
+void waitForLine(const std::string& path, const std::string& text, Child& child,
+                 double timeoutS = 20.0);
+
 /// One child process (fork + execv), killed and reaped on destruction.
 class Child {
  public:
@@ -103,7 +107,7 @@ class Child {
   int pid() const { return m_pid; }
   /// Sends SIGKILL now.
   void kill();
-  /// Waits up to timeoutS for exit; returns the exit status or -1.
+  /// Waits up to timeoutS for exit (0: just looks); returns the exit status or -1.
   int wait(double timeoutS);
 
  private:

@@ -109,7 +109,7 @@ int runSil(Options o) {
     std::vector<std::string> b = ground::bridgeArgs(o.joints, o.domain);
     b.insert(b.end(), {"--config", o.config});
     bridge.emplace((binDir() / "syncarm-bridge").string(), b, out + "/bridge.log");
-    ground::waitForLine(out + "/bridge.log", "syncarm-bridge: up");
+    ground::waitForLine(out + "/bridge.log", "syncarm-bridge: up", *bridge);
   }
   ground::Ground g(o.domain, 1);
   g.waitFsw();
