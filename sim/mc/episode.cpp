@@ -48,6 +48,17 @@ EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_
   m_plant.configure(config.model, config.targetInertia, config.plantSubsteps);
 }
 
+void EpisodeRunner::readState() {
+  const PlantState& s = m_plant.state();
+  m_x.q = s.q;
+  m_x.u = s.u;
+  if (m_config.jointPath.measure != nullptr) {
+    for (int i = 0; i < m_config.model.n; ++i) m_config.jointPath.measure(m_x.q.qm(i), m_x.u(6 + i));
+  }
+}
+
+// Scoring (errors, reward, sigma) uses the true state, as the SIL's sim does;
+// the guidance's observation uses the state as the controller reads it.
 void EpisodeRunner::sense() {
   const PlantState& s = m_plant.state();
   m_x.q = s.q;
@@ -55,8 +66,12 @@ void EpisodeRunner::sense() {
   m_measured = gnc::measureEe(m_config.model, m_data, m_x);
   m_desired = desiredEeState(m_sample, s.target);
   m_record.errors = gnc::eeErrors(m_x.q.q0, m_measured, m_desired);
-  m_record.observation = gnc::buildObservation(m_x, m_measured, m_desired);
   m_record.sigmaMin = gnc::sigmaMin(gnc::armJacobian(m_data.Jee));
+  if (m_config.jointPath.measure != nullptr) {
+    readState();
+    m_measured = gnc::measureEe(m_config.model, m_data, m_x);
+  }
+  m_record.observation = gnc::buildObservation(m_x, m_measured, m_desired);
   m_record.t = static_cast<double>(m_tick) * m_config.controlPeriod;
 }
 
@@ -73,9 +88,10 @@ const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
   m_plant.reset(x0);
   m_controller.resetCounters();
   m_baseTrajectory.configure(x0.q.r0, x0.q.q0, x0.u.head<3>());
-  m_integrator.reset(x0.q.qm.head<gnc::kArmJoints>());
-  m_monitor.reset();
   m_tick = 0;
+  readState();  // the integrator starts from the joints as the controller reads them
+  m_integrator.reset(m_x.q.qm.head<gnc::kArmJoints>());
+  m_monitor.reset();
   m_hash = kStateHashSeed;
   m_record = StepRecord{};
   sense();
@@ -88,14 +104,16 @@ gnc::BaseReference EpisodeRunner::baseReference() const {
 }
 
 void EpisodeRunner::controlTick() {
-  const PlantState& s = m_plant.state();
-  m_x.q = s.q;
-  m_x.u = s.u;
+  readState();
   const gnc::BaseReference ref =
       m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
   const gnc::Status st =
       m_controller.step(m_x, ref, m_integrator.qmStar(), m_integrator.qmdotStar(), m_control);
   SYNCARM_ASSERT(st == gnc::Status::kOk);  // the plant's own state: a failure is a bug
+  if (m_config.jointPath.actuate != nullptr) {
+    for (int i = 0; i < m_config.model.n; ++i)
+      m_control.tau(6 + i) = m_config.jointPath.actuate(m_control.tau(6 + i));
+  }
   m_plant.step(m_control.tau, m_config.controlPeriod);
   m_integrator.advance(m_config.controlPeriod);
   ++m_tick;

@@ -23,6 +23,16 @@
 namespace syncarm::sim {
 
 /// Everything fixed for a campaign: built once, shared read-only by workers.
+/// The joint path between the arm and the controller: exact (DDS, the
+/// default), or a bus that rounds what crosses it (the CAN joint bus: the
+/// SIL-over-CAN test passes the codec's scalings). Per joint, optional.
+struct JointPathModel {
+  /// Encoder side: the position (rad) and rate (rad/s) the controller reads.
+  void (*measure)(double& q, double& qdot) = nullptr;
+  /// Drive side: the torque (N m) a drive applies for a command.
+  double (*actuate)(double tau) = nullptr;
+};
+
 struct EpisodeConfig {
   model::RobotModel model;                                  ///< the controller's (nominal) model
   Eigen::Vector3d targetInertia = Eigen::Vector3d::Ones();  ///< kg m^2, principal
@@ -37,6 +47,7 @@ struct EpisodeConfig {
   int plantSubsteps = 1;        ///< RK4 steps per control tick
   double singularityThreshold = gnc::kDefaultSingularityThreshold;
   bool mismatch = false;  ///< perturb the plant's inertias by the sample's factors
+  JointPathModel jointPath;  ///< what the controller sees of the joints / the drives apply
 };
 
 /// Builds the campaign config from the scenario file and the loaded URDF model.
@@ -106,6 +117,8 @@ class EpisodeRunner {
  private:
   void controlTick();
   void sense();
+  /// m_x = the plant's state as the controller reads it (through the joint path).
+  void readState();
   void hashState();
 
   const EpisodeConfig& m_config;

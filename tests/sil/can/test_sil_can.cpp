@@ -1,7 +1,9 @@
-// The SIL with the joint path over CAN (CAN-over-UDP through syncarm-bridge)
-// against the same SIL over DDS: the CAN path quantizes the joint state and
-// torque (docs/icd/can.md §Scaling), so the episode is close, not
-// bit-identical; against itself it is bit-identical (lockstep, same seed).
+// The SIL with the joint path over CAN (CAN-over-UDP through syncarm-bridge).
+// The CAN path rounds the joint state and torque to the bus's counts
+// (docs/icd/can.md § Scalings): the episode equals, bit for bit, the reference
+// runner given the same rounding in its joint path, and it is close to the
+// DDS SIL (= the exact reference) by what that rounding moves; against
+// itself it is bit-identical (lockstep, same seed).
 // Faults: each with its detection latency asserted in ticks.
 #include <gtest/gtest.h>
 
@@ -28,7 +30,7 @@ const syncarm_msg_Telemetry* firstHold(const std::vector<syncarm_msg_Telemetry>&
 
 constexpr std::uint32_t kSteps = 300;  // 90 s of mission time, 9000 ticks
 
-TEST(SilCan, UdpJointPathMatchesDdsWithinTheQuantization) {
+TEST(SilCan, UdpJointPathEqualsTheQuantizedReferenceToTheBit) {
   syncarm_msg_EpisodeStatus dds{}, can{};
   std::vector<syncarm_msg_Telemetry> tmCan;
   {
@@ -46,6 +48,22 @@ TEST(SilCan, UdpJointPathMatchesDdsWithinTheQuantization) {
   }
   ASSERT_EQ(dds.state, 2);
   ASSERT_EQ(can.state, 2);
+  // The reference runner with the bus's rounding in its joint path: the CAN
+  // SIL (three processes, the lockstep over SYNC) is that, bit for bit.
+  const sim::EpisodeResult q = referenceRun(1, sim::Campaign::kNominal, kSteps, {}, canJointQuantization());
+  EXPECT_EQ(can.hash, q.hash);
+  EXPECT_EQ(static_cast<int>(can.steps), q.steps);
+  EXPECT_EQ(can.success != 0, q.success.success);
+  EXPECT_EQ(can.first_entry, q.success.firstEntryTime);
+  EXPECT_EQ(can.longest_inside, q.success.longestInside);
+  EXPECT_EQ(can.total_inside, q.success.totalInside);
+  EXPECT_EQ(can.reward_sum, q.rewardSum);
+  EXPECT_EQ(can.min_sigma, q.minSigma);
+  EXPECT_EQ(can.final_r_ax, q.success.final.rAx);
+  EXPECT_EQ(can.final_r_tx, q.success.final.rTx);
+  EXPECT_EQ(can.final_theta, q.success.final.theta);
+  // And the exact reference is the DDS SIL.
+  EXPECT_EQ(dds.hash, referenceRun(1, sim::Campaign::kNominal, kSteps).hash);
   std::printf("CAN - DDS: final r_ax %.3g m, r_tx %.3g m, theta %.3g rad, min sigma %.3g, "
               "reward %.3g, first entry %.3g s, total inside %.3g s\n",
               can.final_r_ax - dds.final_r_ax, can.final_r_tx - dds.final_r_tx,

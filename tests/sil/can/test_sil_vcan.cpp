@@ -1,7 +1,8 @@
 // Inside the vcan guest (tests/sil/vcan/guest_sil.sh): one SIL episode with
 // the joint path over SocketCAN on vcan0 (one socket per drive) and the same
 // episode over CAN-over-UDP: the same quantization, the same lockstep, so the
-// same bits. The harness records vcan0 with candump during the SocketCAN run;
+// same bits, which are also those of the reference runner with the bus's
+// rounding in its joint path. The harness records vcan0 with candump during the SocketCAN run;
 // the second test decodes that recording against the episode's tick count.
 // Skips outside the guest (no SYNCARM_CAN_IF).
 #include <gtest/gtest.h>
@@ -56,6 +57,12 @@ TEST(VcanSil, SocketCanEpisodeEqualsTheUdpEpisodeToTheBit) {
   ASSERT_EQ(u.status.state, 2);
   EXPECT_EQ(v.status.hash, u.status.hash);
   EXPECT_EQ(v.telemetry, u.telemetry);
+  // Both are the reference runner with the bus's rounding, bit for bit.
+  const sim::EpisodeResult q =
+      referenceRun(2, sim::Campaign::kNominal, steps(), {}, canJointQuantization());
+  EXPECT_EQ(v.status.hash, q.hash);
+  EXPECT_EQ(v.status.reward_sum, q.rewardSum);
+  EXPECT_EQ(v.status.first_entry, q.success.firstEntryTime);
   EXPECT_EQ(v.status.steps, steps());
   const double simS = steps() * 0.3;
   std::printf("vcan-sil: %u agent steps (%.1f s simulated): SocketCAN %.2f s wall (%.2fx real time), "

@@ -9,6 +9,7 @@
 
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
+#include "hil/canopen/codec.hpp"
 #include "fsw/nn/mlp.hpp"
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
@@ -96,13 +97,15 @@ std::uint64_t SilPair::telemetryHash() const {
 }
 
 sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32_t steps,
-                                const std::vector<std::uint8_t>& policyImage) {
+                                const std::vector<std::uint8_t>& policyImage,
+                                const sim::JointPathModel& joints) {
   const sim::ScenarioConfig cfg =
       sim::loadScenarioConfig(SYNCARM_SOURCE_DIR "/sim/models/scenario.json");
   model::RobotModel robot;
   EXPECT_TRUE(model::loadUrdfFile(cfg.urdfPath.c_str(), robot).ok());
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, c);
   if (steps > 0) ec.stepsPerEpisode = static_cast<int>(steps);
+  ec.jointPath = joints;
   std::unique_ptr<gnc::GuidanceLaw> g;
   if (!policyImage.empty()) {
     const fs::path p =
@@ -120,6 +123,25 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
   }
   sim::EpisodeRunner runner(ec);
   return runner.run(sim::sampleEpisode(cfg, c, seed, 0), *g);
+}
+
+namespace {
+double roundTrip(double v, double countsPerUnit) {
+  std::int32_t c = 0;
+  (void)hil::canopen::toCounts(v, countsPerUnit, c);  // saturation: as the drives do
+  return hil::canopen::fromCounts(c, countsPerUnit);
+}
+}  // namespace
+
+sim::JointPathModel canJointQuantization() {
+  namespace co = hil::canopen;
+  sim::JointPathModel m;
+  m.measure = [](double& q, double& qdot) {
+    q = roundTrip(q, co::kPositionCountsPerRad);
+    qdot = roundTrip(qdot, co::kVelocityCountsPerRadPerSec);
+  };
+  m.actuate = [](double tau) { return roundTrip(tau, co::kTorqueCountsPerNm); };
+  return m;
 }
 
 image::PolicySpec gentleSpec(std::uint32_t version) {

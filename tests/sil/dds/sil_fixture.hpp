@@ -54,9 +54,15 @@ class SilPair {
 };
 
 /// The reference runner (sim/mc) with the DLS baseline, or with the policy
-/// image `policyImage` (bytes) when non-empty.
+/// image `policyImage` (bytes) when non-empty; `joints`: its joint path
+/// (default exact, as over DDS).
 sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32_t steps,
-                                const std::vector<std::uint8_t>& policyImage = {});
+                                const std::vector<std::uint8_t>& policyImage = {},
+                                const sim::JointPathModel& joints = {});
+
+/// The CAN joint path as the reference runner's joint-path model: TPDO1
+/// position and rate, RPDO1 torque, each rounded through the codec's counts.
+sim::JointPathModel canJointQuantization();
 
 /// A 32-300-300-300-14 network with small output weights (gentle commands),
 /// signed with the trusted test key.
