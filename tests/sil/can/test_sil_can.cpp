@@ -50,20 +50,10 @@ TEST(SilCan, UdpJointPathEqualsTheQuantizedReferenceToTheBit) {
   ASSERT_EQ(can.state, 2);
   // The reference runner with the bus's rounding in its joint path: the CAN
   // SIL (three processes, the lockstep over SYNC) is that, bit for bit.
-  const sim::EpisodeResult q = referenceRun(1, sim::Campaign::kNominal, kSteps, {}, canJointQuantization());
-  EXPECT_EQ(can.hash, q.hash);
-  EXPECT_EQ(static_cast<int>(can.steps), q.steps);
-  EXPECT_EQ(can.success != 0, q.success.success);
-  EXPECT_EQ(can.first_entry, q.success.firstEntryTime);
-  EXPECT_EQ(can.longest_inside, q.success.longestInside);
-  EXPECT_EQ(can.total_inside, q.success.totalInside);
-  EXPECT_EQ(can.reward_sum, q.rewardSum);
-  EXPECT_EQ(can.min_sigma, q.minSigma);
-  EXPECT_EQ(can.final_r_ax, q.success.final.rAx);
-  EXPECT_EQ(can.final_r_tx, q.success.final.rTx);
-  EXPECT_EQ(can.final_theta, q.success.final.theta);
+  expectStatusEqualsReference(
+      can, referenceRun(1, sim::Campaign::kNominal, kSteps, {}, canJointQuantization()));
   // And the exact reference is the DDS SIL.
-  EXPECT_EQ(dds.hash, referenceRun(1, sim::Campaign::kNominal, kSteps).hash);
+  expectStatusEqualsReference(dds, referenceRun(1, sim::Campaign::kNominal, kSteps));
   std::printf("CAN - DDS: final r_ax %.3g m, r_tx %.3g m, theta %.3g rad, min sigma %.3g, "
               "reward %.3g, first entry %.3g s, total inside %.3g s\n",
               can.final_r_ax - dds.final_r_ax, can.final_r_tx - dds.final_r_tx,

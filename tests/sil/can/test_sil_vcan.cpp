@@ -58,11 +58,8 @@ TEST(VcanSil, SocketCanEpisodeEqualsTheUdpEpisodeToTheBit) {
   EXPECT_EQ(v.status.hash, u.status.hash);
   EXPECT_EQ(v.telemetry, u.telemetry);
   // Both are the reference runner with the bus's rounding, bit for bit.
-  const sim::EpisodeResult q =
-      referenceRun(2, sim::Campaign::kNominal, steps(), {}, canJointQuantization());
-  EXPECT_EQ(v.status.hash, q.hash);
-  EXPECT_EQ(v.status.reward_sum, q.rewardSum);
-  EXPECT_EQ(v.status.first_entry, q.success.firstEntryTime);
+  expectStatusEqualsReference(
+      v.status, referenceRun(2, sim::Campaign::kNominal, steps(), {}, canJointQuantization()));
   EXPECT_EQ(v.status.steps, steps());
   const double simS = steps() * 0.3;
   std::printf("vcan-sil: %u agent steps (%.1f s simulated): SocketCAN %.2f s wall (%.2fx real time), "

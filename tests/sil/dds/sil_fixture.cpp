@@ -125,6 +125,22 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
   return runner.run(sim::sampleEpisode(cfg, c, seed, 0), *g);
 }
 
+void expectStatusEqualsReference(const syncarm_msg_EpisodeStatus& s, const sim::EpisodeResult& r) {
+  EXPECT_EQ(s.hash, r.hash);
+  EXPECT_EQ(static_cast<int>(s.steps), r.steps);
+  EXPECT_EQ(s.success != 0, r.success.success);
+  EXPECT_EQ(s.entered != 0, r.success.entered);
+  EXPECT_EQ(s.first_entry, r.success.firstEntryTime);
+  EXPECT_EQ(s.longest_inside, r.success.longestInside);
+  EXPECT_EQ(s.total_inside, r.success.totalInside);
+  EXPECT_EQ(s.reward_sum, r.rewardSum);
+  EXPECT_EQ(s.min_sigma, r.minSigma);
+  EXPECT_EQ(s.final_r_ax, r.success.final.rAx);
+  EXPECT_EQ(s.final_r_tx, r.success.final.rTx);
+  EXPECT_EQ(s.final_theta, r.success.final.theta);
+  EXPECT_EQ(s.singular != 0, r.terminatedSingular);
+}
+
 namespace {
 double roundTrip(double v, double countsPerUnit) {
   std::int32_t c = 0;

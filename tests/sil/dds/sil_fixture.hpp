@@ -60,6 +60,10 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
                                 const std::vector<std::uint8_t>& policyImage = {},
                                 const sim::JointPathModel& joints = {});
 
+/// The sim's end-of-episode status (its truth) equals the reference's result
+/// to the bit: hash, steps, success report, reward sum, min sigma, final errors.
+void expectStatusEqualsReference(const syncarm_msg_EpisodeStatus& s, const sim::EpisodeResult& r);
+
 /// The CAN joint path as the reference runner's joint-path model: TPDO1
 /// position and rate, RPDO1 torque, each rounded through the codec's counts.
 sim::JointPathModel canJointQuantization();

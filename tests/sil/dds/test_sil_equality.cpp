@@ -14,18 +14,7 @@ namespace {
 void expectSame(const syncarm_msg_EpisodeStatus& s, const std::vector<syncarm_msg_Telemetry>& tm,
                 const sim::EpisodeResult& r) {
   ASSERT_EQ(s.state, 2) << "episode aborted";
-  EXPECT_EQ(s.hash, r.hash);
-  EXPECT_EQ(static_cast<int>(s.steps), r.steps);
-  EXPECT_EQ(s.success != 0, r.success.success);
-  EXPECT_EQ(s.entered != 0, r.success.entered);
-  EXPECT_EQ(s.first_entry, r.success.firstEntryTime);
-  EXPECT_EQ(s.longest_inside, r.success.longestInside);
-  EXPECT_EQ(s.total_inside, r.success.totalInside);
-  EXPECT_EQ(s.reward_sum, r.rewardSum);
-  EXPECT_EQ(s.min_sigma, r.minSigma);
-  EXPECT_EQ(s.final_r_ax, r.success.final.rAx);
-  EXPECT_EQ(s.final_theta, r.success.final.theta);
-  EXPECT_EQ(s.singular != 0, r.terminatedSingular);
+  expectStatusEqualsReference(s, r);
   // The flight side's own view, from its last telemetry frame (end of episode).
   ASSERT_FALSE(tm.empty());
   const syncarm_msg_Telemetry& t = tm.back();
