@@ -8,7 +8,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Every executable of the project lands in one folder of the build tree.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(SYNCARM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# address (ASan + UBSan; ON means the same) or thread (TSan); empty: none.
+set(SYNCARM_SANITIZE "" CACHE STRING "Sanitizer build: address, thread or empty")
 option(SYNCARM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -17,9 +18,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(syncarm_warnings INTERFACE)
 target_compile_options(syncarm_warnings INTERFACE -Wall -Wextra -Werror)
 
-if(SYNCARM_SANITIZE)
+if(SYNCARM_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(SYNCARM_SANITIZE STREQUAL "address" OR SYNCARM_SANITIZE STREQUAL "ON")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+elseif(SYNCARM_SANITIZE AND NOT SYNCARM_SANITIZE STREQUAL "OFF")
+  message(FATAL_ERROR "SYNCARM_SANITIZE='${SYNCARM_SANITIZE}': use address, thread or nothing")
 endif()
 
 include(CTest)

@@ -11,6 +11,14 @@ function(syncarm_add_gtest name)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# syncarm_unrunnable_test(name why labels): registers `name` as a test that
+# fails, printing why it cannot run (a missing package and how to get it).
+# Tests never skip in silence: a prerequisite that is missing fails loudly.
+function(syncarm_unrunnable_test name why labels)
+  add_test(NAME ${name} COMMAND sh -c "echo \"$0 cannot run: $1\" >&2; exit 1" ${name} "${why}")
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
 add_subdirectory(support)
 foreach(sub unit sil timing fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

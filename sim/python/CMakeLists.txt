@@ -1,5 +1,6 @@
 # syncarm_env: the pybind11 training environment (issue 6). Needs Debian's
-# python3-dev + pybind11-dev (toolchain/bootstrap --python); skipped without.
+# python3-dev + pybind11-dev (toolchain/bootstrap --python); without them the
+# tests that need it (sim_python_env, policy_smoke) fail, naming what is missing.
 # Debian's python3-torch/numpy live under /usr/bin/python3 (a python3 first on
 # PATH may be another interpreter without them): prefer it.
 if(NOT DEFINED SYNCARM_PYTHON)
@@ -9,6 +10,13 @@ if(NOT DEFINED SYNCARM_PYTHON)
 endif()
 if(SYNCARM_PYTHON AND NOT DEFINED Python_EXECUTABLE)
   set(Python_EXECUTABLE ${SYNCARM_PYTHON})
+endif()
+# A sanitizer runtime must be the first library of its process: an
+# instrumented module cannot load into /usr/bin/python3. Sanitizer builds
+# leave it out; their test runs leave out the label python (toolchain/syncarm).
+if(SYNCARM_SANITIZE AND NOT SYNCARM_SANITIZE STREQUAL "OFF")
+  message(STATUS "sim/python: not built in a sanitizer build")
+  return()
 endif()
 find_package(Python 3.11 EXACT COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG)

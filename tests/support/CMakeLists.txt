@@ -3,3 +3,10 @@
 add_library(syncarm_alloc_counter STATIC alloc_counter.cpp)
 target_include_directories(syncarm_alloc_counter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(syncarm_alloc_counter PRIVATE syncarm_warnings)
+
+# The SIL tests' network resources (DDS domain, run id, CAN-over-UDP ports),
+# claimed per process set so that ctest -j N never shares one.
+add_library(syncarm_sil_slot STATIC sil_slot.cpp)
+target_link_libraries(syncarm_sil_slot PUBLIC syncarm_ground PRIVATE syncarm_warnings)
+
+syncarm_add_gtest(test_support_sil_slot SOURCES test_sil_slot.cpp LIBS syncarm_sil_slot LABELS unit)

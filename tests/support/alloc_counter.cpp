@@ -13,24 +13,45 @@ void countOne() noexcept { g_allocations.fetch_add(1, std::memory_order_relaxed)
 
 namespace syncarm::test {
 std::uint64_t allocationCount() noexcept { return g_allocations.load(std::memory_order_relaxed); }
+
+bool allocCounterIsLive() noexcept {
+  // Through volatile pointers, so the compiler cannot pair and drop the calls.
+  void* (*volatile doMalloc)(std::size_t) = std::malloc;
+  void (*volatile doFree)(void*) = std::free;
+  const std::uint64_t before = allocationCount();
+  void* p = doMalloc(24);
+  const bool mallocSeen = allocationCount() > before;
+  doFree(p);
+  const std::uint64_t mid = allocationCount();
+  auto* q = new (std::nothrow) std::atomic<std::uint64_t>(1);
+  const bool newSeen = allocationCount() > mid && q != nullptr;
+  delete q;
+  return mallocSeen && newSeen;
+}
 }  // namespace syncarm::test
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SYNCARM_COUNT_MALLOC 0
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SYNCARM_SANITIZER_HEAP 1
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SYNCARM_COUNT_MALLOC 0
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define SYNCARM_SANITIZER_HEAP 1
 #endif
-#endif
-#ifndef SYNCARM_COUNT_MALLOC
-#define SYNCARM_COUNT_MALLOC 1
 #endif
 
-namespace syncarm::test {
-bool allocCounterCountsMalloc() noexcept { return SYNCARM_COUNT_MALLOC != 0; }
-}  // namespace syncarm::test
+#if defined(SYNCARM_SANITIZER_HEAP)
+// The sanitizer runtime calls this hook for every malloc-family call and for
+// its own operator new; it is installed before main.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*onMalloc)(const volatile void*, std::size_t), void (*onFree)(const volatile void*));
 
-#if SYNCARM_COUNT_MALLOC
+namespace {
+void onMalloc(const volatile void*, std::size_t) { countOne(); }
+void onFree(const volatile void*) {}
+[[gnu::constructor]] void installHooks() {
+  if (__sanitizer_install_malloc_and_free_hooks(onMalloc, onFree) == 0) std::abort();
+}
+}  // namespace
+#else
 // glibc exports its implementation under __libc_*; forwarding to them lets
 // this executable's definitions interpose the public names.
 extern "C" {
@@ -69,39 +90,32 @@ int posix_memalign(void** out, std::size_t a, std::size_t n) {
 }
 void free(void* p) { __libc_free(p); }
 }
-#define SYNCARM_RAW_ALLOC(n) __libc_malloc(n)
-#define SYNCARM_RAW_ALIGNED(a, n) __libc_memalign(a, n)
-#define SYNCARM_RAW_FREE(p) __libc_free(p)
-#else
-#define SYNCARM_RAW_ALLOC(n) std::malloc(n)
-#define SYNCARM_RAW_ALIGNED(a, n) std::aligned_alloc(a, ((n) + (a) - 1) / (a) * (a))
-#define SYNCARM_RAW_FREE(p) std::free(p)
-#endif
 
 void* operator new(std::size_t n) {
   countOne();
-  void* p = SYNCARM_RAW_ALLOC(n == 0 ? 1 : n);
+  void* p = __libc_malloc(n == 0 ? 1 : n);
   if (p == nullptr) throw std::bad_alloc();
   return p;
 }
 void* operator new[](std::size_t n) { return ::operator new(n); }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   countOne();
-  return SYNCARM_RAW_ALLOC(n == 0 ? 1 : n);
+  return __libc_malloc(n == 0 ? 1 : n);
 }
 void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return ::operator new(n, t); }
 void* operator new(std::size_t n, std::align_val_t a) {
   countOne();
-  void* p = SYNCARM_RAW_ALIGNED(static_cast<std::size_t>(a), n == 0 ? 1 : n);
+  void* p = __libc_memalign(static_cast<std::size_t>(a), n == 0 ? 1 : n);
   if (p == nullptr) throw std::bad_alloc();
   return p;
 }
 void* operator new[](std::size_t n, std::align_val_t a) { return ::operator new(n, a); }
-void operator delete(void* p) noexcept { SYNCARM_RAW_FREE(p); }
-void operator delete[](void* p) noexcept { SYNCARM_RAW_FREE(p); }
-void operator delete(void* p, std::size_t) noexcept { SYNCARM_RAW_FREE(p); }
-void operator delete[](void* p, std::size_t) noexcept { SYNCARM_RAW_FREE(p); }
-void operator delete(void* p, std::align_val_t) noexcept { SYNCARM_RAW_FREE(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { SYNCARM_RAW_FREE(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { SYNCARM_RAW_FREE(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { SYNCARM_RAW_FREE(p); }
+void operator delete(void* p) noexcept { __libc_free(p); }
+void operator delete[](void* p) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+#endif

@@ -1,11 +1,14 @@
 #pragma once
 // Process-wide heap allocation counter for tests (STYLE §4: prove it).
 //
-// Linking syncarm_alloc_counter replaces the global operator new/delete and
-// interposes malloc/calloc/realloc/aligned_alloc/posix_memalign (Eigen goes
-// straight to malloc), so any allocation on any thread is counted.
-// Under AddressSanitizer the malloc interposition is left to ASan and only
-// operator new is counted; allocCounterCountsMalloc() says which.
+// Linking syncarm_alloc_counter counts every allocation on any thread:
+//   - plain builds: it replaces the global operator new/delete and interposes
+//     malloc/calloc/realloc/aligned_alloc/posix_memalign (Eigen goes straight
+//     to malloc);
+//   - sanitizer builds (ASan, TSan), whose runtime owns malloc and operator
+//     new: it installs the runtime's malloc hook, which sees both.
+// A test that proves "no heap" first asserts allocCounterIsLive(), so it can
+// never pass because the counter went blind.
 
 #include <cstdint>
 
@@ -14,8 +17,9 @@ namespace syncarm::test {
 /// Allocations since process start (all threads).
 std::uint64_t allocationCount() noexcept;
 
-/// True when malloc-family calls are counted too (not under ASan).
-bool allocCounterCountsMalloc() noexcept;
+/// Makes one malloc and one operator new and says whether both were
+/// counted. Every zero-allocation test asserts it.
+bool allocCounterIsLive() noexcept;
 
 /// Counts the allocations made while it is alive.
 class AllocationScope {

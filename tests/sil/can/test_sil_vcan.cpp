@@ -47,7 +47,7 @@ SilRun runOver(const ground::JointPath& joints, const std::string& tag) {
 
 TEST(VcanSil, SocketCanEpisodeEqualsTheUdpEpisodeToTheBit) {
   const char* ifName = std::getenv("SYNCARM_CAN_IF");
-  if (ifName == nullptr) GTEST_SKIP() << "SYNCARM_CAN_IF not set (runs inside the vcan guest)";
+  if (ifName == nullptr) FAIL() << "SYNCARM_CAN_IF not set: this test runs inside the vcan guest (ctest -R vcan.sil)";
   ground::JointPath socketcan;
   socketcan.udp = false;
   socketcan.canIf = ifName;
@@ -76,7 +76,7 @@ TEST(VcanSil, SocketCanEpisodeEqualsTheUdpEpisodeToTheBit) {
 // The candump -L recording of the SocketCAN episode: the ICD's frames per tick.
 TEST(VcanSil, CandumpRecordingOfTheSilBusDecodes) {
   const char* path = std::getenv("SYNCARM_CANDUMP_LOG");
-  if (path == nullptr) GTEST_SKIP() << "SYNCARM_CANDUMP_LOG not set (the harness sets it)";
+  if (path == nullptr) FAIL() << "SYNCARM_CANDUMP_LOG not set: the vcan harness sets it (ctest -R vcan.sil)";
   const std::uint64_t last = steps() * 30ULL;  // ticks 0..last
   std::ifstream in(path);
   ASSERT_TRUE(in.good()) << path;

@@ -1,7 +1,7 @@
 # SIL over DDS (issue 7): syncarm-sim + syncarm-fsw as real processes on a
 # private loopback domain per test, driven by the ground library.
 add_library(syncarm_sil_fixture STATIC sil_fixture.cpp)
-target_link_libraries(syncarm_sil_fixture PUBLIC syncarm_ground syncarm_policy_fixtures syncarm_canopen GTest::gtest
+target_link_libraries(syncarm_sil_fixture PUBLIC syncarm_ground syncarm_sil_slot syncarm_policy_fixtures syncarm_canopen GTest::gtest
                       PRIVATE syncarm_warnings)
 target_compile_definitions(syncarm_sil_fixture PUBLIC SYNCARM_BIN_DIR="$<TARGET_FILE_DIR:syncarm-fsw>"
                                                       SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -26,7 +26,9 @@ std::string currentTestName() {
 SilPair::SilPair(const std::string& guidance, const std::string& tag,
                  const ground::JointPath& joints) {
   const std::string name = currentTestName() + tag;
-  m_domain = ground::domainFor(name);
+  m_slot = SilSlot::claim();
+  m_domain = m_slot->domain();
+  const std::string run = std::to_string(m_slot->runId());
   m_out = (fs::temp_directory_path() / ("syncarm-sil-" + name + "-" + std::to_string(getpid())))
               .string();
   fs::remove_all(m_out);
@@ -34,7 +36,7 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
   ground::useLoopbackConfig(m_out + "/cyclonedds.xml");
   const std::string d = std::to_string(m_domain);
   const std::string bin = SYNCARM_BIN_DIR;
-  std::vector<std::string> fswArgs = {"--domain", d, "--guidance", guidance, "--trust",
+  std::vector<std::string> fswArgs = {"--domain", d, "--run-id", run, "--guidance", guidance, "--trust",
                                       SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
                                       "--store", m_out + "/policy.img"};
   for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
@@ -44,14 +46,16 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
     fswArgs.insert(fswArgs.end(), {"--stale-timeout-ms", ms});
   m_fsw = std::make_unique<ground::Child>(bin + "/syncarm-fsw", fswArgs, m_out + "/fsw.log");
   m_sim = std::make_unique<ground::Child>(
-      bin + "/syncarm-sim", std::vector<std::string>{"--domain", d}, m_out + "/sim.log");
+      bin + "/syncarm-sim", std::vector<std::string>{"--domain", d, "--run-id", run},
+      m_out + "/sim.log");
   if (joints.can) {
-    m_bridge = std::make_unique<ground::Child>(bin + "/syncarm-bridge",
-                                               ground::bridgeArgs(joints, m_domain),
+    std::vector<std::string> bridgeArgs = ground::bridgeArgs(joints, m_domain);
+    bridgeArgs.insert(bridgeArgs.end(), {"--run-id", run});
+    m_bridge = std::make_unique<ground::Child>(bin + "/syncarm-bridge", bridgeArgs,
                                                m_out + "/bridge.log");
     ground::waitForLine(m_out + "/bridge.log", "syncarm-bridge: up", *m_bridge);
   }
-  m_ground = std::make_unique<ground::Ground>(m_domain, 1);
+  m_ground = std::make_unique<ground::Ground>(m_domain, m_slot->runId());
   m_ground->waitFsw();
 }
 
@@ -60,7 +64,18 @@ void SilPair::stop() {
   m_stopped = true;
   m_ground->shutdown();
   for (ground::Child* c : {m_fsw.get(), m_sim.get(), m_bridge.get()})
-    if (c != nullptr) (void)c->wait(5.0);
+    if (c != nullptr) (void)c->wait(20.0);  // sanitizer builds shut down slowly
+  // A sanitizer report in a child (ASan, UBSan, TSan print to its stderr,
+  // which is its log) fails the test, whatever the episode's outcome.
+  for (const char* log : {"/fsw.log", "/sim.log", "/bridge.log"}) {
+    std::ifstream in(m_out + log);
+    for (std::string line; std::getline(in, line);) {
+      const bool report = line.find("Sanitizer") != std::string::npos ||
+                          line.find("runtime error:") != std::string::npos;
+      EXPECT_FALSE(report) << m_out << log << ": " << line;
+      if (report) ::setenv("SYNCARM_KEEP_SIL", "1", 1);  // keep the logs to read
+    }
+  }
 }
 
 std::string SilPair::bridgeLog() const {

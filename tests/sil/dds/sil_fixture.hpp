@@ -1,8 +1,9 @@
 #pragma once
 // One SIL pair for a test: syncarm-fsw and syncarm-sim (and, for a CAN joint
 // path, syncarm-bridge) as child processes on
-// a domain derived from the test's name (ground::domainFor, 1..232), a
-// loopback-only Cyclone config, and a ground station. Plus the in-process
+// a domain, run id and CAN-over-UDP ports of their own (tests/support/
+// sil_slot.hpp: distinct for any ctest -j), a loopback-only Cyclone config,
+// and a ground station. Plus the in-process
 // reference runner for the same seed (the independent result to compare).
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "fsw/io/telecommand.hpp"
 #include "sim/mc/episode.hpp"
+#include "tests/support/sil_slot.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/sil/ground.hpp"
 
@@ -46,6 +48,7 @@ class SilPair {
   std::uint64_t telemetryHash() const;
 
  private:
+  std::unique_ptr<SilSlot> m_slot;  ///< held until the processes are gone
   std::uint32_t m_domain = 0;
   std::string m_out;
   std::unique_ptr<ground::Child> m_fsw, m_sim, m_bridge;

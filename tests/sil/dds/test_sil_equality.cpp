@@ -2,7 +2,6 @@
 // (sim/mc/episode), and SIL against itself (telemetry hash).
 #include <gtest/gtest.h>
 
-#include <set>
 #include <thread>
 
 #include "tests/sil/dds/sil_fixture.hpp"
@@ -84,28 +83,6 @@ TEST(SilDeterminism, SameSeedTwiceGivesIdenticalTelemetryHash) {
   EXPECT_EQ(hash[0], hash[1]);
   EXPECT_EQ(state[0], state[1]);
   EXPECT_EQ(state[0], referenceRun(11, sim::Campaign::kNominal, 400).hash);
-}
-
-TEST(SilDomains, TestNamesMapToDistinctDomainsInRange) {
-  const std::vector<std::string> names = {
-      "SilEquality.FullNominalEpisodeMatchesReferenceToTheBit",
-      "SilEquality.MismatchAndSpinErrorCampaignsMatchReference",
-      "SilEquality.PolicyGuidanceMatchesReference",
-      "SilDeterminism.SameSeedTwiceGivesIdenticalTelemetryHash#0",
-      "SilDeterminism.SameSeedTwiceGivesIdenticalTelemetryHash#1",
-      "SilFaults.SimKilledMidEpisodeFswHoldsOnStaleNav",
-      "SilFaults.MalformedTelecommandsAndBadUploadsRejectedEpisodeUnharmed",
-      "SilUpload.PolicySwitchesAtGuidanceBoundary",
-      "SilParallel.TwoPairsAtOnceDoNotCrossTalk#a",
-      "SilParallel.TwoPairsAtOnceDoNotCrossTalk#b",
-  };
-  std::set<std::uint32_t> seen;
-  for (const std::string& n : names) {
-    const std::uint32_t d = ground::domainFor(n);
-    EXPECT_GE(d, 1U);
-    EXPECT_LE(d, 232U);
-    EXPECT_TRUE(seen.insert(d).second) << n << " shares domain " << d;
-  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // Runs from the repository root (ctest sets the working directory).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -81,8 +82,13 @@ TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
   EXPECT_EQ(r.success.final.theta, ref.success.final.theta);
   EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(r.steps) * 30u);
   EXPECT_EQ(r.finalMode, exec::Mode::kSync);
-  // Not vacuous: the arm moved toward the goal (error shrank from its start).
-  EXPECT_TRUE(std::isfinite(r.success.final.rAx));
+  // Not vacuous: DLS synchronizes (SPEC §4.1: inside 5 cm / 5 deg for >= 30 s),
+  // and it enters early: the 500-episode nominal campaign's latest first entry
+  // is 33.3 s (docs/results/dls), so 40 s leaves room for the LET delay.
+  EXPECT_TRUE(r.success.success);
+  EXPECT_GT(r.success.firstEntryTime, 0.0);
+  EXPECT_LT(r.success.firstEntryTime, 40.0);
+  EXPECT_GE(r.success.longestInside, 30.0);
   std::printf(
       "[ info ] mission: %d steps, success %d, first entry %.1f s, longest %.1f s, "
       "final r_ax %.4f r_tx %.4f m theta %.3f rad, hash %016llx\n",
@@ -138,11 +144,14 @@ TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
 }
 
 TEST(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
-  // The flight NN engine (a random 32-300-300-300-14 network in a signed
-  // image; no trained policy ships yet) selected as the guidance law.
+  // The flight NN engine selected as the guidance law, with a random
+  // 32-300-300-300-14 network in a signed image: the bits, not the skill, are
+  // under test here (the shipped policy's skill: docs/results/policy).
   const auto bytes = signedImage(defaultSpec(5));
   const std::string path =
-      (std::filesystem::temp_directory_path() / "syncarm_app_policy.img").string();
+      (std::filesystem::temp_directory_path() /
+       ("syncarm_app_policy-" + std::to_string(getpid()) + ".img"))
+          .string();  // per process: ctest -j runs the tests side by side
   std::ofstream(path, std::ios::binary)
       .write(reinterpret_cast<const char*>(bytes.data()),
              static_cast<std::streamsize>(bytes.size()));
@@ -166,7 +175,7 @@ TEST(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
 }
 
 TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
-  ASSERT_TRUE(allocCounterCountsMalloc());
+  ASSERT_TRUE(allocCounterIsLive());
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 3, 0);
   auto dls = makeDls();
   auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), *dls);

@@ -35,7 +35,7 @@ class BadInputReporter final : public exec::Task {
 };
 
 void lockstepRunAllocatesNothing(Threading threading) {
-  ASSERT_TRUE(allocCounterCountsMalloc()) << "build without ASan to count malloc";
+  ASSERT_TRUE(allocCounterIsLive());
   auto rig = makeRig();
   auto mission = std::make_unique<SyntheticMission>(rig->log);
   ASSERT_EQ(rig->configure(exec::kFlightRateGroups, threading), Status::kOk);
@@ -82,7 +82,7 @@ TEST(ZeroHeap, LockstepPerGroupThreads) {
 TEST(ZeroHeap, RealtimeClockPerGroupThreads) {
   // The realtime source at a 200 µs period (10,000 ticks in about 2 s): same
   // code paths as 10 ms (absolute clock_nanosleep), just faster.
-  ASSERT_TRUE(allocCounterCountsMalloc());
+  ASSERT_TRUE(allocCounterIsLive());
   auto log = std::make_unique<exec::EventLog>();
   auto clock = std::make_unique<exec::RealtimeClock>(*log, 200'000);
   auto ex = std::make_unique<exec::Executive>(*log);

@@ -1,16 +1,4 @@
 # Ground training chain (issue 6): Python tests driven by ctest.
-find_package(Python 3.11 EXACT COMPONENTS Interpreter)
-if(NOT TARGET syncarm_env OR NOT Python_FOUND)
-  return()
-endif()
-# SYNCARM_PYTHON: /usr/bin/python3 (Debian's torch, numpy), set in sim/python.
-set(_syncarm_py ${Python_EXECUTABLE})
-if(SYNCARM_PYTHON)
-  set(_syncarm_py ${SYNCARM_PYTHON})
-endif()
-add_test(NAME policy_smoke
-         COMMAND ${_syncarm_py} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py --build-dir ${CMAKE_BINARY_DIR})
-set_tests_properties(policy_smoke PROPERTIES LABELS unit TIMEOUT 300)
 
 # The shipped image: the flight engine reproduces its actor (golden from export.py).
 file(GLOB _shipped ${PROJECT_SOURCE_DIR}/policy/images/*.img)
@@ -23,11 +11,26 @@ foreach(img IN LISTS _shipped)
   set_tests_properties(policy_image_golden_${_name} PROPERTIES LABELS unit)
 endforeach()
 
-# Full training of the shipped policy (about 25-45 min on 2 cores), label slow.
-# The CI command (toolchain/syncarm test) runs every label, so the test skips
-# (return code 77) unless SYNCARM_RUN_SLOW=1:  SYNCARM_RUN_SLOW=1 ctest -L slow
+# Full training of the shipped policy (about 25-45 min on 2 cores): label slow,
+# opt-in (toolchain/syncarm test leaves it out unless asked: -L slow).
 add_test(NAME policy_train_full
-         COMMAND sh -c "[ -n \"$SYNCARM_RUN_SLOW\" ] || exit 77; exec \"$0\" \"$1\" \"$2\""
-                 ${PROJECT_SOURCE_DIR}/policy/train/train_shipped.sh ${CMAKE_BINARY_DIR}/policy-train-full
+         COMMAND ${PROJECT_SOURCE_DIR}/policy/train/train_shipped.sh ${CMAKE_BINARY_DIR}/policy-train-full
                  ${CMAKE_BINARY_DIR})
-set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800 SKIP_RETURN_CODE 77)
+set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800)
+
+find_package(Python 3.11 EXACT COMPONENTS Interpreter)
+if(NOT TARGET syncarm_env OR NOT Python_FOUND)
+  syncarm_unrunnable_test(policy_smoke
+    "needs Python 3.11 and the syncarm_env module (python3-dev, pybind11-dev, python3-torch: toolchain/bootstrap --python, then re-configure)"
+    "unit;python")
+  return()
+endif()
+# SYNCARM_PYTHON: /usr/bin/python3 (Debian's torch, numpy), set in sim/python.
+set(_syncarm_py ${Python_EXECUTABLE})
+if(SYNCARM_PYTHON)
+  set(_syncarm_py ${SYNCARM_PYTHON})
+endif()
+add_test(NAME policy_smoke
+         COMMAND ${_syncarm_py} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(policy_smoke PROPERTIES LABELS "unit;python" TIMEOUT 300)
+

@@ -85,7 +85,9 @@ std::vector<EvalCase> readCases(const std::string& path, const model::RobotModel
   std::vector<EvalCase> cases;
   for (const json& c : j.at("cases")) {
     EvalCase e;
-    const std::string fallback = "#" + std::to_string(cases.size());
+    // Appended, not "#" + ...: GCC 12 at -O3 raises a false -Wrestrict on the operator+.
+    std::string fallback = "#";
+    fallback += std::to_string(cases.size());
     e.id = c.contains("id") && c.at("id").is_string() ? c.at("id").get<std::string>()
            : c.contains("id") ? c.at("id").dump() : fallback;
     const std::vector<double> r0 = numbers(c, "r0", 3, e.id);

@@ -34,11 +34,9 @@ double nowS() {
 
 }  // namespace
 
-namespace {
 // Below Cyclone's port ranges (7400 + 250 d + ...) and the kernel's ephemeral
 // range (32768+), so neither a DDS domain nor an OS-picked port can hold it.
 std::uint32_t canUdpPort(std::uint32_t domain) { return 6000 + 2 * domain; }
-}  // namespace
 
 std::vector<std::string> fswJointArgs(const JointPath& p, std::uint32_t domain) {
   if (!p.can) return {"--joint-bus", "dds"};
@@ -99,12 +97,6 @@ void useLoopbackConfig(const std::string& path) {
   if (setenv("CYCLONEDDS_URI", ("file://" + path).c_str(), 1) != 0) {
     throw std::runtime_error("setenv CYCLONEDDS_URI failed");
   }
-}
-
-std::uint32_t domainFor(const std::string& name) {
-  std::uint64_t h = kHashSeed;
-  fnvBytes(h, name.data(), name.size());
-  return static_cast<std::uint32_t>(1 + h % 232);
 }
 
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {

@@ -19,8 +19,6 @@ namespace syncarm::ground {
 std::string loopbackConfigXml();
 /// Writes it to `path` and sets CYCLONEDDS_URI for this process and its children.
 void useLoopbackConfig(const std::string& path);
-/// A domain id in 1..232 derived from a name (FNV-1a), for parallel tests.
-std::uint32_t domainFor(const std::string& name);
 
 /// How the SIL's joint path runs (SPEC §8, docs/icd/can.md).
 struct JointPath {
@@ -33,6 +31,8 @@ struct JointPath {
 /// domain (6000 + 2 d for the FSW, + 1 for the bridge): parallel runs never
 /// share one, and they stay clear of DDS's and the kernel's ephemeral ports.
 std::vector<std::string> fswJointArgs(const JointPath& p, std::uint32_t domain);
+/// The FSW's CAN-over-UDP port on `domain` (the bridge's is one above).
+std::uint32_t canUdpPort(std::uint32_t domain);
 /// syncarm-bridge's arguments (empty when the path is DDS: no bridge runs).
 std::vector<std::string> bridgeArgs(const JointPath& p, std::uint32_t domain);
 /// "DDS", "CAN-over-UDP" or "SocketCAN vcan0", for logs.

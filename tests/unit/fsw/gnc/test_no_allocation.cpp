@@ -31,6 +31,7 @@ TEST(NoAllocation, ControllerGuidanceObservationRewardMonitor) {
   EeState goal;
   ArmVector cmd;
   double sink = 0.0;
+  ASSERT_TRUE(syncarm::test::allocCounterIsLive());  // a zero below means something
   const syncarm::test::AllocationScope scope;
   for (int k = 0; k < 30; ++k) {
     const BaseReference ref = traj.at(0.01 * k);

@@ -28,6 +28,7 @@ TEST(NoAllocation, AlgorithmsAllocateNothing) {
   target.w << 0.01, 0.02, 0.05;
   const Eigen::Vector3d I(98.8, 48.8, 105.0);
   double sink = 0.0;
+  ASSERT_TRUE(syncarm::test::allocCounterIsLive());
   syncarm::test::AllocationScope scope;
   for (int k = 0; k < 100; ++k) {
     sink += forwardKinematics(m, d, q).p.x();

@@ -137,6 +137,7 @@ TEST_F(Mlp, EvaluationAllocatesNothing) {
   std::mt19937 rng(11);
   const Obs obs = test::randomObservation(rng);
   Action a{};
+  ASSERT_TRUE(test::allocCounterIsLive());  // a zero below means something
   const test::AllocationScope scope;
   for (int i = 0; i < 200; ++i)
     ASSERT_EQ(nn::evaluate(*model, m_data, obs, a), nn::EvalStatus::kOk);

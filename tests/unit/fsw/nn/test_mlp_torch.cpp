@@ -47,7 +47,7 @@ void writeManifest(const std::filesystem::path& dir, const image::PolicySpec& s)
 
 TEST(MlpTorch, AgreesWithPyTorchOn1000Observations) {
   if (std::system("/usr/bin/python3 -c 'import torch' >/dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "no PyTorch in /usr/bin/python3";
+    FAIL() << "cannot run: no PyTorch in /usr/bin/python3 (python3-torch: toolchain/bootstrap --python)";
   }
   ASSERT_GE(sodium_init(), 0);
   char tmpl[] = "/tmp/syncarm_torch_XXXXXX";

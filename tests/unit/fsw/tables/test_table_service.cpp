@@ -134,6 +134,7 @@ TEST_F(TableService, NothingAllocatesAfterConfigure) {
   const Bytes v2 = signedImage(test::defaultSpec(4, 2));
   Bytes bad = v2;
   bad[1000] ^= 1;
+  ASSERT_TRUE(test::allocCounterIsLive());  // a zero below means something
   const test::AllocationScope scope;
   activate(v1);
   EXPECT_EQ(uploadAndCommit(bad), TableStatus::kImageBadCrc);

@@ -60,6 +60,7 @@ TEST(CanopenMaster, FramesPerTickAreSyncRpdoTpdoAndHeartbeats) {
 TEST(CanopenMaster, CycleAllocatesNothing) {
   LoopRig r;
   (void)r.runUntil(5);
+  ASSERT_TRUE(syncarm::test::allocCounterIsLive());  // a zero below means something
   syncarm::test::AllocationScope scope;
   (void)r.runUntil(105);
   EXPECT_EQ(scope.count(), 0u);

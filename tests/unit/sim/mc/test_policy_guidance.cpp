@@ -3,6 +3,7 @@
 // a policy closes the in-process loop deterministically.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,9 @@ namespace {
 
 std::string writeImage(const std::vector<std::uint8_t>& bytes) {
   const std::string path =
-      (std::filesystem::temp_directory_path() / "syncarm_test_policy.img").string();
+      (std::filesystem::temp_directory_path() /
+       ("syncarm_test_policy-" + std::to_string(getpid()) + ".img"))
+          .string();  // per process: ctest -j runs the tests side by side
   std::ofstream(path, std::ios::binary)
       .write(reinterpret_cast<const char*>(bytes.data()),
              static_cast<std::streamsize>(bytes.size()));
