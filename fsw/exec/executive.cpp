@@ -29,7 +29,7 @@ Status Executive::configure(const ExecConfig& config, TimeSource& time) noexcept
   m_time = &time;
   m_groupCount = config.table.size();
   for (std::size_t g = 0; g < m_groupCount; ++g) {
-    m_groups[g].init(config.table[g], g);
+    m_groups[g].init(config.table[g], g, config.jobTimer);
     m_order[g] = g;
   }
   // Insertion sort by priority, highest first (at most kMaxRateGroups rows).

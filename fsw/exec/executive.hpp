@@ -12,7 +12,8 @@
 //   3. release every group due at k, highest priority first: latch inputs,
 //      then run inline (kSingle) or wake its thread (kPerGroup).
 // Overruns are detected at the job's LET deadline (release tick + divisor),
-// so detection ticks are deterministic in lockstep.
+// so detection ticks are deterministic in lockstep. Execution time is read
+// from ExecConfig::jobTimer (null: CLOCK_MONOTONIC) so tests can declare it.
 
 #include <pthread.h>
 
@@ -24,6 +25,7 @@
 
 #include "fsw/exec/event_log.hpp"
 #include "fsw/exec/exec_config.hpp"
+#include "fsw/exec/job_timer.hpp"
 #include "fsw/exec/mode_manager.hpp"
 #include "fsw/exec/rate_group.hpp"
 #include "fsw/exec/rate_group_table.hpp"
@@ -38,6 +40,9 @@ struct ExecConfig {
   bool realtimePriority = true;  ///< ask for SCHED_FIFO (falls back when refused)
   std::int64_t lockstepWaitNs = kDefaultLockstepWaitNs;   ///< lockstep bound on a job wait
   std::uint32_t watchdogMisses = kDefaultWatchdogMisses;  ///< consecutive misses that trip it
+  /// Clock of job execution times (health, budgets); must outlive the
+  /// executive. nullptr (flight): CLOCK_MONOTONIC. Release jitter is always monotonic.
+  const JobTimer* jobTimer = nullptr;
 };
 
 /// The fixed-rate executive. Large (health histograms): give it static storage

@@ -29,9 +29,10 @@ RateGroup::~RateGroup() {
   (void)pthread_mutex_destroy(&m_mutex);
 }
 
-void RateGroup::init(const RateGroupSpec& spec, std::size_t index) noexcept {
+void RateGroup::init(const RateGroupSpec& spec, std::size_t index, const JobTimer* timer) noexcept {
   m_spec = spec;
   m_index = index;
+  m_timer = timer;
   m_taskCount = m_inputCount = m_outputCount = 0;
   m_health = GroupHealth{};
   m_jitter = JitterHistogram{};
@@ -77,17 +78,24 @@ void RateGroup::beginJob(std::uint64_t tick, std::int64_t nominalNs, Mode mode) 
   (void)pthread_mutex_unlock(&m_mutex);
 }
 
+std::int64_t RateGroup::jobNowNs() const noexcept {
+  return m_timer == nullptr ? monotonicNs() : m_timer->nowNs();
+}
+
 void RateGroup::execute() noexcept {
   TaskContext ctx(m_job.tick, m_job.releaseIndex, m_job.mode);
   m_job.startNs = monotonicNs();
-  std::int64_t t = m_job.startNs;
+  // Without a job timer the start stamp doubles as the first reading: flight
+  // takes exactly the clock reads it always did.
+  const std::int64_t t0 = m_timer == nullptr ? m_job.startNs : m_timer->nowNs();
+  std::int64_t t = t0;
   for (std::size_t i = 0; i < m_taskCount; ++i) {
     m_tasks[i]->step(ctx);
-    const std::int64_t now = monotonicNs();
+    const std::int64_t now = jobNowNs();
     m_job.taskNs[i] = now - t;
     t = now;
   }
-  m_job.endNs = t;
+  m_job.execNs = t - t0;
   m_job.hasModeRequest = ctx.hasModeRequest();
   m_job.requestedMode = ctx.requestedMode();
 }
@@ -126,7 +134,7 @@ std::int64_t RateGroup::retire() noexcept {
   SYNCARM_ASSERT(m_active);
   for (std::size_t i = 0; i < m_outputCount; ++i) m_outputs[i]->publish();
   m_active = false;
-  const std::int64_t execNs = m_job.endNs - m_job.startNs;
+  const std::int64_t execNs = m_job.execNs;
   m_health.exec.add(execNs);
   m_health.releaseJitter.add(m_job.startNs - m_job.nominalNs);
   m_jitter.add(m_job.startNs - m_job.nominalNs);

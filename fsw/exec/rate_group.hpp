@@ -5,6 +5,8 @@
 // Job life cycle (driver thread unless noted):
 //   release:  latchInputs() -> beginJob() -> post() (or runInline())
 //   worker:   execute(): runs the tasks, times them      (group thread)
+//             (execution time: the JobTimer, null = CLOCK_MONOTONIC; start
+//             time for release jitter: always CLOCK_MONOTONIC)
 //   deadline: waitDone() -> retire(): publishOutputs(), fold health
 // The mutex/condition pair gives the happens-before edges between driver and
 // worker, so latches, pending buffers and the job record need no atomics.
@@ -17,6 +19,7 @@
 
 #include "fsw/exec/exec_config.hpp"
 #include "fsw/exec/health.hpp"
+#include "fsw/exec/job_timer.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/exec/rt_thread.hpp"
@@ -30,9 +33,9 @@ struct JobRecord {
   std::uint64_t releaseIndex = 0;  ///< 0 for the group's first release
   std::int64_t nominalNs = 0;      ///< when the tick was due, CLOCK_MONOTONIC ns
   Mode mode = Mode::kStandby;      ///< mode latched at release
-  std::int64_t startNs = 0;        ///< first task started
-  std::int64_t endNs = 0;          ///< last task finished
-  std::array<std::int64_t, kMaxTasksPerGroup> taskNs{};  ///< per-task execution time
+  std::int64_t startNs = 0;        ///< first task started, CLOCK_MONOTONIC ns (release jitter)
+  std::int64_t execNs = 0;         ///< first task start to last task end, job-timer ns
+  std::array<std::int64_t, kMaxTasksPerGroup> taskNs{};  ///< per-task execution time, job-timer ns
   bool hasModeRequest = false;                           ///< a task called requestMode
   Mode requestedMode = Mode::kStandby;
 };
@@ -45,8 +48,9 @@ class RateGroup {
   RateGroup(const RateGroup&) = delete;
   RateGroup& operator=(const RateGroup&) = delete;
 
-  /// Sets the table row and index; clears tasks, ports and health. Configure time.
-  void init(const RateGroupSpec& spec, std::size_t index) noexcept;
+  /// Sets the table row, index and job timer (nullptr: CLOCK_MONOTONIC; must
+  /// outlive the group); clears tasks, ports and health. Configure time.
+  void init(const RateGroupSpec& spec, std::size_t index, const JobTimer* timer) noexcept;
   /// Appends a task (run in insertion order). Configure time. kOk or kFull.
   Status addTask(Task& task) noexcept;
   /// Adds an input latched at each release. Configure time. kOk or kFull.
@@ -96,10 +100,12 @@ class RateGroup {
 
  private:
   static void* workerMain(void* self) noexcept;
-  void execute() noexcept;  // the job itself: runs every task, fills m_job
+  void execute() noexcept;                 // the job itself: runs every task, fills m_job
+  std::int64_t jobNowNs() const noexcept;  // the job timer, or CLOCK_MONOTONIC
 
   RateGroupSpec m_spec{};
   std::size_t m_index = 0;
+  const JobTimer* m_timer = nullptr;
   std::array<Task*, kMaxTasksPerGroup> m_tasks{};
   std::size_t m_taskCount = 0;
   std::array<InputBase*, kMaxInputsPerGroup> m_inputs{};

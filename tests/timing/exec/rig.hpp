@@ -1,6 +1,9 @@
 #pragma once
 // Test rig: an event log, a lockstep clock and an executive, heap-allocated
 // before start() (the executive is large), plus helpers to read the log.
+// Job execution time is injected: the rig configures the declared clock
+// (declared_time.hpp), so a job costs what its tasks declare and a loaded
+// host can neither add nor hide a budget overrun.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +16,7 @@
 #include "fsw/exec/event_log.hpp"
 #include "fsw/exec/executive.hpp"
 #include "fsw/exec/lockstep_clock.hpp"
+#include "tests/timing/exec/declared_time.hpp"
 
 namespace syncarm::test {
 
@@ -28,13 +32,15 @@ struct Rig {
   exec::LockstepClock clock{log};
   exec::Executive ex{log};
 
-  /// Configures with `table` (which must outlive the rig) and `threading`.
+  /// Configures with `table` (which must outlive the rig), `threading` and
+  /// declared job time (DeclaredJobTime::spend).
   exec::Status configure(std::span<const exec::RateGroupSpec> table, exec::Threading threading,
                          std::int64_t lockstepWaitNs = exec::kDefaultLockstepWaitNs) {
     exec::ExecConfig cfg;
     cfg.table = table;
     cfg.threading = threading;
     cfg.lockstepWaitNs = lockstepWaitNs;
+    cfg.jobTimer = &kDeclaredJobTime;
     return ex.configure(cfg, clock);
   }
 

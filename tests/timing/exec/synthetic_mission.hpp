@@ -4,7 +4,10 @@
 // monitor and a telemetry accumulator, wired through LET ports onto the
 // flight rate-group table. The maths are pure functions (reused verbatim by
 // the hand-written LET reference loop in test_let_determinism.cpp); the
-// tasks are thin wrappers with optional injected delays.
+// tasks are thin wrappers with optional injected delays. A delay is both
+// slept (it really reorders the group threads) and declared to the rig's job
+// clock (declared_time.hpp), so the executive measures exactly the injected
+// cost whatever else the host was doing.
 
 #include <cmath>
 #include <cstdint>
@@ -16,6 +19,7 @@
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/rt_thread.hpp"
 #include "fsw/exec/task.hpp"
+#include "tests/timing/exec/declared_time.hpp"
 
 namespace syncarm::test {
 
@@ -104,7 +108,8 @@ inline TelemetryFrame telemetryLaw(const TelemetryFrame& prev, const PlantState&
 /// Initial plant state (away from the origin so the loop has work to do).
 inline constexpr PlantState kInitialState{{0.3, -0.2}, {0.0, 0.05}, 0.0};
 
-/// Sleeps inside a task body: with probability `probability`, for U[0, maxFraction x budget].
+/// Sleeps inside a task body: with probability `probability`, for U[0, maxFraction x budget],
+/// and declares that time as the task's cost.
 class DelayInjector {
  public:
   DelayInjector() = default;
@@ -113,8 +118,10 @@ class DelayInjector {
   void maybeDelay() {
     if (m_p <= 0.0) return;
     if (std::uniform_real_distribution<double>(0.0, 1.0)(m_rng) >= m_p) return;
-    exec::sleepForNs(
-        static_cast<std::int64_t>(std::uniform_real_distribution<double>(0.0, m_max)(m_rng)));
+    const auto ns =
+        static_cast<std::int64_t>(std::uniform_real_distribution<double>(0.0, m_max)(m_rng));
+    exec::sleepForNs(ns);
+    DeclaredJobTime::spend(ns);
   }
 
  private:

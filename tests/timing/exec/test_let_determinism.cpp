@@ -3,10 +3,14 @@
 //   - to a hand-written loop that implements the LET rule directly,
 //   - between one-thread and one-thread-per-group execution,
 //   - with random delays (up to 80 % of each group's budget) in task bodies.
+// The delays are slept (so group threads really interleave differently) and
+// declared to the rig's job clock, so the executive sees exactly the injected
+// cost: no overrun and no deadline miss, asserted, on a loaded host too.
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cmath>
+#include <cstring>
 
 #include "tests/timing/exec/rig.hpp"
 #include "tests/timing/exec/synthetic_mission.hpp"
@@ -98,8 +102,8 @@ RunResult referenceRun(std::uint64_t ticks) {
 
 /// The same mission through the executive in lockstep.
 RunResult executiveRun(Threading threading, double delayP, double delayFraction) {
-  // kLog everywhere: the hash must not depend on whether a wall-clock budget
-  // happened to be exceeded on a loaded machine (policies are tested elsewhere).
+  // kLog everywhere: policies are tested elsewhere; with declared job time no
+  // budget is exceeded anyway (delays stay under 80 % of it).
   static const auto table = flightTableWith(exec::OverrunPolicy::kLog);
   auto rig = makeRig();
   auto mission = std::make_unique<SyntheticMission>(rig->log);
@@ -162,14 +166,14 @@ TEST_F(LetDeterminism, PerGroupThreadsWithRandomDelaysMatch) {
   // One release in 16 sleeps U[0, 0.8 budget]: guidance up to 16 ms, so it is
   // routinely still running while control releases tick after tick.
   const RunResult r = executiveRun(Threading::kPerGroup, 1.0 / 16.0, 0.8);
-  std::printf("[ info ] per-group with delays: %llu overruns/misses (not asserted: wall time)\n",
-              static_cast<unsigned long long>(r.overruns));
   EXPECT_EQ(r.hash, s_reference.hash);
+  EXPECT_EQ(r.overruns, 0u);  // declared delays < budget; every job done within the wait bound
 }
 
 TEST_F(LetDeterminism, SingleThreadWithRandomDelaysMatches) {
   const RunResult r = executiveRun(Threading::kSingle, 1.0 / 16.0, 0.8);
   EXPECT_EQ(r.hash, s_reference.hash);
+  EXPECT_EQ(r.overruns, 0u);
 }
 
 }  // namespace

@@ -2,6 +2,10 @@
 // divisor), counted, and the group's policy applied — kSkipNext skips exactly
 // the next release, kHold goes to HOLD with cause "overrun" — in one thread
 // and in one thread per group.
+// The overrun is declared, not slept: the rig's job clock (declared_time.hpp)
+// charges the overrunning job 1.5 x budget + 2 ms and every other job 0, so a
+// preempted job on a loaded host never adds an overrun and the counts, ticks
+// and measured times below are exact.
 
 #include <gtest/gtest.h>
 
@@ -24,21 +28,22 @@ struct Stamp {
   std::uint64_t mode = 99;
 };
 
-/// Writes its release tick and mode; sleeps `sleepNs` at release index `at`.
+/// Writes its release tick and mode; declares a cost of `costNs` at release
+/// index `at` and 0 at every other.
 class StampTask final : public exec::Task {
  public:
-  StampTask(exec::Port<Stamp>& out, std::uint64_t at, std::int64_t sleepNs)
-      : m_out(out), m_at(at), m_sleepNs(sleepNs) {}
+  StampTask(exec::Port<Stamp>& out, std::uint64_t at, std::int64_t costNs)
+      : m_out(out), m_at(at), m_costNs(costNs) {}
   const char* name() const noexcept override { return "stamp"; }
   void step(exec::TaskContext& ctx) noexcept override {
-    if (ctx.releaseIndex() == m_at) exec::sleepForNs(m_sleepNs);
+    if (ctx.releaseIndex() == m_at) DeclaredJobTime::spend(m_costNs);
     m_out.write(Stamp{ctx.tick(), static_cast<std::uint64_t>(ctx.mode())});
   }
 
  private:
   exec::Port<Stamp>& m_out;
   std::uint64_t m_at;
-  std::int64_t m_sleepNs;
+  std::int64_t m_costNs;
 };
 
 /// Telemetry-group task that keeps what the executive's health port held at each release.
@@ -59,7 +64,14 @@ struct Trace {
   std::vector<exec::Event> events;
   exec::GroupHealth health;
   std::vector<exec::ExecTelemetry> telemetry;  ///< as latched by the telemetry group
+  std::int64_t costNs = 0;                     ///< declared cost of the overrunning job
 };
+
+/// Declared cost of the overrunning job of `spec`: 1.5 x budget + 2 ms, an
+/// unmistakable overrun, still inside the period for guidance.
+std::int64_t overrunCostNs(const exec::RateGroupSpec& spec) {
+  return static_cast<std::int64_t>(spec.budgetUs) * 1500 + 2'000'000;
+}
 
 /// Runs `ticks` ticks with a StampTask on `group` overrunning at release `at`.
 Trace run(std::size_t group, OverrunPolicy policy, Threading threading, std::uint64_t at,
@@ -68,9 +80,8 @@ Trace run(std::size_t group, OverrunPolicy policy, Threading threading, std::uin
   table[group].policy = policy;
   auto rig = makeRig();
   exec::Port<Stamp> port{"stamp"};
-  // 1.5 x budget + 2 ms: an unmistakable overrun, still inside the period for guidance.
-  const std::int64_t sleepNs = table[group].budgetUs * 1500 + 2'000'000;
-  StampTask task(port, at, sleepNs);
+  const std::int64_t costNs = overrunCostNs(table[group]);
+  StampTask task(port, at, costNs);
   EXPECT_EQ(rig->configure(table, threading), Status::kOk);
   EXPECT_EQ(rig->ex.addTask(group, task), Status::kOk);
   EXPECT_EQ(rig->ex.addOutput(group, port), Status::kOk);
@@ -81,6 +92,7 @@ Trace run(std::size_t group, OverrunPolicy policy, Threading threading, std::uin
   EXPECT_EQ(rig->ex.start(), Status::kOk);
   EXPECT_EQ(rig->ex.commandMode(Mode::kSync), Status::kOk);
   Trace t;
+  t.costNs = costNs;
   for (std::uint64_t k = 0; k < ticks; ++k) {
     EXPECT_EQ(rig->clock.release(k), Status::kOk);
     t.published.push_back(port.published());
@@ -105,6 +117,9 @@ TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
   EXPECT_EQ(overruns[0].a0, exec::kGuidance);
   EXPECT_GT(overruns[0].a1,
             static_cast<std::int32_t>(exec::kFlightRateGroups[exec::kGuidance].budgetUs));
+  EXPECT_EQ(overruns[0].a1, t.costNs / 1000);  // the declared cost, µs, exactly
+  EXPECT_EQ(t.health.exec.maxNs, t.costNs);
+  EXPECT_EQ(t.health.exec.minNs, 0);  // every other job declared nothing
   EXPECT_EQ(t.health.budgetOverruns, 1u);
   EXPECT_EQ(t.health.deadlineMisses, 0u);
   EXPECT_EQ(t.published[330].releaseTick, 300u);  // the late job's output is still valid
@@ -153,20 +168,26 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(ControlOverrun, DetectedOnTheNextTickAndHolds) {
-  // Control (divisor 1, flight policy kHold) overruns at release 50 = tick 50;
-  // in one thread the 5 ms job delays tick 51, which the lockstep clock absorbs.
+  // Control (divisor 1, flight policy kHold) overruns at release 50 = tick 50
+  // (declared 5 ms against a 2 ms budget); it is detected at its deadline, tick 51.
   const Trace t = run(exec::kControl, OverrunPolicy::kHold, Threading::kSingle, 50, 80);
   const auto overruns = withId(t.events, exec::events::kBudgetOverrun);
   ASSERT_EQ(overruns.size(), 1u);
   EXPECT_EQ(overruns[0].tick, 51u);
+  EXPECT_EQ(overruns[0].a1, t.costNs / 1000);
   EXPECT_EQ(t.health.budgetOverruns, 1u);
+  EXPECT_EQ(t.health.deadlineMisses, 0u);
   EXPECT_EQ(t.mode[50], Mode::kSync);
   EXPECT_EQ(t.mode[51], Mode::kHold);
 }
 
 TEST(ControlOverrun, LogPolicyOnlyCounts) {
   const Trace t = run(exec::kControl, OverrunPolicy::kLog, Threading::kPerGroup, 50, 80);
+  const auto overruns = withId(t.events, exec::events::kBudgetOverrun);
+  ASSERT_EQ(overruns.size(), 1u);
+  EXPECT_EQ(overruns[0].tick, 51u);
   EXPECT_EQ(t.health.budgetOverruns, 1u);
+  EXPECT_EQ(t.health.exec.maxNs, t.costNs);
   EXPECT_EQ(t.health.skippedReleases, 0u);
   EXPECT_EQ(t.health.releases, 80u);
   EXPECT_EQ(t.mode[79], Mode::kSync);

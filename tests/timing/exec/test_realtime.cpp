@@ -1,6 +1,9 @@
 // The realtime time source: every tick released in order at a 1 ms period,
 // every group released as often as its divisor says, and health filled in.
-// No wall-time assertion: only counts and orderings.
+// No wall-time assertion: only counts that must add up whatever the host's
+// load (real CLOCK_MONOTONIC job time, nothing injected: this is the flight
+// clock). Whether a loaded host met a deadline is never asserted: a
+// per-group job may be late (a miss) at any due tick; in one thread it cannot.
 
 #include <gtest/gtest.h>
 
@@ -31,14 +34,25 @@ TEST_P(RealtimeRun, ReleasesEveryGroupOnItsTicks) {
   const std::uint64_t n = ex->ticks();
   ASSERT_GE(n, 600u);
   // Group g was due (n - offset + divisor - 1) / divisor times in ticks 0..n-1;
-  // each due tick either released a job or was a deadline miss.
+  // each due tick released a job, was a deadline miss or was a skipped release.
   for (std::size_t g = 0; g < ex->groupCount(); ++g) {
     const auto& spec = exec::kFlightRateGroups[g];
     const std::uint64_t dueTicks = (n - spec.offset + spec.divisor - 1) / spec.divisor;
     const auto& h = ex->health(g);
     EXPECT_EQ(h.releases + h.deadlineMisses + h.skippedReleases, dueTicks) << spec.name;
-    EXPECT_GT(h.completions, 0u) << spec.name;
-    EXPECT_LE(h.exec.minNs, h.exec.maxNs);
+    // A group is released again only once its job was retired, so at most the
+    // last job is not retired (it is, when an overrun skipped the last due tick).
+    EXPECT_GE(h.releases, 1u) << spec.name;
+    EXPECT_LE(h.completions, h.releases) << spec.name;
+    EXPECT_GE(h.completions + 1, h.releases) << spec.name;
+    // Inline jobs end within their own tick, so each is done at its deadline.
+    if (GetParam() == Threading::kSingle) {
+      EXPECT_EQ(h.deadlineMisses, 0u) << spec.name;
+    }
+    EXPECT_EQ(h.exec.count, h.completions) << spec.name;
+    if (h.completions > 0) {
+      EXPECT_LE(h.exec.minNs, h.exec.maxNs) << spec.name;
+    }
     EXPECT_EQ(ex->releaseJitter(g).count(), h.completions);
   }
   EXPECT_EQ(ex->driverJitter().count(), n);
