@@ -30,9 +30,10 @@ const char* toString(TcStatus s) noexcept {
   return "unknown";
 }
 
-TcStatus TelecommandHandler::validate(const syncarm_msg_Telecommand& tc) const noexcept {
-  if (tc.seq == 0) return TcStatus::kBadSeq;
-  if (tc.seq < m_lastSeq) return TcStatus::kStaleSeq;
+namespace {
+
+/// The checks of every field but seq (docs/icd/dds.md § Telecommands).
+TcStatus checkFields(const syncarm_msg_Telecommand& tc) noexcept {
   if (tc.length > sizeof(tc.data)) return TcStatus::kBadLength;
   switch (static_cast<TcKind>(tc.kind)) {
     case TcKind::kMode:
@@ -50,6 +51,14 @@ TcStatus TelecommandHandler::validate(const syncarm_msg_Telecommand& tc) const n
       return tc.length == 0 ? TcStatus::kOk : TcStatus::kBadLength;
   }
   return TcStatus::kBadKind;
+}
+
+}  // namespace
+
+TcStatus TelecommandHandler::validate(const syncarm_msg_Telecommand& tc) const noexcept {
+  if (tc.seq == 0) return TcStatus::kBadSeq;
+  if (tc.seq < m_lastSeq) return TcStatus::kStaleSeq;
+  return checkFields(tc);
 }
 
 TcStatus TelecommandHandler::execute(const syncarm_msg_Telecommand& tc, tables::TableStatus& ts,
@@ -95,15 +104,23 @@ TcResult TelecommandHandler::handle(const syncarm_msg_Telecommand& tc,
   r.reply = true;
   if (tc.kind == static_cast<std::uint8_t>(TcKind::kPing) && tc.seq != 0) {
     // PING is outside the seq order: a new ground session learns last_seq from it.
+    // Its other fields are checked like any command's (it takes no argument, no data).
+    const TcStatus s = checkFields(tc);
     std::memset(&ack, 0, sizeof(ack));
     ack.run_id = m_runId;
     ack.seq = tc.seq;
     ack.kind = tc.kind;
-    ack.accepted = 1;
+    ack.accepted = s == TcStatus::kOk ? 1 : 0;
+    ack.status = static_cast<std::uint16_t>(s);
     ack.image_version = m_tables.activeVersion();
     ack.bytes_received = m_tables.bytesReceived();
     ack.last_seq = m_lastSeq;
-    std::snprintf(ack.reason, sizeof(ack.reason), "%s", toString(TcStatus::kOk));
+    std::snprintf(ack.reason, sizeof(ack.reason), "%s", toString(s));
+    if (s != TcStatus::kOk) {
+      ++m_rejected;
+      m_events.report(events::kTcRejected, exec::Severity::kWarningLo,
+                      static_cast<std::int32_t>(tc.seq), static_cast<std::int32_t>(s));
+    }
     return r;
   }
   if (tc.seq != 0 && tc.seq == m_lastSeq) {  // a resend: answer again, do not execute twice

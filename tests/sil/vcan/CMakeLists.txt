@@ -25,3 +25,16 @@ add_test(NAME vcan.sil
          COMMAND ${_vcan_run} --cache ${_vcan_cache} --timeout 540 --out ${CMAKE_CURRENT_BINARY_DIR}/sil
                  -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_sil.sh $<TARGET_FILE:test_sil_vcan>)
 set_tests_properties(vcan.sil PROPERTIES LABELS vcan TIMEOUT 600 RESOURCE_LOCK vcan_kernel_cache)
+# The accelerator choice (vcan_accel.sh), asserted from the harness's stderr
+# by check_accel.sh: a failed KVM probe runs the guest under TCG; a guest that
+# KVM fails (forced "ok" probe; here QEMU cannot start KVM) is rerun under TCG;
+# no override gives the line this host calls for; bad settings exit 125 (no boot);
+# a stand-in KVM (fake_kvm/) walks the probe, its cache and the KVM-error watch.
+foreach(_case probe-fail kvm-error auto args fake-kvm)
+  add_test(NAME vcan.accel.${_case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_accel.sh ${_case} ${_vcan_cache}
+                   ${CMAKE_CURRENT_BINARY_DIR}/accel)
+endforeach()
+set_tests_properties(vcan.accel.probe-fail vcan.accel.kvm-error vcan.accel.auto vcan.accel.args
+                     vcan.accel.fake-kvm
+                     PROPERTIES LABELS vcan TIMEOUT 300 RESOURCE_LOCK vcan_kernel_cache)

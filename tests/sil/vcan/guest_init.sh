@@ -4,12 +4,19 @@
 # the same path inside), then runs SYNCARM_SCRIPT chrooted into the host's
 # tree and hands its exit status to QEMU through the isa-debug-exit port
 # 0xf4 (QEMU exits with (status << 1) | 1). Kernel KEY=VAL arguments arrive
-# here as environment variables.
+# here as environment variables; SYNCARM_PROBE=1 only reports 42 (KVM probe).
 export PATH=/bin
 /bin/busybox --install -s /bin
 mount -t proc proc /proc
 mount -t sysfs sys /sys
 mount -t devtmpfs dev /dev
+# The harness's KVM probe (run_vcan.sh): report 42 at once, before any module
+# or mount, so the probe costs one kernel boot and nothing more.
+if [ -n "$SYNCARM_PROBE" ]; then
+  echo "vcan-guest: exit 42"
+  printf '\052' | dd of=/dev/port bs=1 seek=244 count=1 2>/dev/null
+  poweroff -f
+fi
 # Dependencies first (can-dev, vcan, can, can-raw; virtio_ring, virtio, ...);
 # a few rounds settle any order the list gets wrong.
 pending="can-dev vcan can can-raw virtio_ring virtio virtio_pci_modern_dev virtio_pci_legacy_dev
