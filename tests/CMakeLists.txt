@@ -25,3 +25,8 @@ foreach(sub unit sil timing fuzz bench)
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# What the ThreadSanitizer preset builds (CMakePresets.json): the executive's
+# threaded tests and the SIL tests with the processes they start.
+add_custom_target(syncarm_tsan_tests)
+add_dependencies(syncarm_tsan_tests test_exec_timing test_app_mission test_sil_dds test_sil_can)

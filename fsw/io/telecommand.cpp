@@ -97,6 +97,29 @@ TcStatus TelecommandHandler::execute(const syncarm_msg_Telecommand& tc, tables::
   return ts == tables::TableStatus::kOk ? TcStatus::kOk : TcStatus::kTableRejected;
 }
 
+void TelecommandHandler::fillAck(const syncarm_msg_Telecommand& tc, TcStatus s,
+                                 tables::TableStatus ts,
+                                 syncarm_msg_TelecommandAck& ack) const noexcept {
+  std::memset(&ack, 0, sizeof(ack));
+  ack.run_id = m_runId;
+  ack.seq = tc.seq;
+  ack.kind = tc.kind;
+  ack.accepted = s == TcStatus::kOk ? 1 : 0;
+  ack.status = static_cast<std::uint16_t>(s);
+  ack.table_status = static_cast<std::uint16_t>(ts);
+  ack.image_version = m_tables.activeVersion();
+  ack.bytes_received = m_tables.bytesReceived();
+  ack.last_seq = m_lastSeq;
+  const char* why = s == TcStatus::kTableRejected ? tables::toString(ts) : toString(s);
+  std::snprintf(ack.reason, sizeof(ack.reason), "%s", why);
+}
+
+void TelecommandHandler::reject(const syncarm_msg_Telecommand& tc, TcStatus s) noexcept {
+  ++m_rejected;
+  m_events.report(events::kTcRejected, exec::Severity::kWarningLo,
+                  static_cast<std::int32_t>(tc.seq), static_cast<std::int32_t>(s));
+}
+
 TcResult TelecommandHandler::handle(const syncarm_msg_Telecommand& tc,
                                     syncarm_msg_TelecommandAck& ack) noexcept {
   TcResult r;
@@ -106,31 +129,14 @@ TcResult TelecommandHandler::handle(const syncarm_msg_Telecommand& tc,
     // PING is outside the seq order: a new ground session learns last_seq from it.
     // Its other fields are checked like any command's (it takes no argument, no data).
     const TcStatus s = checkFields(tc);
-    std::memset(&ack, 0, sizeof(ack));
-    ack.run_id = m_runId;
-    ack.seq = tc.seq;
-    ack.kind = tc.kind;
-    ack.accepted = s == TcStatus::kOk ? 1 : 0;
-    ack.status = static_cast<std::uint16_t>(s);
-    ack.image_version = m_tables.activeVersion();
-    ack.bytes_received = m_tables.bytesReceived();
-    ack.last_seq = m_lastSeq;
-    std::snprintf(ack.reason, sizeof(ack.reason), "%s", toString(s));
-    if (s != TcStatus::kOk) {
-      ++m_rejected;
-      m_events.report(events::kTcRejected, exec::Severity::kWarningLo,
-                      static_cast<std::int32_t>(tc.seq), static_cast<std::int32_t>(s));
-    }
+    fillAck(tc, s, tables::TableStatus::kOk, ack);
+    if (s != TcStatus::kOk) reject(tc, s);
     return r;
   }
   if (tc.seq != 0 && tc.seq == m_lastSeq) {  // a resend: answer again, do not execute twice
     ack = m_lastAck;
     return r;
   }
-  std::memset(&ack, 0, sizeof(ack));
-  ack.run_id = m_runId;
-  ack.seq = tc.seq;
-  ack.kind = tc.kind;
   tables::TableStatus ts = tables::TableStatus::kOk;
   TcStatus s = validate(tc);
   const bool executed = s == TcStatus::kOk;
@@ -138,22 +144,13 @@ TcResult TelecommandHandler::handle(const syncarm_msg_Telecommand& tc,
     s = execute(tc, ts, r);
     m_lastSeq = tc.seq;
   }
-  ack.accepted = s == TcStatus::kOk ? 1 : 0;
-  ack.status = static_cast<std::uint16_t>(s);
-  ack.table_status = static_cast<std::uint16_t>(ts);
-  ack.image_version = m_tables.activeVersion();
-  ack.bytes_received = m_tables.bytesReceived();
-  ack.last_seq = m_lastSeq;
-  const char* why = s == TcStatus::kTableRejected ? tables::toString(ts) : toString(s);
-  std::snprintf(ack.reason, sizeof(ack.reason), "%s", why);
+  fillAck(tc, s, ts, ack);
   if (s == TcStatus::kOk) {
     ++m_accepted;
     m_events.report(events::kTcAccepted, exec::Severity::kActivityLo,
                     static_cast<std::int32_t>(tc.seq), tc.kind);
   } else {
-    ++m_rejected;
-    m_events.report(events::kTcRejected, exec::Severity::kWarningLo,
-                    static_cast<std::int32_t>(tc.seq), static_cast<std::int32_t>(s));
+    reject(tc, s);
   }
   if (executed) m_lastAck = ack;
   return r;

@@ -67,6 +67,11 @@ class TelecommandHandler {
   TcStatus validate(const syncarm_msg_Telecommand& tc) const noexcept;
   TcStatus execute(const syncarm_msg_Telecommand& tc, tables::TableStatus& ts,
                    TcResult& r) noexcept;
+  /// The ack of `tc` with status `s` (table status `ts`) and the state now.
+  void fillAck(const syncarm_msg_Telecommand& tc, TcStatus s, tables::TableStatus ts,
+               syncarm_msg_TelecommandAck& ack) const noexcept;
+  /// Counts and logs a rejection.
+  void reject(const syncarm_msg_Telecommand& tc, TcStatus s) noexcept;
 
   std::uint32_t m_runId;
   exec::Executive& m_ex;
