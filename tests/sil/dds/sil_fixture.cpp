@@ -24,7 +24,7 @@ std::string currentTestName() {
 }
 
 SilPair::SilPair(const std::string& guidance, const std::string& tag,
-                 const ground::JointPath& joints) {
+                 const ground::JointPath& joints, int staleTimeoutMs) {
   const std::string name = currentTestName() + tag;
   m_slot = SilSlot::claim();
   m_domain = m_slot->domain();
@@ -40,10 +40,11 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
                                       SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
                                       "--store", m_out + "/policy.img"};
   for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
-  // An emulated guest (tests/sil/vcan) can stall longer than the 250 ms that
-  // count as a stale tick; a stale tick would change the telemetry, not the physics.
-  if (const char* ms = std::getenv("SYNCARM_SIL_STALE_MS"); ms != nullptr)
-    fswArgs.insert(fswArgs.end(), {"--stale-timeout-ms", ms});
+  // SYNCARM_SIL_STALE_MS overrides the test's choice (the emulated vcan guest).
+  const char* envMs = std::getenv("SYNCARM_SIL_STALE_MS");
+  fswArgs.insert(fswArgs.end(), {"--stale-timeout-ms", envMs != nullptr
+                                                           ? std::string(envMs)
+                                                           : std::to_string(staleTimeoutMs)});
   m_fsw = std::make_unique<ground::Child>(bin + "/syncarm-fsw", fswArgs, m_out + "/fsw.log");
   m_sim = std::make_unique<ground::Child>(
       bin + "/syncarm-sim", std::vector<std::string>{"--domain", d, "--run-id", run},

@@ -24,8 +24,13 @@ class SilPair {
  public:
   /// guidance: "dls" or "policy". `tag` distinguishes pairs of one test.
   /// `joints`: the joint path (default: DDS straight to the sim, no bridge).
+  /// `staleTimeoutMs`: the FSW's --stale-timeout-ms. Lockstep tests keep it
+  /// far above any stall a loaded host can cause (a stale tick changes the
+  /// telemetry); the test of a dead sim asks for the flight value, 250 ms.
   explicit SilPair(const std::string& guidance = "dls", const std::string& tag = "",
-                   const ground::JointPath& joints = ddsJoints());
+                   const ground::JointPath& joints = ddsJoints(),
+                   int staleTimeoutMs = kLockstepStaleMs);
+  static constexpr int kLockstepStaleMs = 5000;
   static ground::JointPath ddsJoints() {
     ground::JointPath p;
     p.can = false;

@@ -21,7 +21,7 @@ std::uint8_t k(TcKind kind) {
 }
 
 TEST(SilFaults, SimKilledMidEpisodeFswHoldsOnStaleNav) {
-  SilPair p;
+  SilPair p("dls", "", SilPair::ddsJoints(), 250);  // the flight stale timeout
   p.start(2, sim::Campaign::kNominal, 0);
   std::uint32_t killedAt = 0;
   // Kill the simulator once it is 20 s (2,000 ticks) into the episode.
