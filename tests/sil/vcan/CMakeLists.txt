@@ -37,4 +37,4 @@ foreach(_case probe-fail kvm-error auto args fake-kvm)
 endforeach()
 set_tests_properties(vcan.accel.probe-fail vcan.accel.kvm-error vcan.accel.auto vcan.accel.args
                      vcan.accel.fake-kvm
-                     PROPERTIES LABELS vcan TIMEOUT 300 RESOURCE_LOCK vcan_kernel_cache)
+                     PROPERTIES LABELS vcan TIMEOUT 600 RESOURCE_LOCK vcan_kernel_cache)

@@ -5,6 +5,7 @@
 # tree and hands its exit status to QEMU through the isa-debug-exit port
 # 0xf4 (QEMU exits with (status << 1) | 1). Kernel KEY=VAL arguments arrive
 # here as environment variables; SYNCARM_PROBE=1 only reports 42 (KVM probe).
+echo "vcan-guest: init"  # the harness's sign that the guest runs (KVM watch)
 export PATH=/bin
 /bin/busybox --install -s /bin
 mount -t proc proc /proc

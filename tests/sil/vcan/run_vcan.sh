@@ -8,7 +8,8 @@
 # Accelerator (vcan_accel.sh): KVM when /dev/kvm is usable and a probe boot
 # passes, else TCG; a guest that KVM fails is rerun once under TCG; stderr
 # always says "run_vcan: accel kvm|tcg (why)". SYNCARM_VCAN_ACCEL=auto|kvm|tcg
-# forces one; SYNCARM_VCAN_KVM_PROBE=fail|ok forces the probe's verdict (tests).
+# forces one; SYNCARM_VCAN_KVM_PROBE=fail|ok forces the probe's verdict (tests);
+# all the variables: vcan_accel.sh, README.md.
 # Installs qemu/busybox/cpio/can-utils through toolchain/bootstrap --qemu and
 # caches the kernel package (and the probe's verdict, per host boot) under
 # --cache (default build/vcan).
@@ -45,7 +46,7 @@ initrd="$cache/initramfs.cpio.gz"
 # quoted, so the kernel command line carries only two paths.
 # Not under /tmp: the guest mounts a tmpfs there.
 scratch=$(mktemp -d "$cache/run.XXXXXX")
-trap 'rm -rf "$scratch"' EXIT
+trap 'accel_stop; rm -rf "$scratch"' EXIT
 if [[ -n "$out" ]]; then
   mkdir -p "$out"
   out=$(cd "$out" && pwd)
