@@ -7,8 +7,10 @@ target_link_libraries(bench_nn PRIVATE syncarm_nn syncarm_policy_fixtures benchm
 target_compile_options(bench_nn PRIVATE -O3 -ffp-contract=fast)
 if(SYNCARM_NN_ARCH)
   # GCC 12 flags its own AVX-512 intrinsics, inlined from Eigen, as
-  # maybe-uninitialized: a false positive in system headers.
-  target_compile_options(bench_nn PRIVATE -march=${SYNCARM_NN_ARCH} -Wno-maybe-uninitialized)
+  # (maybe-)uninitialized (`__m512 __Y = __Y;`): a false positive in system
+  # headers, "maybe" at -O2 and certain under ASan's instrumentation.
+  target_compile_options(bench_nn PRIVATE -march=${SYNCARM_NN_ARCH} -Wno-maybe-uninitialized
+                                          -Wno-uninitialized)
 endif()
 target_compile_definitions(bench_nn PRIVATE
   SYNCARM_TORCH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/torch_mlp.py")
