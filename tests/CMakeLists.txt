@@ -19,6 +19,26 @@ function(syncarm_unrunnable_test name why labels)
   set_tests_properties(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
+# syncarm_python_test(name script): a Python test of the training side, run
+# by Debian's /usr/bin/python3 (SYNCARM_PYTHON, set in sim/python) with
+# --build-dir; labels unit and python. Without the syncarm_env module it is
+# registered as a failing test that names what to install.
+function(syncarm_python_test name script)
+  find_package(Python 3.11 EXACT COMPONENTS Interpreter)
+  if(NOT TARGET syncarm_env OR NOT Python_FOUND)
+    syncarm_unrunnable_test(${name}
+      "needs Python 3.11, pybind11 and torch for the syncarm_env module (python3-dev, pybind11-dev, python3-torch: toolchain/bootstrap --python, then re-configure)"
+      "unit;python")
+    return()
+  endif()
+  set(py ${Python_EXECUTABLE})
+  if(SYNCARM_PYTHON)
+    set(py ${SYNCARM_PYTHON})
+  endif()
+  add_test(NAME ${name} COMMAND ${py} ${script} --build-dir ${CMAKE_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "unit;python" TIMEOUT 300)
+endfunction()
+
 add_subdirectory(support)
 foreach(sub unit sil timing fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

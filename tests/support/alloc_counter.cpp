@@ -8,11 +8,15 @@
 
 namespace {
 std::atomic<std::uint64_t> g_allocations{0};
-void countOne() noexcept { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+void countOne() noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
 }  // namespace
 
 namespace syncarm::test {
-std::uint64_t allocationCount() noexcept { return g_allocations.load(std::memory_order_relaxed); }
+std::uint64_t allocationCount() noexcept {
+  return g_allocations.load(std::memory_order_relaxed);
+}
 
 bool allocCounterIsLive() noexcept {
   // Through volatile pointers, so the compiler cannot pair and drop the calls.
@@ -41,11 +45,14 @@ bool allocCounterIsLive() noexcept {
 #if defined(SYNCARM_SANITIZER_HEAP)
 // The sanitizer runtime calls this hook for every malloc-family call and for
 // its own operator new; it is installed before main.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*onMalloc)(const volatile void*, std::size_t), void (*onFree)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*onMalloc)(const volatile void*,
+                                                                          std::size_t),
+                                                         void (*onFree)(const volatile void*));
 
 namespace {
-void onMalloc(const volatile void*, std::size_t) { countOne(); }
+void onMalloc(const volatile void*, std::size_t) {
+  countOne();
+}
 void onFree(const volatile void*) {}
 [[gnu::constructor]] void installHooks() {
   if (__sanitizer_install_malloc_and_free_hooks(onMalloc, onFree) == 0) std::abort();
@@ -88,7 +95,9 @@ int posix_memalign(void** out, std::size_t a, std::size_t n) {
   *out = p;
   return 0;
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  __libc_free(p);
+}
 }
 
 void* operator new(std::size_t n) {
@@ -97,25 +106,47 @@ void* operator new(std::size_t n) {
   if (p == nullptr) throw std::bad_alloc();
   return p;
 }
-void* operator new[](std::size_t n) { return ::operator new(n); }
+void* operator new[](std::size_t n) {
+  return ::operator new(n);
+}
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   countOne();
   return __libc_malloc(n == 0 ? 1 : n);
 }
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return ::operator new(n, t); }
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept {
+  return ::operator new(n, t);
+}
 void* operator new(std::size_t n, std::align_val_t a) {
   countOne();
   void* p = __libc_memalign(static_cast<std::size_t>(a), n == 0 ? 1 : n);
   if (p == nullptr) throw std::bad_alloc();
   return p;
 }
-void* operator new[](std::size_t n, std::align_val_t a) { return ::operator new(n, a); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return ::operator new(n, a);
+}
+void operator delete(void* p) noexcept {
+  __libc_free(p);
+}
+void operator delete[](void* p) noexcept {
+  __libc_free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  __libc_free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  __libc_free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  __libc_free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  __libc_free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  __libc_free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  __libc_free(p);
+}
 #endif

@@ -54,6 +54,8 @@ std::unique_ptr<SilSlot> SilSlot::claim(const std::string& dir) {
   throw std::runtime_error("SilSlot: all SIL slots in " + dir + " are taken");
 }
 
-SilSlot::~SilSlot() { ::close(m_fd); }
+SilSlot::~SilSlot() {
+  ::close(m_fd);
+}
 
 }  // namespace syncarm::test

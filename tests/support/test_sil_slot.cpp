@@ -23,9 +23,9 @@ namespace {
 /// A private lock folder per test, so the SIL tests running beside it keep theirs.
 std::string freshDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("syncarm-slot-test-" + std::string(info->name()) + "-" +
-                    std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("syncarm-slot-test-" + std::string(info->name()) + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }
@@ -86,9 +86,7 @@ TEST(SilSlot, AnotherProcessesSlotIsNotTakenAndIsFreedWhenItIsKilled) {
 TEST(SilSlot, ADomainWhosePortIsBoundElsewhereIsPassedOver) {
   const std::string dir = freshDir();
   std::uint32_t first = 0;
-  {
-    first = SilSlot::claim(dir)->domain();
-  }
+  { first = SilSlot::claim(dir)->domain(); }
   // Someone outside the tests binds the bridge port of that domain.
   const int s = socket(AF_INET, SOCK_DGRAM, 0);
   ASSERT_GE(s, 0);

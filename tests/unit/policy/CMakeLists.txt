@@ -18,19 +18,4 @@ add_test(NAME policy_train_full
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800)
 
-find_package(Python 3.11 EXACT COMPONENTS Interpreter)
-if(NOT TARGET syncarm_env OR NOT Python_FOUND)
-  syncarm_unrunnable_test(policy_smoke
-    "needs Python 3.11 and the syncarm_env module (python3-dev, pybind11-dev, python3-torch: toolchain/bootstrap --python, then re-configure)"
-    "unit;python")
-  return()
-endif()
-# SYNCARM_PYTHON: /usr/bin/python3 (Debian's torch, numpy), set in sim/python.
-set(_syncarm_py ${Python_EXECUTABLE})
-if(SYNCARM_PYTHON)
-  set(_syncarm_py ${SYNCARM_PYTHON})
-endif()
-add_test(NAME policy_smoke
-         COMMAND ${_syncarm_py} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py --build-dir ${CMAKE_BINARY_DIR})
-set_tests_properties(policy_smoke PROPERTIES LABELS "unit;python" TIMEOUT 300)
-
+syncarm_python_test(policy_smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py)
