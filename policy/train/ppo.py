@@ -29,6 +29,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import envs  # noqa: E402  (sets threads and malloc before torch loads)
+import blas  # noqa: E402
 
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
@@ -403,6 +404,7 @@ class Trainer:
 
 def main(argv=None):
     args = parse(argv)
+    print("ppo: BLAS " + ", ".join(blas.require_fast_blas()), file=sys.stderr)
     s = Trainer(args).run()
     print(json.dumps(s, indent=2))
 

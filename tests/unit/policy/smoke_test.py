@@ -24,11 +24,25 @@ def run(cmd):
     subprocess.run(cmd, check=True)
 
 
+def check_blas():
+    """The trainer refuses the reference BLAS and this machine has a fast one."""
+    sys.path.insert(0, os.path.join(ROOT, "policy/train"))
+    import blas
+    reference = "7f0-7f1 r-xp 0 08:01 42 /usr/lib/x86_64-linux-gnu/blas/libblas.so.3.11.0\n"
+    try:
+        blas.require_fast_blas(reference)
+        raise AssertionError("the reference BLAS was accepted")
+    except SystemExit as e:
+        assert blas.PACKAGE in str(e), e
+    assert any("openblas" in p for p in blas.require_fast_blas()), "no OpenBLAS under torch"
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--build-dir", required=True)
     a = p.parse_args()
     b = os.path.abspath(a.build_dir)
+    check_blas()
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "run")
         train = [PY, os.path.join(ROOT, "policy/train/ppo.py"), "--out", out, "--seed", "3",
