@@ -101,6 +101,7 @@ void useLoopbackConfig(const std::string& path) {
 
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {
   syncarm_msg_Telemetry c = t;
+  c.run_id = 0;  // runs of one episode on different slots hash alike
   std::memset(c.exec_mean_us, 0, sizeof(c.exec_mean_us));
   std::memset(c.exec_max_us, 0, sizeof(c.exec_max_us));
   // Budget overruns and deadline misses come from wall-clock execution times

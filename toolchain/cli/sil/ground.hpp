@@ -39,8 +39,9 @@ std::vector<std::string> bridgeArgs(const JointPath& p, std::uint32_t domain);
 std::string describe(const JointPath& p);
 
 /// FNV-1a over the deterministic fields of a telemetry frame, chained into h:
-/// every field but the wall-clock-dependent ones (exec_mean_us, exec_max_us,
-/// overruns, deadline_misses, events_stored, events_suppressed), zeroed.
+/// every field but the run id (which run, not what happened) and the
+/// wall-clock-dependent ones (exec_mean_us, exec_max_us, overruns,
+/// deadline_misses, events_stored, events_suppressed), zeroed.
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t);
 inline constexpr std::uint64_t kHashSeed = 0xCBF29CE484222325ULL;
 
