@@ -162,10 +162,13 @@ TEST(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
   auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), law);
   ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
   ASSERT_EQ(mission->start(sample), exec::Status::kOk);
+  // Every thread has started before the scope opens (a sanitizer runtime
+  // allocates at a thread's start): 4 steps cover every group's first release.
+  mission->runSteps(4);
   std::uint64_t allocations = 0;
   {
     AllocationScope scope;
-    mission->runSteps(400);  // 12,000 ticks
+    mission->runSteps(396);  // 11,880 ticks
     allocations = scope.count();
   }
   const app::MissionResult r = mission->finish();
@@ -181,6 +184,7 @@ TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
   auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), *dls);
   ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
   ASSERT_EQ(mission->start(sample), exec::Status::kOk);
+  mission->runSteps(4);  // every thread started (see above)
   std::uint64_t allocations = 0;
   {
     AllocationScope scope;
@@ -189,7 +193,7 @@ TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
   }
   const app::MissionResult r = mission->finish();
   EXPECT_EQ(allocations, 0u);
-  EXPECT_EQ(r.ticks, 10'020u);
+  EXPECT_EQ(r.ticks, 10'140u);  // 4 + 334 steps
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ using exec::Mode;
 using exec::Status;
 using exec::Threading;
 
-constexpr std::uint64_t kTicks = 10'000;
+constexpr std::uint64_t kWarmupTicks = 100;       // every group released once
+constexpr std::uint64_t kTicks = kWarmupTicks + 10'000;  // 10,000 counted
 
 /// Reports a "bad outside input" event every release, as an I/O adapter
 /// would for a stream of corrupt samples: the throttled event path runs too.
@@ -43,15 +44,21 @@ void lockstepRunAllocatesNothing(Threading threading) {
   BadInputReporter reporter(rig->log);
   ASSERT_EQ(rig->ex.addTask(exec::kControl, reporter), Status::kOk);
   ASSERT_EQ(rig->ex.start(), Status::kOk);
+  const auto tick = [&](std::uint64_t k) {
+    Mode m{};
+    if (missionCommand(k, m)) (void)rig->ex.commandMode(m);  // always kOk
+    if (k == 5'000) (void)rig->ex.commandMode(Mode::kHold);
+    return rig->clock.release(k) == Status::kOk;
+  };
+  // The scope opens once every group has released (all by tick 100), so
+  // every thread has started: a sanitizer runtime allocates its own
+  // bookkeeping when a thread starts, which is init, not the flight loop.
+  std::uint64_t k = 0;
+  while (k < kWarmupTicks && tick(k)) ++k;
   std::uint64_t allocations = 0;
   {
     AllocationScope scope;
-    for (std::uint64_t k = 0; k < kTicks; ++k) {
-      Mode m{};
-      if (missionCommand(k, m)) (void)rig->ex.commandMode(m);  // always kOk
-      if (k == 5'000) (void)rig->ex.commandMode(Mode::kHold);
-      if (rig->clock.release(k) != Status::kOk) break;
-    }
+    while (k < kTicks && tick(k)) ++k;
     allocations = scope.count();
   }
   ASSERT_EQ(rig->ex.stop(), Status::kOk);
@@ -92,6 +99,7 @@ TEST(ZeroHeap, RealtimeClockPerGroupThreads) {
   ASSERT_EQ(ex->configure(cfg, *clock), Status::kOk);
   ASSERT_EQ(mission->bind(*ex), Status::kOk);
   ASSERT_EQ(ex->start(), Status::kOk);
+  while (ex->ticks() < kWarmupTicks) exec::sleepForNs(1'000'000);  // every thread started
   std::uint64_t allocations = 0;
   {
     AllocationScope scope;
