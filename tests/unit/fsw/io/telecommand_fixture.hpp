@@ -68,15 +68,20 @@ class TelecommandFixture : public ::testing::Test {
   /// Hands `tc` to the handler; the ack lands in m_ack.
   TcResult send(const syncarm_msg_Telecommand& tc) { return m_rig->handler.handle(tc, m_ack); }
 
+  /// The ack answers `tc`: a reply for this run, its seq and kind.
+  void expectAnswers(const syncarm_msg_Telecommand& tc, const TcResult& r) const {
+    EXPECT_TRUE(r.reply);
+    EXPECT_EQ(m_ack.run_id, kRunId);
+    EXPECT_EQ(m_ack.seq, tc.seq);
+    EXPECT_EQ(m_ack.kind, tc.kind);
+  }
+
   /// Sends `tc` and expects it accepted: ack ok for its seq and kind, one
   /// more accepted, no more rejected, a kTcAccepted(seq, kind) event.
   TcResult expectAccepted(const syncarm_msg_Telecommand& tc) {
     const std::uint32_t acc = m_rig->handler.accepted(), rej = m_rig->handler.rejected();
     const TcResult r = send(tc);
-    EXPECT_TRUE(r.reply);
-    EXPECT_EQ(m_ack.run_id, kRunId);
-    EXPECT_EQ(m_ack.seq, tc.seq);
-    EXPECT_EQ(m_ack.kind, tc.kind);
+    expectAnswers(tc, r);
     EXPECT_EQ(m_ack.accepted, 1);
     EXPECT_EQ(m_ack.status, 0) << m_ack.reason;
     EXPECT_STREQ(m_ack.reason, "ok");
@@ -95,10 +100,7 @@ class TelecommandFixture : public ::testing::Test {
     const std::uint32_t acc = m_rig->handler.accepted(), rej = m_rig->handler.rejected();
     const std::size_t evs = m_rig->events.size();
     const TcResult r = send(tc);
-    EXPECT_TRUE(r.reply);
-    EXPECT_EQ(m_ack.run_id, kRunId);
-    EXPECT_EQ(m_ack.seq, tc.seq);
-    EXPECT_EQ(m_ack.kind, tc.kind);
+    expectAnswers(tc, r);
     EXPECT_EQ(m_ack.accepted, 0);
     EXPECT_EQ(m_ack.status, static_cast<std::uint16_t>(want)) << m_ack.reason;
     EXPECT_STREQ(m_ack.reason, reason);
