@@ -24,11 +24,9 @@ void ControlTask::step(exec::TaskContext& ctx) noexcept {
   }
   gnc::ArmVector cmd = gnc::ArmVector::Zero();
   if (ctx.mode() == exec::Mode::kSync && ratesIn.get().valid != 0.0) {
-    cmd = Eigen::Map<const gnc::ArmVector>(ratesIn.get().qmdot)
-              .cwiseMax(-m_rateLimit)
-              .cwiseMin(m_rateLimit);
+    cmd = Eigen::Map<const gnc::ArmVector>(ratesIn.get().qmdot);
   }
-  m_integrator.setCommand(cmd);
+  m_integrator.setCommand(cmd, m_rateLimit);
   const gnc::BaseReference ref = m_trajectory.at(static_cast<double>(ctx.tick()) * m_dt);
   const gnc::Status st =
       m_controller.step(m_x, ref, m_integrator.qmStar(), m_integrator.qmdotStar(), m_out);

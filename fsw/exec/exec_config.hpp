@@ -8,6 +8,8 @@ namespace syncarm::exec {
 
 /// Minor frame (one tick), ns: 10 ms, 100 Hz (SPEC §7).
 inline constexpr std::int64_t kMinorFrameNs = 10'000'000;
+/// Minor frame, s (0.01, correctly rounded): the control period everywhere.
+inline constexpr double kMinorFrameS = static_cast<double>(kMinorFrameNs) / 1e9;
 
 /// Most rate groups one executive holds.
 inline constexpr std::size_t kMaxRateGroups = 8;

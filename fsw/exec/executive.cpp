@@ -183,7 +183,8 @@ void Executive::onTick(const TickRelease& rel) noexcept {
   for (std::size_t i = 0; i < m_externalCount; ++i) m_external[i]->publish();
   // Retire before release: outputs due at k are visible to every job released at k.
   for (std::size_t g = 0; g < m_groupCount; ++g) {
-    if (isReleaseTick(m_groups[g].spec(), rel.tick) && m_groups[g].jobActive()) retireGroup(g);
+    const RateGroup& grp = m_groups[g];
+    if (grp.jobActive() && isDeadlineTick(grp.spec(), grp.job().tick, rel.tick)) retireGroup(g);
   }
   publishTelemetry(rel.tick);
   std::size_t inlineCount = 0;

@@ -11,8 +11,9 @@
 //      a job not done is a deadline miss (and, repeated, a watchdog trip);
 //   3. release every group due at k, highest priority first: latch inputs,
 //      then run inline (kSingle) or wake its thread (kPerGroup).
-// Overruns are detected at the job's LET deadline (release tick + divisor),
-// so detection ticks are deterministic in lockstep. Execution time is read
+// Overruns are detected at the job's LET deadline (release tick + the
+// group's deadline, RateGroupSpec::deadline), so detection ticks are
+// deterministic in lockstep. Execution time is read
 // from ExecConfig::jobTimer (null: CLOCK_MONOTONIC) so tests can declare it.
 
 #include <pthread.h>
@@ -87,7 +88,7 @@ class Executive {
   /// release() is done, so the external clock may read its outputs' pending
   /// values (`Port::pending()`) before release(k + 1) — e.g. the torque of
   /// tick k that the simulator applies over [k, k + 1). Tasks still see those
-  /// values only at the group's next release (LET). External clock thread,
+  /// values only at the group's LET deadline. External clock thread,
   /// between release() calls. Returns kOk; kWrongState (not running, not
   /// lockstep, or no job released yet); kStopped (not done within `timeoutNs`).
   Status waitForJob(std::size_t group, std::int64_t timeoutNs) noexcept;

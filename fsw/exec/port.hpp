@@ -3,13 +3,14 @@
 //
 // A Port<T> is a double-buffered channel with one writer rate group:
 //   - the writer's job writes the pending buffer (`out()`/`write()`);
-//   - the executive copies pending -> published at the writer's next release
-//     (its LET deadline), after the job is done;
+//   - the executive copies pending -> published at the writer's LET deadline
+//     (release + RateGroupSpec::deadline; by default its next release),
+//     after the job is done;
 // An Input<T> is one reader's latch of a port:
 //   - the executive copies published -> latch at the reader's release;
 //   - the reader's job reads only its latch (`get()`).
 // So a value written by a job released at tick r is seen by every reader
-// released at or after tick r + divisor(writer), whatever the threads and
+// released at or after tick r + deadline(writer), whatever the threads and
 // execution times: traces are bit-identical in one thread or several.
 // Storage is inline (T by value): declare ports with static storage or as
 // members of a statically allocated app. T must be trivially copyable.

@@ -21,8 +21,8 @@ class TaskContext {
   std::uint64_t releaseIndex() const noexcept { return m_release; }
   /// Mode latched at the release (changes take effect at tick boundaries).
   Mode mode() const noexcept { return m_mode; }
-  /// Asks for a mode change; applied at this job's LET deadline (the group's
-  /// next release), so it is deterministic. The last request of a job wins.
+  /// Asks for a mode change; applied at this job's LET deadline
+  /// (RateGroupSpec::deadline), so it is deterministic. The last request of a job wins.
   void requestMode(Mode m) noexcept {
     m_requested = m;
     m_hasRequest = true;

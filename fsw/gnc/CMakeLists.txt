@@ -9,6 +9,7 @@ add_library(syncarm_gnc STATIC
   observation.cpp
   reward.cpp
   success_monitor.cpp
+  episode_scorer.cpp
   singularity.cpp
   dls_guidance.cpp)
 target_link_libraries(syncarm_gnc PUBLIC syncarm_model syncarm_core Eigen3::Eigen

@@ -122,7 +122,7 @@ void GncTask::guidanceBoundary(exec::TaskContext& ctx, const NavFrame& n, double
     }
   }
   const double lim = m_c.limits.jointRateCmd;
-  m_integrator.setCommand(cmd.cwiseMax(-lim).cwiseMin(lim));
+  m_integrator.setCommand(cmd, lim);
 }
 
 void GncTask::step(exec::TaskContext& ctx) noexcept {
@@ -149,7 +149,7 @@ void GncTask::step(exec::TaskContext& ctx) noexcept {
   m_s.episodeTick = n.tick;
   const double t = static_cast<double>(n.tick) * m_c.controlPeriod;
   if (n.tick % m_c.ticksPerStep == 0) guidanceBoundary(ctx, n, t);
-  if (ctx.mode() != exec::Mode::kSync) m_integrator.setCommand(gnc::ArmVector::Zero());
+  if (ctx.mode() != exec::Mode::kSync) m_integrator.setCommand(gnc::ArmVector::Zero(), m_c.limits.jointRateCmd);
   ActuatorFrame& out = m_out.out();
   const gnc::Status cs = m_controller.step(m_x, m_base.at(t), m_integrator.qmStar(),
                                            m_integrator.qmdotStar(), m_control);

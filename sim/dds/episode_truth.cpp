@@ -10,10 +10,7 @@
 namespace syncarm::sim {
 
 EpisodeTruth::EpisodeTruth(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
-  SYNCARM_ASSERT(
-      m_monitor.configure(config.thresholds, config.controlPeriod * config.ticksPerStep) ==
-      gnc::Status::kOk);
-  m_reward = gnc::Reward(config.reward);
+  SYNCARM_ASSERT(m_scorer.configure(config.scorer()) == gnc::Status::kOk);
 }
 
 gnc::EeErrors EpisodeTruth::sense(const PlantState& s, double& sigma) {
@@ -31,31 +28,28 @@ void EpisodeTruth::hash(const PlantState& s) {
 
 void EpisodeTruth::reset(const ScenarioSample& sample, const PlantState& s) {
   m_sample = sample;
-  m_monitor.reset();
   m_result = EpisodeResult{};
   m_result.sample = sample;
   m_result.hash = kStateHashSeed;
   double sigma = 0.0;
   const gnc::EeErrors e = sense(s, sigma);
-  m_reward.reset(e);
+  m_scorer.reset(e);
   m_result.minSigma = sigma;
 }
 
-bool EpisodeTruth::endOfStep(std::int64_t tick, const PlantState& s) {
+bool EpisodeTruth::endOfStep(const PlantState& s) {
   double sigma = 0.0;
   const gnc::EeErrors e = sense(s, sigma);
-  const double t = static_cast<double>(tick) * m_config.controlPeriod;
-  m_result.rewardSum += m_reward.step(e);
-  (void)m_monitor.update(t, e);  // the report holds what counts
-  const bool singular = sigma < m_config.singularityThreshold;
+  const gnc::StepScore score = m_scorer.step(e, sigma);
+  m_result.rewardSum += score.reward;
   ++m_result.steps;
   hash(s);
   m_result.minSigma = std::min(m_result.minSigma, sigma);
   m_result.posErr.push_back(std::max(e.rAx, e.rTx));
   m_result.angErr.push_back(e.theta);
-  m_result.terminatedSingular = singular;
-  m_result.success = m_monitor.report();
-  return singular || m_result.steps >= m_config.stepsPerEpisode;
+  m_result.terminatedSingular = score.singular;
+  m_result.success = m_scorer.report();
+  return score.done;
 }
 
 }  // namespace syncarm::sim

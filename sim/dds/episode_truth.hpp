@@ -1,8 +1,8 @@
 #pragma once
 // The simulator's own scoring of an episode, from the true plant state at the
 // end of every agent step, exactly as the reference runner does it
-// (sim/mc/episode.cpp: sense(), step()): EE errors, reward, success monitor,
-// singularity check and the FNV-1a hash of the plant state. So the SIL's
+// (sim/mc/episode.cpp: sense(), step()): EE errors and sigma_min into the
+// one scorer (gnc::EpisodeScorer), and the FNV-1a hash of the plant state. So the SIL's
 // result and hash compare one to one with `EpisodeRunner::run`.
 #include <cstdint>
 #include <optional>
@@ -16,9 +16,9 @@ class EpisodeTruth {
   explicit EpisodeTruth(const EpisodeConfig& config);
   /// Start of an episode at the plant state s (t = 0).
   void reset(const ScenarioSample& sample, const PlantState& s);
-  /// End of agent step `step` (1-based) at tick `tick`: scores the state s.
-  /// Returns true when the episode ends here (last step or singular).
-  bool endOfStep(std::int64_t tick, const PlantState& s);
+  /// End of the next agent step: scores the state s. Returns true when the
+  /// episode ends here (last step or singular).
+  bool endOfStep(const PlantState& s);
   /// The desired EE state at the target state (ICD NavState ee_*).
   gnc::EeState desired(const PlantState& s) const { return desiredEeState(m_sample, s.target); }
   /// Result so far (saturation counters: not known to the sim, left zero).
@@ -30,8 +30,7 @@ class EpisodeTruth {
 
   const EpisodeConfig& m_config;
   model::RobotData m_data;
-  gnc::SuccessMonitor m_monitor;
-  gnc::Reward m_reward;
+  gnc::EpisodeScorer m_scorer;
   ScenarioSample m_sample;
   EpisodeResult m_result;
 };

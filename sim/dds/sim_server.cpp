@@ -183,13 +183,9 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
   Campaign campaign = static_cast<Campaign>(std::min<int>(cmd.campaign, 3));
   const EpisodeConfig ec = makeEpisodeConfig(m_cfg, m_robot, campaign);
   m_sample = sampleEpisode(m_cfg, campaign, cmd.seed, 0);
-  {
-    EpisodeRunner ref(ec);  // the reference's own initial state of the sample
-    ref.reset(m_sample);
-    m_plant.configure(ec.model, ec.targetInertia, ec.plantSubsteps);
-    if (ec.mismatch) perturbInertias(m_plant.model(), m_sample.massFactor, m_sample.inertiaFactor);
-    m_plant.reset(ref.plantState());
-  }
+  m_plant.configure(ec.model, ec.targetInertia, ec.plantSubsteps);
+  if (ec.mismatch) perturbInertias(m_plant.model(), m_sample.massFactor, m_sample.inertiaFactor);
+  m_plant.reset(initialState(m_sample, ec.model.n));
   EpisodeConfig run = ec;
   if (cmd.steps > 0) run.stepsPerEpisode = static_cast<int>(cmd.steps);
   m_totalSteps = static_cast<std::uint32_t>(run.stepsPerEpisode);
@@ -227,7 +223,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
     m_plant.step(tau, run.controlPeriod);
     ++k;
     if (k % static_cast<std::uint32_t>(run.ticksPerStep) == 0)
-      last = truth.endOfStep(k, m_plant.state());
+      last = truth.endOfStep(m_plant.state());
     if (k % 100 == 0) status(1, k, &truth.result());
   }
   m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -11,40 +11,12 @@
 #include "sim/plant/state_hash.hpp"
 
 namespace syncarm::sim {
-namespace {
-
-/// The synchronized initial state of SPEC §4 for a sample.
-PlantState initialState(const ScenarioSample& s, int n) {
-  PlantState x;
-  x.q.r0 = Eigen::Vector3d(0.0, 0.0, -s.distance);
-  x.q.q0 = ScenarioSample::baseAttitude0();
-  x.q.qm = s.qm0.head(n);
-  x.u = model::VectorU::Zero(6 + n);
-  x.u(0) = s.spinRate + s.spinError;  // Eq. 14 / 16: w0 = [wT + w_err, 0, 0] in B
-  x.target.q = Eigen::Quaterniond::Identity();
-  x.target.w = Eigen::Vector3d(0.0, 0.0, s.spinRate);
-  return x;
-}
-
-}  // namespace
-
-gnc::EeState desiredEeState(const ScenarioSample& sample, const model::TargetState& s) {
-  gnc::EeState d;
-  const Eigen::Matrix3d RIT = s.q.toRotationMatrix();
-  d.p = RIT * sample.eePositionT;
-  d.R = RIT * sample.eeRotationT;
-  d.w = RIT * s.w;
-  d.v = d.w.cross(d.p);  // the target's CoM is fixed at I's origin
-  return d;
-}
 
 EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
   SYNCARM_ASSERT(m_controller.configure(config.model, config.gains, config.limits) ==
                  gnc::Status::kOk);
-  SYNCARM_ASSERT(
-      m_monitor.configure(config.thresholds, config.controlPeriod * config.ticksPerStep) ==
-      gnc::Status::kOk);
-  m_reward = gnc::Reward(config.reward);
+  SYNCARM_ASSERT(m_scorer.configure(config.scorer()) == gnc::Status::kOk);
+  SYNCARM_ASSERT(config.guidanceDeadline >= 1 && config.guidanceDeadline <= config.ticksPerStep);
   m_plant.configure(config.model, config.targetInertia, config.plantSubsteps);
 }
 
@@ -91,11 +63,11 @@ const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
   m_tick = 0;
   readState();  // the integrator starts from the joints as the controller reads them
   m_integrator.reset(m_x.q.qm.head<gnc::kArmJoints>());
-  m_monitor.reset();
+  m_previous.setZero();  // nothing was commanded before the first guidance job
   m_hash = kStateHashSeed;
   m_record = StepRecord{};
   sense();
-  m_reward.reset(m_record.errors);
+  m_scorer.reset(m_record.errors);
   return m_record;
 }
 
@@ -103,7 +75,8 @@ gnc::BaseReference EpisodeRunner::baseReference() const {
   return m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
 }
 
-void EpisodeRunner::controlTick() {
+void EpisodeRunner::controlTick(const gnc::ArmVector& qmdotCmd) {
+  m_integrator.setCommand(qmdotCmd, m_config.limits.jointRateCmd);
   readState();
   const gnc::BaseReference ref =
       m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
@@ -120,16 +93,18 @@ void EpisodeRunner::controlTick() {
 }
 
 const StepRecord& EpisodeRunner::step(const gnc::ArmVector& qmdotCmd) {
-  const double lim = m_config.limits.jointRateCmd;
-  m_record.command = qmdotCmd.cwiseMax(-lim).cwiseMin(lim);
-  m_integrator.setCommand(m_record.command);
-  for (int k = 0; k < m_config.ticksPerStep; ++k) controlTick();
+  m_record.command = gnc::clipJointRates(qmdotCmd, m_config.limits.jointRateCmd);
+  for (int k = 0; k < m_config.ticksPerStep; ++k) {
+    controlTick(k < m_config.guidanceDeadline ? m_previous : qmdotCmd);
+  }
+  m_previous = qmdotCmd;
   sense();
-  m_record.reward = m_reward.step(m_record.errors);
-  m_record.inside = m_monitor.update(m_record.t, m_record.errors);
-  m_record.singular = m_record.sigmaMin < m_config.singularityThreshold;
+  const gnc::StepScore score = m_scorer.step(m_record.errors, m_record.sigmaMin);
+  m_record.reward = score.reward;
+  m_record.inside = score.inside;
+  m_record.singular = score.singular;
+  m_record.done = score.done;
   ++m_record.step;
-  m_record.done = m_record.step >= m_config.stepsPerEpisode || m_record.singular;
   hashState();
   return m_record;
 }
@@ -157,7 +132,7 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   } while (!m_record.done);
   result.steps = m_record.step;
   result.terminatedSingular = m_record.singular;
-  result.success = m_monitor.report();
+  result.success = m_scorer.report();
   result.saturation = m_controller.counters();
   result.hash = m_hash;
   return result;
@@ -194,7 +169,7 @@ double tightestAngle(const EpisodeResult& r, int holdSteps, double positionGate)
 }
 
 EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotModel& model,
-                                Campaign campaign) {
+                                Campaign campaign, std::span<const exec::RateGroupSpec> rates) {
   const ScenarioParams& p = cfg.campaign(campaignName(campaign));
   EpisodeConfig c;
   c.model = model;
@@ -204,9 +179,12 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.limits = {cfg.baseTorqueMax, cfg.baseForceMax, cfg.jointTorqueMax, cfg.jointRateCmdMax};
   c.thresholds = {cfg.successPosition, cfg.successAngle, cfg.successHold};
   c.reward.bonusThresholds = c.thresholds;
-  c.controlPeriod = cfg.controlPeriod;
-  c.ticksPerStep = static_cast<int>(std::lround(p.agentStepS / cfg.controlPeriod));
-  c.stepsPerEpisode = static_cast<int>(std::lround(p.episodeS / p.agentStepS));
+  const exec::RateGroupSpec& guidance = rates[exec::kGuidance];
+  c.controlPeriod = exec::kMinorFrameS;
+  c.ticksPerStep = static_cast<int>(guidance.divisor);
+  c.guidanceDeadline = static_cast<int>(exec::deadlineTicks(guidance));
+  c.stepsPerEpisode =
+      static_cast<int>(std::lround(p.episodeS / (c.controlPeriod * c.ticksPerStep)));
   c.mismatch = p.massInertiaError > 0.0;
   return c;
 }

@@ -4,19 +4,24 @@
 // (0.3 s) is 30 control ticks (10 ms) of:
 //   base reference q0*(t) -> Eq. 8 controller on the measured (= true) state
 //   -> saturation -> plant RK4 over the tick with tau held -> qm* += dt qmdot*
-// then, at the end of the step, the EE errors, the observation, the reward,
-// the success monitor and the singularity check. Time is tick * dt (integer
-// ticks, no accumulated rounding). See README.md for the exact ordering.
+// then, at the end of the step, the EE errors, the observation and the
+// score (gnc::EpisodeScorer). Time is tick * dt (integer ticks, no
+// accumulated rounding). The flight timing rule (fsw/exec/rate_group_table.hpp):
+// the command computed from the observation of tick 30n drives the arm from
+// tick 30n + D on, D the guidance group's LET deadline; ticks 30n .. 30n+D-1
+// still run the previous command (zero in step 0). See README.md.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/controller.hpp"
+#include "fsw/gnc/episode_scorer.hpp"
 #include "fsw/gnc/guidance.hpp"
 #include "fsw/gnc/joint_rate_integrator.hpp"
-#include "fsw/gnc/reward.hpp"
 #include "fsw/gnc/singularity.hpp"
-#include "fsw/gnc/success_monitor.hpp"
+#include "sim/mc/initial_state.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -41,18 +46,28 @@ struct EpisodeConfig {
   gnc::ActuatorLimits limits;
   gnc::SuccessThresholds thresholds;
   gnc::RewardParams reward;
-  double controlPeriod = 0.01;  ///< s
-  int ticksPerStep = 30;        ///< control ticks per agent step
+  double controlPeriod = exec::kMinorFrameS;  ///< s, one tick
+  /// Control ticks per agent step and the guidance LET deadline D, ticks:
+  /// the flight table's guidance row (makeEpisodeConfig copies it).
+  int ticksPerStep = static_cast<int>(exec::kGuidancePeriodTicks);
+  int guidanceDeadline = static_cast<int>(exec::kDefaultGuidanceDeadline);
   int stepsPerEpisode = 1400;   ///< agent steps
   int plantSubsteps = 1;        ///< RK4 steps per control tick
   double singularityThreshold = gnc::kDefaultSingularityThreshold;
   bool mismatch = false;  ///< perturb the plant's inertias by the sample's factors
   JointPathModel jointPath;  ///< what the controller sees of the joints / the drives apply
+
+  /// What the scorer needs of this config.
+  gnc::ScorerConfig scorer() const {
+    return {thresholds, reward, controlPeriod, ticksPerStep, stepsPerEpisode, singularityThreshold};
+  }
 };
 
-/// Builds the campaign config from the scenario file and the loaded URDF model.
+/// Builds the campaign config from the scenario file, the loaded URDF model
+/// and the flight rate table `rates` (guidance period and deadline).
 EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotModel& model,
-                                Campaign campaign);
+                                Campaign campaign,
+                                std::span<const exec::RateGroupSpec> rates = exec::kFlightRateGroups);
 
 /// What one agent step produced.
 struct StepRecord {
@@ -60,7 +75,7 @@ struct StepRecord {
   double t = 0.0;  ///< s, at the end of the step
   gnc::Observation observation = gnc::Observation::Zero();
   gnc::EeErrors errors;
-  gnc::ArmVector command = gnc::ArmVector::Zero();  ///< rad/s, applied during the step
+  gnc::ArmVector command = gnc::ArmVector::Zero();  ///< rad/s, clipped; applied from tick D of the step
   double reward = 0.0;
   double sigmaMin = 0.0;
   bool inside = false;
@@ -97,7 +112,9 @@ class EpisodeRunner {
 
   /// Initial state of the sample; returns the first observation's record.
   const StepRecord& reset(const ScenarioSample& sample);
-  /// One agent step with a joint-rate command (rad/s; clipped to the limit).
+  /// One agent step with the joint-rate command (rad/s; clipped to the
+  /// limit) computed from the last record's observation; it takes over from
+  /// the previous one at tick D of the step.
   const StepRecord& step(const gnc::ArmVector& qmdotCmd);
   /// A whole episode with a guidance law.
   EpisodeResult run(const ScenarioSample& sample, gnc::GuidanceLaw& guidance,
@@ -107,7 +124,7 @@ class EpisodeRunner {
   const gnc::EeState& desiredEe() const { return m_desired; }
   const gnc::EeState& measuredEe() const { return m_measured; }
   const gnc::RobotState& measuredState() const { return m_x; }
-  const gnc::SuccessMonitor& monitor() const { return m_monitor; }
+  const gnc::SuccessReport& success() const { return m_scorer.report(); }
   const gnc::FeedbackLinearizationController& controller() const { return m_controller; }
   std::uint64_t hash() const { return m_hash; }
   /// The synchronized base reference q0* at the current time.
@@ -115,7 +132,7 @@ class EpisodeRunner {
   const EpisodeConfig& config() const { return m_config; }
 
  private:
-  void controlTick();
+  void controlTick(const gnc::ArmVector& qmdotCmd);
   void sense();
   /// m_x = the plant's state as the controller reads it (through the joint path).
   void readState();
@@ -127,9 +144,9 @@ class EpisodeRunner {
   gnc::FeedbackLinearizationController m_controller;
   gnc::BaseTrajectory m_baseTrajectory;
   gnc::JointRateIntegrator m_integrator;
-  gnc::SuccessMonitor m_monitor;
-  gnc::Reward m_reward;
+  gnc::EpisodeScorer m_scorer;
   gnc::ControlOutput m_control;
+  gnc::ArmVector m_previous = gnc::ArmVector::Zero();  ///< command of the last step
   gnc::RobotState m_x;
   gnc::EeState m_measured;
   gnc::EeState m_desired;
@@ -138,9 +155,6 @@ class EpisodeRunner {
   std::int64_t m_tick = 0;
   std::uint64_t m_hash = 0;
 };
-
-/// Desired EE state at the target state s (SPEC §4): the capture pose fixed in T.
-gnc::EeState desiredEeState(const ScenarioSample& sample, const model::TargetState& s);
 
 /// Tightest position threshold (m) at which the episode still succeeds with
 /// hold window `holdSteps` and the angle kept below `angleGate` (rad): the

@@ -123,7 +123,7 @@ void BatchEnv::step(const float* actions, float* obs, float* reward, bool* termi
     const auto k = static_cast<std::size_t>(i);
     if (m_pendingReset[k] == 0) continue;
     const EpisodeRunner& run = *m_runners[k];
-    const gnc::SuccessReport& rep = run.monitor().report();
+    const gnc::SuccessReport& rep = run.success();
     EpisodeEnd& e = m_ends[k];
     e.rewardSum = m_return[k];
     e.length = m_length[k];

@@ -45,7 +45,7 @@ TEST(JointRateIntegrator, IntegratesTheHeldCommandAtTheControlRate) {
   integ.reset(q0);
   EXPECT_EQ(integ.qmdotStar(), ArmVector::Zero());
   const ArmVector cmd = ArmVector::Constant(3.0 * kDeg);
-  integ.setCommand(cmd);
+  integ.setCommand(cmd, 1e9);
   for (int k = 0; k < 30; ++k) integ.advance(0.01);
   EXPECT_TRUE(integ.qmStar().isApprox(q0 + 0.3 * cmd, 1e-14));
   EXPECT_EQ(integ.qmdotStar(), cmd);
