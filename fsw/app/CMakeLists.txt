@@ -1,9 +1,8 @@
-# syncarm_app: the mission app (issue 4 item 5) — control and guidance tasks on
-# the executive, the lockstep in-process mission (plant from sim/plant), and
-# its LET-scheduled in-process reference. See README.md.
-add_library(syncarm_app STATIC control_task.cpp guidance_task.cpp lockstep_mission.cpp
-                               let_reference.cpp mission_ports.cpp)
-target_link_libraries(syncarm_app PUBLIC syncarm_exec syncarm_gnc syncarm_plant syncarm_mc
-                                  PRIVATE syncarm_warnings)
-
-# bin/syncarm-fsw-mission (its ground-side main) lives in toolchain/cli/mission.
+# syncarm_gnc_app: the flight GNC components on the executive (control,
+# guidance, the network as a guidance law) and their port payloads. Used by
+# every flight composition: syncarm-fsw (fsw/app) and the in-process
+# mission (sim/mission). See README.md.
+add_library(syncarm_gnc_app STATIC gnc_ports.cpp control_task.cpp guidance_task.cpp
+                                   policy_guidance.cpp)
+target_link_libraries(syncarm_gnc_app PUBLIC syncarm_exec syncarm_gnc syncarm_nn syncarm_tables
+                                      PRIVATE syncarm_warnings)

@@ -1,13 +1,17 @@
 #pragma once
-// Event ids of the mission app (range event_range::kApp).
-
+// Event ids of the GNC components (range event_range::kApp), with a0/a1.
 #include "fsw/exec/event_sink.hpp"
 
 namespace syncarm::app::events {
 
-/// The controller refused the nav sample (non-finite). a0 = gnc::Status; a1 = tick (low 32 bits).
-inline constexpr exec::EventId kControlRejected = exec::event_range::kApp + 0x01;
-/// The guidance law failed; the arm holds (zero rate). a0 = gnc::Status; a1 = tick.
-inline constexpr exec::EventId kGuidanceFailed = exec::event_range::kApp + 0x02;
+using exec::EventId;
+/// The controller refused the nav sample (non-finite). a0 = gnc::Status, a1 = episode tick.
+inline constexpr EventId kControlRejected = exec::event_range::kApp + 0x01;
+/// The guidance law failed; the arm holds (zero rate). a0 = gnc::Status, a1 = episode tick.
+inline constexpr EventId kGuidanceFault = exec::event_range::kApp + 0x02;
+/// No fresh nav for the stale limit: HOLD. a0 = nav age (ticks), a1 = last fresh tick.
+inline constexpr EventId kNavStale = exec::event_range::kApp + 0x03;
+/// A new episode started (control and guidance reset). a0 = episode, a1 = 0.
+inline constexpr EventId kEpisodeStart = exec::event_range::kApp + 0x04;
 
 }  // namespace syncarm::app::events

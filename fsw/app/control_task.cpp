@@ -4,39 +4,101 @@
 
 namespace syncarm::app {
 
-gnc::Status ControlTask::configure(const model::RobotModel& model,
-                                   const gnc::ControllerGains& gains,
-                                   const gnc::ActuatorLimits& limits, double dt) {
-  m_dt = dt;
-  m_rateLimit = limits.jointRateCmd;
-  m_x.q.qm = model::VectorJ::Zero(gnc::kArmJoints);
-  m_x.u = model::VectorU::Zero(kDof);
-  m_out.tau = model::VectorU::Zero(kDof);
-  m_out.accelCmd = model::VectorU::Zero(kDof);
-  return m_controller.configure(model, gains, limits);
+gnc::Status ControlTask::configure(const ControlConfig& c) {
+  if (c.model == nullptr || c.events == nullptr || c.model->n != gnc::kArmJoints ||
+      c.staleLimit == 0 || !(c.controlPeriod > 0.0)) {
+    return gnc::Status::kBadArgument;
+  }
+  m_c = c;
+  m_x.q = model::Configuration::zero(*c.model);
+  m_x.u = model::VectorU::Zero(gnc::kDof);
+  m_control.tau = model::VectorU::Zero(gnc::kDof);
+  m_control.accelCmd = model::VectorU::Zero(gnc::kDof);
+  return m_controller.configure(*c.model, c.gains, c.limits);
+}
+
+void ControlTask::resetEpisode(const NavFrame& n) {
+  m_base.configure(m_x.q.r0, m_x.q.q0, m_x.u.head<3>());
+  m_integrator.reset(m_x.q.qm.head<gnc::kArmJoints>());
+  m_controller.resetCounters();
+  m_s.episode = n.episode;
+  m_c.events->report(events::kEpisodeStart, exec::Severity::kActivityHi,
+                     static_cast<std::int32_t>(n.episode), 0);
+  m_started = true;
+}
+
+void ControlTask::hold(exec::TaskContext& ctx, HoldReason why) {
+  if (ctx.mode() == exec::Mode::kHold) return;
+  ctx.requestMode(exec::Mode::kHold);
+  m_s.holdRequest = static_cast<std::uint8_t>(why);
+}
+
+void ControlTask::stale(exec::TaskContext& ctx) {
+  m_out.out().valid = 0;  // no command is sent on stale data
+  if (m_inEpisode) {
+    ++m_s.navAge;
+    ++m_s.navStaleTicks;
+    if (m_s.navAge == m_c.staleLimit) {
+      m_c.events->report(events::kNavStale, exec::Severity::kWarningHi,
+                         static_cast<std::int32_t>(m_s.navAge),
+                         static_cast<std::int32_t>(m_lastFreshTick));
+      hold(ctx, HoldReason::kNavStale);
+    }
+  }
+  m_status.write(m_s);
+}
+
+void ControlTask::command(exec::TaskContext& ctx, const NavFrame& n) {
+  const RateCommand& r = ratesIn.get();
+  const bool follow = ctx.mode() == exec::Mode::kSync && r.valid != 0 && r.episode == n.episode;
+  const gnc::ArmVector cmd =
+      follow ? gnc::ArmVector(Eigen::Map<const gnc::ArmVector>(r.qmdot.data()))
+             : gnc::ArmVector::Zero();
+  m_integrator.setCommand(cmd, m_c.limits.jointRateCmd);
+  const double t = static_cast<double>(n.tick) * m_c.controlPeriod;
+  const gnc::Status cs = m_controller.step(m_x, m_base.at(t), m_integrator.qmStar(),
+                                           m_integrator.qmdotStar(), m_control);
+  ActuatorFrame& out = m_out.out();
+  out.episode = n.episode;
+  out.tick = n.tick;
+  out.valid = cs == gnc::Status::kOk ? 1 : 0;
+  for (int i = 0; i < gnc::kDof; ++i) {
+    out.tau[static_cast<std::size_t>(i)] = out.valid != 0 ? m_control.tau(i) : 0.0;
+  }
+  if (cs != gnc::Status::kOk) {
+    m_c.events->report(events::kControlRejected, exec::Severity::kWarningHi,
+                       static_cast<std::int32_t>(cs), static_cast<std::int32_t>(n.tick));
+  }
+  m_integrator.advance(m_c.controlPeriod);
 }
 
 void ControlTask::step(exec::TaskContext& ctx) noexcept {
-  fromNav(navIn.get(), m_x);
-  if (ctx.releaseIndex() == 0) {
-    m_trajectory.configure(m_x.q.r0, m_x.q.q0, m_x.u.head<3>());
-    m_integrator.reset(m_x.q.qm.head<gnc::kArmJoints>());
+  const NavFrame& n = navIn.get();
+  if (n.seq == 0 || n.seq == m_lastSeq) {
+    stale(ctx);
+    return;
   }
-  gnc::ArmVector cmd = gnc::ArmVector::Zero();
-  if (ctx.mode() == exec::Mode::kSync && ratesIn.get().valid != 0.0) {
-    cmd = Eigen::Map<const gnc::ArmVector>(ratesIn.get().qmdot);
+  m_lastSeq = n.seq;
+  if ((n.flags & kNavIdle) != 0) {  // between episodes: nothing to control
+    m_inEpisode = false;
+    m_out.out().valid = 0;
+    m_status.write(m_s);
+    return;
   }
-  m_integrator.setCommand(cmd, m_rateLimit);
-  const gnc::BaseReference ref = m_trajectory.at(static_cast<double>(ctx.tick()) * m_dt);
-  const gnc::Status st =
-      m_controller.step(m_x, ref, m_integrator.qmStar(), m_integrator.qmdotStar(), m_out);
-  TorqueCommand& t = m_torque.out();
-  for (int i = 0; i < kDof; ++i) t.tau[i] = st == gnc::Status::kOk ? m_out.tau(i) : 0.0;
-  if (st != gnc::Status::kOk) {
-    m_events.report(events::kControlRejected, exec::Severity::kWarningHi,
-                    static_cast<std::int32_t>(st), static_cast<std::int32_t>(ctx.tick()));
-  }
-  m_integrator.advance(m_dt);
+  m_s.navAge = 0;
+  m_lastFreshTick = n.tick;
+  readState(n, m_x);
+  if (!m_started || n.episode != m_s.episode || n.tick == 0) resetEpisode(n);
+  m_inEpisode = (n.flags & kNavLastTick) == 0;
+  if (n.jointFault != 0) hold(ctx, HoldReason::kJointBus);  // the nav input reported the event
+  m_s.episodeTick = n.tick;
+  command(ctx, n);
+  const gnc::SaturationCounters& sc = m_controller.counters();
+  m_s.satBaseTorque = static_cast<std::uint32_t>(sc.baseTorqueTicks);
+  m_s.satBaseForce = static_cast<std::uint32_t>(sc.baseForceTicks);
+  m_s.satJointTorque = static_cast<std::uint32_t>(sc.jointTorqueTicks);
+  m_s.satComponents = static_cast<std::uint32_t>(sc.clampedComponents);
+  m_status.write(m_s);
 }
 
 }  // namespace syncarm::app

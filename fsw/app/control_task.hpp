@@ -1,11 +1,17 @@
 #pragma once
-// The control task (control group, every tick): Eq. 8 feedback-linearization
-// controller on the latched nav sample, following the synchronized base
-// trajectory and qm* = the integral of the latched guidance command.
-// SYNC: qmdot* = the guidance command (clipped to the joint-rate limit);
-// STANDBY and HOLD: qmdot* = 0 (the arm holds, the base keeps synchronizing).
-
-#include "fsw/app/mission_ports.hpp"
+// The control component (control group, every tick; SPEC §5): the Eq. 8
+// feedback-linearization controller on the latched nav frame, following the
+// synchronized base trajectory and qm* = the integral of the guidance
+// command. The command is the latched RateCommand of the same episode in
+// SYNC, zero otherwise (STANDBY, HOLD: the arm holds, the base keeps
+// synchronizing); the integrator clips it to the joint-rate limit.
+//
+// Faults: no fresh nav for `staleLimit` consecutive ticks of an episode ->
+// HOLD (nav-stale, event kNavStale), no command sent on stale data; the
+// joint bus reporting a fault (NavFrame::jointFault) -> HOLD (joint-bus);
+// a state the controller refuses (non-finite) -> no command, event.
+// Idle frames (between episodes) run nothing and count nothing.
+#include "fsw/app/gnc_ports.hpp"
 #include "fsw/exec/event_sink.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
@@ -15,41 +21,52 @@
 
 namespace syncarm::app {
 
-/// Control-group task. Configure before Executive::start().
+struct ControlConfig {
+  const model::RobotModel* model = nullptr;  ///< the controller's model (outlives the task)
+  gnc::ControllerGains gains;
+  gnc::ActuatorLimits limits;
+  double controlPeriod = 0.01;   ///< s
+  std::uint32_t staleLimit = 3;  ///< ticks without fresh nav before HOLD
+  exec::EventSink* events = nullptr;
+};
+
 class ControlTask final : public exec::Task {
  public:
-  /// Reads `nav` and `rates`, writes `torque`; reports to `events`. Init time.
-  ControlTask(const exec::Port<NavSample>& nav, const exec::Port<RateCommand>& rates,
-              exec::Port<TorqueCommand>& torque, exec::EventSink& events) noexcept
-      : navIn(nav), ratesIn(rates), m_torque(torque), m_events(events) {}
-
-  /// Model (kept by reference), gains, limits, tick period (s). Init time.
-  /// Returns the controller's status (kOk, kBadArgument).
-  [[nodiscard]] gnc::Status configure(const model::RobotModel& model,
-                                      const gnc::ControllerGains& gains,
-                                      const gnc::ActuatorLimits& limits, double dt);
-
-  const char* name() const noexcept override { return "controller"; }
-  /// One tick. The first release sets the base trajectory and qm* from the
-  /// state it latched. Control thread.
+  ControlTask(const exec::Port<NavFrame>& nav, const exec::Port<RateCommand>& rates,
+              exec::Port<ActuatorFrame>& out, exec::Port<ControlStatus>& status) noexcept
+      : navIn(nav), ratesIn(rates), m_out(out), m_status(status) {}
+  /// Init time. kOk, or kBadArgument (no model or events, a 7-joint arm
+  /// expected, bad gains or limits).
+  [[nodiscard]] gnc::Status configure(const ControlConfig& c);
+  const char* name() const noexcept override { return "control"; }
+  /// One tick. Control thread.
   void step(exec::TaskContext& ctx) noexcept override;
 
-  /// Saturation counters. Between ticks / after stop.
+  /// Saturation counters of the current episode. Between ticks / after stop.
   const gnc::SaturationCounters& counters() const noexcept { return m_controller.counters(); }
 
-  exec::Input<NavSample> navIn;      ///< add to the control group
+  exec::Input<NavFrame> navIn;      ///< add to the control group
   exec::Input<RateCommand> ratesIn;  ///< add to the control group
 
  private:
-  exec::Port<TorqueCommand>& m_torque;
-  exec::EventSink& m_events;
+  void resetEpisode(const NavFrame& n);
+  void stale(exec::TaskContext& ctx);
+  void hold(exec::TaskContext& ctx, HoldReason why);
+  void command(exec::TaskContext& ctx, const NavFrame& n);
+
+  ControlConfig m_c;
+  exec::Port<ActuatorFrame>& m_out;
+  exec::Port<ControlStatus>& m_status;
   gnc::FeedbackLinearizationController m_controller;
-  gnc::BaseTrajectory m_trajectory;
+  gnc::BaseTrajectory m_base;
   gnc::JointRateIntegrator m_integrator;
   gnc::RobotState m_x;
-  gnc::ControlOutput m_out;
-  double m_dt = 0.01;
-  double m_rateLimit = 0.0;
+  gnc::ControlOutput m_control;
+  ControlStatus m_s;
+  std::uint64_t m_lastSeq = 0;
+  std::uint32_t m_lastFreshTick = 0;
+  bool m_started = false;    ///< an episode's first frame was seen
+  bool m_inEpisode = false;  ///< between its first frame and its last-tick frame
 };
 
 }  // namespace syncarm::app

@@ -1,47 +1,67 @@
 #pragma once
-// The guidance task (guidance group, every 0.3 s): builds the SPEC §6
-// observation from the latched nav sample (measured EE by FK + J_EE u on the
-// controller's model) and runs the selected guidance law (DLS baseline or the
-// network). A failing law yields a zero command (the arm holds) and an event.
-
+// The guidance component (guidance group: every 30 ticks, LET deadline D;
+// SPEC §6, fsw/exec/rate_group_table.hpp). At its release, tick 30n:
+//   1. the table service's swap point (a committed policy takes over here);
+//   2. from the nav frame latched at 30n: the measured EE (FK + J_EE u on the
+//      controller's model), the EE errors, sigma_min, the SPEC §6 observation;
+//   3. the score of that state (gnc::EpisodeScorer: the end of step n - 1);
+//   4. in SYNC, the guidance law (DLS baseline or the network) -> RateCommand,
+//      published to control at 30n + D.
+// Faults: the law failing -> zero command, counter, event; the network with
+// no active image -> HOLD (no-policy). Stale or idle nav -> no command.
 #include <optional>
 
-#include "fsw/app/mission_ports.hpp"
+#include "fsw/app/gnc_ports.hpp"
 #include "fsw/exec/event_sink.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
+#include "fsw/gnc/episode_scorer.hpp"
 #include "fsw/gnc/guidance.hpp"
 #include "fsw/model/robot_data.hpp"
-#include "fsw/model/robot_model.hpp"
+#include "fsw/tables/table_service.hpp"
 
 namespace syncarm::app {
 
-/// Guidance-group task. Configure before Executive::start().
+struct GuidanceConfig {
+  const model::RobotModel* model = nullptr;  ///< the controller's model (outlives the task)
+  gnc::GuidanceLaw* law = nullptr;           ///< outlives the task; reset at each episode
+  bool policy = false;                       ///< the law is the network (no image -> HOLD)
+  tables::TableService* tables = nullptr;    ///< swap point at each release (may be null)
+  gnc::ScorerConfig scoring;                 ///< the episode's scoring (success telemetry)
+  exec::EventSink* events = nullptr;
+};
+
 class GuidanceTask final : public exec::Task {
  public:
-  /// Reads `nav`, writes `rates`; reports to `events`. Init time.
-  GuidanceTask(const exec::Port<NavSample>& nav, exec::Port<RateCommand>& rates,
-               exec::EventSink& events) noexcept
-      : navIn(nav), m_rates(rates), m_events(events) {}
-
-  /// The controller's model (kept by reference), the law (kept by reference,
-  /// reset here) and the tick period, s. Init time: allocates the workspace.
-  void configure(const model::RobotModel& model, gnc::GuidanceLaw& law, double dt);
-
+  GuidanceTask(const exec::Port<NavFrame>& nav, exec::Port<RateCommand>& rates,
+               exec::Port<GuidanceStatus>& status) noexcept
+      : navIn(nav), m_rates(rates), m_status(status) {}
+  /// Init time (allocates the model workspace). kOk or kBadArgument.
+  [[nodiscard]] gnc::Status configure(const GuidanceConfig& c);
   const char* name() const noexcept override { return "guidance"; }
   /// One agent step. Guidance thread.
   void step(exec::TaskContext& ctx) noexcept override;
 
-  exec::Input<NavSample> navIn;  ///< add to the guidance group
+  /// The score of the episode so far. Between ticks / after stop.
+  const gnc::SuccessReport& success() const noexcept { return m_scorer.report(); }
+
+  exec::Input<NavFrame> navIn;  ///< add to the guidance group
 
  private:
+  void swapPoint(const NavFrame& n);
+  void resetEpisode(const NavFrame& n, const gnc::EeErrors& e);
+  void score(const NavFrame& n, const gnc::EeErrors& e);
+  void runLaw(exec::TaskContext& ctx, const NavFrame& n, const gnc::GuidanceInput& in);
+
+  GuidanceConfig m_c;
   exec::Port<RateCommand>& m_rates;
-  exec::EventSink& m_events;
-  const model::RobotModel* m_model = nullptr;
+  exec::Port<GuidanceStatus>& m_status;
   std::optional<model::RobotData> m_data;
-  gnc::GuidanceLaw* m_law = nullptr;
+  gnc::EpisodeScorer m_scorer;
   gnc::RobotState m_x;
-  double m_dt = 0.01;
+  GuidanceStatus m_s;
+  std::uint64_t m_lastSeq = 0;
+  bool m_started = false;
 };
 
 }  // namespace syncarm::app

@@ -8,7 +8,7 @@
 
 #include "fsw/exec/rt_thread.hpp"
 #include "fsw/model/urdf_loader.hpp"
-#include "sim/dds/episode_truth.hpp"
+#include "sim/mc/episode_truth.hpp"
 #include "sim/mc/campaign.hpp"
 
 namespace syncarm::sim {

@@ -8,19 +8,9 @@
 namespace syncarm::sim {
 
 PolicyGuidance::PolicyGuidance(std::shared_ptr<const nn::MlpModel> model)
-    : m_model(std::move(model)), m_data(std::make_unique<nn::MlpData>()) {}
-
-gnc::Status PolicyGuidance::step(const gnc::GuidanceInput& in, gnc::ArmVector& qmdotCmd) {
-  qmdotCmd.setZero();
-  for (std::size_t i = 0; i < nn::kObsDim; ++i) {
-    m_obs[i] = static_cast<float>(in.observation(static_cast<int>(i)));
-  }
-  if (nn::evaluate(*m_model, *m_data, m_obs, m_action) != nn::EvalStatus::kOk) {
-    return gnc::Status::kBadArgument;
-  }
-  for (std::size_t i = 0; i < nn::kActionDim; ++i) qmdotCmd(static_cast<int>(i)) = m_action[i];
-  return gnc::Status::kOk;
-}
+    : m_model(std::move(model)),
+      m_source(m_model.get()),
+      m_law(std::make_unique<app::PolicyGuidance>(m_source)) {}
 
 std::shared_ptr<const nn::MlpModel> loadPolicy(const std::string& path,
                                                const nn::TrustedKeys* keys) {

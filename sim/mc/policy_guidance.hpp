@@ -1,11 +1,13 @@
 #pragma once
-// The flight NN engine (fsw/nn) behind the GuidanceLaw interface, so the
-// policy runs in the same in-process loop as the DLS baseline (SPEC §6):
-// the 32 raw observations (double, SI, B) are rounded to float, normalized
-// and evaluated by nn::evaluate; the clipped, scaled mean is the command.
+// The flight's policy law (fsw/app/policy_guidance.hpp) on one network
+// loaded from an image file, so the policy runs in the same in-process loop
+// as the DLS baseline (SPEC §6), exactly as flight evaluates it.
 
 #include <memory>
 
+#include <string>
+
+#include "fsw/app/policy_guidance.hpp"
 #include "fsw/gnc/guidance.hpp"
 #include "fsw/nn/mlp.hpp"
 
@@ -15,15 +17,15 @@ class PolicyGuidance final : public gnc::GuidanceLaw {
  public:
   /// model: a loaded network, shared read-only by every worker.
   explicit PolicyGuidance(std::shared_ptr<const nn::MlpModel> model);
-  /// Statuses: kOk; kBadArgument (non-finite observation or output: the
-  /// engine's HOLD command, all zeros).
-  [[nodiscard]] gnc::Status step(const gnc::GuidanceInput& in, gnc::ArmVector& qmdotCmd) override;
+  /// The flight law's statuses (fsw/app/policy_guidance.hpp).
+  [[nodiscard]] gnc::Status step(const gnc::GuidanceInput& in, gnc::ArmVector& qmdotCmd) override {
+    return m_law->step(in, qmdotCmd);
+  }
 
  private:
   std::shared_ptr<const nn::MlpModel> m_model;
-  std::unique_ptr<nn::MlpData> m_data;  ///< workspace (allocated once)
-  std::array<float, nn::kObsDim> m_obs{};
-  std::array<float, nn::kActionDim> m_action{};
+  app::FixedModelSource m_source;
+  std::unique_ptr<app::PolicyGuidance> m_law;  ///< with its workspace (allocated once)
 };
 
 /// Reads and checks a policy image file and packs it into a model.

@@ -2,5 +2,5 @@
 # in-process reference, zero heap over the full mission.
 syncarm_add_gtest(test_app_mission
   SOURCES test_mission.cpp
-  LIBS syncarm_app syncarm_alloc_counter syncarm_policy_fixtures
+  LIBS syncarm_mission syncarm_alloc_counter syncarm_policy_fixtures
   LABELS timing)

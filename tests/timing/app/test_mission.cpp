@@ -1,9 +1,11 @@
-// The full in-process mission through the executive (controller, DLS
-// guidance, plant in lockstep):
+// The full in-process mission (sim/mission: the flight control and guidance
+// components on the executive, plant in lockstep):
 //   - its trajectory hash, step count and success report equal, bit for bit,
-//     those of sim/mc's EpisodeRunner driven on the same LET schedule, for
-//     the same seed, in one thread and one thread per group;
-//   - the same with the flight NN engine as the guidance law;
+//     those of sim/mc's EpisodeRunner for the same seed and the same
+//     guidance deadline D (1, the flight table's, and 30, one whole agent
+//     step), in one thread and one thread per group;
+//   - the same with the flight NN engine as the guidance law, D = 1 and 30;
+//   - D matters to the bits (the comparison is not vacuous);
 //   - HOLD freezes the arm while the base keeps synchronizing;
 //   - zero heap allocations over >= 10,000 ticks after start().
 // Runs from the repository root (ctest sets the working directory).
@@ -16,12 +18,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "fsw/app/let_reference.hpp"
-#include "fsw/app/lockstep_mission.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
+#include "sim/mission/lockstep_mission.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
 
@@ -35,14 +36,30 @@ const sim::ScenarioConfig& scenario() {
   return cfg;
 }
 
-const sim::EpisodeConfig& episodeConfig() {
-  static const sim::EpisodeConfig ec = [] {
+/// The nominal campaign's config with the flight table's guidance deadline
+/// replaced by `deadline` (the table variant exec::flightRateGroups(D)).
+const sim::EpisodeConfig& episodeConfig(std::uint32_t deadline = exec::kDefaultGuidanceDeadline) {
+  static const model::RobotModel robot = [] {
     model::RobotModel m;
     const model::LoadResult r = model::loadUrdfFile(scenario().urdfPath.c_str(), m);
     EXPECT_TRUE(r.ok()) << r.message.data();
-    return sim::makeEpisodeConfig(scenario(), m, sim::Campaign::kNominal);
+    return m;
   }();
-  return ec;
+  static const sim::EpisodeConfig d1 = sim::makeEpisodeConfig(
+      scenario(), robot, sim::Campaign::kNominal, exec::flightRateGroups(1));
+  static const sim::EpisodeConfig d30 = sim::makeEpisodeConfig(
+      scenario(), robot, sim::Campaign::kNominal, exec::flightRateGroups(30));
+  EXPECT_TRUE(deadline == 1 || deadline == 30);
+  return deadline == 30 ? d30 : d1;
+}
+
+/// A reference run of `steps` agent steps with deadline D.
+sim::EpisodeResult reference(std::uint32_t deadline, gnc::GuidanceLaw& law,
+                             const sim::ScenarioSample& sample, int steps) {
+  sim::EpisodeConfig ec = episodeConfig(deadline);
+  ec.stepsPerEpisode = steps;
+  sim::EpisodeRunner runner(ec);
+  return runner.run(sample, law);
 }
 
 std::unique_ptr<gnc::DlsGuidance> makeDls() {
@@ -53,24 +70,33 @@ std::unique_ptr<gnc::DlsGuidance> makeDls() {
   return g;
 }
 
-std::string threadingName(const ::testing::TestParamInfo<Threading>& info) {
-  return info.param == Threading::kSingle ? "Single" : "PerGroup";
+struct Case {
+  Threading threading;
+  std::uint32_t deadline;
+};
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(info.param.threading == Threading::kSingle ? "Single" : "PerGroup") + "D" +
+         std::to_string(info.param.deadline);
 }
 
-class MissionVsReference : public ::testing::TestWithParam<Threading> {};
+class MissionVsReference : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
+  const std::uint32_t d = GetParam().deadline;
+  const sim::EpisodeConfig& ec = episodeConfig(d);
+  ASSERT_EQ(ec.guidanceDeadline, static_cast<int>(d));
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 7, 0);
-  const int steps = episodeConfig().stepsPerEpisode;  // 1400 steps = 420 s = 42,000 ticks
+  const int steps = ec.stepsPerEpisode;  // 1400 steps = 420 s = 42,000 ticks
   auto dlsRef = makeDls();
-  const app::ReferenceResult ref = app::runLetReference(episodeConfig(), *dlsRef, sample, steps);
+  const sim::EpisodeResult ref = reference(d, *dlsRef, sample, steps);
 
   auto dls = makeDls();
-  auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), *dls);
-  ASSERT_EQ(mission->configure(GetParam()), exec::Status::kOk);
+  auto mission = std::make_unique<sim::LockstepMission>(ec, *dls);
+  ASSERT_EQ(mission->configure(GetParam().threading), exec::Status::kOk);
   ASSERT_EQ(mission->start(sample), exec::Status::kOk);
   mission->runSteps(steps);
-  const app::MissionResult r = mission->finish();
+  const sim::MissionResult r = mission->finish();
 
   EXPECT_EQ(r.steps, ref.steps);
   EXPECT_EQ(r.hash, ref.hash);
@@ -80,46 +106,45 @@ TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
   EXPECT_EQ(r.success.longestInside, ref.success.longestInside);
   EXPECT_EQ(r.success.final.rAx, ref.success.final.rAx);
   EXPECT_EQ(r.success.final.theta, ref.success.final.theta);
+  EXPECT_EQ(r.saturation.clampedComponents, ref.saturation.clampedComponents);
   EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(r.steps) * 30u);
   EXPECT_EQ(r.finalMode, exec::Mode::kSync);
   // Not vacuous: DLS synchronizes (SPEC §4.1: inside 5 cm / 5 deg for >= 30 s),
   // and it enters early: the 500-episode nominal campaign's latest first entry
-  // is 33.3 s (docs/results/dls), so 40 s leaves room for the LET delay.
+  // is 33.3 s (docs/results/dls), so 40 s leaves room for a whole-step delay.
   EXPECT_TRUE(r.success.success);
   EXPECT_GT(r.success.firstEntryTime, 0.0);
   EXPECT_LT(r.success.firstEntryTime, 40.0);
   EXPECT_GE(r.success.longestInside, 30.0);
   std::printf(
-      "[ info ] mission: %d steps, success %d, first entry %.1f s, longest %.1f s, "
-      "final r_ax %.4f r_tx %.4f m theta %.3f rad, hash %016llx\n",
-      r.steps, r.success.success, r.success.firstEntryTime, r.success.longestInside,
+      "[ info ] mission D=%u: %d steps, success %d, first entry %.1f s, longest %.1f s, "
+      "final r_ax %.2e r_tx %.2e m theta %.2e rad, hash %016llx\n",
+      d, r.steps, r.success.success, r.success.firstEntryTime, r.success.longestInside,
       r.success.final.rAx, r.success.final.rTx, r.success.final.theta,
       static_cast<unsigned long long>(r.hash));
 }
 
-INSTANTIATE_TEST_SUITE_P(Threading, MissionVsReference,
-                         ::testing::Values(Threading::kSingle, Threading::kPerGroup),
-                         threadingName);
+INSTANTIATE_TEST_SUITE_P(Schedules, MissionVsReference,
+                         ::testing::Values(Case{Threading::kSingle, 1}, Case{Threading::kPerGroup, 1},
+                                           Case{Threading::kSingle, 30},
+                                           Case{Threading::kPerGroup, 30}),
+                         caseName);
 
-TEST(LetSchedule, MattersToTheBits) {
-  // The comparison is not vacuous: the runner's own zero-delay run() (guidance
-  // command applied in the step it was computed for) gives a different
-  // trajectory from the LET schedule the executive imposes.
+TEST(GuidanceDeadline, MattersToTheBits) {
+  // The comparisons above are not vacuous: the same sample and law under
+  // D = 1 and D = 30 give different trajectories, in the runner and the mission.
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 7, 0);
   auto dls = makeDls();
-  const app::ReferenceResult let = app::runLetReference(episodeConfig(), *dls, sample, 100);
-  sim::EpisodeConfig shortEc = episodeConfig();
-  shortEc.stepsPerEpisode = 100;
-  sim::EpisodeRunner runner(shortEc);
-  const sim::EpisodeResult zeroDelay = runner.run(sample, *dls);
-  EXPECT_EQ(zeroDelay.steps, let.steps);
-  EXPECT_NE(zeroDelay.hash, let.hash);
+  const sim::EpisodeResult d1 = reference(1, *dls, sample, 100);
+  const sim::EpisodeResult d30 = reference(30, *dls, sample, 100);
+  EXPECT_EQ(d1.steps, d30.steps);
+  EXPECT_NE(d1.hash, d30.hash);
 }
 
 TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 7, 0);
   auto dls = makeDls();
-  auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), *dls);
+  auto mission = std::make_unique<sim::LockstepMission>(episodeConfig(), *dls);
   ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
   ASSERT_EQ(mission->start(sample), exec::Status::kOk);
   const model::VectorJ qm0 = mission->plantState().q.qm;
@@ -130,7 +155,7 @@ TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
   const model::VectorJ qmHold = mission->plantState().q.qm;
   mission->runSteps(50);  // 15 s of HOLD
   const sim::PlantState& s = mission->plantState();
-  const app::MissionResult r = mission->finish();
+  const sim::MissionResult r = mission->finish();
   EXPECT_EQ(r.finalMode, exec::Mode::kHold);
   const double moved = (qmSync - qm0).norm(), drift = (s.q.qm - qmHold).norm();
   std::printf("[ info ] SYNC moved the arm %.4f rad; 15 s of HOLD moved it %.2e rad\n", moved,
@@ -143,10 +168,14 @@ TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
   EXPECT_NEAR(s.u(2), 0.0, 1e-3);
 }
 
-TEST(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
+class MissionPolicy : public ::testing::TestWithParam<std::uint32_t> {};
+
+TEST_P(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
   // The flight NN engine selected as the guidance law, with a random
-  // 32-300-300-300-14 network in a signed image: the bits, not the skill, are
-  // under test here (the shipped policy's skill: docs/results/policy).
+  // 32-300-300-300-14 network in a signed image, accepted only with the
+  // signer's key (as flight accepts it): the bits, not the skill, are under
+  // test here (the shipped policy's skill: docs/results/policy).
+  const std::uint32_t d = GetParam();
   const auto bytes = signedImage(defaultSpec(5));
   const std::string path =
       (std::filesystem::temp_directory_path() /
@@ -155,11 +184,15 @@ TEST(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
   std::ofstream(path, std::ios::binary)
       .write(reinterpret_cast<const char*>(bytes.data()),
              static_cast<std::streamsize>(bytes.size()));
-  const auto net = sim::loadPolicy(path, nullptr);
+  const nn::TrustedKeys trusted = trustedKeys();
+  nn::TrustedKeys other;
+  other.keys[other.count++] = untrustedKey().publicKey;
+  const auto net = sim::loadPolicy(path, &trusted);
+  EXPECT_THROW((void)sim::loadPolicy(path, &other), std::runtime_error);  // signature refused
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 11, 0);
   sim::PolicyGuidance refLaw(net), law(net);
-  const app::ReferenceResult ref = app::runLetReference(episodeConfig(), refLaw, sample, 400);
-  auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), law);
+  const sim::EpisodeResult ref = reference(d, refLaw, sample, 400);
+  auto mission = std::make_unique<sim::LockstepMission>(episodeConfig(d), law);
   ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
   ASSERT_EQ(mission->start(sample), exec::Status::kOk);
   // Every thread has started before the scope opens (a sanitizer runtime
@@ -171,17 +204,20 @@ TEST(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
     mission->runSteps(396);  // 11,880 ticks
     allocations = scope.count();
   }
-  const app::MissionResult r = mission->finish();
+  const sim::MissionResult r = mission->finish();
   EXPECT_EQ(allocations, 0u);
   EXPECT_EQ(r.steps, ref.steps);
   EXPECT_EQ(r.hash, ref.hash);
 }
 
+INSTANTIATE_TEST_SUITE_P(Deadlines, MissionPolicy, ::testing::Values(1u, 30u),
+                         [](const auto& info) { return "D" + std::to_string(info.param); });
+
 TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
   ASSERT_TRUE(allocCounterIsLive());
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 3, 0);
   auto dls = makeDls();
-  auto mission = std::make_unique<app::LockstepMission>(episodeConfig(), *dls);
+  auto mission = std::make_unique<sim::LockstepMission>(episodeConfig(), *dls);
   ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
   ASSERT_EQ(mission->start(sample), exec::Status::kOk);
   mission->runSteps(4);  // every thread started (see above)
@@ -191,7 +227,7 @@ TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
     mission->runSteps(334);  // 10,020 ticks
     allocations = scope.count();
   }
-  const app::MissionResult r = mission->finish();
+  const sim::MissionResult r = mission->finish();
   EXPECT_EQ(allocations, 0u);
   EXPECT_EQ(r.ticks, 10'140u);  // 4 + 334 steps
 }

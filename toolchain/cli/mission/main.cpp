@@ -1,11 +1,12 @@
 // syncarm-fsw-mission: one SIL motion-synchronization episode in lockstep
 // through the executive (control, guidance, plant), with progress and a final
-// table; --check also runs the LET-scheduled in-process reference and
-// compares the trajectory hashes.
+// table; --check also runs the reference runner (sim/mc, the same timing
+// rule) and compares the trajectory hashes. The policy image is accepted
+// only as flight accepts it: CRC and Ed25519 signature by a trusted key.
 //
 //   syncarm-fsw-mission [--seed S] [--episode I] [--campaign C]
 //                       [--threading single|per-group] [--steps N] [--config F] [--check]
-//                       [--guidance dls|policy --image POLICY.img]
+//                       [--guidance dls|policy --image POLICY.img --trust KEY.pub]
 //
 // Ground-side entry point: exceptions from the config loaders are caught here.
 // Exit: 0 ok (and hashes equal with --check), 1 failure, 2 bad arguments.
@@ -17,12 +18,12 @@
 #include <memory>
 #include <string>
 
-#include "fsw/app/let_reference.hpp"
-#include "fsw/app/lockstep_mission.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
+#include "sim/mission/lockstep_mission.hpp"
+#include "toolchain/cli/image/image_writer.hpp"
 
 namespace {
 
@@ -37,7 +38,8 @@ struct Options {
   std::string config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
   bool check = false;
   std::string guidance = "dls";
-  std::string image;  ///< policy image (--guidance policy), structure-checked (no keys)
+  std::string image;  ///< policy image (--guidance policy), verified with the key
+  std::string trust;  ///< public key file the image must be signed by
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -60,6 +62,8 @@ bool parse(int argc, char** argv, Options& o) {
       o.guidance = argv[++i];
     } else if (a == "--image" && v) {
       o.image = argv[++i];
+    } else if (a == "--trust" && v) {
+      o.trust = argv[++i];
     } else if (a == "--threading" && v) {
       const std::string t = argv[++i];
       if (t == "single") {
@@ -73,7 +77,8 @@ bool parse(int argc, char** argv, Options& o) {
       return false;
     }
   }
-  return o.steps > 0 && (o.guidance == "dls" || (o.guidance == "policy" && !o.image.empty()));
+  return o.steps > 0 &&
+         (o.guidance == "dls" || (o.guidance == "policy" && !o.image.empty() && !o.trust.empty()));
 }
 
 /// The selected guidance law: the network `net` (loaded once by the caller), or
@@ -103,15 +108,17 @@ int run(const Options& o) {
   }
   const sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   const sim::ScenarioSample sample = sim::sampleEpisode(cfg, campaign, o.seed, o.episode);
+  nn::TrustedKeys keys;
+  if (o.guidance == "policy") keys.keys[keys.count++] = image::readPublicKey(o.trust);
   const std::shared_ptr<const nn::MlpModel> net =
-      o.guidance == "policy" ? sim::loadPolicy(o.image, nullptr) : nullptr;
+      o.guidance == "policy" ? sim::loadPolicy(o.image, &keys) : nullptr;
   auto law = makeLaw(net, ec);
   auto refLaw = o.check ? makeLaw(net, ec) : nullptr;
   if (!law || (o.check && !refLaw)) {
     std::fprintf(stderr, "syncarm-fsw-mission: DLS guidance refused the model\n");
     return 1;
   }
-  auto mission = std::make_unique<app::LockstepMission>(ec, *law);
+  auto mission = std::make_unique<sim::LockstepMission>(ec, *law);
   if (mission->configure(o.threading) != exec::Status::kOk ||
       mission->start(sample) != exec::Status::kOk) {
     std::fprintf(stderr, "syncarm-fsw-mission: executive failed to configure/start\n");
@@ -122,7 +129,7 @@ int run(const Options& o) {
     std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s", mission->executive().ticks() * 0.01,
                  exec::toString(mission->executive().mode()));
   }
-  const app::MissionResult r = mission->finish();
+  const sim::MissionResult r = mission->finish();
   std::fprintf(stderr, "\n");
   std::printf("| quantity | value |\n| --- | --- |\n");
   std::printf("| campaign / seed / episode | %s / %llu / %d |\n", o.campaign.c_str(),
@@ -142,9 +149,12 @@ int run(const Options& o) {
   std::printf("| final mode | %s |\n", exec::toString(r.finalMode));
   std::printf("| trajectory hash | %016llx |\n", static_cast<unsigned long long>(r.hash));
   if (!o.check) return 0;
-  const app::ReferenceResult ref = app::runLetReference(ec, *refLaw, sample, o.steps);
+  sim::EpisodeConfig refConfig = ec;
+  refConfig.stepsPerEpisode = std::min(ec.stepsPerEpisode, o.steps);
+  sim::EpisodeRunner runner(refConfig);
+  const sim::EpisodeResult ref = runner.run(sample, *refLaw);
   const bool same = ref.hash == r.hash && ref.steps == r.steps;
-  std::printf("| in-process reference (LET schedule) hash | %016llx (%s) |\n",
+  std::printf("| reference runner (D = %d) hash | %016llx (%s) |\n", ec.guidanceDeadline,
               static_cast<unsigned long long>(ref.hash), same ? "equal" : "DIFFERENT");
   return same ? 0 : 1;
 }
@@ -157,7 +167,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: syncarm-fsw-mission [--seed S] [--episode I] [--campaign C] "
                  "[--threading single|per-group] [--steps N] [--config F] [--check] "
-                 "[--guidance dls|policy --image F]\n");
+                 "[--guidance dls|policy --image F --trust KEY.pub]\n");
     return 2;
   }
   try {

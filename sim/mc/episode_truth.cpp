@@ -1,4 +1,4 @@
-#include "sim/dds/episode_truth.hpp"
+#include "sim/mc/episode_truth.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -31,6 +31,8 @@ void EpisodeTruth::reset(const ScenarioSample& sample, const PlantState& s) {
   m_result = EpisodeResult{};
   m_result.sample = sample;
   m_result.hash = kStateHashSeed;
+  m_result.posErr.reserve(static_cast<std::size_t>(m_config.stepsPerEpisode));
+  m_result.angErr.reserve(static_cast<std::size_t>(m_config.stepsPerEpisode));
   double sigma = 0.0;
   const gnc::EeErrors e = sense(s, sigma);
   m_scorer.reset(e);

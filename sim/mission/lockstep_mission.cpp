@@ -1,0 +1,106 @@
+#include "sim/mission/lockstep_mission.hpp"
+
+#include "fsw/core/assert.hpp"
+#include "sim/mc/initial_state.hpp"
+
+namespace syncarm::sim {
+namespace {
+
+constexpr std::int64_t kJobWaitNs = 5'000'000'000;  // a control job never takes this long
+
+}  // namespace
+
+LockstepMission::LockstepMission(const EpisodeConfig& config, gnc::GuidanceLaw& law)
+    : m_config(config), m_law(law) {}
+
+LockstepMission::~LockstepMission() = default;
+
+exec::Status LockstepMission::configure(exec::Threading threading) {
+  // The flight table with the config's guidance deadline; overruns logged only.
+  m_table = exec::withPolicy(
+      exec::flightRateGroups(static_cast<std::uint32_t>(m_config.guidanceDeadline)),
+      exec::OverrunPolicy::kLog);
+  SYNCARM_ASSERT(m_config.ticksPerStep == static_cast<int>(m_table[exec::kGuidance].divisor));
+  const app::ControlConfig cc{&m_config.model, m_config.gains, m_config.limits,
+                              m_config.controlPeriod, 3, &m_log};
+  const app::GuidanceConfig gc{&m_config.model, &m_law, false, nullptr, m_config.scorer(), &m_log};
+  if (m_control.configure(cc) != gnc::Status::kOk || m_guidance.configure(gc) != gnc::Status::kOk) {
+    return exec::Status::kBadConfig;
+  }
+  m_truth = std::make_unique<EpisodeTruth>(m_config);
+  m_tau = model::VectorU::Zero(gnc::kDof);
+  exec::ExecConfig cfg;
+  cfg.table = m_table;
+  cfg.threading = threading;
+  const exec::Status all[] = {
+      m_exec.configure(cfg, m_clock),
+      m_exec.addExternalInput(m_nav),
+      m_exec.addTask(exec::kControl, m_control),
+      m_exec.addInput(exec::kControl, m_control.navIn),
+      m_exec.addInput(exec::kControl, m_control.ratesIn),
+      m_exec.addOutput(exec::kControl, m_torque),
+      m_exec.addOutput(exec::kControl, m_controlStatus),
+      m_exec.addTask(exec::kGuidance, m_guidance),
+      m_exec.addInput(exec::kGuidance, m_guidance.navIn),
+      m_exec.addOutput(exec::kGuidance, m_rates),
+      m_exec.addOutput(exec::kGuidance, m_guidanceStatus),
+  };
+  for (exec::Status s : all) {
+    if (s != exec::Status::kOk) return s;
+  }
+  return exec::Status::kOk;
+}
+
+exec::Status LockstepMission::start(const ScenarioSample& sample) {
+  m_sample = sample;
+  m_plant.configure(m_config.model, m_config.targetInertia, m_config.plantSubsteps);
+  if (m_config.mismatch) perturbInertias(m_plant.model(), sample.massFactor, sample.inertiaFactor);
+  m_plant.reset(initialState(sample, m_config.model.n));
+  m_truth->reset(sample, m_plant.state());
+  m_tick = 0;
+  m_steps = 0;
+  m_done = false;
+  const exec::Status s = m_exec.start();
+  if (s != exec::Status::kOk) return s;
+  return m_exec.commandMode(exec::Mode::kSync);  // applied at tick 0
+}
+
+void LockstepMission::tick() {
+  const PlantState& s = m_plant.state();
+  app::NavFrame& f = m_nav.out();
+  f.seq = m_tick + 1;
+  f.episode = 1;
+  f.tick = static_cast<std::uint32_t>(m_tick);
+  app::writeState(gnc::RobotState{s.q, s.u}, m_truth->desired(s), f);
+  SYNCARM_ASSERT(m_clock.release(m_tick) == exec::Status::kOk);  // our own clock, in sequence
+  SYNCARM_ASSERT(m_exec.waitForJob(exec::kControl, kJobWaitNs) == exec::Status::kOk);
+  const app::ActuatorFrame& a = m_torque.pending();
+  for (int i = 0; i < gnc::kDof; ++i) m_tau(i) = a.tau[static_cast<std::size_t>(i)];
+  m_plant.step(m_tau, m_config.controlPeriod);
+  ++m_tick;
+}
+
+void LockstepMission::runSteps(int steps) {
+  for (int n = 0; n < steps && !m_done; ++n) {
+    for (int j = 0; j < m_config.ticksPerStep; ++j) tick();
+    ++m_steps;
+    m_done = m_truth->endOfStep(m_plant.state());
+  }
+}
+
+MissionResult LockstepMission::finish() {
+  (void)m_exec.stop();  // kWrongState only if never started: nothing to stop
+  const EpisodeResult& t = m_truth->result();
+  MissionResult r;
+  r.steps = t.steps;
+  r.ticks = m_exec.ticks();
+  r.hash = t.hash;
+  r.terminatedSingular = t.terminatedSingular;
+  r.minSigma = t.minSigma;
+  r.success = t.success;
+  r.saturation = m_control.counters();
+  r.finalMode = m_exec.mode();
+  return r;
+}
+
+}  // namespace syncarm::sim
