@@ -6,3 +6,17 @@ add_library(syncarm_gnc_app STATIC gnc_ports.cpp control_task.cpp guidance_task.
                                    policy_guidance.cpp)
 target_link_libraries(syncarm_gnc_app PUBLIC syncarm_exec syncarm_gnc syncarm_nn syncarm_tables
                                       PRIVATE syncarm_warnings)
+
+# syncarm_flight_app: the components at the DDS / joint-bus edge (nav input,
+# command output, telemetry, telecommands), the composition of syncarm-fsw
+# (flight_topology) and its lockstep I/O loop.
+add_library(syncarm_flight_app STATIC flight_core.cpp nav_input.cpp command_output.cpp telemetry_task.cpp
+                                      telecommand_input.cpp flight_topology.cpp flight_loop.cpp)
+target_link_libraries(syncarm_flight_app PUBLIC syncarm_gnc_app syncarm_io syncarm_tables
+                                         PRIVATE syncarm_warnings)
+
+# bin/syncarm-fsw: the SIL flight process (flight_topology.hpp).
+add_executable(syncarm-fsw fsw_main.cpp fsw_cli.cpp)
+target_compile_definitions(syncarm-fsw PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(syncarm-fsw PRIVATE syncarm_flight_app syncarm_flight_config syncarm_can_joint_bus
+                                          syncarm_image_writer syncarm_warnings)

@@ -9,13 +9,8 @@ inline constexpr EventId kDdsCallFailed =
     exec::event_range::kIo + 0;  ///< a0 = call site, a1 = dds return code
 inline constexpr EventId kSampleRejected =
     exec::event_range::kIo + 1;  ///< a0 = topic (TopicId), a1 = reason (RejectReason)
-inline constexpr EventId kNavStale =
-    exec::event_range::kIo + 2;  ///< a0 = nav age (ticks), a1 = last fresh tick
 inline constexpr EventId kTcRejected = exec::event_range::kIo + 3;    ///< a0 = seq, a1 = TcStatus
 inline constexpr EventId kTcAccepted = exec::event_range::kIo + 4;    ///< a0 = seq, a1 = kind
-inline constexpr EventId kEpisodeStart = exec::event_range::kIo + 5;  ///< a0 = episode, a1 = 0
-inline constexpr EventId kGuidanceFault =
-    exec::event_range::kIo + 6;  ///< a0 = guidance status, a1 = episode tick
 inline constexpr EventId kJointBusFault =
     exec::event_range::kIo + 7;  ///< a0 = joints missing this tick (bits), a1 = episode tick
 

@@ -10,7 +10,6 @@
 #include <cstdint>
 
 #include "fsw/exec/executive.hpp"
-#include "fsw/io/frames.hpp"
 #include "fsw/tables/table_service.hpp"
 #include "syncarm.h"
 

@@ -1,16 +1,13 @@
 #pragma once
-// Small glue of the flight app: the guidance law chosen at init (DLS
-// baseline or the network) and the bridge that forwards table-service
-// events into the executive's event log (range event_range::kTables).
+// Forwards the table service's events into the executive's event log
+// (range event_range::kTables), severities mapped.
 #include "fsw/exec/event_sink.hpp"
-#include "fsw/gnc/dls_guidance.hpp"
-#include "fsw/io/policy_guidance.hpp"
 #include "fsw/tables/events.hpp"
 
-namespace syncarm::io {
+namespace syncarm::app {
 
-/// Forwards tables::Event {id, severity, arg0, arg1} as exec events
-/// kTables + id, severity mapped (info -> ActivityLo, warnings as such).
+/// tables::Event {id, severity, arg0, arg1} -> exec event kTables + id
+/// (info -> ActivityLo, warnings as such).
 class TableEventBridge final : public tables::EventSink {
  public:
   explicit TableEventBridge(exec::EventSink& out) noexcept : m_out(out) {}
@@ -27,11 +24,4 @@ class TableEventBridge final : public tables::EventSink {
   exec::EventSink& m_out;
 };
 
-/// Holds both laws (static storage, no heap) and exposes the chosen one.
-struct DlsOrPolicy {
-  explicit DlsOrPolicy(const tables::TableService& t) noexcept : policy(t) {}
-  gnc::DlsGuidance dls;
-  PolicyGuidance policy;
-};
-
-}  // namespace syncarm::io
+}  // namespace syncarm::app

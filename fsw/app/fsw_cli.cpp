@@ -1,0 +1,113 @@
+#include "fsw/app/fsw_cli.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+#include "fsw/io/dds_endpoint.hpp"
+
+namespace syncarm::app {
+namespace {
+
+/// Decimal digits only, value <= max.
+bool parseUnsigned(const char* s, std::uint64_t max, std::uint64_t& out) noexcept {
+  if (s == nullptr || *s == '\0') return false;
+  std::uint64_t v = 0;
+  for (const char* p = s; *p != '\0'; ++p) {
+    if (*p < '0' || *p > '9') return false;
+    v = v * 10 + static_cast<std::uint64_t>(*p - '0');
+    if (v > max) return false;
+  }
+  out = v;
+  return true;
+}
+
+bool is(const char* a, const char* b) noexcept { return std::strcmp(a, b) == 0; }
+
+/// `v` is `first` (isFirst = true) or `second` (false); false for anything else.
+bool oneOf(const char* v, const char* first, const char* second, bool& isFirst) noexcept {
+  isFirst = is(v, first);
+  return isFirst || is(v, second);
+}
+
+bool parsePorts(const char* v, FswCli& c) noexcept {
+  const char* colon = std::strchr(v, ':');
+  if (colon == nullptr || colon - v > 5) return false;
+  char local[6] = {};
+  std::memcpy(local, v, static_cast<std::size_t>(colon - v));
+  std::uint64_t l = 0, r = 0;
+  if (!parseUnsigned(local, 65535, l) || !parseUnsigned(colon + 1, 65535, r) || l == 0 || r == 0) {
+    return false;
+  }
+  c.canLocalPort = static_cast<std::uint16_t>(l);
+  c.canRemotePort = static_cast<std::uint16_t>(r);
+  return true;
+}
+
+/// One option with its value. Returns the error, or nullptr when accepted.
+const char* option(const char* a, const char* v, FswCli& c) noexcept {
+  std::uint64_t n = 0;
+  if (is(a, "--domain")) {
+    if (!parseUnsigned(v, io::kMaxDomainId, n)) return "--domain must be 0..232";
+    c.domainId = static_cast<std::uint32_t>(n);
+    c.haveDomain = true;
+  } else if (is(a, "--run-id")) {
+    if (!parseUnsigned(v, 0xFFFFFFFFu, n)) return "--run-id must be 0..4294967295";
+    c.runId = static_cast<std::uint32_t>(n);
+  } else if (is(a, "--guidance")) {
+    if (!oneOf(v, "policy", "dls", c.policy)) return "--guidance must be dls or policy";
+  } else if (is(a, "--trust")) {
+    if (c.trustCount == c.trust.size()) return "too many --trust keys";
+    c.trust[c.trustCount++] = v;
+  } else if (is(a, "--store")) {
+    c.store = v;
+  } else if (is(a, "--flight-config")) {
+    c.flightConfig = v;
+  } else if (is(a, "--stale-timeout-ms")) {
+    if (!parseUnsigned(v, 60'000, n) || n == 0) return "--stale-timeout-ms must be 1..60000";
+    c.staleTimeoutNs = static_cast<std::int64_t>(n) * 1'000'000;
+  } else if (is(a, "--joint-bus")) {
+    if (!oneOf(v, "can", "dds", c.can)) return "--joint-bus must be dds or can";
+  } else if (is(a, "--can-transport")) {
+    if (!oneOf(v, "udp", "socketcan", c.canUdp)) return "--can-transport must be socketcan or udp";
+  } else if (is(a, "--can-if")) {
+    c.canIf = v;
+  } else if (is(a, "--can-udp-ports")) {
+    if (!parsePorts(v, c)) return "--can-udp-ports must be LOCAL:REMOTE (1..65535)";
+  } else if (is(a, "--tpdo-wait-ms")) {
+    if (!parseUnsigned(v, 60'000, n)) return "--tpdo-wait-ms must be 0..60000";
+    c.tpdoWaitUs = static_cast<std::int64_t>(n) * 1000;
+  } else {
+    return "unknown option";
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool parseFswCli(int argc, char** argv, FswCli& out) noexcept {
+  for (int i = 1; i < argc; i += 2) {
+    if (i + 1 >= argc) {
+      out.error = "an option is missing its value";
+      return false;
+    }
+    out.error = option(argv[i], argv[i + 1], out);
+    if (out.error != nullptr) return false;
+  }
+  if (!out.haveDomain) out.error = "--domain is required";
+  else if (out.trustCount == 0) out.error = "at least one --trust KEY.pub is required";
+  else if (out.can && out.canUdp && out.canLocalPort == 0)
+    out.error = "--can-transport udp needs --can-udp-ports LOCAL:REMOTE";
+  return out.error == nullptr;
+}
+
+int fswUsage(const char* why) noexcept {
+  std::fprintf(stderr,
+               "syncarm-fsw: %s\nusage: syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] "
+               "--trust KEY.pub [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS]\n"
+               "       [--joint-bus dds|can] [--can-transport socketcan|udp] [--can-if IF]\n"
+               "       [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS]\n",
+               why);
+  return 2;
+}
+
+}  // namespace syncarm::app

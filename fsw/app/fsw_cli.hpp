@@ -1,0 +1,40 @@
+#pragma once
+// The command line of syncarm-fsw, parsed without exceptions or heap:
+//   syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] --trust KEY.pub [--trust ...]
+//               [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS]
+//               [--joint-bus dds|can] [--can-transport socketcan|udp] [--can-if IF]
+//               [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS]
+// Every number is checked (digits only, in range); the first problem is
+// named in `error`.
+#include <array>
+#include <cstdint>
+
+#include "fsw/nn/policy_image.hpp"
+
+namespace syncarm::app {
+
+struct FswCli {
+  std::uint32_t domainId = 0;
+  bool haveDomain = false;
+  std::uint32_t runId = 1;
+  bool policy = false;
+  std::array<const char*, nn::TrustedKeys::kCapacity> trust{};  ///< key files, in order
+  std::size_t trustCount = 0;
+  const char* store = "out/fsw/policy.img";
+  const char* flightConfig = nullptr;  ///< nullptr: the default table
+  std::int64_t staleTimeoutNs = 250'000'000;
+  bool can = false;      ///< joint bus: CAN (true) or DDS
+  bool canUdp = true;    ///< CAN transport: CAN-over-UDP (true) or SocketCAN
+  const char* canIf = "vcan0";
+  std::uint16_t canLocalPort = 0, canRemotePort = 0;
+  std::int64_t tpdoWaitUs = 2'000'000;  ///< lockstep: the sim steps before the drives answer
+  const char* error = nullptr;          ///< why parsing failed (static string)
+};
+
+/// Parses argv into `out`. Returns false with out.error set on any problem.
+bool parseFswCli(int argc, char** argv, FswCli& out) noexcept;
+
+/// Prints `why` and the usage to stderr; returns exit code 2.
+int fswUsage(const char* why) noexcept;
+
+}  // namespace syncarm::app
