@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fsw/canopen/codec.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
-#include "hil/canopen/codec.hpp"
 #include "fsw/nn/mlp.hpp"
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
@@ -23,8 +23,33 @@ std::string currentTestName() {
   return std::string(info->test_suite_name()) + "." + info->name();
 }
 
+namespace {
+
+/// A copy of the flight table in `dir` with guidance deadline `d` (and the
+/// URDF path made absolute); returns its path.
+std::string flightTableWithDeadline(const std::string& dir, std::uint32_t d) {
+  std::ifstream in(SYNCARM_SOURCE_DIR "/fsw/config/flight.cfg");
+  const std::string path = dir + "/flight.cfg";
+  std::ofstream out(path);
+  bool replaced = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("guidance_deadline_ticks", 0) == 0) {
+      line = "guidance_deadline_ticks " + std::to_string(d);
+      replaced = true;
+    } else if (line.rfind("urdf ", 0) == 0) {
+      line = "urdf " SYNCARM_SOURCE_DIR "/fsw/config/" + line.substr(5);
+    }
+    out << line << "\n";
+  }
+  EXPECT_TRUE(replaced) << "fsw/config/flight.cfg has no guidance_deadline_ticks line";
+  return path;
+}
+
+}  // namespace
+
 SilPair::SilPair(const std::string& guidance, const std::string& tag,
-                 const ground::JointPath& joints, int staleTimeoutMs) {
+                 const ground::JointPath& joints, int staleTimeoutMs,
+                 std::uint32_t guidanceDeadline) {
   const std::string name = currentTestName() + tag;
   m_slot = SilSlot::claim();
   m_domain = m_slot->domain();
@@ -38,7 +63,8 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
   const std::string bin = SYNCARM_BIN_DIR;
   std::vector<std::string> fswArgs = {"--domain", d, "--run-id", run, "--guidance", guidance, "--trust",
                                       SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
-                                      "--store", m_out + "/policy.img"};
+                                      "--store", m_out + "/policy.img", "--flight-config",
+                                      flightTableWithDeadline(m_out, guidanceDeadline)};
   for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
   // SYNCARM_SIL_STALE_MS overrides the test's choice (the emulated vcan guest).
   const char* envMs = std::getenv("SYNCARM_SIL_STALE_MS");
@@ -114,12 +140,13 @@ std::uint64_t SilPair::telemetryHash() const {
 
 sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32_t steps,
                                 const std::vector<std::uint8_t>& policyImage,
-                                const sim::JointPathModel& joints) {
+                                const sim::JointPathModel& joints, std::uint32_t guidanceDeadline) {
   const sim::ScenarioConfig cfg =
       sim::loadScenarioConfig(SYNCARM_SOURCE_DIR "/sim/models/scenario.json");
   model::RobotModel robot;
   EXPECT_TRUE(model::loadUrdfFile(cfg.urdfPath.c_str(), robot).ok());
-  sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, c);
+  sim::EpisodeConfig ec =
+      sim::makeEpisodeConfig(cfg, robot, c, exec::flightRateGroups(guidanceDeadline));
   if (steps > 0) ec.stepsPerEpisode = static_cast<int>(steps);
   ec.jointPath = joints;
   std::unique_ptr<gnc::GuidanceLaw> g;
@@ -160,13 +187,13 @@ void expectStatusEqualsReference(const syncarm_msg_EpisodeStatus& s, const sim::
 namespace {
 double roundTrip(double v, double countsPerUnit) {
   std::int32_t c = 0;
-  (void)hil::canopen::toCounts(v, countsPerUnit, c);  // saturation: as the drives do
-  return hil::canopen::fromCounts(c, countsPerUnit);
+  (void)canopen::toCounts(v, countsPerUnit, c);  // saturation: as the drives do
+  return canopen::fromCounts(c, countsPerUnit);
 }
 }  // namespace
 
 sim::JointPathModel canJointQuantization() {
-  namespace co = hil::canopen;
+  namespace co = canopen;
   sim::JointPathModel m;
   m.measure = [](double& q, double& qdot) {
     q = roundTrip(q, co::kPositionCountsPerRad);

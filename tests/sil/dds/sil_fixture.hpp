@@ -27,9 +27,12 @@ class SilPair {
   /// `staleTimeoutMs`: the FSW's --stale-timeout-ms. Lockstep tests keep it
   /// far above any stall a loaded host can cause (a stale tick changes the
   /// telemetry); the test of a dead sim asks for the flight value, 250 ms.
+  /// `guidanceDeadline`: the flight table's guidance LET deadline D (a copy
+  /// of fsw/config/flight.cfg with that value is the FSW's --flight-config).
   explicit SilPair(const std::string& guidance = "dls", const std::string& tag = "",
                    const ground::JointPath& joints = ddsJoints(),
-                   int staleTimeoutMs = kLockstepStaleMs);
+                   int staleTimeoutMs = kLockstepStaleMs,
+                   std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline);
   static constexpr int kLockstepStaleMs = 5000;
   static ground::JointPath ddsJoints() {
     ground::JointPath p;
@@ -64,9 +67,11 @@ class SilPair {
 /// The reference runner (sim/mc) with the DLS baseline, or with the policy
 /// image `policyImage` (bytes) when non-empty; `joints`: its joint path
 /// (default exact, as over DDS).
+/// `guidanceDeadline`: D of the flight table variant the runner follows.
 sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32_t steps,
                                 const std::vector<std::uint8_t>& policyImage = {},
-                                const sim::JointPathModel& joints = {});
+                                const sim::JointPathModel& joints = {},
+                                std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline);
 
 /// The sim's end-of-episode status (its truth) equals the reference's result
 /// to the bit: hash, steps, success report, reward sum, min sigma, final errors.

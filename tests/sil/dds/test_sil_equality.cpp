@@ -1,5 +1,7 @@
 // SIL (two processes over DDS) against the in-process reference runner
-// (sim/mc/episode), and SIL against itself (telemetry hash).
+// (sim/mc/episode), for the flight table's guidance deadline D = 1 and the
+// variant D = 30, with DLS and the policy; and SIL against itself
+// (telemetry hash).
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -64,6 +66,26 @@ TEST(SilEquality, PolicyGuidanceMatchesReference) {
   const syncarm_msg_EpisodeStatus s = p.finish();
   expectSame(s, p.ground().telemetry(), referenceRun(3, sim::Campaign::kNominal, 200, img));
   EXPECT_EQ(p.ground().telemetry().back().image_version, 1U);
+}
+
+TEST(SilEquality, WholeStepDeadlineMatchesReferenceWithDlsAndPolicy) {
+  // The flight table variant D = 30 (the command of release 30n lands at
+  // 30n + 30, strict LET over a whole step): the FSW takes D from its flight
+  // table, the runner from the same table variant; both agree to the bit.
+  constexpr std::uint32_t kD = 30;
+  SilPair p("dls", "#dls", SilPair::ddsJoints(), SilPair::kLockstepStaleMs, kD);
+  p.start(4, sim::Campaign::kNominal, 300);
+  const sim::EpisodeResult r = referenceRun(4, sim::Campaign::kNominal, 300, {}, {}, kD);
+  expectSame(p.finish(), p.ground().telemetry(), r);
+  EXPECT_NE(r.hash, referenceRun(4, sim::Campaign::kNominal, 300).hash);  // D matters to the bits
+
+  const std::vector<std::uint8_t> img = gentlePolicy(1);
+  SilPair q("policy", "#policy", SilPair::ddsJoints(), SilPair::kLockstepStaleMs, kD);
+  const syncarm_msg_TelecommandAck a = q.ground().upload(img);
+  ASSERT_EQ(a.accepted, 1) << a.reason;
+  q.start(3, sim::Campaign::kNominal, 200);
+  expectSame(q.finish(), q.ground().telemetry(),
+             referenceRun(3, sim::Campaign::kNominal, 200, img, {}, kD));
 }
 
 TEST(SilDeterminism, SameSeedTwiceGivesIdenticalTelemetryHash) {
