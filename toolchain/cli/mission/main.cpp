@@ -93,6 +93,28 @@ std::unique_ptr<gnc::GuidanceLaw> makeLaw(const std::shared_ptr<const nn::MlpMod
   return g;
 }
 
+/// The final table (markdown) of a mission.
+void printTable(const Options& o, const sim::EpisodeConfig& ec, const sim::MissionResult& r) {
+  std::printf("| quantity | value |\n| --- | --- |\n");
+  std::printf("| campaign / seed / episode | %s / %llu / %d |\n", o.campaign.c_str(),
+              static_cast<unsigned long long>(o.seed), o.episode);
+  std::printf("| guidance / LET deadline D | %s / %d ticks |\n", o.guidance.c_str(),
+              ec.guidanceDeadline);
+  std::printf("| threading | %s |\n",
+              o.threading == exec::Threading::kSingle ? "single" : "per-group");
+  std::printf("| agent steps / ticks | %d / %llu |\n", r.steps,
+              static_cast<unsigned long long>(r.ticks));
+  std::printf("| success (>= 30 s inside) | %s |\n", r.success.success ? "yes" : "no");
+  std::printf("| first entry / longest inside | %.1f s / %.1f s |\n", r.success.firstEntryTime,
+              r.success.longestInside);
+  std::printf("| final r_ax / r_tx / theta | %.2e m / %.2e m / %.2e deg |\n", r.success.final.rAx,
+              r.success.final.rTx, r.success.final.theta * 180.0 / 3.141592653589793);
+  std::printf("| min sigma / singular stop | %.3f / %s |\n", r.minSigma,
+              r.terminatedSingular ? "yes" : "no");
+  std::printf("| final mode | %s |\n", exec::toString(r.finalMode));
+  std::printf("| trajectory hash | %016llx |\n", static_cast<unsigned long long>(r.hash));
+}
+
 int run(const Options& o) {
   sim::Campaign campaign;
   if (!sim::parseCampaign(o.campaign, campaign)) {
@@ -131,23 +153,7 @@ int run(const Options& o) {
   }
   const sim::MissionResult r = mission->finish();
   std::fprintf(stderr, "\n");
-  std::printf("| quantity | value |\n| --- | --- |\n");
-  std::printf("| campaign / seed / episode | %s / %llu / %d |\n", o.campaign.c_str(),
-              static_cast<unsigned long long>(o.seed), o.episode);
-  std::printf("| guidance | %s |\n", o.guidance.c_str());
-  std::printf("| threading | %s |\n",
-              o.threading == exec::Threading::kSingle ? "single" : "per-group");
-  std::printf("| agent steps / ticks | %d / %llu |\n", r.steps,
-              static_cast<unsigned long long>(r.ticks));
-  std::printf("| success (>= 30 s inside) | %s |\n", r.success.success ? "yes" : "no");
-  std::printf("| first entry / longest inside | %.1f s / %.1f s |\n", r.success.firstEntryTime,
-              r.success.longestInside);
-  std::printf("| final r_ax / r_tx / theta | %.2e m / %.2e m / %.2e deg |\n", r.success.final.rAx,
-              r.success.final.rTx, r.success.final.theta * 180.0 / 3.141592653589793);
-  std::printf("| min sigma / singular stop | %.3f / %s |\n", r.minSigma,
-              r.terminatedSingular ? "yes" : "no");
-  std::printf("| final mode | %s |\n", exec::toString(r.finalMode));
-  std::printf("| trajectory hash | %016llx |\n", static_cast<unsigned long long>(r.hash));
+  printTable(o, ec, r);
   if (!o.check) return 0;
   sim::EpisodeConfig refConfig = ec;
   refConfig.stepsPerEpisode = std::min(ec.stepsPerEpisode, o.steps);
