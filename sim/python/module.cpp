@@ -118,6 +118,7 @@ class PyBatchEnv {
   double jointRateLimit() const { return m_env.config().limits.jointRateCmd; }
   int stepsPerEpisode() const { return m_env.config().stepsPerEpisode; }
   double agentStep() const { return m_env.config().controlPeriod * m_env.config().ticksPerStep; }
+  int guidanceDeadline() const { return m_env.config().guidanceDeadline; }
 
  private:
   py::array_t<std::int64_t> indices() {
@@ -172,7 +173,10 @@ PYBIND11_MODULE(syncarm_env, m) {
       .def_property_readonly("total_steps", &PyBatchEnv::totalSteps)
       .def_property_readonly("joint_rate_limit", &PyBatchEnv::jointRateLimit, "rad/s per unit action")
       .def_property_readonly("steps_per_episode", &PyBatchEnv::stepsPerEpisode)
-      .def_property_readonly("agent_step", &PyBatchEnv::agentStep, "s");
+      .def_property_readonly("agent_step", &PyBatchEnv::agentStep, "s")
+      .def_property_readonly("guidance_deadline", &PyBatchEnv::guidanceDeadline,
+                             "ticks after an observation at which its action takes over "
+                             "(the flight table's guidance LET deadline D)");
   m.attr("OBS_DIM") = BatchEnv::kObs;
   m.attr("ACT_DIM") = BatchEnv::kAct;
 }

@@ -7,6 +7,10 @@
   `syncarm mc` starts from (qm block = the scenario's perturbed Eq. 15 pose,
   within +-15 deg of [0, 285, 0, 210, 0, 75, 0] deg);
 - zero command from a standstill keeps the arm still (reward ~ 0);
+- the flight timing rule: agent step 0.3 s and guidance deadline D = 1 tick,
+  from the flight rate table; with D < 30 an action already moves the arm
+  within its own step (the 29 ticks after the first), a zero action then
+  leaves the first D ticks of the next step on the old command;
 - auto-reset: after steps_per_episode steps every env is truncated once and
   restarts with the next episode index;
 - the DLS expert drives the EE error down (the behaviour-cloning teacher).
@@ -46,6 +50,9 @@ for bad in (np.zeros((n, 7)), np.zeros((n, 14), np.float32)[:, ::2]):
 obs0 = obs.copy()
 o, r, te, tr, info = env.step(np.zeros((n, 7), np.float32))
 assert np.all(np.abs(r) < 1e-6) and not te.any() and not tr.any()
+assert env.guidance_deadline == 1 and abs(env.agent_step - 0.3) < 1e-12
+o1, *_ = env.step(np.full((n, 7), 0.5, np.float32))
+assert np.all(np.abs(o1[:, 7:14]) > 1e-4), o1[:, 7:14]  # the command acted within its step
 
 # zero copy into caller buffers, and determinism across thread counts
 def roll(threads, steps=20):
