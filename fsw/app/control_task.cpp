@@ -17,6 +17,12 @@ gnc::Status ControlTask::configure(const ControlConfig& c) {
   return m_controller.configure(*c.model, c.gains, c.limits);
 }
 
+exec::Status ControlTask::attach(exec::Executive& ex, std::size_t group) noexcept {
+  return exec::firstError({ex.addTask(group, *this), ex.addInput(group, navIn),
+                              ex.addInput(group, ratesIn), ex.addOutput(group, m_out),
+                              ex.addOutput(group, m_status)});
+}
+
 void ControlTask::resetEpisode(const NavFrame& n) {
   m_base.configure(m_x.q.r0, m_x.q.q0, m_x.u.head<3>());
   m_integrator.reset(m_x.q.qm.head<gnc::kArmJoints>());

@@ -42,28 +42,11 @@ int FlightCore::configureGnc(const FlightOptions& o) noexcept {
 
 bool FlightCore::wireExecutive() noexcept {
   const exec::ExecConfig ec{table, exec::Threading::kSingle, false};
-  const exec::Status all[] = {
-      exec.configure(ec, clock),
-      exec.addExternalInput(nav),
-      exec.addTask(exec::kControl, control),
-      exec.addInput(exec::kControl, control.navIn),
-      exec.addInput(exec::kControl, control.ratesIn),
-      exec.addOutput(exec::kControl, actuators),
-      exec.addOutput(exec::kControl, controlStatus),
-      exec.addTask(exec::kGuidance, guidance),
-      exec.addInput(exec::kGuidance, guidance.navIn),
-      exec.addOutput(exec::kGuidance, rates),
-      exec.addOutput(exec::kGuidance, guidanceStatus),
-      exec.addTask(exec::kTelemetry, telemetryTask),
-      exec.addInput(exec::kTelemetry, telemetryTask.controlIn),
-      exec.addInput(exec::kTelemetry, telemetryTask.guidanceIn),
-      exec.addInput(exec::kTelemetry, telemetryTask.healthIn),
-      exec.addOutput(exec::kTelemetry, telemetry),
-  };
-  for (exec::Status s : all) {
-    if (s != exec::Status::kOk) return false;
-  }
-  return true;
+  return exec.configure(ec, clock) == exec::Status::kOk &&
+         exec.addExternalInput(nav) == exec::Status::kOk &&
+         control.attach(exec, exec::kControl) == exec::Status::kOk &&
+         guidance.attach(exec, exec::kGuidance) == exec::Status::kOk &&
+         telemetryTask.attach(exec, exec::kTelemetry) == exec::Status::kOk;
 }
 
 int FlightCore::configure(const FlightOptions& o) noexcept {

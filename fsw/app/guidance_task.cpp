@@ -21,6 +21,11 @@ gnc::Status GuidanceTask::configure(const GuidanceConfig& c) {
   return gnc::Status::kOk;
 }
 
+exec::Status GuidanceTask::attach(exec::Executive& ex, std::size_t group) noexcept {
+  return exec::firstError({ex.addTask(group, *this), ex.addInput(group, navIn),
+                              ex.addOutput(group, m_rates), ex.addOutput(group, m_status)});
+}
+
 void GuidanceTask::swapPoint(const NavFrame& n) {
   if (m_c.tables == nullptr) return;
   const std::uint32_t before = m_c.tables->activeVersion();

@@ -13,6 +13,7 @@
 
 #include "fsw/app/gnc_ports.hpp"
 #include "fsw/exec/event_sink.hpp"
+#include "fsw/exec/executive.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
@@ -38,6 +39,9 @@ class GuidanceTask final : public exec::Task {
       : navIn(nav), m_rates(rates), m_status(status) {}
   /// Init time (allocates the model workspace). kOk or kBadArgument.
   [[nodiscard]] gnc::Status configure(const GuidanceConfig& c);
+  /// Adds the task, its input and outputs to `group` of `ex`. Configure time.
+  /// Returns kOk or the executive's first refusal.
+  exec::Status attach(exec::Executive& ex, std::size_t group) noexcept;
   const char* name() const noexcept override { return "guidance"; }
   /// One agent step. Guidance thread.
   void step(exec::TaskContext& ctx) noexcept override;

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "fsw/app/gnc_ports.hpp"
+#include "fsw/exec/executive.hpp"
 #include "fsw/exec/health.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
@@ -32,6 +33,9 @@ class TelemetryTask final : public exec::Task {
                 const exec::Port<exec::ExecTelemetry>& health,
                 exec::Port<syncarm_msg_Telemetry>& out) noexcept
       : controlIn(control), guidanceIn(guidance), healthIn(health), m_out(out) {}
+  /// Adds the task, its inputs and output to `group` of `ex`. Configure time.
+  /// Returns kOk or the executive's first refusal.
+  exec::Status attach(exec::Executive& ex, std::size_t group) noexcept;
   const char* name() const noexcept override { return "telemetry"; }
   void step(exec::TaskContext& ctx) noexcept override;
 

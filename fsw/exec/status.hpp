@@ -2,6 +2,7 @@
 // Status codes and small enums shared by the executive's components (STYLE §7-8).
 
 #include <cstdint>
+#include <initializer_list>
 
 namespace syncarm::exec {
 
@@ -16,6 +17,16 @@ enum class [[nodiscard]] Status : std::uint8_t{
     kInvalidTransition,  ///< the requested mode transition is not in the transition table
     kOsError,            ///< an operating-system call failed (thread creation, clock)
 };
+
+/// The first status of `all` that is not kOk, or kOk: for a configure-time
+/// sequence of calls that are all made (each is cheap and side-effect free
+/// on refusal) and answered by the first refusal.
+constexpr Status firstError(std::initializer_list<Status> all) noexcept {
+  for (Status s : all) {
+    if (s != Status::kOk) return s;
+  }
+  return Status::kOk;
+}
 
 /// Printable name of a status, e.g. "kBadConfig". Never null. Any thread.
 const char* toString(Status s) noexcept;

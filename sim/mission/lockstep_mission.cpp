@@ -32,23 +32,9 @@ exec::Status LockstepMission::configure(exec::Threading threading) {
   exec::ExecConfig cfg;
   cfg.table = m_table;
   cfg.threading = threading;
-  const exec::Status all[] = {
-      m_exec.configure(cfg, m_clock),
-      m_exec.addExternalInput(m_nav),
-      m_exec.addTask(exec::kControl, m_control),
-      m_exec.addInput(exec::kControl, m_control.navIn),
-      m_exec.addInput(exec::kControl, m_control.ratesIn),
-      m_exec.addOutput(exec::kControl, m_torque),
-      m_exec.addOutput(exec::kControl, m_controlStatus),
-      m_exec.addTask(exec::kGuidance, m_guidance),
-      m_exec.addInput(exec::kGuidance, m_guidance.navIn),
-      m_exec.addOutput(exec::kGuidance, m_rates),
-      m_exec.addOutput(exec::kGuidance, m_guidanceStatus),
-  };
-  for (exec::Status s : all) {
-    if (s != exec::Status::kOk) return s;
-  }
-  return exec::Status::kOk;
+  return exec::firstError({m_exec.configure(cfg, m_clock), m_exec.addExternalInput(m_nav),
+                              m_control.attach(m_exec, exec::kControl),
+                              m_guidance.attach(m_exec, exec::kGuidance)});
 }
 
 exec::Status LockstepMission::start(const ScenarioSample& sample) {
