@@ -31,6 +31,10 @@ endif()
 include(CTest)
 
 add_subdirectory(fsw)
+# Every folder but fsw/ sees the repo root ("sim/...", "hil/...", "fsw/...");
+# fsw/ sees only itself (fsw/CMakeLists.txt). After add_subdirectory(fsw) on
+# purpose: fsw/ must not inherit it.
+include_directories(${PROJECT_SOURCE_DIR})
 add_subdirectory(sim)
 add_subdirectory(toolchain/cli)
 # Ground side of the network (issue 6): the flight-engine golden checker.

@@ -1,4 +1,6 @@
-# hil/: the joint-actuator bus (SPEC §8). See each folder's README.md.
+# hil/: the drive side of the joint-actuator bus (SPEC §8): virtual drives,
+# bridge, candump log tool; the CAN drivers and the master are in fsw/can,
+# fsw/canopen. See each folder's README.md.
 foreach(component can canopen bridge)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})

@@ -19,4 +19,4 @@ target_link_libraries(syncarm_flight_app PUBLIC syncarm_gnc_app syncarm_io synca
 add_executable(syncarm-fsw fsw_main.cpp fsw_cli.cpp)
 target_compile_definitions(syncarm-fsw PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(syncarm-fsw PRIVATE syncarm_flight_app syncarm_flight_config syncarm_can_joint_bus
-                                          syncarm_image_writer syncarm_warnings)
+                                          syncarm_warnings)

@@ -13,7 +13,7 @@
 #include "fsw/canopen/can_joint_bus.hpp"
 #include "fsw/config/flight_config.hpp"
 #include "fsw/model/urdf_loader.hpp"
-#include "toolchain/cli/image/image_writer.hpp"
+#include "fsw/nn/key_file.hpp"
 
 namespace {
 
@@ -58,8 +58,9 @@ int openCanBus(const app::FswCli& c, app::FlightOptions& o) {
 int loadConfig(const char* path, app::FlightOptions& o) {
   const config::FlightConfigResult r = config::loadFlightConfig(path, g_config);
   if (!r.ok()) {
-    std::fprintf(stderr, "syncarm-fsw: %s:%u: %s%s%s\n", path, r.line, config::toString(r.status),
-                 r.key != nullptr ? " " : "", r.key != nullptr ? r.key : "");
+    char why[768];
+    (void)config::describe(r, path, why, sizeof why);  // file:line: key: reason
+    std::fprintf(stderr, "syncarm-fsw: %s\n", why);
     return 2;
   }
   const model::LoadResult lr = model::loadUrdfFile(g_config.urdfPath.data(), g_model);
@@ -92,7 +93,12 @@ int main(int argc, char** argv) {
                                                   : SYNCARM_SOURCE_DIR "/fsw/config/flight.cfg";
   if (const int rc = loadConfig(table, o); rc != 0) return rc;
   for (std::size_t i = 0; i < cli.trustCount; ++i) {
-    o.keys.keys[o.keys.count++] = image::readPublicKey(cli.trust[i]);
+    const nn::KeyFileStatus k = nn::readPublicKeyFile(cli.trust[i], o.keys.keys[o.keys.count]);
+    if (k != nn::KeyFileStatus::kOk) {
+      std::fprintf(stderr, "syncarm-fsw: --trust %s: %s\n", cli.trust[i], nn::toString(k));
+      return 2;
+    }
+    ++o.keys.count;
   }
   if (cli.can) {
     if (const int rc = openCanBus(cli, o); rc != 0) return rc;

@@ -2,7 +2,7 @@
 // The joint bus (SPEC §8): how the FSW talks to the seven joint drives.
 // Torque set-points out, joint measurements in, one exchange per tick. Two
 // transports: DDS straight to the simulator (dds_joint_bus.hpp) and CANopen
-// over SocketCAN / CAN-over-UDP to the drives (hil/canopen/can_joint_bus.hpp).
+// over SocketCAN / CAN-over-UDP to the drives (fsw/canopen/can_joint_bus.hpp).
 #include <array>
 #include <cstdint>
 

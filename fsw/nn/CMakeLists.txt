@@ -14,7 +14,7 @@ else()
   set(SYNCARM_NN_ARCH "" CACHE STRING "-march for fsw/nn (empty: compiler default)")
 endif()
 
-add_library(syncarm_nn STATIC crc32c.cpp policy_image.cpp mlp.cpp)
+add_library(syncarm_nn STATIC crc32c.cpp policy_image.cpp mlp.cpp key_file.cpp)
 target_link_libraries(syncarm_nn PUBLIC syncarm_core PkgConfig::SODIUM PRIVATE syncarm_warnings)
 # The kernel needs -O3 (full unrolling of the panel loop), FMA contraction,
 # and -fno-trapping-math (so the selects of the tanh loop if-convert and

@@ -11,16 +11,15 @@
 #include <cstdio>
 #include <cstring>
 
+#include "fsw/can/socketcan_port.hpp"
+#include "fsw/can/udp_port.hpp"
 #include "fsw/io/dds_joint_bus.hpp"
 #include "hil/bridge/sim_joints.hpp"
-#include "hil/can/socketcan_port.hpp"
-#include "hil/can/udp_port.hpp"
 #include "sim/config/scenario_config.hpp"
 
 namespace {
 
 using namespace syncarm;
-namespace can = hil::can;
 namespace co = hil::canopen;
 
 volatile std::sig_atomic_t g_stop = 0;

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <span>
 
-#include "hil/can/can_port.hpp"
+#include "fsw/can/can_port.hpp"
 #include "hil/canopen/node.hpp"
 
 namespace syncarm::hil::bridge {

@@ -1,10 +1,4 @@
-# syncarm_can: the CAN port interface and its transports (SocketCAN,
-# cannelloni CAN-over-UDP, in-memory loop). See README.md.
-add_library(syncarm_can STATIC
-  can_common.cpp
-  cannelloni_codec.cpp
-  candump_log.cpp
-  loop_bus.cpp
-  socketcan_port.cpp
-  udp_port.cpp)
-target_link_libraries(syncarm_can PUBLIC syncarm_core PRIVATE syncarm_warnings)
+# syncarm_candump_log: candump -L lines <-> frames (ground and test tool; the
+# CAN port and its transports are flight code: fsw/can). See README.md.
+add_library(syncarm_candump_log STATIC candump_log.cpp)
+target_link_libraries(syncarm_candump_log PUBLIC syncarm_can PRIVATE syncarm_warnings)

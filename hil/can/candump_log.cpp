@@ -3,7 +3,9 @@
 
 #include <cstdio>
 
-namespace syncarm::hil::can {
+namespace syncarm::hil::candump {
+
+using namespace syncarm::can;  // the frame layout constants
 
 namespace {
 int hexValue(char c) noexcept {
@@ -14,7 +16,7 @@ int hexValue(char c) noexcept {
 }
 }  // namespace
 
-Status parseCandumpLine(std::string_view line, CanFrame& out, std::string_view& ifName) noexcept {
+Status parseLine(std::string_view line, CanFrame& out, std::string_view& ifName) noexcept {
   out = CanFrame{};
   ifName = {};
   // "(timestamp) ifname token"
@@ -65,7 +67,7 @@ Status parseCandumpLine(std::string_view line, CanFrame& out, std::string_view& 
   return Status::kOk;
 }
 
-std::size_t formatCanFrame(const CanFrame& f, char* buf, std::size_t size) noexcept {
+std::size_t formatFrame(const CanFrame& f, char* buf, std::size_t size) noexcept {
   if (buf == nullptr || size < 32) {
     return 0;
   }
@@ -85,4 +87,4 @@ std::size_t formatCanFrame(const CanFrame& f, char* buf, std::size_t size) noexc
   return static_cast<std::size_t>(n);
 }
 
-}  // namespace syncarm::hil::can
+}  // namespace syncarm::hil::candump

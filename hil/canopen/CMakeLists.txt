@@ -1,8 +1,5 @@
-# syncarm_canopen: the CiA 301/402 subset of the joint bus: codec, master (FSW
-# side, used by fsw/io), node (drive side, used by the bridge). See README.md.
-add_library(syncarm_canopen STATIC codec.cpp master.cpp node.cpp)
-target_link_libraries(syncarm_canopen PUBLIC syncarm_can syncarm_core PRIVATE syncarm_warnings)
-
-# fsw/io's JointBus over the master (header-only dependency on fsw/io's interface).
-add_library(syncarm_can_joint_bus STATIC can_joint_bus.cpp)
-target_link_libraries(syncarm_can_joint_bus PUBLIC syncarm_canopen PRIVATE syncarm_warnings)
+# syncarm_canopen_node: the drive side of the CiA 301/402 subset (one virtual
+# joint drive), used by the bridge; the codec and master are flight code
+# (fsw/canopen). See README.md.
+add_library(syncarm_canopen_node STATIC node.cpp)
+target_link_libraries(syncarm_canopen_node PUBLIC syncarm_canopen syncarm_core PRIVATE syncarm_warnings)

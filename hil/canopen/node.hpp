@@ -3,15 +3,19 @@
 // state machine, SYNC-driven heartbeat, RPDO1 latched at the next SYNC, TPDO1
 // on SYNC, a torque limit that refuses larger commands and reports them by
 // EMCY, CiA 402 cyclic synchronous torque mode gated by the control word.
-// No heap, no exceptions. Fault injection hooks for tests.
+// No heap, no exceptions. Fault injection hooks for tests. The protocol it
+// speaks (codec, COB-IDs, scalings) is the flight side's: fsw/canopen.
 
 #include <array>
 #include <atomic>
 #include <cstdint>
 
-#include "hil/canopen/codec.hpp"
+#include "fsw/canopen/codec.hpp"
 
 namespace syncarm::hil::canopen {
+
+// The drive side speaks the flight protocol: its names are ours too.
+using namespace syncarm::canopen;
 
 /// Frames a node wants sent after one call (at most heartbeat + EMCY + TPDO).
 struct NodeOutputs {

@@ -1,9 +1,12 @@
 #include "sim/config/scenario_config.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "fsw/config/flight_config.hpp"
 
 namespace syncarm::sim {
 namespace {
@@ -83,6 +86,48 @@ TargetGeometry readTarget(const json& j) {
   return g;
 }
 
+/// The flight's numbers live in the flight table only: refuse them here.
+void refuseFlightKeys(const json& j) {
+  for (const char* block : {"actuators", "success"}) {
+    if (j.contains(block)) {
+      throw ConfigError(std::string("scenario config: '") + block +
+                        "' is defined in the flight table (flight_config), not here");
+    }
+  }
+  if (j.contains("control")) {
+    for (const char* key : {"base_kp", "base_kd", "arm_kp", "arm_kd"}) {
+      if (j.at("control").contains(key)) {
+        throw ConfigError(std::string("scenario config: 'control.") + key +
+                          "' is defined in the flight table (flight_config), not here");
+      }
+    }
+  }
+}
+
+/// Gains, limits and thresholds from the flight table (fsw/config).
+void readFlightTable(ScenarioConfig& c) {
+  config::FlightConfig f;
+  const config::FlightConfigResult r = config::loadFlightConfig(c.flightConfigPath.c_str(), f);
+  if (!r.ok()) {
+    std::array<char, 768> msg{};
+    (void)config::describe(r, c.flightConfigPath.c_str(), msg.data(), msg.size());
+    throw ConfigError(std::string("flight table: ") + msg.data());
+  }
+  c.baseKp = f.gains.baseKp;
+  c.baseKd = f.gains.baseKd;
+  c.armKp = f.gains.armKp;
+  c.armKd = f.gains.armKd;
+  c.baseTorqueMax = f.limits.baseTorque;
+  c.baseForceMax = f.limits.baseForce;
+  c.jointTorqueMax = f.limits.jointTorque;
+  c.jointRateCmdMax = f.limits.jointRateCmd;
+  c.successPosition = f.thresholds.position;
+  c.successAngle = f.thresholds.angle;
+  c.successHold = f.thresholds.hold;
+  c.singularityThreshold = f.singularityThreshold;
+  c.guidanceDeadlineTicks = static_cast<int>(f.guidanceDeadlineTicks);
+}
+
 }  // namespace
 
 Eigen::Vector3d targetInertiaFromGeometry(const TargetGeometry& g) {
@@ -128,7 +173,16 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw ConfigError("scenario config '" + path + "': " + e.what());
   }
+  refuseFlightKeys(j);
   ScenarioConfig c;
+  if (!j.contains("flight_config") || !j.at("flight_config").is_string()) {
+    throw ConfigError("scenario config: missing 'flight_config' (the flight table's path)");
+  }
+  c.flightConfigPath = (std::filesystem::path(path).parent_path() /
+                        j.at("flight_config").get<std::string>())
+                           .lexically_normal()
+                           .string();
+  readFlightTable(c);
   c.target = readTarget(object(j, "target", ""));
   c.targetInertia = targetInertiaFromGeometry(c.target);
   c.targetMass = c.target.mass;
@@ -143,25 +197,12 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
     if (!qm[i].is_number()) throw ConfigError("scenario config: 'servicer.nominal_qm_deg' must be 7 numbers");
     c.nominalQm[i] = qm[i].get<double>() * kDeg;
   }
-  const json& act = object(j, "actuators", "");
-  c.jointTorqueMax = positive(act, "joint_torque_Nm", "actuators");
-  c.baseForceMax = positive(act, "base_force_N", "actuators");
-  c.baseTorqueMax = positive(act, "base_torque_Nm", "actuators");
-  c.jointRateCmdMax = positive(act, "joint_rate_cmd_deg_s", "actuators") * kDeg;
   const json& ctl = object(j, "control", "");
   c.controlPeriod = positive(ctl, "period_s", "control");
-  c.baseKp = positive(ctl, "base_kp", "control");
-  c.baseKd = positive(ctl, "base_kd", "control");
-  c.armKp = positive(ctl, "arm_kp", "control");
-  c.armKd = positive(ctl, "arm_kd", "control");
   c.scenario = readScenario(object(j, "scenario", ""), ScenarioParams{}, "scenario");
   for (const auto& [name, overrides] : object(j, "campaigns", "").items()) {
     c.campaigns.emplace_back(name, readScenario(overrides, c.scenario, "campaigns." + name));
   }
-  const json& ok = object(j, "success", "");
-  c.successPosition = positive(ok, "position_m", "success");
-  c.successAngle = positive(ok, "angle_deg", "success") * kDeg;
-  c.successHold = positive(ok, "hold_s", "success");
   return c;
 }
 

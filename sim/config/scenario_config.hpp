@@ -1,7 +1,11 @@
 #pragma once
 // The target / scenario configuration file (sim/models/scenario.json): the
-// numbers of SPEC §3-§6 that are not in the URDF. Ground/simulator side: it
-// may allocate and throws ConfigError with the offending key on bad input.
+// numbers of SPEC §3-§6 that are not in the URDF. Gains, actuator limits,
+// success and singularity thresholds and the guidance deadline are the
+// flight's: the scenario file names the flight table (`flight_config`,
+// fsw/config/flight.cfg) and they are read from there, so each is defined
+// once. Ground/simulator side: it may allocate and throws ConfigError with
+// the offending key on bad input.
 
 #include <Eigen/Core>
 #include <array>
@@ -54,15 +58,19 @@ struct ScenarioConfig {
   std::string urdfPath;                                     ///< resolved against the file's folder
   double distance = 0.0;                                    ///< m, SR CoM to target CoM
   std::array<double, 7> nominalQm{};                        ///< rad (Eq. 15)
+  std::string flightConfigPath;  ///< the flight table, resolved against the file's folder
+  /// From the flight table:
   double jointTorqueMax = 0.0, baseForceMax = 0.0, baseTorqueMax = 0.0;  ///< N m, N, N m
   double jointRateCmdMax = 0.0;                                          ///< rad/s
-  double controlPeriod = 0.01;                                           ///< s
-  double baseKp = 0.0, baseKd = 0.0, armKp = 0.0, armKd = 0.0;           ///< Table 1
+  double controlPeriod = 0.01;                                           ///< s (scenario file)
+  double baseKp = 0.0, baseKd = 0.0, armKp = 0.0, armKd = 0.0;           ///< Table 1 (flight table)
+  double singularityThreshold = 0.0;  ///< on sigma_min (flight table)
+  int guidanceDeadlineTicks = 1;      ///< LET deadline D of the guidance group (flight table)
   ScenarioParams scenario;  ///< the nominal campaign's values
   std::vector<std::pair<std::string, ScenarioParams>> campaigns;
-  double successPosition = 0.0;  ///< m
-  double successAngle = 0.0;     ///< rad
-  double successHold = 0.0;      ///< s
+  double successPosition = 0.0;  ///< m (flight table)
+  double successAngle = 0.0;     ///< rad (flight table)
+  double successHold = 0.0;      ///< s (flight table)
 
   /// The parameters of a named campaign; throws ConfigError for an unknown name.
   const ScenarioParams& campaign(const std::string& name) const;
@@ -71,7 +79,10 @@ struct ScenarioConfig {
 /// Principal inertia (kg m^2, about the CoM, axes x_T y_T z_T) of the target.
 Eigen::Vector3d targetInertiaFromGeometry(const TargetGeometry& g);
 
-/// Loads and checks the scenario file. Throws ConfigError naming the key.
+/// Loads and checks the scenario file and the flight table it names. Throws
+/// ConfigError naming the key (or the flight table's file:line: key: reason).
+/// The flight table's keys in the scenario file (actuators, success, control
+/// gains) are refused: they are defined there only.
 ScenarioConfig loadScenarioConfig(const std::string& path);
 
 }  // namespace syncarm::sim

@@ -14,14 +14,14 @@
 #include <memory>
 #include <thread>
 
+#include "fsw/can/loop_bus.hpp"
+#include "fsw/can/socketcan_port.hpp"
+#include "fsw/can/udp_port.hpp"
+#include "fsw/canopen/master.hpp"
 #include "hil/bridge/drive_set.hpp"
-#include "hil/can/loop_bus.hpp"
-#include "hil/can/socketcan_port.hpp"
-#include "hil/can/udp_port.hpp"
-#include "hil/canopen/master.hpp"
 
-namespace can = syncarm::hil::can;
-namespace co = syncarm::hil::canopen;
+namespace can = syncarm::can;
+namespace co = syncarm::canopen;
 namespace br = syncarm::hil::bridge;
 
 namespace {

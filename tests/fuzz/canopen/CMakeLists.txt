@@ -3,7 +3,7 @@
 # builds get a ctest, label fuzz, that builds that preset and runs it 60 s).
 if(SYNCARM_FUZZ)
   add_executable(fuzz_canopen_codec fuzz_canopen_codec.cpp)
-  target_link_libraries(fuzz_canopen_codec PRIVATE syncarm_canopen syncarm_warnings)
+  target_link_libraries(fuzz_canopen_codec PRIVATE syncarm_canopen_node syncarm_can_loop syncarm_warnings)
   target_link_options(fuzz_canopen_codec PRIVATE -fsanitize=fuzzer)
 else()
   add_test(NAME fuzz.canopen.codec

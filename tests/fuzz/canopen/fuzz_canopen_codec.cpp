@@ -9,13 +9,14 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "hil/can/cannelloni_codec.hpp"
-#include "hil/can/loop_bus.hpp"
-#include "hil/canopen/master.hpp"
+#include "fsw/can/cannelloni_codec.hpp"
+#include "fsw/can/loop_bus.hpp"
+#include "fsw/canopen/master.hpp"
 #include "hil/canopen/node.hpp"
 
-namespace can = syncarm::hil::can;
-namespace co = syncarm::hil::canopen;
+namespace can = syncarm::can;
+namespace co = syncarm::canopen;
+namespace drv = syncarm::hil::canopen;  // the drive side (node)
 
 namespace {
 
@@ -57,8 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   can::LoopBus bus;  // a fresh bus per input (about 130 KiB of stack)
   co::Master master(bus.port(0));
-  co::Node node(3, 100.0);
-  co::NodeOutputs out;
+  drv::Node node(3, 100.0);
+  drv::NodeOutputs out;
   node.boot(out);
   check(master.configure() == co::MasterStatus::kOk);
   (void)master.sendNmt(co::NmtCommand::kStart, 0);
@@ -76,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)master.collect(0);
       (void)master.sendSync(++tick);
       out.count = 0;
-      if (node.handle(co::encodeSync({co::syncCounter(tick)}), out) == co::NodeEvent::kSync) {
+      if (node.handle(co::encodeSync({co::syncCounter(tick)}), out) == drv::NodeEvent::kSync) {
         check(std::abs(node.latch()) <= 100.0);
       }
       continue;

@@ -7,5 +7,5 @@ syncarm_add_gtest(test_sil_can
   LABELS sil)
 
 add_executable(test_sil_vcan test_sil_vcan.cpp)
-target_link_libraries(test_sil_vcan PRIVATE syncarm_sil_fixture syncarm_canopen GTest::gtest
+target_link_libraries(test_sil_vcan PRIVATE syncarm_sil_fixture syncarm_canopen syncarm_candump_log GTest::gtest
                       GTest::gtest_main syncarm_warnings)

@@ -9,7 +9,7 @@
 
 #include <thread>
 
-#include "fsw/io/frames.hpp"
+#include "fsw/app/gnc_ports.hpp"
 #include "tests/sil/dds/sil_fixture.hpp"
 
 namespace syncarm::test {
@@ -85,6 +85,30 @@ TEST(SilCan, UdpJointPathEqualsTheQuantizedReferenceToTheBit) {
   EXPECT_EQ(tmCan.back().episode_tick, kSteps * 30);
 }
 
+TEST(SilCan, WholeStepDeadlineAndPolicyEqualTheQuantizedReference) {
+  // The flight table variant D = 30 with DLS, and the policy under the
+  // default D = 1, over the CAN joint path: each equals the runner with the
+  // bus's rounding and the same D, bit for bit.
+  constexpr std::uint32_t kD = 30;
+  {
+    SilPair p("dls", "#d30", udpJoints(), SilPair::kLockstepStaleMs, kD);
+    p.start(2, sim::Campaign::kNominal, 200);
+    const syncarm_msg_EpisodeStatus s = p.finish();
+    ASSERT_EQ(s.state, 2);
+    expectStatusEqualsReference(
+        s, referenceRun(2, sim::Campaign::kNominal, 200, {}, canJointQuantization(), kD));
+  }
+  const std::vector<std::uint8_t> img = gentlePolicy(1);
+  SilPair p("policy", "#policy", udpJoints());
+  const syncarm_msg_TelecommandAck a = p.ground().upload(img);
+  ASSERT_EQ(a.accepted, 1) << a.reason;
+  p.start(3, sim::Campaign::kNominal, 200);
+  const syncarm_msg_EpisodeStatus s = p.finish();
+  ASSERT_EQ(s.state, 2);
+  expectStatusEqualsReference(
+      s, referenceRun(3, sim::Campaign::kNominal, 200, img, canJointQuantization()));
+}
+
 TEST(SilCan, SameSeedTwiceOverUdpIsBitIdenticalAndASecondEpisodeRuns) {
   std::uint64_t state[2] = {0, 0}, tm[2] = {0, 0};
   for (int run = 0; run < 2; ++run) {
@@ -122,7 +146,7 @@ long holdTickWith(const std::vector<std::string>& bridgeExtra, std::uint32_t ste
   p.stop();
   if (bridgeLog != nullptr) *bridgeLog = p.bridgeLog();
   if (h == nullptr) return -1;
-  EXPECT_EQ(h->hold_reason, static_cast<std::uint8_t>(io::HoldReason::kJointBus));
+  EXPECT_EQ(h->hold_reason, static_cast<std::uint8_t>(app::HoldReason::kJointBus));
   EXPECT_NE(h->joint_faults, 0) << "the HOLD frame names the faulty drive or bus-off";
   g_lastFaultBits = h->joint_faults;
   std::printf("first HOLD frame: episode tick %u, hold reason %u\n", h->episode_tick,
@@ -155,10 +179,12 @@ TEST(SilCanFaults, TorqueBeyondTheDriveLimitIsRefusedByEmcyAndHolds) {
   // Drives limited to 0.05 N m: the DLS command of the first ticks exceeds it.
   std::string log;
   const long hold = holdTickWith({"--torque-limit", "0.05"}, 5, &log);
-  // RPDO1 of tick 0 refused, its EMCY taken before SYNC(1): flagged in tick 1,
-  // HOLD from tick 2.
+  // The first torque above the limit is that of tick D (= 1), the first tick
+  // with guidance's command (ticks before it hold the initial pose). Its
+  // RPDO1 is refused, its EMCY taken before SYNC(D + 1): flagged in tick
+  // D + 1, HOLD from tick D + 2.
   ASSERT_GE(hold, 0) << "no HOLD";
-  EXPECT_LE(hold, 2);
+  EXPECT_LE(hold, static_cast<long>(exec::kDefaultGuidanceDeadline) + 2);
   const auto at = log.find("torque commands refused");
   ASSERT_NE(at, std::string::npos) << log;
   EXPECT_EQ(log.find(" 0 torque commands refused"), std::string::npos) << log;

@@ -11,15 +11,14 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "fsw/canopen/codec.hpp"
 #include "hil/can/candump_log.hpp"
-#include "hil/canopen/codec.hpp"
 #include "tests/sil/dds/sil_fixture.hpp"
 
 namespace syncarm::test {
 namespace {
 
-namespace can = hil::can;
-namespace co = hil::canopen;
+namespace co = canopen;
 
 std::uint32_t steps() {
   const char* s = std::getenv("SYNCARM_VCAN_SIL_STEPS");
@@ -85,7 +84,7 @@ TEST(VcanSil, CandumpRecordingOfTheSilBusDecodes) {
   while (std::getline(in, line)) {
     can::CanFrame f{};
     std::string_view ifn;
-    ASSERT_EQ(can::parseCandumpLine(line, f, ifn), can::Status::kOk) << line;
+    ASSERT_EQ(hil::candump::parseLine(line, f, ifn), can::Status::kOk) << line;
     switch (co::classify(f).kind) {
       case co::MessageKind::kSync: ++sync; break;
       case co::MessageKind::kRpdo1: ++rpdo; break;

@@ -3,10 +3,10 @@
 # discovered into the unit label: its tests need vcan0 and skip without it.
 find_package(GTest REQUIRED)
 add_executable(test_hil_socketcan test_socketcan.cpp)
-target_link_libraries(test_hil_socketcan PRIVATE syncarm_canopen syncarm_drives GTest::gtest
+target_link_libraries(test_hil_socketcan PRIVATE syncarm_canopen syncarm_drives syncarm_candump_log GTest::gtest
                       GTest::gtest_main syncarm_warnings)
 target_compile_definitions(test_hil_socketcan PRIVATE
-  SYNCARM_CANOPEN_DATA="${PROJECT_SOURCE_DIR}/tests/unit/hil/canopen/data")
+  SYNCARM_CANOPEN_DATA="${PROJECT_SOURCE_DIR}/tests/unit/fsw/canopen/data")
 
 set(_vcan_run ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan.sh)
 set(_vcan_cache ${CMAKE_BINARY_DIR}/vcan)

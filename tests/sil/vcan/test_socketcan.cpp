@@ -17,15 +17,15 @@
 #include <thread>
 #include <vector>
 
+#include "fsw/can/socketcan_port.hpp"
 #include "hil/can/candump_log.hpp"
-#include "hil/can/socketcan_port.hpp"
-#include "tests/unit/hil/canopen/replay_check.hpp"
-#include "tests/unit/hil/canopen/rig.hpp"
+#include "tests/unit/fsw/canopen/replay_check.hpp"
+#include "tests/unit/fsw/canopen/rig.hpp"
 
 extern char** environ;
 
-namespace can = syncarm::hil::can;
-using namespace syncarm::hil::test;
+namespace can = syncarm::can;
+using namespace syncarm::canopen::test;
 using co::MasterStatus;
 
 namespace {
@@ -262,7 +262,7 @@ TEST(VcanInterop, CandumpRecordingOfTheRigDecodes) {
   while (std::getline(in, line)) {
     can::CanFrame f{};
     std::string_view ifn;
-    ASSERT_EQ(can::parseCandumpLine(line, f, ifn), can::Status::kOk) << line;
+    ASSERT_EQ(syncarm::hil::candump::parseLine(line, f, ifn), can::Status::kOk) << line;
     const co::Classified c = co::classify(f);
     switch (c.kind) {
       case co::MessageKind::kSync:

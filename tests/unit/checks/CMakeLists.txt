@@ -3,3 +3,17 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME checks_sizes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_sizes.py)
 set_tests_properties(checks_sizes PROPERTIES LABELS unit)
+
+# Flight stands alone (issue 13): the includes of fsw/ (toolchain/checks/check_layering.py)
+# on the tree, the checker proven on planted violations in a copy of fsw/, and
+# the configure-time link rule (toolchain/checks/layering.cmake) on a tiny project.
+add_test(NAME checks_layering
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/toolchain/checks/check_layering.py
+                 ${PROJECT_SOURCE_DIR}/fsw)
+add_test(NAME checks_layering_planted
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_layering.py)
+add_test(NAME checks_layering_links
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_layering_links.py
+                 ${CMAKE_COMMAND})
+set_tests_properties(checks_layering checks_layering_planted checks_layering_links
+                     PROPERTIES LABELS unit)

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "fsw/nn/crc32c.hpp"
+#include "fsw/nn/key_file.hpp"
 
 namespace syncarm::image {
 namespace {
@@ -159,10 +160,23 @@ KeyPair readSecretKey(const std::filesystem::path& path) {
 }
 
 std::array<std::uint8_t, nn::kPublicKeySize> readPublicKey(const std::filesystem::path& path) {
-  const std::vector<std::uint8_t> v = readHexFile(path, nn::kPublicKeySize);
+  // The flight's reader (fsw/nn/key_file.hpp): ground and flight accept the same files.
   std::array<std::uint8_t, nn::kPublicKeySize> pk{};
-  std::memcpy(pk.data(), v.data(), pk.size());
-  return pk;
+  switch (nn::readPublicKeyFile(path.c_str(), pk)) {
+    case nn::KeyFileStatus::kOk:
+      return pk;
+    case nn::KeyFileStatus::kBadArgument:
+    case nn::KeyFileStatus::kCannotOpen:
+      throw std::runtime_error("cannot open key file " + path.string());
+    case nn::KeyFileStatus::kReadError:
+      throw std::runtime_error("cannot read key file " + path.string());
+    case nn::KeyFileStatus::kBadLength:
+      throw std::runtime_error(path.string() + ": expected " + std::to_string(nn::kPublicKeySize) +
+                               " key bytes");
+    case nn::KeyFileStatus::kBadHex:
+      break;
+  }
+  throw std::runtime_error(path.string() + ": not a hex key");
 }
 
 PolicySpec readManifest(const std::filesystem::path& manifest) {

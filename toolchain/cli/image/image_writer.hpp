@@ -50,6 +50,7 @@ KeyPair generateKeyPair();
 void writeKeyPair(const KeyPair& key, const std::filesystem::path& secretPath,
                   const std::filesystem::path& publicPath);
 KeyPair readSecretKey(const std::filesystem::path& path);
+/// The flight's reader (nn::readPublicKeyFile) with its status as an exception.
 std::array<std::uint8_t, nn::kPublicKeySize> readPublicKey(const std::filesystem::path& path);
 
 /// The neutral weights file: JSON manifest + raw little-endian float32 blob

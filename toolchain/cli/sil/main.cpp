@@ -99,7 +99,8 @@ int runSil(Options o) {
                o.guidance.c_str(), ground::describe(o.joints).c_str());
   const std::string d = std::to_string(o.domain);
   std::vector<std::string> fswArgs = {"--domain", d, "--guidance", o.guidance, "--trust", o.trust,
-                                      "--store", out + "/policy.img", "--config", o.config};
+                                      "--store", out + "/policy.img", "--flight-config",
+                                      sim::loadScenarioConfig(o.config).flightConfigPath};
   for (const std::string& a : ground::fswJointArgs(o.joints, o.domain)) fswArgs.push_back(a);
   ground::Child fsw((binDir() / "syncarm-fsw").string(), fswArgs, out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(), {"--domain", d, "--config", o.config},

@@ -11,6 +11,8 @@ syncarm_add_gtest(test_nn_image_corruption SOURCES test_image_corruption.cpp
                   LIBS syncarm_policy_fixtures LABELS unit)
 syncarm_add_gtest(test_nn_mlp SOURCES test_mlp.cpp
                   LIBS syncarm_policy_fixtures syncarm_alloc_counter LABELS unit)
+syncarm_add_gtest(test_nn_key_file SOURCES test_key_file.cpp
+                  LIBS syncarm_nn syncarm_image_writer syncarm_alloc_counter LABELS unit)
 
 # The ground tool end to end (keygen, pack, sign, inspect, verify, rejects).
 add_test(NAME cli.image.roundtrip

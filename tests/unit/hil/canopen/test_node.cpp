@@ -4,7 +4,7 @@
 
 #include "hil/canopen/node.hpp"
 
-namespace can = syncarm::hil::can;
+namespace can = syncarm::can;
 using namespace syncarm::hil::canopen;
 
 namespace {

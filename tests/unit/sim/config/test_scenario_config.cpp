@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 namespace syncarm::sim {
@@ -60,10 +61,55 @@ TEST(ScenarioConfig, BadFilesNameTheirProblem) {
     }
   };
   expectError("{", "scenario config");
-  expectError("{}", "target");
-  expectError(R"({"target": {"body": {"radius_m": -1, "height_m": 1, "mass_kg": 1}}})",
+  expectError("{}", "flight_config");
+  const std::string flight = std::filesystem::absolute("fsw/config/flight.cfg").string();
+  const std::string named = R"({"flight_config": ")" + flight + R"(", )";
+  expectError(R"({"flight_config": ")" + flight + R"("})", "target");
+  expectError(named + R"("target": {"body": {"radius_m": -1, "height_m": 1, "mass_kg": 1}}})",
               "target.body.radius_m");
   std::remove(path.c_str());
+}
+
+// Gains, limits and thresholds are the flight table's (fsw/config/flight.cfg).
+TEST(ScenarioConfig, FlightNumbersComeFromTheFlightTableItNames) {
+  const ScenarioConfig c = loadScenarioConfig(kScenario);
+  EXPECT_EQ(c.flightConfigPath, "fsw/config/flight.cfg");
+  EXPECT_EQ(c.baseKd, 0.3);
+  EXPECT_EQ(c.armKp, 2.5);
+  EXPECT_EQ(c.baseTorqueMax, 20.0);
+  EXPECT_EQ(c.baseForceMax, 50.0);
+  EXPECT_EQ(c.successPosition, 0.05);
+  EXPECT_EQ(c.successHold, 30.0);
+  EXPECT_EQ(c.singularityThreshold, 1e-2);
+  EXPECT_EQ(c.guidanceDeadlineTicks, 1);
+}
+
+TEST(ScenarioConfig, TheFlightTablesKeysAreRefusedHereAndItsErrorsNamed) {
+  const std::string dir = ::testing::TempDir();
+  const std::string scenario = dir + "scenario_flight.json";
+  const std::string flight = std::filesystem::absolute("fsw/config/flight.cfg").string();
+  auto expectError = [&](const std::string& text, const std::string& mention) {
+    std::ofstream(scenario) << text;
+    try {
+      loadScenarioConfig(scenario);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+    }
+  };
+  const std::string named = R"({"flight_config": ")" + flight + R"(", )";
+  expectError(named + R"("actuators": {"joint_torque_Nm": 100}})",
+              "'actuators' is defined in the flight table");
+  expectError(named + R"("success": {}})", "'success' is defined in the flight table");
+  expectError(named + R"("control": {"period_s": 0.01, "arm_kp": 2}})", "'control.arm_kp'");
+  // A bad flight table: its file, line, key and reason (relative to the scenario's folder).
+  std::ofstream(dir + "bad_flight.cfg") << "base_kp -1\n";
+  expectError(R"({"flight_config": "bad_flight.cfg"})", "bad_flight.cfg:1: base_kp: must be > 0");
+  std::ofstream(dir + "bad_flight.cfg") << "nav_stale_limit_ticks 3\n";
+  expectError(R"({"flight_config": "bad_flight.cfg"})", "base_kp: missing");
+  expectError(R"({"flight_config": "no_such_flight.cfg"})", "cannot open");
+  std::remove(scenario.c_str());
+  std::remove((dir + "bad_flight.cfg").c_str());
 }
 
 }  // namespace

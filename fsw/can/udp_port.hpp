@@ -1,0 +1,79 @@
+#pragma once
+// CAN-over-UDP transport in cannelloni's wire format (cannelloni_codec.hpp),
+// for hosts whose kernel has no CAN. Point to point: the port binds a local
+// UDP address and sends to one peer (another UdpCanPort, or cannelloni
+// bridging to a real bus: `cannelloni -I can0 -R <our ip> -r <our port> -l <its port>`).
+// One frame per datagram on send by default; with setTxBatching(true),
+// send() queues and flush() sends the queue as one datagram (as cannelloni
+// itself batches), so a tick's frames cost one wake-up of the peer, not 8.
+// Receive accepts packets with any number of frames through a fixed queue.
+// Acceptance filters are applied in software with CAN_RAW_FILTER semantics.
+
+#include <array>
+#include <cstdint>
+
+#include "fsw/can/can_port.hpp"
+#include "fsw/can/cannelloni_codec.hpp"
+
+namespace syncarm::can {
+
+/// Frames one received datagram may carry before the rest is refused (kFull).
+inline constexpr std::size_t kUdpRxQueue = 128;
+/// Frames one flush() may carry (a full queue is sent by send() itself).
+inline constexpr std::size_t kUdpTxBatch = 32;
+
+/// A CAN-over-UDP endpoint. Construct, open(), then send/receive. No heap.
+class UdpCanPort final : public CanPort {
+ public:
+  UdpCanPort() = default;
+  ~UdpCanPort() override;
+  UdpCanPort(const UdpCanPort&) = delete;
+  UdpCanPort& operator=(const UdpCanPort&) = delete;
+
+  /// Binds `localPort` on IPv4 address `ip` (dotted quad, e.g. "127.0.0.1"; 0
+  /// picks a free port, see localPort()) and sends to `ip`:`remotePort`.
+  /// Returns kOk, kBadArgument (bad address), kWrongState (already open), kOsError.
+  Status open(const char* ip, std::uint16_t localPort, std::uint16_t remotePort) noexcept;
+
+  /// Changes the peer's port (after both ends bound port 0). kOk, kWrongState.
+  Status setRemotePort(std::uint16_t remotePort) noexcept;
+
+  /// Batching on: send() queues, flush() transmits (one datagram). Off (the
+  /// default): every send() is its own datagram. Switching off flushes.
+  Status setTxBatching(bool on) noexcept;
+
+  /// The bound local port (0 when not open).
+  [[nodiscard]] std::uint16_t localPort() const noexcept { return m_localPort; }
+
+  void close() noexcept;
+
+  Status setFilters(std::span<const CanFilter> filters) noexcept override;
+  Status send(const CanFrame& frame) noexcept override;
+  Status flush() noexcept override;
+  Status receive(CanFrame& out, std::int64_t timeoutUs) noexcept override;
+  [[nodiscard]] BusState busState() const noexcept override { return m_state; }
+  [[nodiscard]] const PortStats& stats() const noexcept override { return m_stats; }
+
+ private:
+  Status osError() noexcept;
+  Status sendDatagram(std::span<const CanFrame> frames) noexcept;
+  Status readDatagram(std::int64_t timeoutUs) noexcept;
+  int m_fd = -1;
+  std::uint32_t m_ip = 0;  // network byte order
+  std::uint16_t m_localPort = 0;
+  std::uint16_t m_remotePort = 0;
+  std::uint8_t m_txSeq = 0;
+  BusState m_state = BusState::kErrorActive;
+  PortStats m_stats;
+  std::array<CanFilter, kMaxFilters> m_filters{};
+  std::size_t m_filterCount = 0;
+  bool m_batching = false;
+  std::array<CanFrame, kUdpTxBatch> m_tx{};
+  std::size_t m_txCount = 0;
+  std::array<CanFrame, kUdpRxQueue> m_queue{};
+  std::size_t m_head = 0;
+  std::size_t m_count = 0;
+  std::array<std::uint8_t, 65536> m_buf{};
+};
+
+}  // namespace syncarm::can
