@@ -79,6 +79,7 @@ void ControlTask::command(exec::TaskContext& ctx, const NavFrame& n) {
 }
 
 void ControlTask::step(exec::TaskContext& ctx) noexcept {
+  if (ctx.mode() != exec::Mode::kHold) m_s.holdRequest = 0;  // a HOLD it caused has ended
   const NavFrame& n = navIn.get();
   if (n.seq == 0 || n.seq == m_lastSeq) {
     stale(ctx);

@@ -55,6 +55,8 @@ void FlightLoop::releaseTick(TickKind kind) noexcept {
   } else if (kind == TickKind::kIdle) {
     f.seq = ++m_navSeq;
     f.flags = kNavIdle;
+  } else {
+    f.flags |= kNavStale;  // same frame, same seq: control counts it, guidance skips it
   }
   if (m_t.core.clock.release(m_execTick++) != exec::Status::kOk) {
     m_shutdown = true;  // the executive stopped: nothing more can run

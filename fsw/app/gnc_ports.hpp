@@ -17,6 +17,7 @@ namespace syncarm::app {
 /// NavFrame::flags bits.
 inline constexpr std::uint32_t kNavLastTick = 1U;  ///< the episode's last tick
 inline constexpr std::uint32_t kNavIdle = 2U;      ///< no episode runs (alignment padding)
+inline constexpr std::uint32_t kNavStale = 4U;     ///< released on the last frame: nothing new came
 
 /// The sensor data of one tick (nav state + joint states), written before
 /// release(k) by whoever drives the lockstep clock (an external input).
@@ -24,7 +25,7 @@ struct NavFrame {
   std::uint64_t seq = 0;      ///< fresh samples received since boot (0: none yet)
   std::uint32_t episode = 0;  ///< episode counter of the lockstep peer
   std::uint32_t tick = 0;     ///< tick within the episode
-  std::uint32_t flags = 0;    ///< kNavLastTick, kNavIdle
+  std::uint32_t flags = 0;    ///< kNavLastTick, kNavIdle, kNavStale
   std::array<double, 3> r0{}, w0{}, r0dot{};
   std::array<double, 4> q0{1.0, 0.0, 0.0, 0.0};  ///< q_IB, [w, x, y, z]
   std::array<double, 7> qm{}, qmdot{};
@@ -70,7 +71,7 @@ struct ControlStatus {
   std::uint32_t episodeTick = 0;
   std::uint32_t navAge = 0;         ///< ticks since the last fresh nav sample
   std::uint32_t navStaleTicks = 0;  ///< ticks run on stale nav, since boot
-  std::uint8_t holdRequest = 0;     ///< HoldReason of the last HOLD control asked for (0: none)
+  std::uint8_t holdRequest = 0;     ///< HoldReason of the HOLD control caused, while it lasts
   std::uint32_t satBaseTorque = 0, satBaseForce = 0, satJointTorque = 0, satComponents = 0;
 };
 
@@ -81,7 +82,7 @@ struct GuidanceStatus {
   std::uint32_t guidanceFaults = 0;
   std::uint32_t imageVersion = 0;
   std::uint32_t imageSwitchTick = 0xFFFFFFFFu;  ///< episode tick of the last swap
-  std::uint8_t holdRequest = 0;                 ///< HoldReason guidance asked for (0: none)
+  std::uint8_t holdRequest = 0;                 ///< HoldReason of the HOLD guidance caused, while it lasts
   std::uint8_t inside = 0;
   std::uint8_t guidance = 0;  ///< 0 dls, 1 policy
   double rAx = 0.0, rTx = 0.0, theta = 0.0, sigmaMin = 0.0;

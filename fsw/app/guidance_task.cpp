@@ -83,9 +83,11 @@ void GuidanceTask::runLaw(exec::TaskContext& ctx, const NavFrame& n,
 }
 
 void GuidanceTask::step(exec::TaskContext& ctx) noexcept {
+  if (ctx.mode() != exec::Mode::kHold) m_s.holdRequest = 0;  // a HOLD it caused has ended
   const NavFrame& n = navIn.get();
   swapPoint(n);
-  const bool fresh = n.seq != 0 && n.seq != m_lastSeq && (n.flags & kNavIdle) == 0;
+  const bool fresh =
+      n.seq != 0 && n.seq != m_lastSeq && (n.flags & (kNavIdle | kNavStale)) == 0;
   m_lastSeq = n.seq;
   if (!fresh) {  // nothing new to act on: no command (control holds the arm)
     m_rates.out().valid = 0;

@@ -17,8 +17,9 @@
 
 namespace syncarm::app {
 
-/// Fills the GNC and executive parts of a telemetry frame (all but run_id,
-/// seq, mode, hold reason and the I/O side's counters).
+/// Fills the GNC and executive parts of a telemetry frame, the mode from the
+/// executive's health (all but run_id, seq, the hold reason and the I/O
+/// side's counters; TelemetryOutput stamps those, and the mode of the moment).
 void fillTelemetry(const ControlStatus& c, const GuidanceStatus& g, const exec::ExecTelemetry& e,
                    syncarm_msg_Telemetry& t) noexcept;
 

@@ -50,7 +50,6 @@ ScenarioParams readScenario(const json& j, const ScenarioParams& base, const std
     if (j.contains(key)) out = nonNegative(j, key, where) * scale;
   };
   opt("episode_s", p.episodeS, 1.0);
-  opt("agent_step_s", p.agentStepS, 1.0);
   opt("spin_rate_max_deg_s", p.spinRateMax, kDeg);
   opt("joint_perturbation_deg", p.jointPerturbation, kDeg);
   opt("distance_perturbation_m", p.distancePerturbation, 1.0);
@@ -60,8 +59,13 @@ ScenarioParams readScenario(const json& j, const ScenarioParams& base, const std
   opt("roll_max_deg", p.rollMax, kDeg);
   opt("spin_error_max_deg_s", p.spinErrorMax, kDeg);
   opt("mass_inertia_error", p.massInertiaError, 1.0);
-  if (!(p.episodeS > 0.0) || !(p.agentStepS > 0.0)) {
-    throw ConfigError("scenario config: '" + where + "' episode and agent step must be > 0");
+  if (j.contains("agent_step_s")) {
+    throw ConfigError("scenario config: '" + where +
+                      ".agent_step_s' is not a scenario field: the agent step is the guidance "
+                      "rate group's period (fsw/exec/rate_group_table.hpp)");
+  }
+  if (!(p.episodeS > 0.0)) {
+    throw ConfigError("scenario config: '" + where + "' episode must be > 0");
   }
   return p;
 }
@@ -197,8 +201,10 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
     if (!qm[i].is_number()) throw ConfigError("scenario config: 'servicer.nominal_qm_deg' must be 7 numbers");
     c.nominalQm[i] = qm[i].get<double>() * kDeg;
   }
-  const json& ctl = object(j, "control", "");
-  c.controlPeriod = positive(ctl, "period_s", "control");
+  if (j.contains("control")) {
+    throw ConfigError("scenario config: 'control' is not a scenario field: the control period is "
+                      "the executive's minor frame (fsw/exec/exec_config.hpp)");
+  }
   c.scenario = readScenario(object(j, "scenario", ""), ScenarioParams{}, "scenario");
   for (const auto& [name, overrides] : object(j, "campaigns", "").items()) {
     c.campaigns.emplace_back(name, readScenario(overrides, c.scenario, "campaigns." + name));

@@ -39,7 +39,6 @@ struct TargetGeometry {
 /// Per-episode randomization ranges (SPEC §4), SI units.
 struct ScenarioParams {
   double episodeS = 420.0;
-  double agentStepS = 0.3;
   double spinRateMax = 0.0;          ///< rad/s, wT ~ U[-max, max]
   double jointPerturbation = 0.0;    ///< rad, each joint ~ U[-p, p] about nominal
   double distancePerturbation = 0.0; ///< m
@@ -62,7 +61,6 @@ struct ScenarioConfig {
   /// From the flight table:
   double jointTorqueMax = 0.0, baseForceMax = 0.0, baseTorqueMax = 0.0;  ///< N m, N, N m
   double jointRateCmdMax = 0.0;                                          ///< rad/s
-  double controlPeriod = 0.01;                                           ///< s (scenario file)
   double baseKp = 0.0, baseKd = 0.0, armKp = 0.0, armKd = 0.0;           ///< Table 1 (flight table)
   double singularityThreshold = 0.0;  ///< on sigma_min (flight table)
   int guidanceDeadlineTicks = 1;      ///< LET deadline D of the guidance group (flight table)

@@ -179,13 +179,16 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.limits = {cfg.baseTorqueMax, cfg.baseForceMax, cfg.jointTorqueMax, cfg.jointRateCmdMax};
   c.thresholds = {cfg.successPosition, cfg.successAngle, cfg.successHold};
   c.reward.bonusThresholds = c.thresholds;
-  const exec::RateGroupSpec& guidance = rates[exec::kGuidance];
+  const std::array<exec::RateGroupSpec, 4> flight =
+      exec::flightRateGroups(static_cast<std::uint32_t>(cfg.guidanceDeadlineTicks));
+  const exec::RateGroupSpec& guidance = rates.empty() ? flight[exec::kGuidance] : rates[exec::kGuidance];
   c.controlPeriod = exec::kMinorFrameS;
   c.ticksPerStep = static_cast<int>(guidance.divisor);
   c.guidanceDeadline = static_cast<int>(exec::deadlineTicks(guidance));
   c.stepsPerEpisode =
       static_cast<int>(std::lround(p.episodeS / (c.controlPeriod * c.ticksPerStep)));
   c.mismatch = p.massInertiaError > 0.0;
+  c.singularityThreshold = cfg.singularityThreshold;
   return c;
 }
 

@@ -63,11 +63,12 @@ struct EpisodeConfig {
   }
 };
 
-/// Builds the campaign config from the scenario file, the loaded URDF model
-/// and the flight rate table `rates` (guidance period and deadline).
+/// Builds the campaign config from the scenario file (and the flight table
+/// it names), the loaded URDF model and the flight rate table `rates`
+/// (guidance period and deadline); empty: the flight rate table with the
+/// flight table's guidance deadline, as syncarm-fsw builds it.
 EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotModel& model,
-                                Campaign campaign,
-                                std::span<const exec::RateGroupSpec> rates = exec::kFlightRateGroups);
+                                Campaign campaign, std::span<const exec::RateGroupSpec> rates = {});
 
 /// What one agent step produced.
 struct StepRecord {

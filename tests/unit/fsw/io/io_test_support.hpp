@@ -1,36 +1,26 @@
 #pragma once
-// Small helpers shared by the fsw/io unit tests (no DDS domain anywhere):
-// an unthrottled recording event sink, a scratch folder for the table
-// service's persisted image, telecommand builders, and a NavFrame built from
-// a robot state (what the DDS ingress adapter would write).
-
-#include <gtest/gtest.h>
-#include <stdlib.h>
+// Small helpers of the fsw/io unit tests (no DDS domain anywhere): an
+// unthrottled recording event sink and telecommand builders; the scratch
+// folder for the table service's persisted image is tests/support's.
 
 #include <array>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <string>
 #include <vector>
 
 #include "fsw/exec/event_sink.hpp"
 #include "fsw/exec/rate_group_table.hpp"
-#include "fsw/gnc/controller.hpp"
-#include "fsw/io/frames.hpp"
 #include "fsw/io/telecommand.hpp"
 #include "fsw/nn/crc32c.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace syncarm::io::test {
 
 inline constexpr std::uint32_t kRunId = 4242;
 
 /// The flight rate-group table with overruns logged only (as the SIL's).
-inline constexpr std::array<exec::RateGroupSpec, 4> kLoggedFlightTable = [] {
-  std::array<exec::RateGroupSpec, 4> t = exec::kFlightRateGroups;
-  for (auto& g : t) g.policy = exec::OverrunPolicy::kLog;
-  return t;
-}();
+inline constexpr std::array<exec::RateGroupSpec, 4> kLoggedFlightTable =
+    exec::withPolicy(exec::kFlightRateGroups, exec::OverrunPolicy::kLog);
 
 /// Keeps every reported event (up to kCapacity) with no throttle, so a test
 /// can check the exact event of each rejection. Fixed storage, no heap.
@@ -60,28 +50,7 @@ class RecordingSink final : public exec::EventSink {
   std::size_t m_count = 0;
 };
 
-/// A fresh folder under /tmp, removed with the object.
-class ScratchDir {
- public:
-  ScratchDir() {
-    char tmpl[] = "/tmp/syncarm_io_XXXXXX";
-    EXPECT_NE(::mkdtemp(tmpl), nullptr);
-    m_dir = tmpl;
-    m_image = (m_dir / "policy.img").string();
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(m_dir, ec);  // best effort: a leftover /tmp folder is harmless
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  /// Path of the persisted last-good image (the table service's store).
-  const char* imagePath() const noexcept { return m_image.c_str(); }
-
- private:
-  std::filesystem::path m_dir;
-  std::string m_image;
-};
+using syncarm::test::ScratchDir;
 
 /// A telecommand of run `runId` with every field but these zero.
 inline void makeTc(syncarm_msg_Telecommand& tc, std::uint32_t runId, std::uint32_t seq, TcKind kind,
@@ -100,28 +69,6 @@ inline void makeChunk(syncarm_msg_Telecommand& tc, std::uint32_t runId, std::uin
   std::memcpy(tc.data, image.data() + at, n);
   tc.length = static_cast<std::uint32_t>(n);
   tc.crc = nn::crc32c(image.data() + at, n);
-}
-
-/// The sensor frame of (episode, tick) for the measured state `x` and the
-/// desired EE position `eeP` (I); seq is set by the rig.
-inline NavFrame navFrame(const gnc::RobotState& x, std::uint32_t episode, std::uint32_t tick,
-                         const Eigen::Vector3d& eeP = Eigen::Vector3d::Zero()) {
-  NavFrame f;
-  f.episode = episode;
-  f.tick = tick;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto e = static_cast<Eigen::Index>(i);
-    f.r0[i] = x.q.r0(e);
-    f.w0[i] = x.u(e);
-    f.r0dot[i] = x.u(3 + e);
-    f.eeP[i] = eeP(e);
-  }
-  f.q0 = {x.q.q0.w(), x.q.q0.x(), x.q.q0.y(), x.q.q0.z()};
-  for (std::size_t i = 0; i < 7; ++i) {
-    f.qm[i] = x.q.qm(static_cast<Eigen::Index>(i));
-    f.qmdot[i] = x.u(6 + static_cast<Eigen::Index>(i));
-  }
-  return f;
 }
 
 }  // namespace syncarm::io::test

@@ -1,8 +1,9 @@
 #pragma once
-// A stub guidance law for the GncTask tests: counts its calls and resets,
-// records the episode tick (from GuidanceInput::t) and the executive tick
-// of each call, and answers a known command per call (or a set status), so
-// a test knows exactly when guidance ran and what the controller should use.
+// A stub guidance law for the fsw/app tests (FlightOptions::lawOverride):
+// counts its calls and resets, records the episode tick (from
+// GuidanceInput::t) and the executive tick of each call, and answers a known
+// command per call (or a set status), so a test knows exactly when guidance
+// ran and which command it produced. Fixed storage, no heap.
 
 #include <array>
 #include <cmath>
@@ -10,7 +11,7 @@
 
 #include "fsw/gnc/guidance.hpp"
 
-namespace syncarm::io::test {
+namespace syncarm::app::test {
 
 class CountingGuidance final : public gnc::GuidanceLaw {
  public:
@@ -53,4 +54,4 @@ class CountingGuidance final : public gnc::GuidanceLaw {
   std::array<std::uint64_t, kMaxCalls> execTicks{};
 };
 
-}  // namespace syncarm::io::test
+}  // namespace syncarm::app::test
