@@ -86,9 +86,9 @@ TEST(SilCan, UdpJointPathEqualsTheQuantizedReferenceToTheBit) {
 }
 
 TEST(SilCan, WholeStepDeadlineAndPolicyEqualTheQuantizedReference) {
-  // The flight table variant D = 30 with DLS, and the policy under the
-  // default D = 1, over the CAN joint path: each equals the runner with the
-  // bus's rounding and the same D, bit for bit.
+  // The flight table variant D = 30 with DLS, and the policy under D = 1 and
+  // D = 30, over the CAN joint path: each equals the runner with the bus's
+  // rounding and the same D, bit for bit.
   constexpr std::uint32_t kD = 30;
   {
     SilPair p("dls", "#d30", udpJoints(), SilPair::kLockstepStaleMs, kD);
@@ -99,14 +99,16 @@ TEST(SilCan, WholeStepDeadlineAndPolicyEqualTheQuantizedReference) {
         s, referenceRun(2, sim::Campaign::kNominal, 200, {}, canJointQuantization(), kD));
   }
   const std::vector<std::uint8_t> img = gentlePolicy(1);
-  SilPair p("policy", "#policy", udpJoints());
-  const syncarm_msg_TelecommandAck a = p.ground().upload(img);
-  ASSERT_EQ(a.accepted, 1) << a.reason;
-  p.start(3, sim::Campaign::kNominal, 200);
-  const syncarm_msg_EpisodeStatus s = p.finish();
-  ASSERT_EQ(s.state, 2);
-  expectStatusEqualsReference(
-      s, referenceRun(3, sim::Campaign::kNominal, 200, img, canJointQuantization()));
+  for (const std::uint32_t d : {exec::kDefaultGuidanceDeadline, kD}) {
+    SilPair p("policy", "#policy-d" + std::to_string(d), udpJoints(), SilPair::kLockstepStaleMs, d);
+    const syncarm_msg_TelecommandAck a = p.ground().upload(img);
+    ASSERT_EQ(a.accepted, 1) << a.reason;
+    p.start(3, sim::Campaign::kNominal, 200);
+    const syncarm_msg_EpisodeStatus s = p.finish();
+    ASSERT_EQ(s.state, 2);
+    expectStatusEqualsReference(
+        s, referenceRun(3, sim::Campaign::kNominal, 200, img, canJointQuantization(), d));
+  }
 }
 
 TEST(SilCan, SameSeedTwiceOverUdpIsBitIdenticalAndASecondEpisodeRuns) {
