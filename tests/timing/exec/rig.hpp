@@ -20,13 +20,6 @@
 
 namespace syncarm::test {
 
-/// Flight table with every policy replaced by `policy`.
-inline std::array<exec::RateGroupSpec, 4> flightTableWith(exec::OverrunPolicy policy) {
-  std::array<exec::RateGroupSpec, 4> t = exec::kFlightRateGroups;
-  for (auto& g : t) g.policy = policy;
-  return t;
-}
-
 struct Rig {
   exec::EventLog log;
   exec::LockstepClock clock{log};

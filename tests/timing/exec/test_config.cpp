@@ -33,6 +33,26 @@ TEST(RateGroupTable, FlightTableMatchesSpec) {
   }
 }
 
+TEST(RateGroupTable, FlightVariantsDifferOnlyInTheGuidanceDeadlineAndPolicy) {
+  for (std::uint32_t d = 1; d <= 30; ++d) {
+    const auto t = exec::flightRateGroups(d);
+    EXPECT_TRUE(exec::isValidTable(t)) << "D = " << d;
+    EXPECT_EQ(exec::deadlineTicks(t[exec::kGuidance]), d);
+    EXPECT_EQ(t[exec::kGuidance].divisor, exec::kGuidancePeriodTicks);
+    for (std::size_t g = 0; g < t.size(); ++g) {
+      EXPECT_EQ(t[g].divisor, exec::kFlightRateGroups[g].divisor);
+      EXPECT_EQ(t[g].priority, exec::kFlightRateGroups[g].priority);
+      if (g != exec::kGuidance) {
+        EXPECT_EQ(t[g].deadline, exec::kFlightRateGroups[g].deadline);
+      }
+    }
+  }
+  EXPECT_EQ(exec::deadlineTicks(exec::kFlightRateGroups[exec::kGuidance]),
+            exec::kDefaultGuidanceDeadline);
+  const auto logged = exec::withPolicy(exec::kFlightRateGroups, OverrunPolicy::kLog);
+  for (const RateGroupSpec& g : logged) EXPECT_EQ(g.policy, OverrunPolicy::kLog);
+}
+
 TEST(RateGroupTable, InconsistentTablesAreRefused) {
   const RateGroupSpec ok{"g", 10, 0, 10, 1'000, OverrunPolicy::kLog};
   auto with = [&](auto edit) {
@@ -50,6 +70,14 @@ TEST(RateGroupTable, InconsistentTablesAreRefused) {
   EXPECT_FALSE(exec::isValidTable(with([](RateGroupSpec& g) { g.priority = 95; })));
   EXPECT_FALSE(exec::isValidTable(with([](RateGroupSpec& g) { g.name = nullptr; })));
   EXPECT_FALSE(exec::isValidTable(std::span<const RateGroupSpec>{}));
+  // The LET deadline: 1..divisor (0: the divisor), and the budget fits it.
+  EXPECT_TRUE(exec::isValidTable(with([](RateGroupSpec& g) { g.deadline = 10; })));
+  EXPECT_TRUE(exec::isValidTable(with([](RateGroupSpec& g) { g.deadline = 1; })));
+  EXPECT_FALSE(exec::isValidTable(with([](RateGroupSpec& g) { g.deadline = 11; })));
+  EXPECT_FALSE(exec::isValidTable(with([](RateGroupSpec& g) {
+    g.deadline = 1;
+    g.budgetUs = 10'001;  // more than one 10 ms tick
+  })));
 
   auto rig = makeRig();
   const auto bad = with([](RateGroupSpec& g) { g.offset = 12; });

@@ -23,6 +23,9 @@ using exec::Status;
 using exec::Threading;
 
 constexpr std::uint64_t kMissionTicks = 42'000;  // 420 s at 100 Hz
+/// Ticks from a guidance release to its outputs' publication (the flight table's D).
+constexpr std::uint64_t kGuidanceDeadline =
+    exec::deadlineTicks(exec::kFlightRateGroups[exec::kGuidance]);
 
 struct RunResult {
   std::uint64_t hash = kFnvBasis;
@@ -38,8 +41,10 @@ bool due(std::uint64_t k, std::uint32_t divisor, std::uint32_t offset) {
 }
 
 /// The LET rule written out by hand, without the executive: at each tick,
-/// first every group due publishes what its previous job wrote, then every
-/// group due latches the published values and computes its next outputs.
+/// first every group whose job's deadline is due publishes what that job
+/// wrote (control, health, telemetry: at their next release; guidance: D
+/// ticks after its release, D from the flight table), then every group due
+/// latches the published values and computes its next outputs.
 RunResult referenceRun(std::uint64_t ticks) {
   RunResult r;
   PlantState stPub = kInitialState, stPend = kInitialState;
@@ -58,7 +63,7 @@ RunResult referenceRun(std::uint64_t ticks) {
       stPub = stPend;
       cmdPub = cmdPend;
     }
-    if (dueG && started[1]) spPub = spPend;
+    if (k >= kGuidanceDeadline && due(k - kGuidanceDeadline, 30, 0)) spPub = spPend;
     if (dueH && started[2]) hsPub = hsPend;
     if (dueT && started[3]) tmPub = tmPend;
     if (dueC) {
@@ -104,7 +109,7 @@ RunResult referenceRun(std::uint64_t ticks) {
 RunResult executiveRun(Threading threading, double delayP, double delayFraction) {
   // kLog everywhere: policies are tested elsewhere; with declared job time no
   // budget is exceeded anyway (delays stay under 80 % of it).
-  static const auto table = flightTableWith(exec::OverrunPolicy::kLog);
+  static const auto table = exec::withPolicy(exec::kFlightRateGroups, exec::OverrunPolicy::kLog);
   auto rig = makeRig();
   auto mission = std::make_unique<SyntheticMission>(rig->log);
   EXPECT_EQ(rig->configure(table, threading), Status::kOk);
@@ -163,8 +168,9 @@ TEST_F(LetDeterminism, PerGroupThreadsMatchSingleThread) {
 }
 
 TEST_F(LetDeterminism, PerGroupThreadsWithRandomDelaysMatch) {
-  // One release in 16 sleeps U[0, 0.8 budget]: guidance up to 16 ms, so it is
-  // routinely still running while control releases tick after tick.
+  // One release in 16 sleeps U[0, 0.8 budget]: guidance up to 6.4 ms (its
+  // budget fits its 10 ms deadline), so it is often still running while
+  // control is released, and its deadline waits for it.
   const RunResult r = executiveRun(Threading::kPerGroup, 1.0 / 16.0, 0.8);
   EXPECT_EQ(r.hash, s_reference.hash);
   EXPECT_EQ(r.overruns, 0u);  // declared delays < budget; every job done within the wait bound

@@ -68,7 +68,7 @@ struct Trace {
 };
 
 /// Declared cost of the overrunning job of `spec`: 1.5 x budget + 2 ms, an
-/// unmistakable overrun, still inside the period for guidance.
+/// unmistakable overrun, still inside guidance's period (not its deadline).
 std::int64_t overrunCostNs(const exec::RateGroupSpec& spec) {
   return static_cast<std::int64_t>(spec.budgetUs) * 1500 + 2'000'000;
 }
@@ -109,11 +109,14 @@ class GuidanceOverrun : public ::testing::TestWithParam<std::tuple<OverrunPolicy
 
 TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
   const auto [policy, threading] = GetParam();
-  // Guidance (divisor 30, offset 0) overruns at its release 10 = tick 300.
+  // Guidance (divisor 30, offset 0, LET deadline D) overruns at its release
+  // 10 = tick 300; D ticks later, at its deadline, the overrun is seen.
+  constexpr std::uint64_t kD = exec::deadlineTicks(exec::kFlightRateGroups[exec::kGuidance]);
+  static_assert(kD < 7, "the telemetry checks below assume detection before tick 307");
   const Trace t = run(exec::kGuidance, policy, threading, 10, 450);
   const auto overruns = withId(t.events, exec::events::kBudgetOverrun);
   ASSERT_EQ(overruns.size(), 1u);
-  EXPECT_EQ(overruns[0].tick, 330u);  // detected at its deadline, the next release
+  EXPECT_EQ(overruns[0].tick, 300u + kD);  // detected at its deadline
   EXPECT_EQ(overruns[0].a0, exec::kGuidance);
   EXPECT_GT(overruns[0].a1,
             static_cast<std::int32_t>(exec::kFlightRateGroups[exec::kGuidance].budgetUs));
@@ -122,36 +125,37 @@ TEST_P(GuidanceOverrun, DetectedAtDeadlineCountedAndPolicyApplied) {
   EXPECT_EQ(t.health.exec.minNs, 0);  // every other job declared nothing
   EXPECT_EQ(t.health.budgetOverruns, 1u);
   EXPECT_EQ(t.health.deadlineMisses, 0u);
-  EXPECT_EQ(t.published[330].releaseTick, 300u);  // the late job's output is still valid
-  // The health port, latched by telemetry at 307 and 407, shows the overrun from 407 on.
+  EXPECT_EQ(t.published[300 + kD - 1].releaseTick, 270u);  // until its deadline: the job before
+  EXPECT_EQ(t.published[300 + kD].releaseTick, 300u);  // the late job's output is still valid
+  // The health port, latched by telemetry at 207 and 307, shows the overrun from 307 on.
   ASSERT_EQ(t.telemetry.size(), 5u);  // releases 7, 107, 207, 307, 407
+  EXPECT_EQ(t.telemetry[2].tick, 207u);
+  EXPECT_EQ(t.telemetry[2].groups[exec::kGuidance].budgetOverruns, 0u);
   EXPECT_EQ(t.telemetry[3].tick, 307u);
-  EXPECT_EQ(t.telemetry[3].groups[exec::kGuidance].budgetOverruns, 0u);
-  EXPECT_EQ(t.telemetry[4].tick, 407u);
-  EXPECT_EQ(t.telemetry[4].groups[exec::kGuidance].budgetOverruns, 1u);
-  EXPECT_EQ(t.telemetry[4].groupCount, 4u);
-  EXPECT_EQ(t.telemetry[4].mode, static_cast<std::uint32_t>(t.mode[407]));
+  EXPECT_EQ(t.telemetry[3].groups[exec::kGuidance].budgetOverruns, 1u);
+  EXPECT_EQ(t.telemetry[3].groupCount, 4u);
+  EXPECT_EQ(t.telemetry[3].mode, static_cast<std::uint32_t>(t.mode[307]));
   if (policy == OverrunPolicy::kSkipNext) {
     const auto skipped = withId(t.events, exec::events::kReleaseSkipped);
     ASSERT_EQ(skipped.size(), 1u);
-    EXPECT_EQ(skipped[0].tick, 330u);
+    EXPECT_EQ(skipped[0].tick, 330u);  // the next release
     EXPECT_EQ(t.health.skippedReleases, 1u);
-    EXPECT_EQ(t.health.releases, 14u);              // 15 release ticks in 0..449, one skipped
-    EXPECT_EQ(t.published[360].releaseTick, 300u);  // nothing ran at 330
-    EXPECT_EQ(t.published[390].releaseTick, 360u);  // back to normal
+    EXPECT_EQ(t.health.releases, 14u);                   // 15 release ticks in 0..449, one skipped
+    EXPECT_EQ(t.published[330 + kD].releaseTick, 300u);  // nothing ran at 330
+    EXPECT_EQ(t.published[360 + kD].releaseTick, 360u);  // back to normal
     EXPECT_EQ(t.mode[449], Mode::kSync);
   } else {
     EXPECT_EQ(t.health.skippedReleases, 0u);
     EXPECT_EQ(t.health.releases, 15u);
-    EXPECT_EQ(t.mode[329], Mode::kSync);
-    EXPECT_EQ(t.mode[330], Mode::kHold);
-    EXPECT_EQ(t.published[360].releaseTick, 330u);  // the 330 job ran, and saw HOLD
-    EXPECT_EQ(t.published[360].mode, static_cast<std::uint64_t>(Mode::kHold));
-    EXPECT_EQ(t.published[330].mode, static_cast<std::uint64_t>(Mode::kSync));
+    EXPECT_EQ(t.mode[300 + kD - 1], Mode::kSync);
+    EXPECT_EQ(t.mode[300 + kD], Mode::kHold);
+    EXPECT_EQ(t.published[330 + kD].releaseTick, 330u);  // the 330 job ran, and saw HOLD
+    EXPECT_EQ(t.published[330 + kD].mode, static_cast<std::uint64_t>(Mode::kHold));
+    EXPECT_EQ(t.published[300 + kD].mode, static_cast<std::uint64_t>(Mode::kSync));
     const auto changes = withId(t.events, exec::events::kModeChange);
     ASSERT_FALSE(changes.empty());
     const exec::Event& hold = changes.back();
-    EXPECT_EQ(hold.tick, 330u);
+    EXPECT_EQ(hold.tick, 300u + kD);
     EXPECT_EQ(hold.a0, packModes(Mode::kSync, Mode::kHold));
     EXPECT_EQ(hold.a1,
               (static_cast<std::int32_t>(exec::ModeCause::kOverrun) << 16) | exec::kGuidance);

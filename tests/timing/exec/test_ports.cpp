@@ -76,6 +76,35 @@ TEST_P(LetPorts, ReaderSeesWriterOutputExactlyAtWriterNextRelease) {
   }
 }
 
+TEST_P(LetPorts, ADeadlineBeforeTheNextReleasePublishesThen) {
+  // Writer with divisor 7 offset 2 and LET deadline 3: its output of release
+  // r is seen by every reader released at or after r + 3 (and before r + 10).
+  static constexpr std::array<exec::RateGroupSpec, 2> kTable{{
+      {"fast", 1, 0, 40, 5'000, exec::OverrunPolicy::kLog},
+      {"slow", 7, 2, 30, 20'000, exec::OverrunPolicy::kLog, 3},
+  }};
+  static_assert(exec::isValidTable(kTable));
+  auto rig = makeRig();
+  exec::Port<Value> port{"value", Value{-1}};
+  Writer writer(port);
+  Reader reader(port);
+  reader.seen.fill(-99);
+  ASSERT_EQ(rig->configure(kTable, GetParam()), Status::kOk);
+  ASSERT_EQ(rig->ex.addTask(1, writer), Status::kOk);
+  ASSERT_EQ(rig->ex.addOutput(1, port), Status::kOk);
+  ASSERT_EQ(rig->ex.addTask(0, reader), Status::kOk);
+  ASSERT_EQ(rig->ex.addInput(0, reader.in), Status::kOk);
+  ASSERT_EQ(rig->ex.start(), Status::kOk);
+  for (std::uint64_t k = 0; k < 200; ++k) ASSERT_EQ(rig->clock.release(k), Status::kOk);
+  ASSERT_EQ(rig->ex.stop(), Status::kOk);
+  for (std::int64_t k = 0; k < 200; ++k) {
+    // Latest writer release r = 2 + 7n with r + 3 <= k.
+    std::int64_t expected = -1;
+    if (k >= 5) expected = 2 + 7 * ((k - 5) / 7);
+    EXPECT_EQ(reader.seen[static_cast<std::size_t>(k)], expected) << "tick " << k;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Threading, LetPorts,
                          ::testing::Values(Threading::kSingle, Threading::kPerGroup),
                          threadingName);
