@@ -19,7 +19,7 @@ namespace syncarm::io {
 
 /// QoS profiles of the ICD (docs/icd/dds.md §QoS).
 enum class QosProfile : std::uint8_t {
-  kStream,     ///< RELIABLE, KEEP_LAST 1, VOLATILE: per-tick state and commands
+  kStream,     ///< BEST_EFFORT, KEEP_LAST 1, VOLATILE: per-tick state and commands (lockstep resends)
   kCommand,    ///< RELIABLE, KEEP_LAST 16, VOLATILE: telecommands, acks, episode control
   kTelemetry,  ///< RELIABLE, KEEP_LAST 512, VOLATILE: telemetry frames
 };

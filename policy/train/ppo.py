@@ -20,7 +20,6 @@ episodes.csv (every finished training episode), bc.csv, checkpoint.pt
 (latest, resumable), reward.png (paper Figure 4).
 """
 
-import argparse
 import csv
 import json
 import os
@@ -35,50 +34,15 @@ import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
 from nets import Actor, Critic, ObsNorm  # noqa: E402
+import ppo_args  # noqa: E402
+from run_log import open_logs, progress, write_config  # noqa: E402
 
 torch.set_num_threads(1)
 
 
 def parse(argv=None):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    a = p.add_argument
-    a("--out", required=True, help="run folder")
-    a("--seed", type=int, default=1)
-    a("--campaign", default="nominal")
-    a("--config", default=envs.SCENARIO)
-    a("--build-dir", default=None)
-    a("--n-envs", type=int, default=16)
-    a("--env-threads", type=int, default=2, help="1 or 2: the env steps on the second core")
-    a("--rollout", type=int, default=256, help="agent steps per env per PPO iteration")
-    a("--total-steps", type=int, default=2_000_000, help="PPO env steps (BC steps not counted)")
-    a("--time-limit-s", type=float, default=0.0, help="stop (checkpointed) after this wall time; 0: none")
-    # Paper (§4): clip 0.2, gamma 0.99, entropy 0.01, minibatch 128, 4 epochs.
-    a("--clip", type=float, default=0.2)
-    a("--gamma", type=float, default=0.99)
-    a("--ent-coef", type=float, default=0.01)
-    a("--minibatch", type=int, default=128)
-    a("--epochs", type=int, default=4)
-    # Ours.
-    a("--gae-lambda", type=float, default=0.95)
-    a("--lr-actor", type=float, default=1e-5, help="paper Table 2: 1e-5")
-    a("--lr-critic", type=float, default=1e-4)
-    a("--vf-coef", type=float, default=0.5)
-    a("--max-grad-norm", type=float, default=0.5)
-    a("--reward-scale", type=float, default=1.0, help="rewards are multiplied by this for learning only")
-    a("--init-std", type=float, default=0.3, help="initial std of the normalized action")
-    a("--norm-warmup", type=int, default=4096, help="env steps of statistics before freezing the normalizer")
-    a("--critic-warmup-iters", type=int, default=0, help="PPO iterations that train only the critic")
-    # Behaviour-cloning warm start (off unless --bc-iters > 0).
-    a("--bc-iters", type=int, default=0, help="DAgger iterations of DLS behaviour cloning (0: pure PPO)")
-    a("--bc-steps", type=int, default=700, help="agent steps per env per BC iteration")
-    a("--bc-updates", type=int, default=1500, help="Adam steps per BC iteration")
-    a("--bc-batch", type=int, default=512)
-    a("--bc-lr", type=float, default=1e-3)
-    a("--bc-std", type=float, default=0.05, help="std set after BC, for PPO exploration")
-    a("--checkpoint-every", type=int, default=10, help="PPO iterations")
-    a("--resume", action="store_true", help="continue from --out/checkpoint.pt")
-    a("--quiet", action="store_true", help="no progress bar")
-    return p.parse_args(argv)
+    # The options live in ppo_args.py; the help text stays this file's docstring.
+    return ppo_args.parse(argv, __doc__)
 
 
 class Timer:
@@ -87,12 +51,6 @@ class Timer:
 
     def add(self, k, dt):
         self.t[k] += dt
-
-
-def progress(quiet, text):
-    if not quiet:
-        sys.stderr.write("\r" + text[:150].ljust(150))
-        sys.stderr.flush()
 
 
 class Trainer:
@@ -332,53 +290,71 @@ class Trainer:
         self.timer.add("update", time.time() - t)
         return {k: v / max(count, 1) for k, v in stats.items()}
 
+    def warm_start(self, ep_writer):
+        """Behaviour cloning of the DLS expert, checkpointed (and kept as checkpoint_bc.pt)."""
+        self.behaviour_cloning(ep_writer)
+        self.save()
+        # The warm start alone, kept for comparison with the PPO-tuned actor.
+        import shutil
+        shutil.copy(os.path.join(self.args.out, "checkpoint.pt"), os.path.join(self.args.out, "checkpoint_bc.pt"))
+
+    def ppo_iteration(self, obs, ep_writer):
+        """One rollout and its update: the next observation, the update's statistics, the actor's mean std."""
+        obs, batch = self.rollout(obs, ep_writer)
+        st = self.update(batch, critic_only=self.iteration < self.args.critic_warmup_iters)
+        self.iteration += 1
+        with torch.no_grad():
+            std_mean = self.actor(batch[0][:256])[1].mean().item()
+        return obs, st, std_mean
+
+    def log_iteration(self, pr_writer, st, std_mean):
+        """One progress.csv row; returns the recent episodes' mean return and success rate."""
+        mr = np.mean([r for r, _ in self.recent]) if self.recent else float("nan")
+        sr = np.mean([s for _, s in self.recent]) if self.recent else float("nan")
+        tt = self.timer.t
+        pr_writer.writerow([self.iteration, self.steps, self.steps + self.bc_steps, self.episodes, mr, sr,
+                            st["pg"], st["vf"], st["ent"], st["kl"], st["clipfrac"], std_mean, self.wall(),
+                            tt["env"], tt["policy"], tt["update"], tt["bc"]])
+        return mr, sr
+
+    def show_progress(self, mr, sr):
+        a, tt = self.args, self.timer.t
+        fps = self.steps / max(tt["env"] + tt["policy"] + tt["update"], 1e-9)
+        frac = min(1.0, self.steps / a.total_steps)
+        bar = "#" * int(30 * frac)
+        progress(a.quiet, "PPO [%-30s] %d/%d steps  it %d  R64 %.2f  succ %.2f  %.0f steps/s  wall %.0f s" % (
+            bar, self.steps, a.total_steps, self.iteration, mr, sr, fps, self.wall()))
+
+    def write_summary(self):
+        """summary.json: steps, episodes and where the wall time went; also returned."""
+        tt = self.timer.t
+        summary = {"ppo_steps": self.steps, "bc_steps": self.bc_steps, "iterations": self.iteration,
+                   "episodes": self.episodes, "wall_s": self.wall(), "timers_s": tt,
+                   "update_share": tt["update"] / max(self.wall(), 1e-9),
+                   "env_steps_per_s_env_only": (self.steps + self.bc_steps) / max(tt["env"], 1e-9),
+                   "env_steps_per_s_overall": (self.steps + self.bc_steps) / max(self.wall(), 1e-9)}
+        with open(os.path.join(self.args.out, "summary.json"), "w") as f:
+            json.dump(summary, f, indent=2)
+        return summary
+
     def run(self):
         a = self.args
         resumed = a.resume and os.path.exists(os.path.join(a.out, "checkpoint.pt"))
         if resumed:
             self.load()
-        # The first call's arguments stay in config.json; a resuming call writes its own beside it.
-        with open(os.path.join(a.out, "config_resume.json" if resumed else "config.json"), "w") as f:
-            json.dump({"args": vars(a), "torch": torch.__version__, "numpy": np.__version__}, f, indent=2)
-        mode = "a" if resumed else "w"
-        epf = open(os.path.join(a.out, "episodes.csv"), mode, newline="")
-        epw = csv.writer(epf)
-        prf = open(os.path.join(a.out, "progress.csv"), mode, newline="")
-        prw = csv.writer(prf)
-        if mode == "w":
-            epw.writerow(["phase", "episode", "env_steps", "scenario_index", "return", "length",
-                          "success", "first_entry_s", "longest_inside_s"])
-            prw.writerow(["iteration", "ppo_steps", "total_env_steps", "episodes", "mean_return_64",
-                          "success_rate_64", "pg_loss", "vf_loss", "entropy", "approx_kl", "clipfrac",
-                          "std_mean", "wall_s", "env_s", "policy_s", "update_s", "bc_s"])
+        write_config(a, resumed)
+        (epf, epw), (prf, prw) = open_logs(a.out, "a" if resumed else "w")
         if a.bc_iters > 0 and not self.bc_done:
-            self.behaviour_cloning(epw)
-            self.save()
-            # The warm start alone, kept for comparison with the PPO-tuned actor.
-            import shutil
-            shutil.copy(os.path.join(a.out, "checkpoint.pt"), os.path.join(a.out, "checkpoint_bc.pt"))
+            self.warm_start(epw)
         obs, _ = self.env.reset(self.env_seed())
         while self.steps < a.total_steps:
             if a.time_limit_s and self.wall() > a.time_limit_s:
                 break
-            obs, batch = self.rollout(obs, epw)
-            st = self.update(batch, critic_only=self.iteration < a.critic_warmup_iters)
-            self.iteration += 1
-            with torch.no_grad():
-                std_mean = self.actor(batch[0][:256])[1].mean().item()
-            mr = np.mean([r for r, _ in self.recent]) if self.recent else float("nan")
-            sr = np.mean([s for _, s in self.recent]) if self.recent else float("nan")
-            tt = self.timer.t
-            prw.writerow([self.iteration, self.steps, self.steps + self.bc_steps, self.episodes, mr, sr,
-                          st["pg"], st["vf"], st["ent"], st["kl"], st["clipfrac"], std_mean, self.wall(),
-                          tt["env"], tt["policy"], tt["update"], tt["bc"]])
+            obs, st, std_mean = self.ppo_iteration(obs, epw)
+            mr, sr = self.log_iteration(prw, st, std_mean)
             prf.flush()
             epf.flush()
-            fps = self.steps / max(tt["env"] + tt["policy"] + tt["update"], 1e-9)
-            frac = min(1.0, self.steps / a.total_steps)
-            bar = "#" * int(30 * frac)
-            progress(a.quiet, "PPO [%-30s] %d/%d steps  it %d  R64 %.2f  succ %.2f  %.0f steps/s  wall %.0f s" % (
-                bar, self.steps, a.total_steps, self.iteration, mr, sr, fps, self.wall()))
+            self.show_progress(mr, sr)
             if self.iteration % a.checkpoint_every == 0:
                 self.save()
         self.save()
@@ -386,14 +362,7 @@ class Trainer:
         prf.close()
         if not a.quiet:
             sys.stderr.write("\n")
-        tt = self.timer.t
-        summary = {"ppo_steps": self.steps, "bc_steps": self.bc_steps, "iterations": self.iteration,
-                   "episodes": self.episodes, "wall_s": self.wall(), "timers_s": tt,
-                   "update_share": tt["update"] / max(self.wall(), 1e-9),
-                   "env_steps_per_s_env_only": (self.steps + self.bc_steps) / max(tt["env"], 1e-9),
-                   "env_steps_per_s_overall": (self.steps + self.bc_steps) / max(self.wall(), 1e-9)}
-        with open(os.path.join(a.out, "summary.json"), "w") as f:
-            json.dump(summary, f, indent=2)
+        summary = self.write_summary()
         try:
             import plot_curve
             plot_curve.plot(a.out)

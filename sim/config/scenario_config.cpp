@@ -130,6 +130,8 @@ void readFlightTable(ScenarioConfig& c) {
   c.successHold = f.thresholds.hold;
   c.singularityThreshold = f.singularityThreshold;
   c.guidanceDeadlineTicks = static_cast<int>(f.guidanceDeadlineTicks);
+  c.navStaleLimitTicks = static_cast<int>(f.navStaleLimitTicks);
+  c.urdfPath = f.urdfPath.data();  // the controller's model; the plant starts as a copy of it
 }
 
 }  // namespace
@@ -192,8 +194,10 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   c.targetMass = c.target.mass;
   for (const PanelGeometry& p : c.target.panels) c.targetMass += p.mass;
   const json& servicer = object(j, "servicer", "");
-  if (!servicer.contains("urdf") || !servicer.at("urdf").is_string()) throw ConfigError("scenario config: missing 'servicer.urdf'");
-  c.urdfPath = (std::filesystem::path(path).parent_path() / servicer.at("urdf").get<std::string>()).string();
+  if (servicer.contains("urdf")) {
+    throw ConfigError("scenario config: 'servicer.urdf' is defined in the flight table "
+                      "(flight_config: urdf), not here");
+  }
   c.distance = positive(servicer, "distance_m", "servicer");
   const json& qm = servicer.contains("nominal_qm_deg") ? servicer.at("nominal_qm_deg") : json();
   if (!qm.is_array() || qm.size() != c.nominalQm.size()) throw ConfigError("scenario config: 'servicer.nominal_qm_deg' must be 7 numbers");

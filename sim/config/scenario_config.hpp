@@ -54,7 +54,7 @@ struct ScenarioConfig {
   TargetGeometry target;
   Eigen::Vector3d targetInertia = Eigen::Vector3d::Zero();  ///< principal moments, kg m^2
   double targetMass = 0.0;                                  ///< kg
-  std::string urdfPath;                                     ///< resolved against the file's folder
+  std::string urdfPath;  ///< the controller's model, from the flight table (urdf)
   double distance = 0.0;                                    ///< m, SR CoM to target CoM
   std::array<double, 7> nominalQm{};                        ///< rad (Eq. 15)
   std::string flightConfigPath;  ///< the flight table, resolved against the file's folder
@@ -64,6 +64,7 @@ struct ScenarioConfig {
   double baseKp = 0.0, baseKd = 0.0, armKp = 0.0, armKd = 0.0;           ///< Table 1 (flight table)
   double singularityThreshold = 0.0;  ///< on sigma_min (flight table)
   int guidanceDeadlineTicks = 1;      ///< LET deadline D of the guidance group (flight table)
+  int navStaleLimitTicks = 3;         ///< ticks without fresh nav before HOLD (flight table)
   ScenarioParams scenario;  ///< the nominal campaign's values
   std::vector<std::pair<std::string, ScenarioParams>> campaigns;
   double successPosition = 0.0;  ///< m (flight table)

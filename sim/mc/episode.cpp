@@ -189,6 +189,7 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
       static_cast<int>(std::lround(p.episodeS / (c.controlPeriod * c.ticksPerStep)));
   c.mismatch = p.massInertiaError > 0.0;
   c.singularityThreshold = cfg.singularityThreshold;
+  c.navStaleLimit = cfg.navStaleLimitTicks;
   return c;
 }
 

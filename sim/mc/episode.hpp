@@ -52,6 +52,7 @@ struct EpisodeConfig {
   int ticksPerStep = static_cast<int>(exec::kGuidancePeriodTicks);
   int guidanceDeadline = static_cast<int>(exec::kDefaultGuidanceDeadline);
   int stepsPerEpisode = 1400;   ///< agent steps
+  int navStaleLimit = 3;        ///< ticks without fresh nav before HOLD (flight table)
   int plantSubsteps = 1;        ///< RK4 steps per control tick
   double singularityThreshold = gnc::kDefaultSingularityThreshold;
   bool mismatch = false;  ///< perturb the plant's inertias by the sample's factors

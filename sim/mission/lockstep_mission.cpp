@@ -22,7 +22,8 @@ exec::Status LockstepMission::configure(exec::Threading threading) {
       exec::OverrunPolicy::kLog);
   SYNCARM_ASSERT(m_config.ticksPerStep == static_cast<int>(m_table[exec::kGuidance].divisor));
   const app::ControlConfig cc{&m_config.model, m_config.gains, m_config.limits,
-                              m_config.controlPeriod, 3, &m_log};
+                              m_config.controlPeriod,
+                              static_cast<std::uint32_t>(m_config.navStaleLimit), &m_log};
   const app::GuidanceConfig gc{&m_config.model, &m_law, false, nullptr, m_config.scorer(), &m_log};
   if (m_control.configure(cc) != gnc::Status::kOk || m_guidance.configure(gc) != gnc::Status::kOk) {
     return exec::Status::kBadConfig;

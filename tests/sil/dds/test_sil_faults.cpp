@@ -59,58 +59,57 @@ TEST(SilFaults, SimKilledMidEpisodeFswHoldsOnStaleNav) {
   (void)s;
 }
 
-TEST(SilFaults, MalformedTelecommandsAndBadUploadsRejectedEpisodeUnharmed) {
-  SilPair p;
-  p.start(4, sim::Campaign::kNominal, 400);
-  bool done = false;
-  std::vector<syncarm_msg_TelecommandAck> acks;
-  const std::vector<std::uint8_t> good = gentlePolicy(5);
-  const syncarm_msg_EpisodeStatus s = p.ground().waitEpisode(
-      [&](const syncarm_msg_EpisodeStatus& st) {
-        if (done || st.tick < 3000) return;
-        done = true;
-        ground::Ground& g = p.ground();
-        auto tc = std::make_unique<syncarm_msg_Telecommand>();
-        std::memset(tc.get(), 0, sizeof(*tc));
-        tc->run_id = g.runId();
-        tc->seq = g.nextSeq();
-        tc->kind = 99;  // unknown kind
-        acks.push_back(g.commandRaw(*tc));
-        tc->seq = g.nextSeq();
-        tc->kind = k(TcKind::kMode);
-        tc->arg0 = 7;  // no such mode
-        acks.push_back(g.commandRaw(*tc));
-        tc->seq = g.nextSeq();
-        tc->arg0 = 1;
-        tc->length = 5000;  // above the 4096-byte field
-        acks.push_back(g.commandRaw(*tc));
-        tc->seq = g.nextSeq();
-        tc->kind = k(TcKind::kCommit);
-        tc->arg0 = 0;
-        tc->length = 3;  // data on a command that takes none
-        acks.push_back(g.commandRaw(*tc));
-        tc->seq = 0;  // seq 0
-        tc->length = 0;
-        acks.push_back(g.commandRaw(*tc));
-        tc->seq = 1;  // below the last executed seq
-        acks.push_back(g.commandRaw(*tc));
-        tc->seq = g.nextSeq();
-        tc->kind = k(TcKind::kChunk);  // a chunk with no upload begun
-        tc->length = 16;
-        acks.push_back(g.commandRaw(*tc));
-        // A corrupted image: one weight byte flipped after signing.
-        std::vector<std::uint8_t> bad = good;
-        bad[nn::kHeaderSize + 1000] ^= 0x40;
-        acks.push_back(g.upload(bad));
-        // An unsigned image (key id and signature zero).
-        acks.push_back(g.upload(image::packImage(gentleSpec(6))));
-        // A chunk whose CRC does not match its data.
-        acks.push_back(g.command(k(TcKind::kBeginUpload), static_cast<std::uint32_t>(good.size())));
-        acks.push_back(g.command(k(TcKind::kChunk), 0, good.data(), 4096, 0xDEADBEEFu));
-      },
-      {}, 600.0);
-  ASSERT_TRUE(done);
-  ASSERT_EQ(acks.size(), 11U);
+/// Seven raw telecommands, each malformed in one way, sent mid-episode;
+/// their acks are appended to `acks` (acks 0..6 in expectRejections).
+void sendMalformedCommands(ground::Ground& g, std::vector<syncarm_msg_TelecommandAck>& acks) {
+  auto tc = std::make_unique<syncarm_msg_Telecommand>();
+  std::memset(tc.get(), 0, sizeof(*tc));
+  tc->run_id = g.runId();
+  tc->seq = g.nextSeq();
+  tc->kind = 99;  // unknown kind
+  acks.push_back(g.commandRaw(*tc));
+  tc->seq = g.nextSeq();
+  tc->kind = k(TcKind::kMode);
+  tc->arg0 = 7;  // no such mode
+  acks.push_back(g.commandRaw(*tc));
+  tc->seq = g.nextSeq();
+  tc->arg0 = 1;
+  tc->length = 5000;  // above the 4096-byte field
+  acks.push_back(g.commandRaw(*tc));
+  tc->seq = g.nextSeq();
+  tc->kind = k(TcKind::kCommit);
+  tc->arg0 = 0;
+  tc->length = 3;  // data on a command that takes none
+  acks.push_back(g.commandRaw(*tc));
+  tc->seq = 0;  // seq 0
+  tc->length = 0;
+  acks.push_back(g.commandRaw(*tc));
+  tc->seq = 1;  // below the last executed seq
+  acks.push_back(g.commandRaw(*tc));
+  tc->seq = g.nextSeq();
+  tc->kind = k(TcKind::kChunk);  // a chunk with no upload begun
+  tc->length = 16;
+  acks.push_back(g.commandRaw(*tc));
+}
+
+/// Three bad uploads of `good` (a signed image), sent mid-episode; their
+/// acks (four: the CRC case is a begin and a chunk) are appended to `acks`.
+void sendBadUploads(ground::Ground& g, const std::vector<std::uint8_t>& good,
+                    std::vector<syncarm_msg_TelecommandAck>& acks) {
+  // A corrupted image: one weight byte flipped after signing.
+  std::vector<std::uint8_t> bad = good;
+  bad[nn::kHeaderSize + 1000] ^= 0x40;
+  acks.push_back(g.upload(bad));
+  // An unsigned image (key id and signature zero).
+  acks.push_back(g.upload(image::packImage(gentleSpec(6))));
+  // A chunk whose CRC does not match its data.
+  acks.push_back(g.command(k(TcKind::kBeginUpload), static_cast<std::uint32_t>(good.size())));
+  acks.push_back(g.command(k(TcKind::kChunk), 0, good.data(), 4096, 0xDEADBEEFu));
+}
+
+/// Every ack of the two senders above refused with its own status (the
+/// begin-upload alone accepted), and no image ever made active.
+void expectRejections(const std::vector<syncarm_msg_TelecommandAck>& acks) {
   const TcStatus expected[] = {TcStatus::kBadKind,       TcStatus::kBadArgument,
                                TcStatus::kBadLength,     TcStatus::kBadLength,
                                TcStatus::kBadSeq,        TcStatus::kStaleSeq,
@@ -129,6 +128,25 @@ TEST(SilFaults, MalformedTelecommandsAndBadUploadsRejectedEpisodeUnharmed) {
   EXPECT_EQ(acks[8].table_status,
             static_cast<std::uint16_t>(tables::TableStatus::kImageUnknownKey));
   EXPECT_EQ(acks[10].table_status, static_cast<std::uint16_t>(tables::TableStatus::kChunkBadCrc));
+}
+
+TEST(SilFaults, MalformedTelecommandsAndBadUploadsRejectedEpisodeUnharmed) {
+  SilPair p;
+  p.start(4, sim::Campaign::kNominal, 400);
+  bool done = false;
+  std::vector<syncarm_msg_TelecommandAck> acks;
+  const std::vector<std::uint8_t> good = gentlePolicy(5);
+  const syncarm_msg_EpisodeStatus s = p.ground().waitEpisode(
+      [&](const syncarm_msg_EpisodeStatus& st) {
+        if (done || st.tick < 3000) return;
+        done = true;
+        sendMalformedCommands(p.ground(), acks);
+        sendBadUploads(p.ground(), good, acks);
+      },
+      {}, 600.0);
+  ASSERT_TRUE(done);
+  ASSERT_EQ(acks.size(), 11U);
+  expectRejections(acks);
   // The episode went on unharmed: the result is the reference's, to the bit.
   ASSERT_EQ(s.state, 2);
   const sim::EpisodeResult r = referenceRun(4, sim::Campaign::kNominal, 400);

@@ -59,24 +59,83 @@ void progress(const std::atomic<int>& done, int total, const std::atomic<bool>& 
   std::fprintf(stderr, "\n");
 }
 
-int run(const Options& o) {
-  sim::Campaign campaign;
+/// Checks the options CLI11 cannot (names, the image a policy needs) and
+/// parses the campaign; false (with a message on stderr) means exit code 2.
+bool validOptions(const Options& o, sim::Campaign& campaign) {
   if (!sim::parseCampaign(o.campaign, campaign)) {
     std::fprintf(
         stderr, "syncarm mc: unknown campaign '%s' (nominal, spin-error, large-target, mismatch)\n",
         o.campaign.c_str());
-    return 2;
+    return false;
   }
   if (o.guidance != "dls" && o.guidance != "policy") {
     std::fprintf(stderr, "syncarm mc: unknown guidance '%s' (dls, policy)\n", o.guidance.c_str());
-    return 2;
+    return false;
   }
   if (o.guidance == "policy" && o.image.empty()) {
     std::fprintf(stderr,
                  "syncarm mc: --guidance policy needs --image FILE (a policy image; "
                  "no trained policy ships yet)\n");
-    return 2;
+    return false;
   }
+  return true;
+}
+
+/// A fresh DLS baseline (issue 3) per episode, rate-limited as the episode's joints.
+sim::GuidanceFactory dlsFactory() {
+  return [](const sim::EpisodeConfig& c) {
+    auto g = std::make_unique<gnc::DlsGuidance>();
+    gnc::DlsParams p;
+    p.rateLimit = c.limits.jointRateCmd;
+    if (g->configure(c.model, p) != gnc::Status::kOk) throw std::runtime_error("DLS configure");
+    return std::unique_ptr<gnc::GuidanceLaw>(std::move(g));
+  };
+}
+
+/// The policy image, loaded once (with the acceptance check against the
+/// --public keys, if any) and shared read-only by every episode's guidance.
+sim::GuidanceFactory policyFactory(const Options& o) {
+  nn::TrustedKeys keys;
+  if (!o.publicKeys.empty() && sodium_init() < 0) throw std::runtime_error("sodium_init failed");
+  for (const std::string& k : o.publicKeys) {
+    if (keys.count == nn::TrustedKeys::kCapacity) throw std::runtime_error("too many --public keys");
+    keys.keys[keys.count++] = image::readPublicKey(k);
+  }
+  if (keys.count == 0) {
+    std::fprintf(stderr, "syncarm mc: no --public key: image structure checked, signature not\n");
+  }
+  const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, &keys);
+  return [net](const sim::EpisodeConfig&) {
+    return std::unique_ptr<gnc::GuidanceLaw>(std::make_unique<sim::PolicyGuidance>(net));
+  };
+}
+
+/// Runs the campaign with the progress bar drawn beside it; wallS is its wall time [s].
+sim::CampaignResult runWithProgress(const sim::ScenarioConfig& cfg, const sim::EpisodeConfig& ec,
+                                    const sim::CampaignSpec& spec,
+                                    const sim::GuidanceFactory& factory, double& wallS) {
+  std::atomic<int> done{0};
+  std::atomic<bool> finished{false};
+  std::thread bar(progress, std::cref(done), spec.episodes, std::cref(finished));
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::CampaignResult result;
+  try {
+    result = sim::runCampaign(cfg, ec, spec, factory, &done);
+  } catch (...) {
+    // Stop the bar's thread before the exception leaves: a joinable thread would terminate.
+    finished = true;
+    bar.join();
+    throw;
+  }
+  wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  finished = true;
+  bar.join();
+  return result;
+}
+
+int run(const Options& o) {
+  sim::Campaign campaign;
+  if (!validOptions(o, campaign)) return 2;
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
   model::RobotModel robot;
   const model::LoadResult lr = model::loadUrdfFile(cfg.urdfPath.c_str(), robot);
@@ -87,46 +146,10 @@ int run(const Options& o) {
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   ec.plantSubsteps = o.substeps;
   const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
-  const sim::GuidanceFactory dls = [](const sim::EpisodeConfig& c) {
-    auto g = std::make_unique<gnc::DlsGuidance>();
-    gnc::DlsParams p;
-    p.rateLimit = c.limits.jointRateCmd;
-    if (g->configure(c.model, p) != gnc::Status::kOk) throw std::runtime_error("DLS configure");
-    return std::unique_ptr<gnc::GuidanceLaw>(std::move(g));
-  };
-  sim::GuidanceFactory factory = dls;
-  if (o.guidance == "policy") {
-    nn::TrustedKeys keys;
-    if (!o.publicKeys.empty() && sodium_init() < 0) throw std::runtime_error("sodium_init failed");
-    for (const std::string& k : o.publicKeys) {
-      if (keys.count == nn::TrustedKeys::kCapacity)
-        throw std::runtime_error("too many --public keys");
-      keys.keys[keys.count++] = image::readPublicKey(k);
-    }
-    if (keys.count == 0) {
-      std::fprintf(stderr, "syncarm mc: no --public key: image structure checked, signature not\n");
-    }
-    const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, &keys);
-    factory = [net](const sim::EpisodeConfig&) {
-      return std::unique_ptr<gnc::GuidanceLaw>(std::make_unique<sim::PolicyGuidance>(net));
-    };
-  }
+  const sim::GuidanceFactory factory = o.guidance == "policy" ? policyFactory(o) : dlsFactory();
   std::filesystem::create_directories(o.out);
-  std::atomic<int> done{0};
-  std::atomic<bool> finished{false};
-  std::thread bar(progress, std::cref(done), o.episodes, std::cref(finished));
-  const auto t0 = std::chrono::steady_clock::now();
-  sim::CampaignResult result;
-  try {
-    result = sim::runCampaign(cfg, ec, spec, factory, &done);
-  } catch (...) {
-    finished = true;
-    bar.join();
-    throw;
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  finished = true;
-  bar.join();
+  double wall = 0.0;
+  const sim::CampaignResult result = runWithProgress(cfg, ec, spec, factory, wall);
   tools::writeEpisodes(o.out + "/episodes.csv", result, ec);
   tools::writeSeries(o.out + "/series.csv", result);
   tools::writeSummary(o.out + "/summary.json", result, ec,

@@ -76,13 +76,22 @@ sim::EpisodeResult reference(const Options& o, sim::Campaign campaign) {
   return runner.run(sim::sampleEpisode(cfg, campaign, o.seed, 0), *g);
 }
 
-int runSil(Options o) {
+/// Parses the campaign and fills the default that follows from the other
+/// options (policy guidance with --image, else DLS).
+sim::Campaign resolveOptions(Options& o) {
   sim::Campaign campaign;
   if (!sim::parseCampaign(o.campaign, campaign))
     throw std::runtime_error("unknown campaign " + o.campaign);
   if (o.guidance.empty()) o.guidance = o.image.empty() ? "dls" : "policy";
   if (o.guidance == "policy" && o.image.empty())
     throw std::runtime_error("--guidance policy needs --image");
+  return campaign;
+}
+
+/// Readies the output folder: a loopback-only Cyclone config, the domain
+/// (picked from the pid when not given; `syncarm upload` reads it back) and
+/// no stale files of an earlier run. Returns the folder's absolute path.
+std::string prepareOut(Options& o) {
   fs::create_directories(o.out);
   const std::string out = fs::absolute(o.out).string();
   if (o.domain == 0) o.domain = 1 + static_cast<std::uint32_t>(getpid()) % 232;
@@ -90,6 +99,61 @@ int runSil(Options o) {
   std::ofstream(out + "/domain") << o.domain << "\n";
   fs::remove(out + "/policy.img");
   fs::remove(out + "/bridge.log");  // a DDS run has no bridge: no stale log
+  return out;
+}
+
+/// syncarm-fsw's command line: domain, guidance, trusted key, image store,
+/// flight configuration (the scenario's) and joint bus.
+std::vector<std::string> fswArgs(const Options& o, const std::string& out) {
+  std::vector<std::string> args = {"--domain", std::to_string(o.domain), "--guidance", o.guidance,
+                                   "--trust", o.trust, "--store", out + "/policy.img",
+                                   "--flight-config",
+                                   sim::loadScenarioConfig(o.config).flightConfigPath};
+  for (const std::string& a : ground::fswJointArgs(o.joints, o.domain)) args.push_back(a);
+  return args;
+}
+
+/// Uploads --image (if any) before the episode; throws when the FSW rejects it.
+void uploadImage(ground::Ground& g, const Options& o) {
+  if (o.image.empty()) return;
+  const syncarm_msg_TelecommandAck a = g.upload(image::readFile(o.image));
+  std::fprintf(stderr, "syncarm sil: upload %s: %s (active version %u; a committed image swaps in at the next guidance boundary)\n", o.image.c_str(),
+               a.reason, a.image_version);
+  if (!a.accepted) throw std::runtime_error("policy image rejected: " + std::string(a.reason));
+}
+
+/// Commands SYNC and runs one episode under the progress bar; returns its final status.
+syncarm_msg_EpisodeStatus runEpisode(ground::Ground& g, const Options& o, sim::Campaign campaign) {
+  const syncarm_msg_TelecommandAck m = g.command(static_cast<std::uint8_t>(io::TcKind::kMode), 1);
+  if (!m.accepted) throw std::runtime_error("SYNC refused: " + std::string(m.reason));
+  const auto t0 = std::chrono::steady_clock::now();
+  g.startEpisode(o.seed, static_cast<std::uint8_t>(campaign), o.steps, !o.freeRun);
+  const syncarm_msg_EpisodeStatus r = g.waitEpisode([&](const syncarm_msg_EpisodeStatus& s) {
+    tools::progressBar(
+        s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  });
+  std::fprintf(stderr, "\n");
+  return r;
+}
+
+/// The telemetry CSV, the success table beside the in-process reference
+/// (unless --no-reference) and the plots.
+void report(const ground::Ground& g, const syncarm_msg_EpisodeStatus& r, const Options& o,
+            sim::Campaign campaign, const std::string& out) {
+  const std::uint64_t tmHash = tools::writeTelemetryCsv(out + "/telemetry.csv", g.telemetry());
+  std::optional<sim::EpisodeResult> ref;
+  if (o.reference) ref = reference(o, campaign);
+  tools::printTable(stdout, r, g.telemetry(), tmHash, ref ? &*ref : nullptr,
+                    "SIL, joints " + (o.joints.can ? std::string(o.joints.udp ? "CAN/UDP" : "vcan")
+                                                   : std::string("DDS")),
+                    o.joints.can);
+  std::fflush(stdout);
+  tools::plot(out);
+}
+
+int runSil(Options o) {
+  const sim::Campaign campaign = resolveOptions(o);
+  const std::string out = prepareOut(o);
   if (o.freeRun && o.joints.can)
     throw std::runtime_error("--free-run needs --joint-bus dds (the CAN path is lockstep)");
   std::fprintf(stderr,
@@ -97,13 +161,10 @@ int runSil(Options o) {
                "joint bus %s\n",
                o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(),
                o.guidance.c_str(), ground::describe(o.joints).c_str());
-  const std::string d = std::to_string(o.domain);
-  std::vector<std::string> fswArgs = {"--domain", d, "--guidance", o.guidance, "--trust", o.trust,
-                                      "--store", out + "/policy.img", "--flight-config",
-                                      sim::loadScenarioConfig(o.config).flightConfigPath};
-  for (const std::string& a : ground::fswJointArgs(o.joints, o.domain)) fswArgs.push_back(a);
-  ground::Child fsw((binDir() / "syncarm-fsw").string(), fswArgs, out + "/fsw.log");
-  ground::Child simp((binDir() / "syncarm-sim").string(), {"--domain", d, "--config", o.config},
+  // The children are killed and reaped when they go out of scope: bridge, sim, then FSW.
+  ground::Child fsw((binDir() / "syncarm-fsw").string(), fswArgs(o, out), out + "/fsw.log");
+  ground::Child simp((binDir() / "syncarm-sim").string(),
+                     {"--domain", std::to_string(o.domain), "--config", o.config},
                      out + "/sim.log");
   std::optional<ground::Child> bridge;
   if (o.joints.can) {
@@ -114,31 +175,10 @@ int runSil(Options o) {
   }
   ground::Ground g(o.domain, 1);
   g.waitFsw();
-  if (!o.image.empty()) {
-    const syncarm_msg_TelecommandAck a = g.upload(image::readFile(o.image));
-    std::fprintf(stderr, "syncarm sil: upload %s: %s (active version %u; a committed image swaps in at the next guidance boundary)\n", o.image.c_str(),
-                 a.reason, a.image_version);
-    if (!a.accepted) throw std::runtime_error("policy image rejected: " + std::string(a.reason));
-  }
-  const syncarm_msg_TelecommandAck m = g.command(static_cast<std::uint8_t>(io::TcKind::kMode), 1);
-  if (!m.accepted) throw std::runtime_error("SYNC refused: " + std::string(m.reason));
-  const auto t0 = std::chrono::steady_clock::now();
-  g.startEpisode(o.seed, static_cast<std::uint8_t>(campaign), o.steps, !o.freeRun);
-  const syncarm_msg_EpisodeStatus r = g.waitEpisode([&](const syncarm_msg_EpisodeStatus& s) {
-    tools::progressBar(
-        s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  });
-  std::fprintf(stderr, "\n");
+  uploadImage(g, o);
+  const syncarm_msg_EpisodeStatus r = runEpisode(g, o, campaign);
   g.shutdown();
-  const std::uint64_t tmHash = tools::writeTelemetryCsv(out + "/telemetry.csv", g.telemetry());
-  std::optional<sim::EpisodeResult> ref;
-  if (o.reference) ref = reference(o, campaign);
-  tools::printTable(stdout, r, g.telemetry(), tmHash, ref ? &*ref : nullptr,
-                    "SIL, joints " + (o.joints.can ? std::string(o.joints.udp ? "CAN/UDP" : "vcan")
-                                                   : std::string("DDS")),
-                    o.joints.can);
-  std::fflush(stdout);
-  tools::plot(out);
+  report(g, r, o, campaign, out);
   (void)fsw.wait(5.0);
   (void)simp.wait(5.0);
   if (bridge) (void)bridge->wait(5.0);

@@ -53,23 +53,63 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
   return h;
 }
 
+namespace {
+
+/// v printed with the printf format fmt (one double).
+std::string num(double v, const char* fmt) {
+  char b[64];
+  std::snprintf(b, sizeof(b), fmt, v);
+  return std::string(b);
+}
+
+/// v as 16 hex digits (the state and telemetry hashes).
+std::string hex(std::uint64_t v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(v));
+  return std::string(b);
+}
+
+/// The verdict line: SIL and reference agree to the bit (DDS joints) or in
+/// outcome (CAN joints, quantized). Nothing without a reference.
+void printAgreement(std::FILE* f, const syncarm_msg_EpisodeStatus& r, const sim::EpisodeResult* ref,
+                    bool quantized) {
+  if (ref && !quantized) {
+    std::fprintf(f, "%-28s %22s\n", "SIL == reference (bits)", r.hash == ref->hash ? "yes" : "NO");
+  } else if (ref) {
+    // The CAN joint path rounds q, qdot (3.7e-7) and tau (1e-6 N m): not the
+    // same bits, but the same outcome (docs/icd/can.md § Scalings).
+    const bool same = (r.success != 0) == ref->success.success &&
+                      (r.entered != 0) == ref->success.entered &&
+                      static_cast<int>(r.steps) == ref->steps &&
+                      std::abs(r.first_entry - ref->success.firstEntryTime) <= 0.3 + 1e-9;
+    std::fprintf(f, "%-28s %22s\n", "SIL ~ reference (CAN)", same ? "yes, quantized" : "NO");
+  }
+}
+
+/// The SIL-only rows: telemetry hash and count, wall time and the lockstep exchange figures.
+void printRunFigures(std::FILE* f, const syncarm_msg_EpisodeStatus& r, std::uint64_t tmHash,
+                     std::size_t frames) {
+  const double sim_s = r.steps * 0.3;
+  std::fprintf(f, "%-28s %22s\n", "telemetry hash", hex(tmHash).c_str());
+  std::fprintf(f, "%-28s %22zu\n", "telemetry frames", frames);
+  std::fprintf(f, "%-28s %22s\n", "wall time (s)", num(r.wall_s, "%.2f").c_str());
+  std::fprintf(f, "%-28s %22s\n", "x real time",
+               num(r.wall_s > 0 ? sim_s / r.wall_s : 0, "%.1f").c_str());
+  std::fprintf(f, "%-28s %22s\n", "exchange/tick p50 (us)",
+               num(r.exchange_median_us, "%.1f").c_str());
+  std::fprintf(f, "%-28s %22s\n", "exchange/tick p99 (us)",
+               num(r.exchange_p99_us, "%.1f").c_str());
+  std::fprintf(f, "%-28s %22u\n", "ticks resent (no answer)", r.resends);
+}
+
+}  // namespace
+
 void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
                 const std::vector<syncarm_msg_Telemetry>& tm, std::uint64_t tmHash,
                 const sim::EpisodeResult* ref, const std::string& label, bool quantized) {
-  const double sim_s = r.steps * 0.3;
   std::fprintf(f, "\n%-28s %22s %22s\n", "", label.c_str(), "in-process reference");
   auto row = [&](const char* name, const std::string& a, const std::string& b) {
     std::fprintf(f, "%-28s %22s %22s\n", name, a.c_str(), ref ? b.c_str() : "-");
-  };
-  auto num = [](double v, const char* fmt) {
-    char b[64];
-    std::snprintf(b, sizeof(b), fmt, v);
-    return std::string(b);
-  };
-  auto hex = [](std::uint64_t v) {
-    char b[32];
-    std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(v));
-    return std::string(b);
   };
   row("episode state", r.state == 2 ? "done" : "ABORTED", "done");
   row("success (30 s hold)", r.success ? "YES" : "no", ref && ref->success.success ? "YES" : "no");
@@ -97,27 +137,8 @@ void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
         ref ? std::to_string(ref->saturation.baseForceTicks) : "");
   }
   row("state hash", hex(r.hash), ref ? hex(ref->hash) : "");
-  if (ref && !quantized) {
-    std::fprintf(f, "%-28s %22s\n", "SIL == reference (bits)", r.hash == ref->hash ? "yes" : "NO");
-  } else if (ref) {
-    // The CAN joint path rounds q, qdot (3.7e-7) and tau (1e-6 N m): not the
-    // same bits, but the same outcome (docs/icd/can.md § Scalings).
-    const bool same = (r.success != 0) == ref->success.success &&
-                      (r.entered != 0) == ref->success.entered &&
-                      static_cast<int>(r.steps) == ref->steps &&
-                      std::abs(r.first_entry - ref->success.firstEntryTime) <= 0.3 + 1e-9;
-    std::fprintf(f, "%-28s %22s\n", "SIL ~ reference (CAN)", same ? "yes, quantized" : "NO");
-  }
-  std::fprintf(f, "%-28s %22s\n", "telemetry hash", hex(tmHash).c_str());
-  std::fprintf(f, "%-28s %22zu\n", "telemetry frames", tm.size());
-  std::fprintf(f, "%-28s %22s\n", "wall time (s)", num(r.wall_s, "%.2f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "x real time",
-               num(r.wall_s > 0 ? sim_s / r.wall_s : 0, "%.1f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "exchange/tick p50 (us)",
-               num(r.exchange_median_us, "%.1f").c_str());
-  std::fprintf(f, "%-28s %22s\n", "exchange/tick p99 (us)",
-               num(r.exchange_p99_us, "%.1f").c_str());
-  std::fprintf(f, "%-28s %22u\n", "ticks resent (no answer)", r.resends);
+  printAgreement(f, r, ref, quantized);
+  printRunFigures(f, r, tmHash, tm.size());
 }
 
 void plot(const std::string& out) {

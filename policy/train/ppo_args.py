@@ -1,0 +1,51 @@
+"""The command line of policy/train/ppo.py: every hyperparameter of a
+training run, with its default. The parsed namespace is what config.json
+records and what the model card lists, so a name here is a name there.
+"""
+
+import argparse
+
+import envs
+
+
+def parse(argv=None, description=None):
+    """ppo.py's arguments from argv (None: sys.argv); description is the help's text (ppo.py's docstring)."""
+    p = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    a = p.add_argument
+    a("--out", required=True, help="run folder")
+    a("--seed", type=int, default=1)
+    a("--campaign", default="nominal")
+    a("--config", default=envs.SCENARIO)
+    a("--build-dir", default=None)
+    a("--n-envs", type=int, default=16)
+    a("--env-threads", type=int, default=2, help="1 or 2: the env steps on the second core")
+    a("--rollout", type=int, default=256, help="agent steps per env per PPO iteration")
+    a("--total-steps", type=int, default=2_000_000, help="PPO env steps (BC steps not counted)")
+    a("--time-limit-s", type=float, default=0.0, help="stop (checkpointed) after this wall time; 0: none")
+    # Paper (§4): clip 0.2, gamma 0.99, entropy 0.01, minibatch 128, 4 epochs.
+    a("--clip", type=float, default=0.2)
+    a("--gamma", type=float, default=0.99)
+    a("--ent-coef", type=float, default=0.01)
+    a("--minibatch", type=int, default=128)
+    a("--epochs", type=int, default=4)
+    # Ours.
+    a("--gae-lambda", type=float, default=0.95)
+    a("--lr-actor", type=float, default=1e-5, help="paper Table 2: 1e-5")
+    a("--lr-critic", type=float, default=1e-4)
+    a("--vf-coef", type=float, default=0.5)
+    a("--max-grad-norm", type=float, default=0.5)
+    a("--reward-scale", type=float, default=1.0, help="rewards are multiplied by this for learning only")
+    a("--init-std", type=float, default=0.3, help="initial std of the normalized action")
+    a("--norm-warmup", type=int, default=4096, help="env steps of statistics before freezing the normalizer")
+    a("--critic-warmup-iters", type=int, default=0, help="PPO iterations that train only the critic")
+    # Behaviour-cloning warm start (off unless --bc-iters > 0).
+    a("--bc-iters", type=int, default=0, help="DAgger iterations of DLS behaviour cloning (0: pure PPO)")
+    a("--bc-steps", type=int, default=700, help="agent steps per env per BC iteration")
+    a("--bc-updates", type=int, default=1500, help="Adam steps per BC iteration")
+    a("--bc-batch", type=int, default=512)
+    a("--bc-lr", type=float, default=1e-3)
+    a("--bc-std", type=float, default=0.05, help="std set after BC, for PPO exploration")
+    a("--checkpoint-every", type=int, default=10, help="PPO iterations")
+    a("--resume", action="store_true", help="continue from --out/checkpoint.pt")
+    a("--quiet", action="store_true", help="no progress bar")
+    return p.parse_args(argv)
