@@ -46,6 +46,26 @@ class Reader final : public exec::Task {
   std::array<std::int64_t, 200> seen{};
 };
 
+/// Runs 200 ticks of `table` with the Writer on group 1 and the Reader on
+/// group 0; returns what the reader's latch held at each tick.
+std::array<std::int64_t, 200> writerToReader(std::span<const exec::RateGroupSpec> table,
+                                             Threading threading) {
+  auto rig = makeRig();
+  exec::Port<Value> port{"value", Value{-1}};
+  Writer writer(port);
+  Reader reader(port);
+  reader.seen.fill(-99);
+  EXPECT_EQ(rig->configure(table, threading), Status::kOk);
+  EXPECT_EQ(rig->ex.addTask(1, writer), Status::kOk);
+  EXPECT_EQ(rig->ex.addOutput(1, port), Status::kOk);
+  EXPECT_EQ(rig->ex.addTask(0, reader), Status::kOk);
+  EXPECT_EQ(rig->ex.addInput(0, reader.in), Status::kOk);
+  EXPECT_EQ(rig->ex.start(), Status::kOk);
+  for (std::uint64_t k = 0; k < 200; ++k) EXPECT_EQ(rig->clock.release(k), Status::kOk);
+  EXPECT_EQ(rig->ex.stop(), Status::kOk);  // the last reader job is done once stop() returns
+  return reader.seen;
+}
+
 class LetPorts : public ::testing::TestWithParam<Threading> {};
 
 TEST_P(LetPorts, ReaderSeesWriterOutputExactlyAtWriterNextRelease) {
@@ -55,24 +75,12 @@ TEST_P(LetPorts, ReaderSeesWriterOutputExactlyAtWriterNextRelease) {
       {"slow", 7, 2, 30, 20'000, exec::OverrunPolicy::kLog},
   }};
   static_assert(exec::isValidTable(kTable));
-  auto rig = makeRig();
-  exec::Port<Value> port{"value", Value{-1}};
-  Writer writer(port);
-  Reader reader(port);
-  reader.seen.fill(-99);
-  ASSERT_EQ(rig->configure(kTable, GetParam()), Status::kOk);
-  ASSERT_EQ(rig->ex.addTask(1, writer), Status::kOk);
-  ASSERT_EQ(rig->ex.addOutput(1, port), Status::kOk);
-  ASSERT_EQ(rig->ex.addTask(0, reader), Status::kOk);
-  ASSERT_EQ(rig->ex.addInput(0, reader.in), Status::kOk);
-  ASSERT_EQ(rig->ex.start(), Status::kOk);
-  for (std::uint64_t k = 0; k < 200; ++k) ASSERT_EQ(rig->clock.release(k), Status::kOk);
-  ASSERT_EQ(rig->ex.stop(), Status::kOk);  // the last reader job is done once stop() returns
+  const std::array<std::int64_t, 200> seen = writerToReader(kTable, GetParam());
   for (std::int64_t k = 0; k < 200; ++k) {
     // Latest writer release r = 2 + 7n with r + 7 <= k.
     std::int64_t expected = -1;
     if (k >= 9) expected = 2 + 7 * ((k - 9) / 7);
-    EXPECT_EQ(reader.seen[static_cast<std::size_t>(k)], expected) << "tick " << k;
+    EXPECT_EQ(seen[static_cast<std::size_t>(k)], expected) << "tick " << k;
   }
 }
 
@@ -84,24 +92,12 @@ TEST_P(LetPorts, ADeadlineBeforeTheNextReleasePublishesThen) {
       {"slow", 7, 2, 30, 20'000, exec::OverrunPolicy::kLog, 3},
   }};
   static_assert(exec::isValidTable(kTable));
-  auto rig = makeRig();
-  exec::Port<Value> port{"value", Value{-1}};
-  Writer writer(port);
-  Reader reader(port);
-  reader.seen.fill(-99);
-  ASSERT_EQ(rig->configure(kTable, GetParam()), Status::kOk);
-  ASSERT_EQ(rig->ex.addTask(1, writer), Status::kOk);
-  ASSERT_EQ(rig->ex.addOutput(1, port), Status::kOk);
-  ASSERT_EQ(rig->ex.addTask(0, reader), Status::kOk);
-  ASSERT_EQ(rig->ex.addInput(0, reader.in), Status::kOk);
-  ASSERT_EQ(rig->ex.start(), Status::kOk);
-  for (std::uint64_t k = 0; k < 200; ++k) ASSERT_EQ(rig->clock.release(k), Status::kOk);
-  ASSERT_EQ(rig->ex.stop(), Status::kOk);
+  const std::array<std::int64_t, 200> seen = writerToReader(kTable, GetParam());
   for (std::int64_t k = 0; k < 200; ++k) {
     // Latest writer release r = 2 + 7n with r + 3 <= k.
     std::int64_t expected = -1;
     if (k >= 5) expected = 2 + 7 * ((k - 5) / 7);
-    EXPECT_EQ(reader.seen[static_cast<std::size_t>(k)], expected) << "tick " << k;
+    EXPECT_EQ(seen[static_cast<std::size_t>(k)], expected) << "tick " << k;
   }
 }
 

@@ -74,8 +74,8 @@ bool validOptions(const Options& o, sim::Campaign& campaign) {
   }
   if (o.guidance == "policy" && o.image.empty()) {
     std::fprintf(stderr,
-                 "syncarm mc: --guidance policy needs --image FILE (a policy image; "
-                 "no trained policy ships yet)\n");
+                 "syncarm mc: --guidance policy needs --image FILE (a policy image, "
+                 "e.g. the shipped policy/images/ppo-bc-s1.img)\n");
     return false;
   }
   return true;
