@@ -20,7 +20,11 @@ target_link_libraries(syncarm_nn PUBLIC syncarm_core PkgConfig::SODIUM PRIVATE s
 # and -fno-trapping-math (so the selects of the tanh loop if-convert and
 # vectorize; the engine never relies on FP exceptions). None reassociates:
 # the evaluation order is fixed by the source, results are deterministic.
-target_compile_options(syncarm_nn PRIVATE -O3 -ffp-contract=fast -fno-trapping-math)
+# Only the kernel gets them, and the instruction set: the image parser, the
+# CRC and the key reader run at boot and on upload, on whatever CPU runs the
+# flight process (the vcan test's emulated CPU has no AVX-512).
+set_source_files_properties(mlp.cpp PROPERTIES COMPILE_OPTIONS
+                            "-O3;-ffp-contract=fast;-fno-trapping-math")
 if(SYNCARM_NN_ARCH)
-  target_compile_options(syncarm_nn PRIVATE -march=${SYNCARM_NN_ARCH})
+  set_property(SOURCE mlp.cpp APPEND PROPERTY COMPILE_OPTIONS -march=${SYNCARM_NN_ARCH})
 endif()
