@@ -110,8 +110,11 @@ void RateGroup::runInline() noexcept {
 void RateGroup::post() noexcept {
   (void)pthread_mutex_lock(&m_mutex);
   m_go = true;
-  (void)pthread_cond_signal(&m_goCond);
   (void)pthread_mutex_unlock(&m_mutex);
+  // Signalled after the unlock (the worker rechecks m_go under the mutex, so
+  // no wake-up is lost): a worker woken on another CPU then finds the mutex
+  // free instead of blocking on it at once (a PI futex round trip).
+  (void)pthread_cond_signal(&m_goCond);
 }
 
 bool RateGroup::waitDone(std::int64_t timeoutNs) noexcept {
@@ -146,18 +149,20 @@ std::int64_t RateGroup::retire() noexcept {
 
 void* RateGroup::workerMain(void* self) noexcept {
   auto& g = *static_cast<RateGroup*>(self);
-  (void)pthread_mutex_lock(&g.m_mutex);
   for (;;) {
+    (void)pthread_mutex_lock(&g.m_mutex);
     while (!g.m_go && !g.m_quit) (void)pthread_cond_wait(&g.m_goCond, &g.m_mutex);
-    if (!g.m_go) break;  // quit with no job pending
+    const bool go = g.m_go;
     g.m_go = false;
     (void)pthread_mutex_unlock(&g.m_mutex);
+    if (!go) break;  // quit with no job pending
     g.execute();
     (void)pthread_mutex_lock(&g.m_mutex);
     g.m_done = true;
+    (void)pthread_mutex_unlock(&g.m_mutex);
+    // After the unlock, as in post(): a waiting driver wakes to a free mutex.
     (void)pthread_cond_signal(&g.m_doneCond);
   }
-  (void)pthread_mutex_unlock(&g.m_mutex);
   return nullptr;
 }
 

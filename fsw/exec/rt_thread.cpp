@@ -1,10 +1,15 @@
 #include "fsw/exec/rt_thread.hpp"
 
 #include <sched.h>
+#include <semaphore.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstring>
 
+#include "fsw/core/assert.hpp"
 #include "fsw/exec/exec_config.hpp"
 
 namespace syncarm::exec {
@@ -29,7 +34,30 @@ void sleepForNs(std::int64_t ns) noexcept {
 
 namespace {
 
-int tryCreate(pthread_t& thread, void* (*fn)(void*), void* arg, int priority) noexcept {
+/// Timer slack of every executive thread, ns (0 would mean "the default").
+constexpr unsigned long kTimerSlackNs = 1;
+
+/// What a new thread needs before it runs its function. Lives on the
+/// creator's stack: the creator waits on `ready` until the thread has copied
+/// what it needs and filled in `slackErrno`.
+struct StartRecord {
+  void* (*fn)(void*) = nullptr;
+  void* arg = nullptr;
+  int slackErrno = 0;
+  sem_t ready{};
+};
+
+void* threadStart(void* p) noexcept {
+  auto& rec = *static_cast<StartRecord*>(p);
+  void* (*const fn)(void*) = rec.fn;
+  void* const arg = rec.arg;
+  rec.slackErrno = prctl(PR_SET_TIMERSLACK, kTimerSlackNs, 0UL, 0UL, 0UL) == 0 ? 0 : errno;
+  // Last touch of `rec`: once posted, the creator may return and pop it.
+  (void)sem_post(&rec.ready);  // cannot fail: a valid semaphore nowhere near SEM_VALUE_MAX
+  return fn(arg);
+}
+
+int tryCreate(pthread_t& thread, StartRecord& rec, int priority) noexcept {
   pthread_attr_t attr;
   if (pthread_attr_init(&attr) != 0) return EAGAIN;
   (void)pthread_attr_setstacksize(&attr, kThreadStackBytes);
@@ -41,7 +69,7 @@ int tryCreate(pthread_t& thread, void* (*fn)(void*), void* arg, int priority) no
     (void)pthread_attr_setschedpolicy(&attr, SCHED_FIFO);
     (void)pthread_attr_setschedparam(&attr, &sp);
   }
-  const int rc = pthread_create(&thread, &attr, fn, arg);
+  const int rc = pthread_create(&thread, &attr, &threadStart, &rec);
   (void)pthread_attr_destroy(&attr);
   return rc;
 }
@@ -51,14 +79,33 @@ int tryCreate(pthread_t& thread, void* (*fn)(void*), void* arg, int priority) no
 Status createThread(pthread_t& thread, void* (*fn)(void*), void* arg, int priority,
                     const char* name, ThreadStart& info) noexcept {
   info = ThreadStart{};
+  StartRecord rec;
+  rec.fn = fn;
+  rec.arg = arg;
+  if (sem_init(&rec.ready, 0, 0) != 0) return Status::kOsError;
   int rc = EPERM;
   if (priority > 0) {
-    rc = tryCreate(thread, fn, arg, priority);
+    rc = tryCreate(thread, rec, priority);
     info.fifo = rc == 0;
     info.fifoErrno = rc;
   }
-  if (rc != 0) rc = tryCreate(thread, fn, arg, 0);
+  if (rc != 0) rc = tryCreate(thread, rec, 0);
+  if (rc == 0) {
+    // EINTR is the only failure of a wait on a valid semaphore.
+    int w = 0;
+    while ((w = sem_wait(&rec.ready)) != 0 && errno == EINTR) {
+    }
+    SYNCARM_ASSERT(w == 0);  // else `rec` could die under the new thread
+    info.slackErrno = rec.slackErrno;
+  }
+  (void)sem_destroy(&rec.ready);  // valid, no waiter left: cannot fail
   if (rc != 0) return Status::kOsError;
+  if (info.slackErrno != 0) {
+    std::fprintf(stderr,
+                 "syncarm-exec: timer slack not set on %s (%s); its timed wake-ups may be "
+                 "deferred by the default 50 us\n",
+                 name, std::strerror(info.slackErrno));
+  }
   (void)pthread_setname_np(thread, name);  // best effort: only a debugging aid
   return Status::kOk;
 }

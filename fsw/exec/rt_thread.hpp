@@ -1,6 +1,7 @@
 #pragma once
 // Thin POSIX layer: monotonic time, sleeping to an absolute time, and thread
-// creation with SCHED_FIFO where permitted (fallback SCHED_OTHER).
+// creation with SCHED_FIFO where permitted (fallback SCHED_OTHER) and a 1 ns
+// timer slack.
 
 #include <pthread.h>
 
@@ -22,14 +23,22 @@ void sleepForNs(std::int64_t ns) noexcept;
 
 /// Outcome of createThread.
 struct ThreadStart {
-  bool fifo = false;  ///< true when the thread got SCHED_FIFO at the asked priority
-  int fifoErrno = 0;  ///< errno of the refused SCHED_FIFO attempt (0 if not tried or granted)
+  bool fifo = false;   ///< true when the thread got SCHED_FIFO at the asked priority
+  int fifoErrno = 0;   ///< errno of the refused SCHED_FIFO attempt (0 if not tried or granted)
+  int slackErrno = 0;  ///< errno of a refused PR_SET_TIMERSLACK (0: slack is 1 ns)
 };
 
 /// Starts `fn(arg)` on a new thread with a kThreadStackBytes stack, named
 /// `name` (<= 15 chars). If `priority` > 0 it first tries SCHED_FIFO at that
 /// priority and, if refused, falls back to SCHED_OTHER and says so in `info`.
-/// Returns kOk, or kOsError if no thread could be created. Init time.
+/// Before `fn` runs, the new thread sets its timer slack to 1 ns
+/// (PR_SET_TIMERSLACK): a SCHED_OTHER thread otherwise inherits the default
+/// 50 µs, by which the kernel may defer every timed wake-up (clock_nanosleep,
+/// timed waits). SCHED_FIFO threads get none anyway (clock_nanosleep always;
+/// timed waits since Linux 6.12), so this matters where FIFO is refused. A
+/// refusal is printed on one line and returned in `info`; the thread runs
+/// anyway. Returns once the thread is set up: kOk, or kOsError if no thread
+/// could be created. Init time.
 Status createThread(pthread_t& thread, void* (*fn)(void*), void* arg, int priority,
                     const char* name, ThreadStart& info) noexcept;
 
