@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/prctl.h>
+
 #include "fsw/exec/realtime_clock.hpp"
+#include "fsw/exec/rt_thread.hpp"
 #include "tests/timing/exec/rig.hpp"
 #include "tests/timing/exec/synthetic_mission.hpp"
 
@@ -58,6 +61,45 @@ TEST_P(RealtimeRun, ReleasesEveryGroupOnItsTicks) {
   EXPECT_EQ(ex->driverJitter().count(), n);
   EXPECT_EQ(ex->health(exec::kControl).taskCount, 2u);
   EXPECT_STREQ(ex->health(exec::kControl).tasks[0].name, "plant");
+}
+
+TEST(RealtimeClock, PhaseIsCheckedAndPutsTickZeroOnIt) {
+  exec::EventLog log;
+  constexpr std::int64_t kPeriodNs = 2'000'000;
+  exec::RealtimeClock clock(log, kPeriodNs);
+  EXPECT_EQ(clock.setPhase(-2), Status::kBadConfig);
+  EXPECT_EQ(clock.setPhase(kPeriodNs), Status::kBadConfig);
+  EXPECT_EQ(clock.setPhase(-1), Status::kOk);  // no phase: first wait + one period
+  EXPECT_EQ(clock.setPhase(kPeriodNs - 1), Status::kOk);
+  constexpr std::int64_t kPhaseNs = 700'000;
+  ASSERT_EQ(clock.setPhase(kPhaseNs), Status::kOk);
+  ASSERT_EQ(clock.prepare(), Status::kOk);
+  EXPECT_EQ(clock.firstTickNs(), 0);  // set by the first wait, not by prepare()
+  const std::int64_t before = exec::monotonicNs();
+  exec::TickRelease r{};
+  ASSERT_EQ(clock.waitNextTick(r), Status::kOk);
+  EXPECT_EQ(r.tick, 0u);
+  EXPECT_EQ(clock.firstTickNs() % kPeriodNs, kPhaseNs);  // on the asked phase of the grid
+  EXPECT_GE(clock.firstTickNs(), before + kPeriodNs);    // at least a period after the wait began
+  EXPECT_LT(clock.firstTickNs(), before + 2 * kPeriodNs + 1'000'000);
+  clock.requestStop();
+}
+
+void* readOwnSlack(void* out) {
+  *static_cast<long*>(out) = static_cast<long>(prctl(PR_GET_TIMERSLACK, 0, 0, 0, 0));
+  return nullptr;
+}
+
+TEST(RtThread, EveryThreadRunsWithOneNanosecondTimerSlack) {
+  // SCHED_OTHER threads inherit 50 us of slack by default; the executive's
+  // threads ask for 1 ns whatever their policy (SCHED_FIFO ignores slack).
+  long slack = -2;
+  pthread_t t{};
+  exec::ThreadStart info{};
+  ASSERT_EQ(exec::createThread(t, &readOwnSlack, &slack, 0, "slack-test", info), Status::kOk);
+  ASSERT_EQ(pthread_join(t, nullptr), 0);
+  EXPECT_EQ(info.slackErrno, 0);
+  EXPECT_EQ(slack, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threading, RealtimeRun,
