@@ -23,6 +23,7 @@ episodes.csv (every finished training episode), bc.csv, checkpoint.pt
 import csv
 import json
 import os
+import shutil
 import sys
 import time
 
@@ -35,6 +36,7 @@ import torch  # noqa: E402
 
 from nets import Actor, Critic, ObsNorm  # noqa: E402
 import ppo_args  # noqa: E402
+from rollout import RolloutWorker  # noqa: E402
 from run_log import open_logs, progress, write_config  # noqa: E402
 
 torch.set_num_threads(1)
@@ -46,8 +48,11 @@ def parse(argv=None):
 
 
 class Timer:
+    """Seconds spent per activity. env and policy are the worker's (they overlap
+    the trainer's update); wait is the trainer blocked on the worker."""
+
     def __init__(self):
-        self.t = {"env": 0.0, "policy": 0.0, "update": 0.0, "bc": 0.0}
+        self.t = {"env": 0.0, "policy": 0.0, "update": 0.0, "bc": 0.0, "wait": 0.0}
 
     def add(self, k, dt):
         self.t[k] += dt
@@ -57,11 +62,8 @@ class Trainer:
     def __init__(self, args):
         self.args = args
         os.makedirs(args.out, exist_ok=True)
-        self.se = envs.import_env(args.build_dir)
         torch.manual_seed(args.seed)
         self.gen = torch.Generator().manual_seed(args.seed)
-        self.rng = np.random.default_rng(args.seed)
-        self.env = self.se.BatchEnv(args.config, args.campaign, args.n_envs, args.env_threads, 1)
         self.actor = Actor(args.init_std)
         self.critic = Critic()
         self.norm = ObsNorm()
@@ -69,30 +71,34 @@ class Trainer:
             {"params": self.actor.parameters(), "lr": args.lr_actor},
             {"params": self.critic.parameters(), "lr": args.lr_critic},
         ], eps=1e-5)
-        self.iteration = 0
-        self.steps = 0          # PPO env steps
+        self.iteration = 0      # PPO updates done
+        self.steps = 0          # PPO env steps collected (the pending rollout included)
+        self.rollouts = 0       # PPO rollouts collected
         self.bc_steps = 0       # env steps spent in behaviour cloning
         self.bc_done = False
         self.bc_iter = 0        # BC iterations completed
         self.bc_data = ([], [])  # aggregate (observations, expert actions)
         self.episodes = 0
+        self.pending = None     # the collected rollout the next update uses
         self.wall_before = 0.0  # wall time of earlier sessions (resume)
         self.timer = Timer()
         self.t0 = time.time()
         self.recent = []        # (return, success) of recent training episodes
+        self.worker = None
 
     # ---- persistence -------------------------------------------------------
+    STATE = ("iteration", "steps", "rollouts", "bc_steps", "bc_done", "episodes", "bc_iter", "pending",
+             "recent")
+
     def save(self):
-        ck = {
+        ck = {k: getattr(self, k) for k in self.STATE}
+        ck.update({
             "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
             "opt": self.opt.state_dict(), "norm": self.norm.state_dict(),
-            "iteration": self.iteration, "steps": self.steps, "bc_steps": self.bc_steps,
-            "bc_done": self.bc_done, "episodes": self.episodes, "bc_iter": self.bc_iter,
             "bc_data": self.bc_data if not self.bc_done else ([], []),
             "wall": self.wall(), "timer": self.timer.t, "gen": self.gen.get_state(),
-            "torch_rng": torch.get_rng_state(), "np_rng": self.rng.bit_generator.state,
-            "args": vars(self.args),
-        }
+            "torch_rng": torch.get_rng_state(), "args": vars(self.args),
+        })
         tmp = os.path.join(self.args.out, "checkpoint.pt.tmp")
         torch.save(ck, tmp)
         os.replace(tmp, os.path.join(self.args.out, "checkpoint.pt"))
@@ -105,42 +111,53 @@ class Trainer:
         for g, lr in zip(self.opt.param_groups, (self.args.lr_actor, self.args.lr_critic)):
             g["lr"] = lr
         self.norm.load_state_dict(ck["norm"])
-        self.iteration, self.steps = ck["iteration"], ck["steps"]
-        self.bc_steps, self.bc_done, self.episodes = ck["bc_steps"], ck["bc_done"], ck["episodes"]
-        self.bc_iter, self.bc_data = ck.get("bc_iter", 0), ck.get("bc_data", ([], []))
+        for k in self.STATE:
+            setattr(self, k, ck[k])
+        self.bc_data = ck["bc_data"]
         self.wall_before = ck["wall"]
-        self.timer.t = ck["timer"]
+        self.timer.t.update(ck["timer"])
         self.gen.set_state(ck["gen"])
         torch.set_rng_state(ck["torch_rng"])
-        self.rng.bit_generator.state = ck["np_rng"]
 
     def wall(self):
         return self.wall_before + time.time() - self.t0
 
-    def env_seed(self):
-        # A resumed run restarts its episodes from a seed of (seed, iteration).
-        return self.args.seed * 1_000_003 + self.iteration
+    # ---- the worker --------------------------------------------------------
+    def start_rollout(self):
+        """Rollout number self.rollouts, with the actor as it is now. The envs restart
+        with the first rollout after each checkpoint (the one a resumed run starts
+        with), so --resume continues bit-identically."""
+        a, r = self.args, self.rollouts
+        restart = self.worker_fresh or (r - 1) % a.checkpoint_every == 0
+        self.worker_fresh = False
+        self.worker.start("rollout", self.actor, self.norm, steps=a.rollout,
+                          reset_seed=a.seed * 1_000_003 + r if restart else None,
+                          noise_seed=a.seed * 1_000_003 + 700_000 + r,
+                          warmup_left=a.norm_warmup - self.steps)
+        self.rollouts += 1
 
-    # ---- stepping ----------------------------------------------------------
-    def env_step(self, act):
+    def wait_rollout(self, ep_writer):
         t = time.time()
-        out = self.env.step(np.ascontiguousarray(act, dtype=np.float32))
-        self.timer.add("env", time.time() - t)
-        return out
+        batch, timers = self.worker.wait()
+        self.timer.add("wait", time.time() - t)
+        self.timer.add("env", timers["env"])
+        self.timer.add("policy", timers["policy"])
+        if not self.norm.frozen:
+            self.norm.load_state_dict(batch.pop("norm"))
+        self.log_episodes(batch.pop("ends"), self.steps, ep_writer, "ppo")
+        self.steps += self.args.rollout * self.args.n_envs
+        return batch
 
-    def log_episodes(self, info, done, writer, phase):
-        for i in np.nonzero(done)[0]:
+    def log_episodes(self, ends, steps_before, writer, phase):
+        n = self.args.n_envs
+        for t, i, index, ret, length, success, first, longest in ends:
             self.episodes += 1
-            row = [phase, self.episodes, self.steps + self.bc_steps, int(info["episode_index"][i]),
-                   float(info["episode_return"][i]), int(info["episode_length"][i]),
-                   int(info["episode_success"][i]), float(info["episode_first_entry"][i]),
-                   float(info["episode_longest_inside"][i])]
-            writer.writerow(row)
+            writer.writerow([phase, self.episodes, steps_before + (t + 1) * n, index, ret, length,
+                             int(success), first, longest])
             if phase == "ppo":
-                self.recent.append((row[4], row[6]))
-                self.recent = self.recent[-64:]
+                self.recent = (self.recent + [(ret, int(success))])[-64:]
 
-    # ---- behaviour cloning warm start -------------------------------------
+    # ---- behaviour cloning warm start (optional) ---------------------------
     def behaviour_cloning(self, ep_writer):
         a = self.args
         data_o, data_a = self.bc_data
@@ -152,29 +169,18 @@ class Trainer:
         opt = torch.optim.Adam(self.actor.parameters(), lr=a.bc_lr)
         for k in range(self.bc_iter, a.bc_iters):
             # Fresh episodes each iteration, so every iteration sees the approach phase.
-            obs, _ = self.env.reset(a.seed * 1_000_003 + 500_000 + k)
-            succ = []
-            for t in range(a.bc_steps):
-                expert = self.env.expert_actions()
-                data_o.append(obs.copy())
-                data_a.append(expert)
-                if k == 0:
-                    act = expert
-                else:
-                    tp = time.time()
-                    with torch.no_grad():
-                        act = self.actor(self.norm(obs))[0].numpy()
-                    self.timer.add("policy", time.time() - tp)
-                obs, _, te, tr, info = self.env_step(act)
-                self.bc_steps += a.n_envs
-                done = te | tr
-                self.log_episodes(info, done, ep_writer, "bc%d" % k)
-                succ += [bool(info["episode_success"][i]) for i in np.nonzero(done)[0]]
-                progress(a.quiet, "BC %d/%d  step %d/%d  samples %d  wall %.0f s" % (
-                    k + 1, a.bc_iters, t + 1, a.bc_steps, len(data_o) * a.n_envs, self.wall()))
+            self.worker.start("expert", self.actor, self.norm, steps=a.bc_steps, use_expert=k == 0,
+                              reset_seed=a.seed * 1_000_003 + 500_000 + k)
+            batch, timers = self.worker.wait()
+            self.timer.add("env", timers["env"])
+            self.timer.add("policy", timers["policy"])
+            self.log_episodes(batch["ends"], self.bc_steps, ep_writer, "bc%d" % k)
+            self.bc_steps += a.bc_steps * a.n_envs
+            succ = [e[5] for e in batch["ends"]]
+            data_o.append(batch["obs"].reshape(-1, 32))
+            data_a.append(batch["expert"].reshape(-1, 7))
             if k == 0:
-                for o in data_o:
-                    self.norm.update(o)
+                self.norm.update(data_o[0])
                 self.norm.freeze()
             tb = time.time()
             X = self.norm(torch.from_numpy(np.concatenate(data_o)))
@@ -198,62 +204,42 @@ class Trainer:
         bc_log.close()
         self.actor.set_std(a.bc_std)
         self.bc_done = True
+        self.save()
+        # The warm start alone, kept for comparison with the PPO-tuned actor.
+        shutil.copy(os.path.join(a.out, "checkpoint.pt"), os.path.join(a.out, "checkpoint_bc.pt"))
 
     # ---- PPO ---------------------------------------------------------------
-    def rollout(self, obs, ep_writer):
-        a, n, T = self.args, self.args.n_envs, self.args.rollout
-        O = torch.zeros(T, n, 32)
-        A = torch.zeros(T, n, 7)
-        LP = torch.zeros(T, n)
-        V = torch.zeros(T, n)
-        R = torch.zeros(T, n)
-        D = torch.zeros(T, n)
-        for t in range(T):
-            if not self.norm.frozen:
-                self.norm.update(obs)
-                if self.steps >= a.norm_warmup:
-                    self.norm.freeze()
-            tp = time.time()
-            x = self.norm(torch.from_numpy(obs.copy()))
-            with torch.no_grad():
-                mean, std = self.actor(x)
-                act = mean + std * torch.randn(mean.shape, generator=self.gen)
-                logp = torch.distributions.Normal(mean, std).log_prob(act).sum(-1)
-                v = self.critic(x)
-            self.timer.add("policy", time.time() - tp)
-            obs, rew, te, tr, info = self.env_step(act.numpy())
-            r = torch.from_numpy(rew.copy()) * a.reward_scale
-            if tr.any():  # time limit: bootstrap from the value of the final observation
-                tp = time.time()
-                fo = self.norm(torch.from_numpy(info["final_observation"][tr].copy()))
-                with torch.no_grad():
-                    r[torch.from_numpy(tr)] += a.gamma * self.critic(fo)
-                self.timer.add("policy", time.time() - tp)
-            O[t], A[t], LP[t], V[t], R[t] = x, act, logp, v, r
-            D[t] = torch.from_numpy((te | tr).astype(np.float32))
-            self.steps += n
-            self.log_episodes(info, te | tr, ep_writer, "ppo")
+    def advantages(self, batch):
+        """Normalized observations, actions, behaviour log-probs, GAE advantages and
+        returns of a rollout, with the values of the critic as it is now."""
+        a = self.args
+        T, n = batch["act"].shape[:2]
+        X = self.norm(torch.from_numpy(batch["obs"]))
+        R = torch.from_numpy(batch["rew"]) * a.reward_scale
+        trunc = torch.from_numpy(batch["trunc"])
+        D = torch.from_numpy(batch["term"] | batch["trunc"]).float()
         with torch.no_grad():
-            last_v = self.critic(self.norm(torch.from_numpy(obs.copy())))
+            V = self.critic(X)
+            if trunc.any():  # time limit: bootstrap from the value of the final observation
+                R[trunc] += a.gamma * self.critic(self.norm(torch.from_numpy(batch["final_obs"][batch["trunc"]])))
         adv = torch.zeros(T, n)
         gae = torch.zeros(n)
         for t in reversed(range(T)):
-            nv = last_v if t == T - 1 else V[t + 1]
             nonterm = 1.0 - D[t]
-            delta = R[t] + a.gamma * nv * nonterm - V[t]
+            delta = R[t] + a.gamma * V[t + 1] * nonterm - V[t]
             gae = delta + a.gamma * a.gae_lambda * nonterm * gae
             adv[t] = gae
-        ret = adv + V
-        return obs, (O.reshape(T * n, 32), A.reshape(T * n, 7), LP.reshape(-1), adv.reshape(-1),
-                     ret.reshape(-1), V.reshape(-1))
+        ret = adv + V[:T]
+        return (X[:T].reshape(T * n, 32), torch.from_numpy(batch["act"]).reshape(T * n, 7),
+                torch.from_numpy(batch["logp"]).reshape(-1), adv.reshape(-1), ret.reshape(-1))
 
     def update(self, batch, critic_only):
         a = self.args
-        O, A, LP, ADV, RET, _ = batch
+        t = time.time()
+        O, A, LP, ADV, RET = self.advantages(batch)
         N = O.shape[0]
         stats = {"pg": 0.0, "vf": 0.0, "ent": 0.0, "kl": 0.0, "clipfrac": 0.0}
         count = 0
-        t = time.time()
         for _ in range(a.epochs):
             perm = torch.randperm(N, generator=self.gen)
             for s in range(0, N - a.minibatch + 1, a.minibatch):
@@ -288,54 +274,75 @@ class Trainer:
                     stats[k] += float(x)
                 count += 1
         self.timer.add("update", time.time() - t)
-        return {k: v / max(count, 1) for k, v in stats.items()}
-
-    def warm_start(self, ep_writer):
-        """Behaviour cloning of the DLS expert, checkpointed (and kept as checkpoint_bc.pt)."""
-        self.behaviour_cloning(ep_writer)
-        self.save()
-        # The warm start alone, kept for comparison with the PPO-tuned actor.
-        import shutil
-        shutil.copy(os.path.join(self.args.out, "checkpoint.pt"), os.path.join(self.args.out, "checkpoint_bc.pt"))
-
-    def ppo_iteration(self, obs, ep_writer):
-        """One rollout and its update: the next observation, the update's statistics, the actor's mean std."""
-        obs, batch = self.rollout(obs, ep_writer)
-        st = self.update(batch, critic_only=self.iteration < self.args.critic_warmup_iters)
-        self.iteration += 1
         with torch.no_grad():
-            std_mean = self.actor(batch[0][:256])[1].mean().item()
-        return obs, st, std_mean
+            stats["std_mean"] = self.actor(O[:256])[1].mean().item()
+        return {k: v / max(count, 1) if k != "std_mean" else v for k, v in stats.items()}
 
-    def log_iteration(self, pr_writer, st, std_mean):
+    def ppo_iteration(self, ep_writer):
+        """One update on the pending rollout. With --overlap the next rollout is
+        collected meanwhile with the actor before the update (one update behind;
+        the ratio is taken to the policy that acted); without, after it."""
+        a = self.args
+        more = self.steps < a.total_steps
+        if more and a.overlap:
+            self.start_rollout()
+        st = self.update(self.pending, critic_only=self.iteration < a.critic_warmup_iters)
+        self.iteration += 1
+        if more and not a.overlap:
+            self.start_rollout()
+        self.pending = self.wait_rollout(ep_writer) if more else None
+        return st
+
+    def log_iteration(self, pr_writer, st):
         """One progress.csv row; returns the recent episodes' mean return and success rate."""
         mr = np.mean([r for r, _ in self.recent]) if self.recent else float("nan")
         sr = np.mean([s for _, s in self.recent]) if self.recent else float("nan")
         tt = self.timer.t
-        pr_writer.writerow([self.iteration, self.steps, self.steps + self.bc_steps, self.episodes, mr, sr,
-                            st["pg"], st["vf"], st["ent"], st["kl"], st["clipfrac"], std_mean, self.wall(),
-                            tt["env"], tt["policy"], tt["update"], tt["bc"]])
+        pr_writer.writerow([self.iteration, self.iteration * a_batch(self.args), self.iteration * a_batch(self.args)
+                            + self.bc_steps, self.episodes, mr, sr, st["pg"], st["vf"], st["ent"], st["kl"],
+                            st["clipfrac"], st["std_mean"], self.wall(), tt["env"], tt["policy"], tt["update"],
+                            tt["bc"], tt["wait"]])
         return mr, sr
 
     def show_progress(self, mr, sr):
-        a, tt = self.args, self.timer.t
-        fps = self.steps / max(tt["env"] + tt["policy"] + tt["update"], 1e-9)
-        frac = min(1.0, self.steps / a.total_steps)
-        bar = "#" * int(30 * frac)
+        a = self.args
+        used = self.iteration * a_batch(a)
+        frac = min(1.0, used / a.total_steps)
         progress(a.quiet, "PPO [%-30s] %d/%d steps  it %d  R64 %.2f  succ %.2f  %.0f steps/s  wall %.0f s" % (
-            bar, self.steps, a.total_steps, self.iteration, mr, sr, fps, self.wall()))
+            "#" * int(30 * frac), used, a.total_steps, self.iteration, mr, sr, used / max(self.wall(), 1e-9),
+            self.wall()))
 
     def write_summary(self):
         """summary.json: steps, episodes and where the wall time went; also returned."""
-        tt = self.timer.t
-        summary = {"ppo_steps": self.steps, "bc_steps": self.bc_steps, "iterations": self.iteration,
-                   "episodes": self.episodes, "wall_s": self.wall(), "timers_s": tt,
-                   "update_share": tt["update"] / max(self.wall(), 1e-9),
-                   "env_steps_per_s_env_only": (self.steps + self.bc_steps) / max(tt["env"], 1e-9),
-                   "env_steps_per_s_overall": (self.steps + self.bc_steps) / max(self.wall(), 1e-9)}
+        tt, wall = self.timer.t, self.wall()
+        steps = self.iteration * a_batch(self.args)
+        summary = {"ppo_steps": steps, "bc_steps": self.bc_steps, "iterations": self.iteration,
+                   "episodes": self.episodes, "wall_s": wall, "timers_s": tt, "overlap": self.args.overlap,
+                   "update_share": tt["update"] / max(wall, 1e-9),
+                   "update_ms_per_minibatch": 1e3 * tt["update"] / max(
+                       self.iteration * self.args.epochs * (a_batch(self.args) // self.args.minibatch), 1),
+                   "env_steps_per_s_env_only": (steps + self.bc_steps) / max(tt["env"], 1e-9),
+                   "env_steps_per_s_overall": (steps + self.bc_steps) / max(wall, 1e-9)}
         with open(os.path.join(self.args.out, "summary.json"), "w") as f:
             json.dump(summary, f, indent=2)
         return summary
+
+    def train(self, epw, prf, prw):
+        a = self.args
+        if a.bc_iters > 0 and not self.bc_done:
+            self.behaviour_cloning(epw)
+        if self.pending is None and self.iteration * a_batch(a) < a.total_steps:
+            self.start_rollout()
+            self.pending = self.wait_rollout(epw)
+        while self.pending is not None:
+            st = self.ppo_iteration(epw)
+            mr, sr = self.log_iteration(prw, st)
+            prf.flush()
+            self.show_progress(mr, sr)
+            if self.iteration % a.checkpoint_every == 0:
+                self.save()
+                if a.time_limit_s and self.wall() > a.time_limit_s:
+                    break  # at a checkpoint, so --resume continues bit-identically
 
     def run(self):
         a = self.args
@@ -344,20 +351,13 @@ class Trainer:
             self.load()
         write_config(a, resumed)
         (epf, epw), (prf, prw) = open_logs(a.out, "a" if resumed else "w")
-        if a.bc_iters > 0 and not self.bc_done:
-            self.warm_start(epw)
-        obs, _ = self.env.reset(self.env_seed())
-        while self.steps < a.total_steps:
-            if a.time_limit_s and self.wall() > a.time_limit_s:
-                break
-            obs, st, std_mean = self.ppo_iteration(obs, epw)
-            mr, sr = self.log_iteration(prw, st, std_mean)
-            prf.flush()
-            epf.flush()
-            self.show_progress(mr, sr)
-            if self.iteration % a.checkpoint_every == 0:
-                self.save()
-        self.save()
+        self.worker, self.worker_fresh = RolloutWorker(a), True
+        try:
+            self.train(epw, prf, prw)
+        finally:
+            self.worker.close()
+        if self.pending is None:
+            self.save()
         epf.close()
         prf.close()
         if not a.quiet:
@@ -369,6 +369,11 @@ class Trainer:
         except Exception as e:  # plotting is not training: report, keep the run
             sys.stderr.write("plot failed: %s\n" % e)
         return summary
+
+
+def a_batch(args):
+    """Env steps per rollout."""
+    return args.rollout * args.n_envs
 
 
 def main(argv=None):

@@ -18,7 +18,10 @@ def parse(argv=None, description=None):
     a("--config", default=envs.SCENARIO)
     a("--build-dir", default=None)
     a("--n-envs", type=int, default=16)
-    a("--env-threads", type=int, default=2, help="1 or 2: the env steps on the second core")
+    a("--env-threads", type=int, default=1,
+      help="threads of the env in the rollout process (1: it has one core, the update the other)")
+    a("--overlap", action=argparse.BooleanOptionalAction, default=True,
+      help="collect the next rollout while updating (the actor one update behind)")
     a("--rollout", type=int, default=256, help="agent steps per env per PPO iteration")
     a("--total-steps", type=int, default=2_000_000, help="PPO env steps (BC steps not counted)")
     a("--time-limit-s", type=float, default=0.0, help="stop (checkpointed) after this wall time; 0: none")
