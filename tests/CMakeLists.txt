@@ -19,9 +19,9 @@ function(syncarm_unrunnable_test name why labels)
   set_tests_properties(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
-# syncarm_python_test(name script): a Python test of the training side, run
-# by Debian's /usr/bin/python3 (SYNCARM_PYTHON, set in sim/python) with
-# --build-dir; labels unit and python. Without the syncarm_env module it is
+# syncarm_python_test(name script [args...]): a Python test of the training
+# side, run by Debian's /usr/bin/python3 (SYNCARM_PYTHON, set in sim/python)
+# with --build-dir and args; labels unit and python. Without the syncarm_env module it is
 # registered as a failing test that names what to install.
 function(syncarm_python_test name script)
   find_package(Python 3.11 EXACT COMPONENTS Interpreter)
@@ -37,7 +37,7 @@ function(syncarm_python_test name script)
   if(SYNCARM_PYTHON)
     set(py ${SYNCARM_PYTHON})
   endif()
-  add_test(NAME ${name} COMMAND ${py} ${script} --build-dir ${CMAKE_BINARY_DIR})
+  add_test(NAME ${name} COMMAND ${py} ${script} --build-dir ${CMAKE_BINARY_DIR} ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS "unit;python" TIMEOUT 300)
 endfunction()
 

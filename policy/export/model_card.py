@@ -19,6 +19,12 @@ PAPER = {"nominal": "100 % (5 cm / 5 deg / 30 s), first entry mean 103 s, max 21
          "mismatch": "(ours, not in the paper)"}
 
 
+PAPER_CURVE = ("The paper's Figure 4 (\"Average episode reward throughout training\") spans 3,500 episodes of "
+               "420 s, 4.9 M timesteps, of PPO from scratch with the same network and hyperparameters; our text of "
+               "the paper carries the caption and these totals, not the curve's values, so the comparison is by "
+               "totals: where our curve reaches the DLS line, and after how many steps.\n")
+
+
 def rows(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -130,8 +136,13 @@ def training_table(cfg, summ):
     L.append("| behaviour-cloning env steps | %d |" % summ["bc_steps"])
     L.append("| training episodes finished | %d |" % summ["episodes"])
     L.append("| wall time | %.0f s (%.2f h) on this 2-core machine, shared with other jobs |" % (summ["wall_s"], summ["wall_s"] / 3600))
-    L.append("| time split | env %.0f s, policy inference %.0f s, PPO updates %.0f s, BC fitting %.0f s |" % (
-        t["env"], t["policy"], t["update"], t["bc"]))
+    overlap = summ.get("overlap", False)
+    L.append("| time split | env %.0f s, policy inference %.0f s%s, PPO updates %.0f s, BC fitting %.0f s%s |" % (
+        t["env"], t["policy"], " (both in the rollout process, during the updates)" if overlap else "",
+        t["update"], t["bc"], (", waiting for rollouts %.0f s" % t["wait"]) if "wait" in t else ""))
+    if "update_ms_per_minibatch" in summ:
+        L.append("| PPO update | %.1f ms per minibatch of %d (all epochs) |" % (summ["update_ms_per_minibatch"],
+                                                                         cfg["minibatch"]))
     L.append("| update time share | %.1f %% (PPO updates / wall) ; BC fitting %.1f %% |" % (
         100 * t["update"] / summ["wall_s"], 100 * t["bc"] / summ["wall_s"]))
     L.append("| env steps/s | %.0f in the env alone; %.0f overall (all env steps / wall) |" % (
@@ -167,6 +178,8 @@ def learning_section(bc, prog, name):
                                                        float(r["mean_abs_err"]), float(r["wall_s"])))
     if prog:
         last = prog[-1]
+        L.append("\n![learning curve](%s)\n" % name.replace(".img", ".reward.png"))
+        L.append(PAPER_CURVE)
         L.append("\nLast PPO iteration: mean return of the last 64 training episodes %.2f, their success "
                  "rate %.2f, approx KL %.3g, clip fraction %.3g, mean std %.3g. Curve: `%s` (paper Figure 4).\n" % (
                      float(last["mean_return_64"]), float(last["success_rate_64"]), float(last["approx_kl"]),

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Mean episode reward against env steps (the paper's Figure 4) from a run folder.
 
-    /usr/bin/python3 policy/train/plot_curve.py RUN_DIR [--out FILE.png]
+    /usr/bin/python3 policy/train/plot_curve.py RUN_DIR [--out FILE.png] [--baseline EPISODES.csv]
+
+--baseline: a `syncarm mc` episodes.csv (e.g. docs/results/dls/nominal_episodes.csv)
+whose mean reward_sum is drawn as a line, the score to reach.
 """
 import argparse
 import csv
@@ -13,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def plot(run, out=None, window=32):
+def plot(run, out=None, window=32, baseline=None):
     rows = list(csv.DictReader(open(os.path.join(run, "episodes.csv"))))
     fig, ax = plt.subplots(figsize=(7, 4))
     for phase, colour in (("bc", "tab:orange"), ("ppo", "tab:blue")):
@@ -26,11 +29,16 @@ def plot(run, out=None, window=32):
         avg = [sum(y[max(0, i - window + 1):i + 1]) / len(y[max(0, i - window + 1):i + 1]) for i in range(len(y))]
         label = "behaviour cloning (DAgger, DLS expert)" if phase == "bc" else "PPO"
         ax.plot(x, avg, color=colour, label="%s, mean of %d episodes" % (label, window))
+    if baseline:
+        b = [float(r["reward_sum"]) for r in csv.DictReader(open(baseline))]
+        ax.axhline(sum(b) / len(b), color="tab:green", ls="--",
+                   label="DLS baseline, mean of %d episodes (flight engine)" % len(b))
     ax.set_xlabel("environment steps (0.3 s each)")
     ax.set_ylabel("episode reward (Eq. 11-13, 420 s)")
     ax.set_title("Average episode reward throughout training (cf. paper Fig. 4)")
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower right")
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="lower right")
     fig.tight_layout()
     out = out or os.path.join(run, "reward.png")
     fig.savefig(out, dpi=120)
@@ -42,5 +50,6 @@ if __name__ == "__main__":
     p = argparse.ArgumentParser()
     p.add_argument("run")
     p.add_argument("--out")
+    p.add_argument("--baseline")
     a = p.parse_args()
-    print(plot(a.run, a.out))
+    print(plot(a.run, a.out, baseline=a.baseline))

@@ -1,23 +1,36 @@
 #!/usr/bin/python3
-"""PPO training of the guidance policy (paper §3-§4, SPEC §6, issue 6).
+"""PPO training of the guidance policy (paper §3-§4, SPEC §6, issues 6 and 14).
 
     /usr/bin/python3 policy/train/ppo.py --out out/train/run1 --seed 1 \
-        --total-steps 2000000 [--bc-iters 6] [--resume]
+        --total-steps 2000000 [--resume]
 
-Environment: syncarm_env.BatchEnv (sim/python), the sim/mc closed loop.
-Actions are normalized joint rates, clipped to [-1, 1] and scaled by
-3 deg/s inside the env, as the flight engine does with the mean.
+Pure PPO from scratch by default, with the paper's hyperparameters (clip
+0.2, gamma 0.99, entropy 0.01, minibatch 128, 4 epochs, actor lr 1e-5);
+policy/train/train_shipped.sh gives the shipped policy's own settings.
+
+Environment: syncarm_env.BatchEnv (sim/python), the sim/mc closed loop on
+the flight timing rule. Actions are normalized joint rates, clipped to
+[-1, 1] and scaled by 3 deg/s inside the env, as the flight engine does
+with the mean. The env runs in a rollout process of its own
+(rollout.py); with --overlap (default) it collects rollout k+1 with the
+actor of update k while this process computes update k+1, so the wall time
+is about the larger of env and update time rather than their sum.
 
 Optional warm start (--bc-iters K > 0): DAgger-style behaviour cloning of
 the DLS baseline (fsw/gnc/dls_guidance, issue 3): iteration 0 rolls out the
 expert, iterations 1..K-1 roll out the current actor mean, every visited
 observation is labelled with the expert's command, and the actor mean is
-fitted (MSE) to the aggregate. Then the critic is fitted with the actor
-frozen, then PPO proper. Off by default; the model card says if it was used.
+fitted (MSE) to the aggregate. Then PPO proper. Off by default; the model
+card says if it was used.
+
+Reproducible: the same seed and build give the same bits (a short run is
+checked by tests/unit/policy/ppo_test.py), and a run stopped at a
+checkpoint continues bit-identically with --resume (the envs restart after
+every checkpoint, the pending rollout is saved with it).
 
 Outputs in --out: config.json, progress.csv (one row per PPO iteration),
 episodes.csv (every finished training episode), bc.csv, checkpoint.pt
-(latest, resumable), reward.png (paper Figure 4).
+(latest, resumable), summary.json, reward.png (paper Figure 4).
 """
 
 import csv

@@ -22,7 +22,8 @@ def parse(argv=None, description=None):
       help="threads of the env in the rollout process (1: it has one core, the update the other)")
     a("--overlap", action=argparse.BooleanOptionalAction, default=True,
       help="collect the next rollout while updating (the actor one update behind)")
-    a("--rollout", type=int, default=256, help="agent steps per env per PPO iteration")
+    a("--rollout", type=int, default=280,
+      help="agent steps per env per PPO iteration (280 x --checkpoint-every 5 = one 1400-step episode)")
     a("--total-steps", type=int, default=2_000_000, help="PPO env steps (BC steps not counted)")
     a("--time-limit-s", type=float, default=0.0, help="stop (checkpointed) after this wall time; 0: none")
     # Paper (§4): clip 0.2, gamma 0.99, entropy 0.01, minibatch 128, 4 epochs.
@@ -48,7 +49,8 @@ def parse(argv=None, description=None):
     a("--bc-batch", type=int, default=512)
     a("--bc-lr", type=float, default=1e-3)
     a("--bc-std", type=float, default=0.05, help="std set after BC, for PPO exploration")
-    a("--checkpoint-every", type=int, default=10, help="PPO iterations")
+    a("--checkpoint-every", type=int, default=5,
+      help="PPO iterations; the envs restart after each checkpoint (exact --resume)")
     a("--resume", action="store_true", help="continue from --out/checkpoint.pt")
     a("--quiet", action="store_true", help="no progress bar")
     return p.parse_args(argv)

@@ -101,14 +101,21 @@ def _serve(conn, cfg):
     from nets import Actor, ObsNorm
 
     torch.set_num_threads(1)
-    se = envs.import_env(cfg["build_dir"])
-    env = se.BatchEnv(cfg["config"], cfg["campaign"], cfg["n_envs"], cfg["env_threads"], 1)
+    try:
+        se = envs.import_env(cfg["build_dir"])
+        env = se.BatchEnv(cfg["config"], cfg["campaign"], cfg["n_envs"], cfg["env_threads"], 1)
+        failed = None
+    except (Exception, SystemExit) as e:  # answered to the first request
+        failed = "cannot make the env: %r" % e
     actor, norm, obs = Actor(), ObsNorm(), None
     while True:
         msg = conn.recv()
         if msg[0] == "stop":
             break
         kind, req = msg
+        if failed:
+            conn.send(("error", failed, None))
+            continue
         try:
             actor.load_state_dict(req["actor"])
             norm.load_state_dict(req["norm"])
@@ -144,15 +151,23 @@ class RolloutWorker:
         self.busy = True
 
     def wait(self):
-        status, batch, timers = self.conn.recv()
-        self.busy = False
+        try:
+            status, batch, timers = self.conn.recv()
+        except (EOFError, OSError):
+            self.proc.join(timeout=10)
+            raise RuntimeError("rollout worker exited (code %s)" % self.proc.exitcode) from None
+        finally:
+            self.busy = False
         if status != "ok":
             raise RuntimeError("rollout worker: " + batch)
         return batch, timers
 
     def close(self):
         if self.proc.is_alive():
-            if self.busy:
-                self.wait()
-            self.conn.send(("stop",))
+            try:
+                if self.busy:
+                    self.wait()
+                self.conn.send(("stop",))
+            except (RuntimeError, OSError):
+                pass  # already gone; the error that brought us here is the one to report
             self.proc.join(timeout=10)

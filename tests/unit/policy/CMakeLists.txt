@@ -19,3 +19,7 @@ add_test(NAME policy_train_full
 set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800)
 
 syncarm_python_test(policy_smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py)
+
+# Pure PPO (issue 14): a short run learns; same seed, same bits; resume is exact.
+syncarm_python_test(policy_ppo_learns ${CMAKE_CURRENT_SOURCE_DIR}/ppo_test.py --case learns)
+syncarm_python_test(policy_ppo_determinism ${CMAKE_CURRENT_SOURCE_DIR}/ppo_test.py --case determinism)
