@@ -93,6 +93,7 @@ class Trainer:
         self.bc_data = ([], [])  # aggregate (observations, expert actions)
         self.episodes = 0
         self.pending = None     # the collected rollout the next update uses
+        self.kept = 0           # snapshots kept (--keep-every-s)
         self.wall_before = 0.0  # wall time of earlier sessions (resume)
         self.timer = Timer()
         self.t0 = time.time()
@@ -101,7 +102,7 @@ class Trainer:
 
     # ---- persistence -------------------------------------------------------
     STATE = ("iteration", "steps", "rollouts", "bc_steps", "bc_done", "episodes", "bc_iter", "pending",
-             "recent")
+             "recent", "kept")
 
     def save(self):
         ck = {k: getattr(self, k) for k in self.STATE}
@@ -131,6 +132,14 @@ class Trainer:
         self.timer.t.update(ck["timer"])
         self.gen.set_state(ck["gen"])
         torch.set_rng_state(ck["torch_rng"])
+
+    def keep_snapshot(self):
+        """Keeps checkpoint_<wall s>.pt at the first checkpoint past each multiple of --keep-every-s."""
+        a = self.args
+        if a.keep_every_s and self.wall() >= (self.kept + 1) * a.keep_every_s:
+            self.kept = int(self.wall() // a.keep_every_s)
+            shutil.copy(os.path.join(a.out, "checkpoint.pt"),
+                        os.path.join(a.out, "checkpoint_%05ds.pt" % int(self.wall())))
 
     def wall(self):
         return self.wall_before + time.time() - self.t0
@@ -354,6 +363,7 @@ class Trainer:
             self.show_progress(mr, sr)
             if self.iteration % a.checkpoint_every == 0:
                 self.save()
+                self.keep_snapshot()
                 if a.time_limit_s and self.wall() > a.time_limit_s:
                     break  # at a checkpoint, so --resume continues bit-identically
 

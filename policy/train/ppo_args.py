@@ -51,6 +51,8 @@ def parse(argv=None, description=None):
     a("--bc-std", type=float, default=0.05, help="std set after BC, for PPO exploration")
     a("--checkpoint-every", type=int, default=5,
       help="PPO iterations; the envs restart after each checkpoint (exact --resume)")
+    a("--keep-every-s", type=float, default=0.0,
+      help="also keep checkpoint_<wall s>.pt at the first checkpoint past each multiple of this wall time")
     a("--resume", action="store_true", help="continue from --out/checkpoint.pt")
     a("--quiet", action="store_true", help="no progress bar")
     return p.parse_args(argv)

@@ -11,11 +11,12 @@ foreach(img IN LISTS _shipped)
   set_tests_properties(policy_image_golden_${_name} PROPERTIES LABELS unit)
 endforeach()
 
-# Full training of the shipped policy (about 25-45 min on 2 cores): label slow,
-# opt-in (toolchain/syncarm test leaves it out unless asked: -L slow).
+# Full training of the shipped policy (pure PPO, seed 1, 55 min of wall time
+# on 2 cores): label slow, opt-in (toolchain/syncarm test leaves it out unless
+# asked: -L slow).
 add_test(NAME policy_train_full
          COMMAND ${PROJECT_SOURCE_DIR}/policy/train/train_shipped.sh ${CMAKE_BINARY_DIR}/policy-train-full
-                 ${CMAKE_BINARY_DIR})
+                 1 ${CMAKE_BINARY_DIR})
 set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800)
 
 syncarm_python_test(policy_smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py)
