@@ -109,7 +109,10 @@ def _serve(conn, cfg):
         failed = "cannot make the env: %r" % e
     actor, norm, obs = Actor(), ObsNorm(), None
     while True:
-        msg = conn.recv()
+        try:
+            msg = conn.recv()
+        except EOFError:  # the trainer is gone
+            break
         if msg[0] == "stop":
             break
         kind, req = msg
@@ -127,9 +130,13 @@ def _serve(conn, cfg):
                 batch["norm"] = norm.state_dict()
             else:
                 obs, batch, timers = expert_rollout(env, actor, norm, req["steps"], obs, req["use_expert"])
-            conn.send(("ok", batch, timers))
         except Exception as e:  # ground tool: report to the trainer, which raises
             conn.send(("error", repr(e), None))
+            continue
+        try:
+            conn.send(("ok", batch, timers))
+        except OSError:  # the trainer is gone
+            break
 
 
 class RolloutWorker:
