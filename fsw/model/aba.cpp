@@ -6,6 +6,27 @@
 #include "fsw/model/passes.hpp"
 
 namespace syncarm::model {
+namespace {
+
+/// Joint i's step of the backward pass (RBDA Table 7.1): U, D, u, then the
+/// articulated inertia and bias force it passes to its parent.
+template <class Joint>
+void backwardStep(const Joint& J, RobotData& data, int i, const VectorU& u, const VectorU& tau) {
+  data.a[i] = J.crossMotionS(data.v[i], u[5 + i]);  // velocity-product acceleration c_i
+  data.U[i] = J.column(data.IA[i]);
+  data.Dinv[i] = 1.0 / J.dot(data.U[i].template head<3>());
+  data.uu[i] = tau[5 + i] - J.dot(data.pA[i].template head<3>());
+  // In place: IA[i] and pA[i] become what the parent receives (Ia, pa).
+  Matrix6& Ia = data.IA[i];
+  Ia.noalias() -= data.Dinv[i] * data.U[i] * data.U[i].transpose();
+  Vector6& pa = data.pA[i];
+  pa.noalias() += Ia * data.a[i];
+  pa += data.U[i] * (data.uu[i] * data.Dinv[i]);
+  detail::addArticulatedToParent(data.liMi[i], Ia, data.IA[i - 1]);
+  data.pA[i - 1] += J.forceToParent(data.liMi[i], pa);
+}
+
+}  // namespace
 
 const VectorU& aba(const RobotModel& model, RobotData& data, const Configuration& q,
                    const VectorU& u, const VectorU& tau) {
@@ -18,20 +39,7 @@ const VectorU& aba(const RobotModel& model, RobotData& data, const Configuration
   }
   // Backward pass: articulated inertias and bias forces, tip to base.
   for (int i = model.n; i >= 1; --i) {
-    const Eigen::Vector3d& s = model.axis[i];
-    Vector6 sqd = Vector6::Zero();
-    sqd.head<3>() = s * u[5 + i];
-    data.a[i] = crossMotion(data.v[i], sqd);  // velocity-product acceleration c_i
-    data.U[i].noalias() = data.IA[i].leftCols<3>() * s;
-    data.Dinv[i] = 1.0 / s.dot(data.U[i].head<3>());
-    data.uu[i] = tau[5 + i] - s.dot(data.pA[i].head<3>());
-    Matrix6 Ia = data.IA[i];
-    Ia.noalias() -= data.Dinv[i] * data.U[i] * data.U[i].transpose();
-    Vector6 pa = data.pA[i];
-    pa.noalias() += Ia * data.a[i];
-    pa += data.U[i] * (data.uu[i] * data.Dinv[i]);
-    data.IA[i - 1] += detail::articulatedToParent(data.liMi[i], Ia);
-    data.pA[i - 1] += data.liMi[i].forceToParent(pa);
+    detail::withJoint(model, i, [&](const auto& J) { backwardStep(J, data, i, u, tau); });
   }
   // Base: IA0 a0 = f0 - pA0, with f0 in B ([n0; R0^T f0]).
   Vector6 f0;
@@ -40,10 +48,12 @@ const VectorU& aba(const RobotModel& model, RobotData& data, const Configuration
   data.a[0] = data.IA[0].llt().solve(f0 - data.pA[0]);
   // Forward pass: joint accelerations, base to tip.
   for (int i = 1; i <= model.n; ++i) {
-    data.a[i] += data.liMi[i].motionToChild(data.a[i - 1]);
-    const double qdd = (data.uu[i] - data.U[i].dot(data.a[i])) * data.Dinv[i];
-    data.udot[5 + i] = qdd;
-    data.a[i].head<3>() += model.axis[i] * qdd;
+    detail::withJoint(model, i, [&](const auto& J) {
+      data.a[i] += J.motionToChild(data.liMi[i], data.a[i - 1]);
+      const double qdd = (data.uu[i] - data.U[i].dot(data.a[i])) * data.Dinv[i];
+      data.udot[5 + i] = qdd;
+      J.addTo(data.a[i].head<3>(), qdd);
+    });
   }
   const Vector6& v0 = data.v[0];
   data.udot.head<3>() = data.a[0].head<3>();

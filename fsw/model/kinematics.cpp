@@ -1,8 +1,28 @@
 // Forward kinematics and the EE Jacobian (SPEC §2; SPART's Jacob_EE).
 
 #include "fsw/model/algorithms.hpp"
+#include "fsw/model/joint_axis.hpp"
 
 namespace syncarm::model {
+
+void specializeJoints(RobotModel& model, bool enable) {
+  for (int i = 1; i <= model.n; ++i) {
+    model.jointKind[i] = JointKind::kGeneric;
+    model.axisSign[i] = 1.0;
+    const Eigen::Vector3d& a = model.axis[i];
+    // Exact comparisons on purpose: only an exact unit axis and an exact
+    // identity make the dropped terms exact zeros (joint_axis.hpp).
+    if (!enable || model.jointPlacement[i].R != Eigen::Matrix3d::Identity()) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int o1 = (k + 1) % 3;
+      const int o2 = (k + 2) % 3;
+      if (a(o1) == 0.0 && a(o2) == 0.0 && (a(k) == 1.0 || a(k) == -1.0)) {
+        model.jointKind[i] = static_cast<JointKind>(static_cast<int>(JointKind::kAxisX) + k);
+        model.axisSign[i] = a(k);
+      }
+    }
+  }
+}
 
 RobotData::RobotData(const RobotModel& model)
     : H(MatrixU::Zero(model.dof(), model.dof())),
@@ -21,11 +41,13 @@ const Transform& forwardKinematics(const RobotModel& model, RobotData& data,
                                    const Configuration& q) {
   data.oMi[0] = {q.q0.toRotationMatrix(), q.r0};
   for (int i = 1; i <= model.n; ++i) {
-    const Transform& pl = model.jointPlacement[i];
-    Transform& X = data.liMi[i];
-    X.R.noalias() = pl.R * axisRotation(model.axis[i], q.qm[i - 1]);
-    X.p = pl.p;
-    data.oMi[i] = data.oMi[i - 1] * X;
+    detail::withJoint(model, i, [&](const auto& J) {
+      const Transform& pl = model.jointPlacement[i];
+      Transform& X = data.liMi[i];
+      J.setRotation(X.R, pl, q.qm[i - 1]);
+      X.p = pl.p;
+      data.oMi[i] = J.compose(data.oMi[i - 1], X);
+    });
   }
   data.oMee = data.oMi[model.n] * model.eePlacement;
   return data.oMee;

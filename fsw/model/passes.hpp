@@ -2,6 +2,7 @@
 // Building blocks shared by the recursive algorithms (internal to fsw/model).
 
 #include "fsw/model/algorithms.hpp"
+#include "fsw/model/joint_axis.hpp"
 
 namespace syncarm::model::detail {
 
@@ -19,26 +20,11 @@ inline void velocityPass(const RobotModel& model, RobotData& data, const Configu
   forwardKinematics(model, data, q);
   data.v[0] = baseTwist(data, u);
   for (int i = 1; i <= model.n; ++i) {
-    data.v[i] = data.liMi[i].motionToChild(data.v[i - 1]);
-    data.v[i].head<3>() += model.axis[i] * u[5 + i];
+    withJoint(model, i, [&](const auto& J) {
+      data.v[i] = J.motionToChild(data.liMi[i], data.v[i - 1]);
+      J.addTo(data.v[i].head<3>(), u[5 + i]);
+    });
   }
-}
-
-/// Articulated inertia Ia of a child, expressed in the parent of X (the
-/// congruence X* Ia X^-1, done in 3x3 blocks).
-inline Matrix6 articulatedToParent(const Transform& X, const Matrix6& Ia) {
-  const Eigen::Matrix3d A = X.R * Ia.topLeftCorner<3, 3>() * X.R.transpose();
-  const Eigen::Matrix3d B = X.R * Ia.topRightCorner<3, 3>() * X.R.transpose();
-  const Eigen::Matrix3d D = X.R * Ia.bottomRightCorner<3, 3>() * X.R.transpose();
-  const Eigen::Matrix3d P = skew(X.p);
-  const Eigen::Matrix3d BP = B * P;
-  const Eigen::Matrix3d PD = P * D;
-  Matrix6 out;
-  out.topLeftCorner<3, 3>() = A - BP - BP.transpose() - PD * P;
-  out.topRightCorner<3, 3>() = B + PD;
-  out.bottomLeftCorner<3, 3>() = out.topRightCorner<3, 3>().transpose();
-  out.bottomRightCorner<3, 3>() = D;
-  return out;
 }
 
 }  // namespace syncarm::model::detail

@@ -15,16 +15,18 @@ const VectorU& rnea(const RobotModel& model, RobotData& data, const Configuratio
   a0.tail<3>() -= data.v[0].head<3>().cross(data.v[0].tail<3>());
   data.f[0] = model.inertia[0] * a0 + crossForce(data.v[0], model.inertia[0] * data.v[0]);
   for (int i = 1; i <= model.n; ++i) {
-    Vector6 sqd = Vector6::Zero();
-    sqd.head<3>() = model.axis[i] * u[5 + i];
-    data.a[i] = data.liMi[i].motionToChild(data.a[i - 1]) + crossMotion(data.v[i], sqd);
-    data.a[i].head<3>() += model.axis[i] * udot[5 + i];
-    const Inertia& I = model.inertia[i];
-    data.f[i] = I * data.a[i] + crossForce(data.v[i], I * data.v[i]);
+    detail::withJoint(model, i, [&](const auto& J) {
+      data.a[i] = J.motionToChild(data.liMi[i], data.a[i - 1]) + J.crossMotionS(data.v[i], u[5 + i]);
+      J.addTo(data.a[i].head<3>(), udot[5 + i]);
+      const Inertia& I = model.inertia[i];
+      data.f[i] = I * data.a[i] + crossForce(data.v[i], I * data.v[i]);
+    });
   }
   for (int i = model.n; i >= 1; --i) {
-    data.tau[5 + i] = model.axis[i].dot(data.f[i].head<3>());
-    data.f[i - 1] += data.liMi[i].forceToParent(data.f[i]);
+    detail::withJoint(model, i, [&](const auto& J) {
+      data.tau[5 + i] = J.dot(data.f[i].head<3>());
+      data.f[i - 1] += J.forceToParent(data.liMi[i], data.f[i]);
+    });
   }
   data.tau.head<3>() = data.f[0].head<3>();
   data.tau.segment<3>(3).noalias() = R0 * data.f[0].tail<3>();

@@ -27,8 +27,11 @@ struct RobotData {
   std::array<Vector6, kMaxBodies> f{};  ///< force transmitted to body i
   std::array<Vector6, kMaxBodies> S{};  ///< joint motion subspace [axis; 0]
   std::array<Inertia, kMaxBodies> Ycrb{};  ///< composite inertia (CRBA)
-  std::array<Matrix6, kMaxBodies> IA{};    ///< articulated inertia (ABA)
-  std::array<Vector6, kMaxBodies> pA{};    ///< articulated bias force (ABA)
+  /// Articulated inertia IA and bias force pA (ABA); for i >= 1, after the
+  /// backward pass, what body i passes to its parent: Ia = IA - U D^-1 U',
+  /// pa = pA + Ia c + U D^-1 u (RBDA Table 7.1).
+  std::array<Matrix6, kMaxBodies> IA{};
+  std::array<Vector6, kMaxBodies> pA{};
   std::array<Vector6, kMaxBodies> U{};     ///< IA S (ABA)
   std::array<double, kMaxBodies> Dinv{};   ///< 1 / (S' IA S) (ABA)
   std::array<double, kMaxBodies> uu{};     ///< tau - S' pA (ABA)

@@ -8,6 +8,7 @@
 // lumped into the body they hang from. The EE frame is the last such link.
 
 #include <array>
+#include <cstdint>
 
 #include "fsw/model/config.hpp"
 #include "fsw/model/spatial.hpp"
@@ -25,6 +26,14 @@ struct JointLimits {
   double effort = 1e300;     ///< N m
 };
 
+/// How the algorithms treat a revolute joint (fsw/model/joint_axis.hpp), as
+/// Pinocchio's JointModelRX/RY/RZ vs JointModelRevoluteUnaligned:
+/// kAxisX/Y/Z when the axis is exactly +-e_x/y/z and the joint placement has
+/// no rotation (R == I), so S = [+-e_k; 0] is a signed unit column and liMi.R
+/// a rotation about e_k; the passes then pick elements instead of
+/// multiplying, with the same results to the bit as kGeneric.
+enum class JointKind : std::uint8_t { kGeneric, kAxisX, kAxisY, kAxisZ };
+
 struct RobotModel {
   /// Number of revolute joints n; generalized size is 6 + n.
   int n = 0;
@@ -35,6 +44,10 @@ struct RobotModel {
   std::array<Transform, kMaxBodies> jointPlacement{};
   /// For body i >= 1: unit joint axis in joint i's frame.
   std::array<Eigen::Vector3d, kMaxBodies> axis{};
+  /// For body i >= 1: joint i's kind and, for kAxis*, the axis' sign (+-1):
+  /// axis[i] = axisSign[i] e_k. All kGeneric until specializeJoints().
+  std::array<JointKind, kMaxBodies> jointKind{};
+  std::array<double, kMaxBodies> axisSign{};
   /// For body i >= 1: limits of joint i.
   std::array<JointLimits, kMaxBodies> limits{};
   /// The EE frame in body n's frame.
@@ -55,6 +68,11 @@ struct RobotModel {
     return m;
   }
 };
+
+/// Sets each joint's kind from its axis and placement (the URDF loader calls
+/// it with enable = true); enable = false makes every joint kGeneric, the
+/// reference path (tests and tests/bench compare the two). Init time only.
+void specializeJoints(RobotModel& model, bool enable = true);
 
 /// Generalized positions (SPEC §2): base CoM position r0 in I, base attitude
 /// q0 = q_IB (Hamilton, unit), joint angles qm (n entries, rad).

@@ -281,6 +281,7 @@ LoadResult buildModel(const Tables& t, RobotModel& model) {
   model.jointPlacement[1].p -= c0;
   base.Io += base.m * skew(c0) * skew(c0);
   base.h.setZero();
+  specializeJoints(model);  // axis-aligned joints take the specialized passes (same bits)
   return {};
 }
 

@@ -1,3 +1,9 @@
+# The batch env itself is pure C++ (batch_env.*): a plain static library for
+# the C++ tests and tests/bench, in every build (sanitizers included).
+find_package(Threads REQUIRED)
+add_library(syncarm_batch_env STATIC batch_env.cpp)
+target_link_libraries(syncarm_batch_env PUBLIC syncarm_mc Threads::Threads PRIVATE syncarm_warnings)
+
 # syncarm_env: the pybind11 training environment (issue 6). Needs Debian's
 # python3-dev + pybind11-dev (toolchain/bootstrap --python); without them the
 # tests that need it (sim_python_env, policy_smoke) fail, naming what is missing.
@@ -64,6 +70,6 @@ foreach(lib IN LISTS _syncarm_env_libs)
 endforeach()
 
 pybind11_add_module(syncarm_env module.cpp batch_env.cpp)
-target_link_libraries(syncarm_env PRIVATE syncarm_mc_pic syncarm_warnings)
+target_link_libraries(syncarm_env PRIVATE syncarm_mc_pic Threads::Threads syncarm_warnings)
 # Importable as build/<dir>/python/syncarm_env*.so (policy/train adds it to sys.path).
 set_target_properties(syncarm_env PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)

@@ -2,13 +2,19 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <thread>
+#include <string>
 
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
 
 namespace syncarm::sim {
 namespace {
+
+/// Cores of this machine (1 where the standard library cannot tell).
+int cores() {
+  const unsigned c = std::thread::hardware_concurrency();
+  return c == 0 ? 1 : static_cast<int>(c);
+}
 
 void writeObs(const gnc::Observation& o, float* dst) {
   // Rounded to float exactly as PolicyGuidance does before the flight engine.
@@ -20,7 +26,12 @@ void writeObs(const gnc::Observation& o, float* dst) {
 BatchEnv::BatchEnv(const std::string& config, const std::string& campaign, int n, int threads,
                    int substeps) {
   if (n < 1) throw std::invalid_argument("BatchEnv: n must be >= 1");
-  if (threads < 1 || threads > 2) throw std::invalid_argument("BatchEnv: threads must be 1 or 2");
+  if (threads < 1 || threads > maxThreads(n)) {
+    throw std::invalid_argument(
+        "BatchEnv: threads must be between 1 and " + std::to_string(maxThreads(n)) + " (" +
+        std::to_string(cores()) + " cores, std::thread::hardware_concurrency, and n = " +
+        std::to_string(n) + " envs), not " + std::to_string(threads));
+  }
   if (substeps < 1) throw std::invalid_argument("BatchEnv: substeps must be >= 1");
   if (!parseCampaign(campaign, m_campaign)) {
     throw std::invalid_argument("BatchEnv: unknown campaign '" + campaign +
@@ -55,9 +66,77 @@ BatchEnv::BatchEnv(const std::string& config, const std::string& campaign, int n
   m_index.assign(un, 0);
   m_return.assign(un, 0.0);
   m_length.assign(un, 0);
+  m_workers.reserve(static_cast<std::size_t>(threads - 1));
+  try {
+    for (int t = 1; t < threads; ++t) m_workers.emplace_back([this, t]() { workerLoop(t); });
+  } catch (...) {
+    stopPool();  // no destructor runs for a half-built object
+    throw;
+  }
 }
 
-BatchEnv::~BatchEnv() = default;
+BatchEnv::~BatchEnv() { stopPool(); }
+
+void BatchEnv::stopPool() {
+  {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    m_stop = true;
+  }
+  m_wake.notify_all();
+  for (std::thread& w : m_workers) w.join();
+  m_workers.clear();
+}
+
+int BatchEnv::maxThreads(int n) { return std::min(cores(), std::max(n, 1)); }
+
+void BatchEnv::runSlice(const Job& job, int slice) {
+  const int begin = slice * m_n / m_threads;
+  const int end = (slice + 1) * m_n / m_threads;
+  if (job.kind == Job::Kind::kStep) {
+    stepRange(begin, end, job.actions, job.obs, job.reward, job.terminated, job.truncated,
+              job.finalObs);
+  } else {
+    expertRange(begin, end, job.expert);
+  }
+}
+
+void BatchEnv::workerLoop(int slice) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(m_mutex);
+      m_wake.wait(lock, [&]() { return m_stop || m_generation != seen; });
+      if (m_stop) return;
+      seen = m_generation;
+      job = m_job;
+    }
+    runSlice(job, slice);
+    bool last = false;
+    {
+      const std::lock_guard<std::mutex> lock(m_mutex);
+      last = --m_pending == 0;
+    }
+    if (last) m_done.notify_one();
+  }
+}
+
+void BatchEnv::runJob(const Job& job) {
+  if (m_workers.empty()) {
+    runSlice(job, 0);
+    return;
+  }
+  {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    m_job = job;
+    m_pending = static_cast<int>(m_workers.size());
+    ++m_generation;
+  }
+  m_wake.notify_all();
+  runSlice(job, 0);
+  std::unique_lock<std::mutex> lock(m_mutex);
+  m_done.wait(lock, [&]() { return m_pending == 0; });
+}
 
 void BatchEnv::startEpisode(int i, std::uint64_t index, float* obs) {
   const auto k = static_cast<std::size_t>(i);
@@ -107,16 +186,15 @@ void BatchEnv::stepRange(int begin, int end, const float* actions, float* obs, f
 
 void BatchEnv::step(const float* actions, float* obs, float* reward, bool* terminated,
                     bool* truncated, float* finalObs) {
-  if (m_threads == 2 && m_n >= 2) {
-    const int half = m_n / 2;
-    std::thread worker([&]() {
-      stepRange(half, m_n, actions, obs, reward, terminated, truncated, finalObs);
-    });
-    stepRange(0, half, actions, obs, reward, terminated, truncated, finalObs);
-    worker.join();
-  } else {
-    stepRange(0, m_n, actions, obs, reward, terminated, truncated, finalObs);
-  }
+  Job job;
+  job.kind = Job::Kind::kStep;
+  job.actions = actions;
+  job.obs = obs;
+  job.reward = reward;
+  job.terminated = terminated;
+  job.truncated = truncated;
+  job.finalObs = finalObs;
+  runJob(job);
   m_totalSteps += static_cast<std::uint64_t>(m_n);
   // Auto-reset in env order so episode indices never depend on the threads.
   for (int i = 0; i < m_n; ++i) {
@@ -138,8 +216,15 @@ void BatchEnv::step(const float* actions, float* obs, float* reward, bool* termi
 }
 
 void BatchEnv::expertActions(float* actions) {
+  Job job;
+  job.kind = Job::Kind::kExpert;
+  job.expert = actions;
+  runJob(job);
+}
+
+void BatchEnv::expertRange(int begin, int end, float* actions) {
   const double scale = m_config->limits.jointRateCmd;
-  for (int i = 0; i < m_n; ++i) {
+  for (int i = begin; i < end; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const EpisodeRunner& run = *m_runners[k];
     const double t = static_cast<double>(m_length[k]) * m_config->controlPeriod * m_config->ticksPerStep;

@@ -12,9 +12,12 @@
 // Pure C++ (no Python here); sim/python/module.cpp binds it. Ground side:
 // allocates at construction only; step() allocates nothing.
 
+#include <condition_variable>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fsw/gnc/dls_guidance.hpp"
@@ -39,11 +42,21 @@ class BatchEnv {
   static constexpr int kAct = gnc::kArmJoints;
 
   /// config: scenario file path; campaign: as on the syncarm mc command line;
-  /// n: batch size (>= 1); threads: 1 or 2 (the second splits the batch);
-  /// substeps: RK4 steps per control tick. Throws std::invalid_argument.
+  /// n: batch size (>= 1); threads: 1 .. min(cores, n), cores =
+  /// std::thread::hardware_concurrency() (maxThreads(n)): thread t steps
+  /// the fixed contiguous slice [t n / T, (t + 1) n / T) of the envs, the
+  /// caller's thread slice 0, threads - 1 pool threads created here the
+  /// others; substeps: RK4 steps per control tick. Throws
+  /// std::invalid_argument naming the limit.
   BatchEnv(const std::string& config, const std::string& campaign, int n, int threads,
            int substeps);
+  /// Stops and joins the pool.
   ~BatchEnv();
+  BatchEnv(const BatchEnv&) = delete;
+  BatchEnv& operator=(const BatchEnv&) = delete;
+
+  /// The most threads a batch of n may use: min(cores, n), cores >= 1.
+  static int maxThreads(int n);
 
   /// Restarts every env: env i gets episode index i of master seed `seed`,
   /// the next auto-reset index n. Writes obs (n x 32, float32, raw SI).
@@ -58,6 +71,7 @@ class BatchEnv {
   /// The DLS baseline's command (fsw/gnc/dls_guidance.hpp, issue 3) for every
   /// env's current state, normalized like the actions (n x 7, in [-1, 1]):
   /// the expert of behaviour cloning. A failing DLS step gives zeros.
+  /// Runs on the pool like step().
   void expertActions(float* actions);
 
   int size() const { return m_n; }
@@ -74,9 +88,27 @@ class BatchEnv {
   const EpisodeConfig& config() const { return *m_config; }
 
  private:
+  /// The arguments of the job the pool runs (pointers of the caller's arrays).
+  struct Job {
+    enum class Kind { kStep, kExpert } kind = Kind::kStep;
+    const float* actions = nullptr;
+    float* obs = nullptr;
+    float* reward = nullptr;
+    bool* terminated = nullptr;
+    bool* truncated = nullptr;
+    float* finalObs = nullptr;
+    float* expert = nullptr;
+  };
   void stepRange(int begin, int end, const float* actions, float* obs, float* reward,
                  bool* terminated, bool* truncated, float* finalObs);
+  void expertRange(int begin, int end, float* actions);
   void startEpisode(int i, std::uint64_t index, float* obs);
+  /// Runs job on every slice (slice 0 on the calling thread) and returns
+  /// when all are done. No allocation, no thread creation.
+  void runJob(const Job& job);
+  void runSlice(const Job& job, int slice);
+  void workerLoop(int slice);
+  void stopPool();
 
   int m_n = 0;
   int m_threads = 1;
@@ -96,6 +128,17 @@ class BatchEnv {
   std::uint64_t m_seed = 1;
   std::uint64_t m_next = 0;
   std::uint64_t m_totalSteps = 0;
+
+  // The pool: workers wait for m_generation to change, run m_job on their
+  // slice, and the last one to finish wakes the caller.
+  std::vector<std::thread> m_workers;
+  std::mutex m_mutex;
+  std::condition_variable m_wake;
+  std::condition_variable m_done;
+  Job m_job;
+  std::uint64_t m_generation = 0;
+  int m_pending = 0;
+  bool m_stop = false;
 };
 
 }  // namespace syncarm::sim

@@ -1,6 +1,7 @@
 // syncarm_env: Python binding of BatchEnv (issue 6), Gymnasium-vector style.
 //
 //   env = syncarm_env.BatchEnv(config, campaign="nominal", n=16, threads=1, substeps=1)
+//   (threads: 1 .. syncarm_env.max_threads(n) = min(cores, n))
 //   obs, info = env.reset(seed)
 //   obs, reward, terminated, truncated, info = env.step(actions)
 //
@@ -9,7 +10,10 @@
 // silently copied); the returned arrays are the env's own numpy buffers,
 // overwritten by the next call (copy them to keep them). step_into() writes
 // into the caller's arrays instead (e.g. slices of a rollout buffer).
-// Stepping releases the GIL. Ground side: errors are Python exceptions.
+// Stepping, reset and the expert release the GIL; with threads = T the env's
+// own pool of T - 1 threads (made at construction) steps fixed slices of the
+// batch beside the calling thread, the results the same for every T.
+// Ground side: errors are Python exceptions.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -157,7 +161,9 @@ PYBIND11_MODULE(syncarm_env, m) {
   py::class_<PyBatchEnv>(m, "BatchEnv")
       .def(py::init<const std::string&, const std::string&, int, int, int>(), py::arg("config"),
            py::arg("campaign") = "nominal", py::arg("n") = 1, py::arg("threads") = 1,
-           py::arg("substeps") = 1)
+           py::arg("substeps") = 1,
+           "threads: 1 .. max_threads(n) = min(cores, n); each steps a fixed slice of the "
+           "batch (results do not depend on it). Raises ValueError beyond the limit.")
       .def("reset", &PyBatchEnv::reset, py::arg("seed"),
            "Restart every env (env i: episode i of `seed`); returns (obs, info).")
       .def("step", &PyBatchEnv::step, py::arg("actions").noconvert(),
@@ -177,6 +183,8 @@ PYBIND11_MODULE(syncarm_env, m) {
       .def_property_readonly("guidance_deadline", &PyBatchEnv::guidanceDeadline,
                              "ticks after an observation at which its action takes over "
                              "(the flight table's guidance LET deadline D)");
+  m.def("max_threads", &BatchEnv::maxThreads, py::arg("n"),
+        "The most threads a batch of n envs may use: min(std::thread::hardware_concurrency(), n).");
   m.attr("OBS_DIM") = BatchEnv::kObs;
   m.attr("ACT_DIM") = BatchEnv::kAct;
 }

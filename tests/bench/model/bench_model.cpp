@@ -18,6 +18,7 @@ using namespace syncarm::model;
 /// The servicer and a fixed, random-looking state (same every run).
 struct Fixture {
   RobotModel model;
+  RobotModel generic;  ///< the same model with every joint kGeneric (the reference path)
   Configuration q;
   VectorU u, udot, tau;
 
@@ -27,6 +28,8 @@ struct Fixture {
       std::fprintf(stderr, "bench_model: %s (run from the repository root)\n", r.message.data());
       std::exit(1);
     }
+    generic = model;
+    specializeJoints(generic, false);
     std::mt19937_64 gen(42);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     q = Configuration::zero(model);
@@ -79,6 +82,26 @@ void BM_aba(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(aba(f.model, d, f.q, f.u, f.tau));
 }
 
+// The reference path of the same passes (specializeJoints(model, false)):
+// before/after of the axis specialization from the same run.
+void BM_fk_generic(benchmark::State& state) {
+  const Fixture& f = fixture();
+  RobotData d(f.generic);
+  for (auto _ : state) benchmark::DoNotOptimize(forwardKinematics(f.generic, d, f.q));
+}
+
+void BM_rnea_generic(benchmark::State& state) {
+  const Fixture& f = fixture();
+  RobotData d(f.generic);
+  for (auto _ : state) benchmark::DoNotOptimize(rnea(f.generic, d, f.q, f.u, f.udot));
+}
+
+void BM_aba_generic(benchmark::State& state) {
+  const Fixture& f = fixture();
+  RobotData d(f.generic);
+  for (auto _ : state) benchmark::DoNotOptimize(aba(f.generic, d, f.q, f.u, f.tau));
+}
+
 void BM_coriolis_matrix(benchmark::State& state) {
   const Fixture& f = fixture();
   RobotData d(f.model);
@@ -93,4 +116,7 @@ BENCHMARK(BM_crba);
 BENCHMARK(BM_rnea);
 BENCHMARK(BM_aba);
 BENCHMARK(BM_coriolis_matrix);
+BENCHMARK(BM_fk_generic);
+BENCHMARK(BM_rnea_generic);
+BENCHMARK(BM_aba_generic);
 BENCHMARK_MAIN();

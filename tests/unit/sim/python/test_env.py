@@ -2,7 +2,10 @@
 """syncarm_env (sim/python) against independent facts, label `unit`:
 - shapes and dtypes; float64 or strided actions are refused (no silent copy);
 - zero copy: step_into writes into the caller's arrays;
-- determinism: one seed -> the same observations and rewards, 1 or 2 threads;
+- determinism: one seed -> the same bits (observations, rewards, flags,
+  final observations) over 300 steps with 1, 2 and, where the machine has
+  the cores, 3 threads (the pool steps fixed slices); more threads than
+  max_threads(n) = min(cores, n) raise ValueError naming the limit;
 - the env is the sim/mc loop: the observation at reset is the one
   `syncarm mc` starts from (qm block = the scenario's perturbed Eq. 15 pose,
   within +-15 deg of [0, 285, 0, 210, 0, 75, 0] deg);
@@ -55,7 +58,7 @@ o1, *_ = env.step(np.full((n, 7), 0.5, np.float32))
 assert np.all(np.abs(o1[:, 7:14]) > 1e-4), o1[:, 7:14]  # the command acted within its step
 
 # zero copy into caller buffers, and determinism across thread counts
-def roll(threads, steps=20):
+def roll(threads, steps=300):
     e = se.BatchEnv(CFG, "spin-error", n, threads, 1)
     e.reset(11)
     g = np.random.default_rng(0)
@@ -64,15 +67,26 @@ def roll(threads, steps=20):
     T = np.zeros((steps, n), bool)
     U = np.zeros((steps, n), bool)
     F = np.zeros((n, 32), np.float32)
+    FF = np.zeros((steps, n, 32), np.float32)
     for k in range(steps):
         act = g.uniform(-1, 1, (n, 7)).astype(np.float32)
         e.step_into(act, O[k], R[k], T[k], U[k], F)
-    return O, R
+        FF[k] = F
+    return O, R, T, U, FF
 
-O1, R1 = roll(1)
-O2, R2 = roll(2)
-assert np.array_equal(O1, O2) and np.array_equal(R1, R2)
+runs = {t: roll(t) for t in (1, 2, 3) if t <= se.max_threads(n)}
+assert 1 in runs
+for t, r in runs.items():
+    for x, y in zip(runs[1], r):
+        assert x.tobytes() == y.tobytes(), t  # bitwise, -0.0 vs 0.0 included
+O1, R1 = runs[1][:2]
 assert np.any(R1 != 0.0) and np.any(O1[5] != O1[0])
+for bad in (0, se.max_threads(n) + 1):
+    try:
+        se.BatchEnv(CFG, "nominal", n, bad, 1)
+        raise AssertionError("threads=%d accepted" % bad)
+    except ValueError as e:
+        assert "between 1 and %d" % se.max_threads(n) in str(e), str(e)
 
 # auto-reset and the expert
 env.reset(5)
