@@ -33,7 +33,6 @@ episodes.csv (every finished training episode), bc.csv, checkpoint.pt
 (latest, resumable), summary.json, reward.png (paper Figure 4).
 """
 
-import csv
 import json
 import os
 import shutil
@@ -47,6 +46,7 @@ import blas  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
+import bc  # noqa: E402
 from nets import Actor, Critic, ObsNorm  # noqa: E402
 import ppo_args  # noqa: E402
 from rollout import RolloutWorker  # noqa: E402
@@ -179,56 +179,8 @@ class Trainer:
             if phase == "ppo":
                 self.recent = (self.recent + [(ret, int(success))])[-64:]
 
-    # ---- behaviour cloning warm start (optional) ---------------------------
     def behaviour_cloning(self, ep_writer):
-        a = self.args
-        data_o, data_a = self.bc_data
-        new = self.bc_iter == 0
-        bc_log = open(os.path.join(a.out, "bc.csv"), "w" if new else "a", newline="")
-        w = csv.writer(bc_log)
-        if new:
-            w.writerow(["iter", "samples", "mse", "mean_abs_err", "episodes_success", "wall_s"])
-        opt = torch.optim.Adam(self.actor.parameters(), lr=a.bc_lr)
-        for k in range(self.bc_iter, a.bc_iters):
-            # Fresh episodes each iteration, so every iteration sees the approach phase.
-            self.worker.start("expert", self.actor, self.norm, steps=a.bc_steps, use_expert=k == 0,
-                              reset_seed=a.seed * 1_000_003 + 500_000 + k)
-            batch, timers = self.worker.wait()
-            self.timer.add("env", timers["env"])
-            self.timer.add("policy", timers["policy"])
-            self.log_episodes(batch["ends"], self.bc_steps, ep_writer, "bc%d" % k)
-            self.bc_steps += a.bc_steps * a.n_envs
-            succ = [e[5] for e in batch["ends"]]
-            data_o.append(batch["obs"].reshape(-1, 32))
-            data_a.append(batch["expert"].reshape(-1, 7))
-            if k == 0:
-                self.norm.update(data_o[0])
-                self.norm.freeze()
-            tb = time.time()
-            X = self.norm(torch.from_numpy(np.concatenate(data_o)))
-            Y = torch.from_numpy(np.concatenate(data_a))
-            mse = 0.0
-            for u in range(a.bc_updates):
-                idx = torch.randint(0, X.shape[0], (a.bc_batch,), generator=self.gen)
-                loss = ((self.actor(X[idx])[0] - Y[idx]) ** 2).mean()
-                opt.zero_grad()
-                loss.backward()
-                opt.step()
-                mse = 0.98 * mse + 0.02 * loss.item() if u else loss.item()
-            with torch.no_grad():
-                err = (self.actor(X[-20000:])[0] - Y[-20000:]).abs().mean().item()
-            self.timer.add("bc", time.time() - tb)
-            w.writerow([k, X.shape[0], mse, err, "%d/%d" % (sum(succ), len(succ)), self.wall()])
-            bc_log.flush()
-            self.bc_iter = k + 1
-            self.bc_data = (data_o, data_a)
-            self.save()
-        bc_log.close()
-        self.actor.set_std(a.bc_std)
-        self.bc_done = True
-        self.save()
-        # The warm start alone, kept for comparison with the PPO-tuned actor.
-        shutil.copy(os.path.join(a.out, "checkpoint.pt"), os.path.join(a.out, "checkpoint_bc.pt"))
+        bc.behaviour_cloning(self, ep_writer)
 
     # ---- PPO ---------------------------------------------------------------
     def advantages(self, batch):
