@@ -9,6 +9,8 @@ mkdir -p "$dst"
 for c in "$@"; do
   cp "$src/$c/episodes.csv" "$dst/${c}_episodes.csv"
   cp "$src/$c/summary.json" "$dst/${c}_summary.json"
-  mkdir -p "$dst/$c"
-  cp "$src/$c/plots/"*.png "$dst/$c/"
+  if [ -d "$src/$c/plots" ]; then  # the gate re-runs have no series, so no plots
+    mkdir -p "$dst/$c"
+    cp "$src/$c/plots/"*.png "$dst/$c/"
+  fi
 done
