@@ -75,7 +75,7 @@ bool validOptions(const Options& o, sim::Campaign& campaign) {
   if (o.guidance == "policy" && o.image.empty()) {
     std::fprintf(stderr,
                  "syncarm mc: --guidance policy needs --image FILE (a policy image, "
-                 "e.g. the shipped policy/images/ppo-bc-s1.img)\n");
+                 "e.g. the shipped policy/images/ppo-s1.img)\n");
     return false;
   }
   return true;
