@@ -155,9 +155,14 @@ def hyperparameter_table(cfg, config_note):
     L = ["\nEvery hyperparameter (the command line's full argument set, `config.json`)%s:\n" % (
         (" — " + config_note) if config_note else "")]
     L.append("| parameter | value | source |\n| --- | --- | --- |")
-    paper = {"clip", "gamma", "ent_coef", "minibatch", "epochs"}
+    paper = {"clip": 0.2, "gamma": 0.99, "ent_coef": 0.01, "minibatch": 128, "epochs": 4}
     for k in sorted(cfg):
-        src = "paper §4" if k in paper else ("paper Table 2" if k == "lr_actor" and cfg[k] == 1e-5 else "ours")
+        if k in paper:
+            src = "paper §4" if cfg[k] == paper[k] else "ours (paper §4: %g)" % paper[k]
+        elif k == "lr_actor":
+            src = "paper Table 2" if cfg[k] == 1e-5 else "ours (paper Table 2: 1e-5)"
+        else:
+            src = "ours"
         L.append("| `%s` | %s | %s |" % (k, cfg[k], src))
     L.append("\nFixed in code (`policy/train/nets.py`): actor 32-300-300-300-14 tanh, identity output "
              "(0-6 mean, 7-13 std via softplus + 1e-3), critic 32-300-300-300-1 tanh; Adam eps 1e-5; "
