@@ -84,20 +84,14 @@ struct UnitAxis {
     out(3 + kB) = 0.0 - v(3 + kA) * x;
     return out;
   }
-  /// R' x with R a rotation about e_K.
-  static Eigen::Vector3d rotT(const Eigen::Matrix3d& R, const Eigen::Vector3d& x) {
+  /// R x (kTranspose: R' x) with R a rotation about e_K.
+  template <bool kTranspose>
+  static Eigen::Vector3d rotate(const Eigen::Matrix3d& R, const Eigen::Vector3d& x) {
+    const auto e = [&R](int i, int j) { return kTranspose ? R(j, i) : R(i, j); };
     Eigen::Vector3d out;
     out(K) = R(K, K) * x(K);
-    out(kA) = R(kA, kA) * x(kA) + R(kB, kA) * x(kB);
-    out(kB) = R(kA, kB) * x(kA) + R(kB, kB) * x(kB);
-    return out;
-  }
-  /// R x with R a rotation about e_K.
-  static Eigen::Vector3d rot(const Eigen::Matrix3d& R, const Eigen::Vector3d& x) {
-    Eigen::Vector3d out;
-    out(K) = R(K, K) * x(K);
-    out(kA) = R(kA, kA) * x(kA) + R(kA, kB) * x(kB);
-    out(kB) = R(kB, kA) * x(kA) + R(kB, kB) * x(kB);
+    out(kA) = e(kA, kA) * x(kA) + e(kA, kB) * x(kB);
+    out(kB) = e(kB, kA) * x(kA) + e(kB, kB) * x(kB);
     return out;
   }
   Transform compose(const Transform& A, const Transform& X) const {
@@ -112,14 +106,14 @@ struct UnitAxis {
   }
   Vector6 motionToChild(const Transform& X, const Vector6& m) const {
     Vector6 out;
-    out.head<3>() = rotT(X.R, m.head<3>());
-    out.tail<3>() = rotT(X.R, m.tail<3>() + m.head<3>().cross(X.p));
+    out.head<3>() = rotate<true>(X.R, m.head<3>());
+    out.tail<3>() = rotate<true>(X.R, m.tail<3>() + m.head<3>().cross(X.p));
     return out;
   }
   Vector6 forceToParent(const Transform& X, const Vector6& f) const {
     Vector6 out;
-    out.tail<3>() = rot(X.R, f.tail<3>());
-    out.head<3>() = rot(X.R, f.head<3>());
+    out.tail<3>() = rotate<false>(X.R, f.tail<3>());
+    out.head<3>() = rotate<false>(X.R, f.head<3>());
     out.head<3>() += X.p.cross(out.tail<3>());
     return out;
   }

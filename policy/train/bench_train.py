@@ -4,10 +4,11 @@ It prints figures and asserts nothing about time.
 
     /usr/bin/python3 policy/train/bench_train.py [--build-dir B] [--repeats 3] [--iters 8]
 
-1. One PPO update step (actor + critic forward, clipped surrogate, value and
-   entropy terms, backward, Adam) at minibatch 128, under Debian's reference
-   BLAS (LD_LIBRARY_PATH to its libblas.so.3) and under the libblas.so.3
-   alternative (OpenBLAS), each in a fresh interpreter: median ms of 200.
+1. ppo.py's own update (Trainer.update: values and GAE, then 4 epochs of
+   minibatch 128 over one 16 x 280 rollout of random data) under Debian's
+   reference BLAS (LD_LIBRARY_PATH to its libblas.so.3) and under the
+   libblas.so.3 alternative (OpenBLAS), each in a fresh interpreter: ms per
+   minibatch step, the median of 3 updates after a warm-up one.
 2. ppo.py end to end, --no-overlap (env and update in turn, as before)
    against --overlap (rollouts in the worker process during the update):
    env steps / wall s of the whole call, repeats alternated, median.
@@ -25,29 +26,27 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REFERENCE_BLAS = "/usr/lib/x86_64-linux-gnu/blas"
 
 UPDATE = r"""
-import sys, time, statistics
+import sys, statistics, tempfile, time
 sys.path.insert(0, %r)
-import envs, torch
-from nets import Actor, Critic
-torch.set_num_threads(1)
-torch.manual_seed(0)
-actor, critic = Actor(), Critic()
-opt = torch.optim.Adam(list(actor.parameters()) + list(critic.parameters()), lr=1e-4, eps=1e-5)
-O, A, LP, ADV, RET = torch.randn(128, 32), torch.randn(128, 7), torch.randn(128), torch.randn(128), torch.randn(128)
+import envs, numpy as np, ppo, ppo_args
+args = ppo_args.parse(["--out", tempfile.mkdtemp()])
+trainer = ppo.Trainer(args)
+T, n = args.rollout, args.n_envs
+g = np.random.default_rng(0)
+batch = {"obs": g.standard_normal((T + 1, n, 32)).astype(np.float32),
+         "act": g.standard_normal((T, n, 7)).astype(np.float32),
+         "logp": g.standard_normal((T, n)).astype(np.float32),
+         "rew": g.standard_normal((T, n)).astype(np.float32),
+         "term": np.zeros((T, n), bool), "trunc": np.zeros((T, n), bool),
+         "final_obs": np.zeros((T, n, 32), np.float32)}
 times = []
-for i in range(230):
+for i in range(4):
     t = time.perf_counter()
-    mean, std = actor(O)
-    dist = torch.distributions.Normal(mean, std)
-    ratio = torch.exp(dist.log_prob(A).sum(-1) - LP)
-    pg = -torch.min(ratio * ADV, ratio.clamp(0.8, 1.2) * ADV).mean()
-    loss = pg - 0.01 * dist.entropy().sum(-1).mean() + 0.25 * ((critic(O) - RET) ** 2).mean()
-    opt.zero_grad(); loss.backward()
-    torch.nn.utils.clip_grad_norm_(list(actor.parameters()) + list(critic.parameters()), 0.5)
-    opt.step()
-    if i >= 30: times.append(time.perf_counter() - t)
+    trainer.update(batch, critic_only=False)
+    if i: times.append(time.perf_counter() - t)
+minibatches = args.epochs * (T * n // args.minibatch)
 blas = sorted({l.split()[-1] for l in open("/proc/self/maps") if "blas" in l.split()[-1]})
-print(statistics.median(times) * 1e3, blas[0] if blas else "?")
+print(statistics.median(times) / minibatches * 1e3, blas[0] if blas else "?")
 """
 
 
@@ -78,15 +77,18 @@ def main():
     p.add_argument("--build-dir")
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--iters", type=int, default=8, help="PPO iterations of 4,480 env steps per call")
+    p.add_argument("--update-only", action="store_true", help="part 1 only")
     a = p.parse_args()
     ref, fast, seq, par = [], [], [], []
     for _ in range(a.repeats):
         ref.append(update_ms(True))
         fast.append(update_ms(False))
-    print("PPO update step, minibatch 128, median of %d x 200:" % a.repeats)
+    print("PPO update (Trainer.update), ms per minibatch of 128, median of %d process(es):" % a.repeats)
     print("  reference BLAS (%s): %.2f ms" % (ref[0][1], statistics.median(r[0] for r in ref)))
     print("  libblas.so.3 alternative (%s): %.2f ms" % (fast[0][1], statistics.median(r[0] for r in fast)))
     print("  ratio %.1fx" % (statistics.median(r[0] for r in ref) / statistics.median(r[0] for r in fast)))
+    if a.update_only:
+        return
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(a.repeats):
             seq.append(train_rate(a.build_dir, False, a.iters, tmp))

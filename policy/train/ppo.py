@@ -85,8 +85,7 @@ class Trainer:
             {"params": self.critic.parameters(), "lr": args.lr_critic},
         ], eps=1e-5)
         self.iteration = 0      # PPO updates done
-        self.steps = 0          # PPO env steps collected (the pending rollout included)
-        self.rollouts = 0       # PPO rollouts collected
+        self.rollouts = 0       # PPO rollouts started (x rollout x n_envs env steps)
         self.bc_steps = 0       # env steps spent in behaviour cloning
         self.bc_done = False
         self.bc_iter = 0        # BC iterations completed
@@ -101,7 +100,7 @@ class Trainer:
         self.worker = None
 
     # ---- persistence -------------------------------------------------------
-    STATE = ("iteration", "steps", "rollouts", "bc_steps", "bc_done", "episodes", "bc_iter", "pending",
+    STATE = ("iteration", "rollouts", "bc_steps", "bc_done", "episodes", "bc_iter", "pending",
              "recent", "kept")
 
     def save(self):
@@ -155,7 +154,7 @@ class Trainer:
         self.worker.start("rollout", self.actor, self.norm, steps=a.rollout,
                           reset_seed=a.seed * 1_000_003 + r if restart else None,
                           noise_seed=a.seed * 1_000_003 + 700_000 + r,
-                          warmup_left=a.norm_warmup - self.steps)
+                          warmup_left=a.norm_warmup - r * a_batch(a))
         self.rollouts += 1
 
     def wait_rollout(self, ep_writer):
@@ -166,8 +165,7 @@ class Trainer:
         self.timer.add("policy", timers["policy"])
         if not self.norm.frozen:
             self.norm.load_state_dict(batch.pop("norm"))
-        self.log_episodes(batch.pop("ends"), self.steps, ep_writer, "ppo")
-        self.steps += self.args.rollout * self.args.n_envs
+        self.log_episodes(batch.pop("ends"), (self.rollouts - 1) * a_batch(self.args), ep_writer, "ppo")
         return batch
 
     def log_episodes(self, ends, steps_before, writer, phase):
@@ -257,7 +255,7 @@ class Trainer:
         collected meanwhile with the actor before the update (one update behind;
         the ratio is taken to the policy that acted); without, after it."""
         a = self.args
-        more = self.steps < a.total_steps
+        more = self.rollouts * a_batch(a) < a.total_steps
         if more and a.overlap:
             self.start_rollout()
         st = self.update(self.pending, critic_only=self.iteration < a.critic_warmup_iters)

@@ -65,21 +65,8 @@ void BM_AgentStepWithDls(benchmark::State& state) {
 }
 BENCHMARK(BM_AgentStepWithDls)->Unit(benchmark::kMicrosecond);
 
-/// One Eq. 8 controller tick.
-void BM_ControllerTick(benchmark::State& state) {
-  const sim::EpisodeConfig& ec = episodeConfig();
-  gnc::FeedbackLinearizationController ctrl;
-  if (ctrl.configure(ec.model, ec.gains, ec.limits) != gnc::Status::kOk) std::abort();
-  sim::EpisodeRunner runner(ec);
-  runner.reset(sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 1, 0));
-  const gnc::RobotState x = runner.measuredState();
-  const gnc::BaseReference ref = runner.baseReference();
-  gnc::ControlOutput out;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(ctrl.step(x, ref, x.q.qm.head<7>(), gnc::ArmVector::Zero(), out));
-  }
-}
-BENCHMARK(BM_ControllerTick);
+// The Eq. 8 controller tick: tests/bench/env (BM_ControllerTick, generic and
+// specialized joints side by side).
 
 /// One plant tick (RK4, 4 ABA evaluations).
 void BM_PlantTick(benchmark::State& state) {

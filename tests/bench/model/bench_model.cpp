@@ -52,10 +52,17 @@ const Fixture& fixture() {
   return f;
 }
 
+/// The specialized model, or (state arg 0) the reference path of the same
+/// passes (specializeJoints(model, false)): before/after from the same run.
+const RobotModel& modelFor(const benchmark::State& state, const Fixture& f) {
+  return state.range(0) != 0 ? f.model : f.generic;
+}
+
 void BM_fk(benchmark::State& state) {
   const Fixture& f = fixture();
-  RobotData d(f.model);
-  for (auto _ : state) benchmark::DoNotOptimize(forwardKinematics(f.model, d, f.q));
+  const RobotModel& m = modelFor(state, f);
+  RobotData d(m);
+  for (auto _ : state) benchmark::DoNotOptimize(forwardKinematics(m, d, f.q));
 }
 
 void BM_jacobian(benchmark::State& state) {
@@ -72,34 +79,16 @@ void BM_crba(benchmark::State& state) {
 
 void BM_rnea(benchmark::State& state) {
   const Fixture& f = fixture();
-  RobotData d(f.model);
-  for (auto _ : state) benchmark::DoNotOptimize(rnea(f.model, d, f.q, f.u, f.udot));
+  const RobotModel& m = modelFor(state, f);
+  RobotData d(m);
+  for (auto _ : state) benchmark::DoNotOptimize(rnea(m, d, f.q, f.u, f.udot));
 }
 
 void BM_aba(benchmark::State& state) {
   const Fixture& f = fixture();
-  RobotData d(f.model);
-  for (auto _ : state) benchmark::DoNotOptimize(aba(f.model, d, f.q, f.u, f.tau));
-}
-
-// The reference path of the same passes (specializeJoints(model, false)):
-// before/after of the axis specialization from the same run.
-void BM_fk_generic(benchmark::State& state) {
-  const Fixture& f = fixture();
-  RobotData d(f.generic);
-  for (auto _ : state) benchmark::DoNotOptimize(forwardKinematics(f.generic, d, f.q));
-}
-
-void BM_rnea_generic(benchmark::State& state) {
-  const Fixture& f = fixture();
-  RobotData d(f.generic);
-  for (auto _ : state) benchmark::DoNotOptimize(rnea(f.generic, d, f.q, f.u, f.udot));
-}
-
-void BM_aba_generic(benchmark::State& state) {
-  const Fixture& f = fixture();
-  RobotData d(f.generic);
-  for (auto _ : state) benchmark::DoNotOptimize(aba(f.generic, d, f.q, f.u, f.tau));
+  const RobotModel& m = modelFor(state, f);
+  RobotData d(m);
+  for (auto _ : state) benchmark::DoNotOptimize(aba(m, d, f.q, f.u, f.tau));
 }
 
 void BM_coriolis_matrix(benchmark::State& state) {
@@ -110,13 +99,10 @@ void BM_coriolis_matrix(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_fk);
+BENCHMARK(BM_fk)->ArgName("specialized")->Arg(0)->Arg(1);
 BENCHMARK(BM_jacobian);
 BENCHMARK(BM_crba);
-BENCHMARK(BM_rnea);
-BENCHMARK(BM_aba);
+BENCHMARK(BM_rnea)->ArgName("specialized")->Arg(0)->Arg(1);
+BENCHMARK(BM_aba)->ArgName("specialized")->Arg(0)->Arg(1);
 BENCHMARK(BM_coriolis_matrix);
-BENCHMARK(BM_fk_generic);
-BENCHMARK(BM_rnea_generic);
-BENCHMARK(BM_aba_generic);
 BENCHMARK_MAIN();
