@@ -23,6 +23,8 @@ const char* toString(Status s) noexcept {
       return "kMalformed";
     case Status::kFull:
       return "kFull";
+    case Status::kUnsupported:
+      return "kUnsupported";
   }
   return "unknown";
 }

@@ -39,7 +39,9 @@ class CanPort {
   /// Waits up to timeoutUs microseconds (0: poll) for one frame.
   /// Returns kOk (a data frame in `out`), kErrorFrame (error frame in `out`),
   /// kBusOff (an error frame reporting bus-off, in `out`), kTimeout,
-  /// kMalformed (undecodable input dropped and counted; call again), kWrongState,
+  /// kMalformed (undecodable input dropped and counted; call again),
+  /// kUnsupported (a well-formed frame the port cannot carry, e.g. CAN FD in a
+  /// CAN-over-UDP datagram: skipped and counted; call again), kWrongState,
   /// kOsError. `out` is zeroed first.
   virtual Status receive(CanFrame& out, std::int64_t timeoutUs) noexcept = 0;
 

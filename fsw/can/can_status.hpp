@@ -16,6 +16,7 @@ enum class [[nodiscard]] Status : std::uint8_t{
     kBusOff,       ///< the controller went bus-off (error frame), or send refused for it
     kMalformed,    ///< bytes from outside failed to decode (counted, dropped)
     kFull,         ///< a fixed-size queue is full; the frame was dropped (counted)
+    kUnsupported,  ///< a well-formed frame this port cannot carry (CAN FD): skipped, counted
 };
 
 /// Printable name of a status, e.g. "kTimeout". Never null.
@@ -35,6 +36,7 @@ struct PortStats {
   std::uint64_t rxFiltered = 0;   ///< frames dropped by the software acceptance filter
   std::uint64_t errorFrames = 0;  ///< error frames received
   std::uint64_t malformed = 0;    ///< datagrams/frames from outside that failed to decode
+  std::uint64_t unsupported = 0;  ///< well-formed frames skipped as not carried (CAN FD)
   std::uint64_t dropped = 0;      ///< frames lost to a full queue
   std::uint64_t txErrors = 0;     ///< sends that failed
   int lastErrno = 0;              ///< errno of the last failed system call (0: none)

@@ -14,6 +14,26 @@ std::uint32_t getU32(const std::uint8_t* p) noexcept {
   return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
          std::uint32_t{p[3]};
 }
+
+/// Encoded size of the frame at `pos` (`fd` set for a CAN FD frame), or 0
+/// when it does not fit in `in` or its length is invalid.
+std::size_t frameSize(std::span<const std::uint8_t> in, std::size_t pos, bool& fd) noexcept {
+  fd = false;
+  if (pos > in.size() || in.size() - pos < kFrameHeaderSize) {
+    return 0;
+  }
+  const std::uint32_t id = getU32(&in[pos]);
+  const std::uint8_t len = in[pos + 4];
+  fd = (len & kFdFlag) != 0;
+  const std::uint8_t payload = len & static_cast<std::uint8_t>(~kFdFlag);
+  if (payload > (fd ? kMaxFdLen : kMaxDlc)) {
+    return 0;
+  }
+  // RTR frames carry no data bytes (as cannelloni's own parser, FD included).
+  const std::size_t size =
+      kFrameHeaderSize + (fd ? kFdFlagsSize : 0u) + ((id & kRtrFlag) != 0 ? 0u : payload);
+  return in.size() - pos < size ? 0 : size;
+}
 }  // namespace
 
 Status encode(std::span<const CanFrame> frames, std::uint8_t seq, std::span<std::uint8_t> out,
@@ -53,46 +73,76 @@ Status encode(std::span<const CanFrame> frames, std::uint8_t seq, std::span<std:
   return Status::kOk;
 }
 
-Status decode(std::span<const std::uint8_t> in, std::span<CanFrame> out, std::size_t& count,
-              std::uint8_t& seq) noexcept {
-  count = 0;
-  seq = 0;
+Status check(std::span<const std::uint8_t> in, PacketInfo& info) noexcept {
+  info = PacketInfo{};
   if (in.size() < kHeaderSize || in[0] != kVersion || in[1] != kOpData) {
     return Status::kMalformed;
   }
   const std::size_t n = (std::size_t{in[3]} << 8) | in[4];
-  if (n > out.size()) {
-    return Status::kFull;
-  }
   std::size_t pos = kHeaderSize;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (in.size() - pos < kFrameHeaderSize) {
+  std::size_t fdFrames = 0;
+  for (std::size_t k = 0; k < n; ++k) {  // bounded: n <= 65535, each frame >= 5 bytes
+    bool fd = false;
+    const std::size_t size = frameSize(in, pos, fd);
+    if (size == 0) {
       return Status::kMalformed;
     }
-    CanFrame f{};
-    f.id = getU32(&in[pos]);
-    const std::uint8_t len = in[pos + 4];
-    pos += kFrameHeaderSize;
-    if ((len & kFdFlag) != 0 || len > kMaxDlc) {
-      return Status::kMalformed;
-    }
-    f.dlc = len;
-    if (!f.isRemote()) {
-      if (in.size() - pos < len) {
-        return Status::kMalformed;
-      }
-      for (std::uint8_t i = 0; i < len; ++i) {
-        f.data[i] = in[pos + i];
-      }
-      pos += len;
-    }
-    out[k] = f;
+    fdFrames += fd ? 1u : 0u;
+    pos += size;
   }
   if (pos != in.size()) {
     return Status::kMalformed;
   }
+  info.seq = in[2];
+  info.frames = n;
+  info.fdFrames = fdFrames;
+  return Status::kOk;
+}
+
+Status readFrame(std::span<const std::uint8_t> in, std::size_t& pos, CanFrame& out) noexcept {
+  out = CanFrame{};
+  bool fd = false;
+  const std::size_t size = frameSize(in, pos, fd);
+  if (size == 0) {
+    return Status::kMalformed;
+  }
+  const std::size_t at = pos;
+  pos += size;
+  if (fd) {
+    return Status::kUnsupported;
+  }
+  out.id = getU32(&in[at]);
+  out.dlc = in[at + 4];
+  if (!out.isRemote()) {
+    for (std::uint8_t i = 0; i < out.dlc; ++i) {
+      out.data[i] = in[at + kFrameHeaderSize + i];
+    }
+  }
+  return Status::kOk;
+}
+
+Status decode(std::span<const std::uint8_t> in, std::span<CanFrame> out, std::size_t& count,
+              PacketInfo& info) noexcept {
+  count = 0;
+  const Status c = check(in, info);
+  if (c != Status::kOk) {
+    return c;
+  }
+  if (info.frames - info.fdFrames > out.size()) {
+    return Status::kFull;
+  }
+  std::size_t pos = kHeaderSize;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < info.frames; ++k) {
+    CanFrame f{};
+    const Status s = readFrame(in, pos, f);
+    if (s == Status::kOk) {
+      out[n++] = f;
+    } else if (s != Status::kUnsupported) {
+      return Status::kMalformed;  // unreachable after check(); kept for safety
+    }
+  }
   count = n;
-  seq = in[2];
   return Status::kOk;
 }
 

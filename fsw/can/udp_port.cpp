@@ -115,8 +115,7 @@ Status UdpCanPort::sendDatagram(std::span<const CanFrame> frames) noexcept {
   if (m_fd < 0) {
     return Status::kWrongState;
   }
-  std::array<std::uint8_t, cannelloni::kHeaderSize + kUdpTxBatch * cannelloni::kMaxFrameSize>
-      pkt{};
+  std::array<std::uint8_t, cannelloni::kHeaderSize + kUdpTxBatch * cannelloni::kMaxFrameSize> pkt{};
   std::size_t size = 0;
   const Status s = cannelloni::encode(frames, m_txSeq, pkt, size);
   if (s != Status::kOk) {
@@ -148,7 +147,9 @@ Status UdpCanPort::sendDatagram(std::span<const CanFrame> frames) noexcept {
 }
 
 Status UdpCanPort::readDatagram(std::int64_t timeoutUs) noexcept {
-  ssize_t n = ::recv(m_fd, m_buf.data(), m_buf.size(), 0);
+  // MSG_TRUNC: recv returns the datagram's real length, so one larger than
+  // the buffer (impossible over IPv4) is refused, not cut.
+  ssize_t n = ::recv(m_fd, m_buf.data(), m_buf.size(), MSG_TRUNC);
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK) && timeoutUs > 0) {
     pollfd pfd{m_fd, POLLIN, 0};
     timespec ts{static_cast<time_t>(timeoutUs / 1000000),
@@ -160,7 +161,7 @@ Status UdpCanPort::readDatagram(std::int64_t timeoutUs) noexcept {
     if (r == 0) {
       return Status::kTimeout;
     }
-    n = ::recv(m_fd, m_buf.data(), m_buf.size(), 0);
+    n = ::recv(m_fd, m_buf.data(), m_buf.size(), MSG_TRUNC);
   }
   if (n < 0) {
     if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ECONNREFUSED) {
@@ -168,17 +169,15 @@ Status UdpCanPort::readDatagram(std::int64_t timeoutUs) noexcept {
     }
     return osError();
   }
-  std::size_t count = 0;
-  std::uint8_t seq = 0;
-  // Decode straight into the (empty) queue: receive() only reads when it is empty.
-  const Status s =
-      cannelloni::decode(std::span(m_buf.data(), static_cast<std::size_t>(n)), m_queue, count, seq);
-  if (s != Status::kOk) {
+  cannelloni::PacketInfo info;
+  const std::size_t len = static_cast<std::size_t>(n);
+  if (len > m_buf.size() || cannelloni::check(std::span(m_buf.data(), len), info) != Status::kOk) {
     ++m_stats.malformed;
     return Status::kMalformed;
   }
-  m_head = 0;
-  m_count = count;
+  m_rxLen = len;
+  m_rxPos = cannelloni::kHeaderSize;
+  m_rxLeft = info.frames;
   return Status::kOk;
 }
 
@@ -193,10 +192,19 @@ Status UdpCanPort::receive(CanFrame& out, std::int64_t timeoutUs) noexcept {
   }
   const std::int64_t deadlineUs = t0.tv_sec * 1000000LL + t0.tv_nsec / 1000 + timeoutUs;
   for (;;) {
-    while (m_count > 0) {
-      const CanFrame f = m_queue[m_head];
-      m_head = (m_head + 1) % m_queue.size();
-      --m_count;
+    while (m_rxLeft > 0) {
+      --m_rxLeft;
+      CanFrame f{};
+      const Status s = cannelloni::readFrame(std::span(m_buf.data(), m_rxLen), m_rxPos, f);
+      if (s == Status::kUnsupported) {
+        ++m_stats.unsupported;
+        return s;
+      }
+      if (s != Status::kOk) {  // cannot happen after check(): drop the rest
+        m_rxLeft = 0;
+        ++m_stats.malformed;
+        return Status::kMalformed;
+      }
       if (f.isError()) {
         out = f;
         ++m_stats.errorFrames;

@@ -2,11 +2,15 @@
 // CAN-over-UDP transport in cannelloni's wire format (cannelloni_codec.hpp),
 // for hosts whose kernel has no CAN. Point to point: the port binds a local
 // UDP address and sends to one peer (another UdpCanPort, or cannelloni
-// bridging to a real bus: `cannelloni -I can0 -R <our ip> -r <our port> -l <its port>`).
+// bridging to a real bus: `cannelloni -I can0 -R <our ip> -r <our port> -l <its port>
+// -t 100`; without -t cannelloni holds frames up to 100 ms, docs/icd/can.md).
 // One frame per datagram on send by default; with setTxBatching(true),
 // send() queues and flush() sends the queue as one datagram (as cannelloni
 // itself batches), so a tick's frames cost one wake-up of the peer, not 8.
-// Receive accepts packets with any number of frames through a fixed queue.
+// Receive accepts any packet the format allows, up to the UDP maximum
+// (65,507 bytes: up to 13,100 frames): the datagram is checked whole, kept in
+// one static buffer and handed out frame by frame, so no frame of it is lost.
+// CAN FD frames in it are skipped one by one (kUnsupported, counted).
 // Acceptance filters are applied in software with CAN_RAW_FILTER semantics.
 
 #include <array>
@@ -17,8 +21,6 @@
 
 namespace syncarm::can {
 
-/// Frames one received datagram may carry before the rest is refused (kFull).
-inline constexpr std::size_t kUdpRxQueue = 128;
 /// Frames one flush() may carry (a full queue is sent by send() itself).
 inline constexpr std::size_t kUdpTxBatch = 32;
 
@@ -50,6 +52,8 @@ class UdpCanPort final : public CanPort {
   Status setFilters(std::span<const CanFilter> filters) noexcept override;
   Status send(const CanFrame& frame) noexcept override;
   Status flush() noexcept override;
+  /// CanPort::receive; also kUnsupported (a CAN FD frame of the datagram
+  /// skipped and counted in stats().unsupported; call again for the next).
   Status receive(CanFrame& out, std::int64_t timeoutUs) noexcept override;
   [[nodiscard]] BusState busState() const noexcept override { return m_state; }
   [[nodiscard]] const PortStats& stats() const noexcept override { return m_stats; }
@@ -70,10 +74,11 @@ class UdpCanPort final : public CanPort {
   bool m_batching = false;
   std::array<CanFrame, kUdpTxBatch> m_tx{};
   std::size_t m_txCount = 0;
-  std::array<CanFrame, kUdpRxQueue> m_queue{};
-  std::size_t m_head = 0;
-  std::size_t m_count = 0;
-  std::array<std::uint8_t, 65536> m_buf{};
+  // The datagram being handed out: m_rxLeft frames from byte m_rxPos on.
+  std::array<std::uint8_t, cannelloni::kMaxDatagram> m_buf{};
+  std::size_t m_rxLen = 0;
+  std::size_t m_rxPos = 0;
+  std::size_t m_rxLeft = 0;
 };
 
 }  // namespace syncarm::can

@@ -58,7 +58,7 @@ io::IoStatus CanJointBus::pollStates(io::JointMeasurement& out) noexcept {
 }
 
 std::uint8_t CanJointBus::faultBits() const noexcept {
-  std::uint8_t bits = m_master.busOff() ? 0x80 : 0;
+  std::uint8_t bits = (m_master.busOff() || m_master.busSilent()) ? 0x80 : 0;
   for (std::uint8_t n = 1; n <= kNodes; ++n) {
     if (m_master.health(n).faults != 0) bits |= static_cast<std::uint8_t>(1U << (n - 1));
   }
@@ -67,7 +67,8 @@ std::uint8_t CanJointBus::faultBits() const noexcept {
 
 std::uint32_t CanJointBus::rejected() const noexcept {
   const MasterCounters& c = m_master.counters();
-  return static_cast<std::uint32_t>(c.unknownCob + c.wrongDlc + c.badValue + c.malformed);
+  return static_cast<std::uint32_t>(c.unknownCob + c.wrongDlc + c.badValue + c.malformed +
+                                    c.unsupported);
 }
 
 }  // namespace syncarm::canopen

@@ -8,7 +8,7 @@
 // delivered (their last values, `missing` bits set): the bus keeps cycling,
 // so the master can count the silence and faulted() rises in 2 ticks.
 // faulted() is the master's HOLD condition (node lost, heartbeat lost, EMCY,
-// bus-off). No heap, no exceptions. Timing: docs/icd/can.md §Timing.
+// bus-off, bus silent). No heap, no exceptions. Timing: docs/icd/can.md §Timing.
 
 #include <cstdint>
 
@@ -38,7 +38,9 @@ class CanJointBus final : public io::JointBus {
   /// tick it opens nothing: no answer is collected). Returns kOk, kDdsError (as above).
   io::IoStatus sendTorques(const io::JointCommand& cmd) noexcept override;
   /// The tick's SYNC is on the bus already; the drives answer only SYNCs.
-  io::IoStatus resendTorques(const io::JointCommand&) noexcept override { return io::IoStatus::kOk; }
+  io::IoStatus resendTorques(const io::JointCommand&) noexcept override {
+    return io::IoStatus::kOk;
+  }
 
   /// Once per SYNC: the TPDO1s answering it, `out` stamped with the
   /// (episode, tick) it opened, kOk; joints that stayed silent through the
@@ -47,12 +49,15 @@ class CanJointBus final : public io::JointBus {
   /// a port failure.
   io::IoStatus pollStates(io::JointMeasurement& out) noexcept override;
 
-  /// Frames from outside refused (unknown COB-ID, wrong DLC, bad value, malformed).
+  /// Frames from outside refused (unknown COB-ID, wrong DLC, bad value,
+  /// malformed, CAN FD skipped).
   std::uint32_t rejected() const noexcept override;
 
   /// True while the master reports a fault: the FSW goes HOLD.
   [[nodiscard]] bool faulted() const noexcept override { return m_master.faulted(); }
+  /// Bit i: drive i+1 in fault; bit 7: the bus is off or silent.
   [[nodiscard]] std::uint8_t faultBits() const noexcept override;
+  [[nodiscard]] bool busSilent() const noexcept override { return m_master.busSilent(); }
   [[nodiscard]] const Master& master() const noexcept { return m_master; }
 
  private:

@@ -85,6 +85,10 @@ inline constexpr std::uint32_t kHeartbeatPeriodTicks = 10;
 inline constexpr std::uint32_t kHeartbeatTimeoutTicks = kHeartbeatPeriodTicks * 3 / 2;
 /// A node whose TPDO1 is missing for this many consecutive SYNCs is declared lost.
 inline constexpr std::uint32_t kTpdoMissLimit = 2;
+/// The bus is declared silent when no drive sent any frame (TPDO1, heartbeat,
+/// EMCY) for this many consecutive SYNCs: a bus-off behind a tunnel that
+/// forwards no error frames (cannelloni) looks exactly like that.
+inline constexpr std::uint32_t kBusSilentLimit = kTpdoMissLimit;
 
 /// COB-ID helpers.
 [[nodiscard]] constexpr std::uint16_t tpdo1Cob(std::uint8_t node) noexcept {

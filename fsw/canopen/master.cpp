@@ -134,6 +134,9 @@ MasterStatus Master::pump(std::int64_t timeoutUs, bool late) noexcept {
       case can::Status::kMalformed:
         ++m_counters.malformed;
         break;
+      case can::Status::kUnsupported:
+        ++m_counters.unsupported;
+        break;
       case can::Status::kErrorFrame:
         ++m_counters.errorFrames;
         break;
@@ -235,12 +238,15 @@ void Master::onEmcy(const CanFrame& f) noexcept {
 void Master::handle(const CanFrame& f, bool late) noexcept {
   switch (classify(f).kind) {
     case MessageKind::kTpdo1:
+      m_heardDrive = true;  // a late or malformed one too: the bus carries frames
       onTpdo(f, late);
       return;
     case MessageKind::kHeartbeat:
+      m_heardDrive = true;
       onHeartbeat(f);
       return;
     case MessageKind::kEmcy:
+      m_heardDrive = true;
       onEmcy(f);
       return;
     case MessageKind::kSync:
@@ -276,7 +282,23 @@ MasterStatus Master::evaluate() noexcept {
       h.faults &= static_cast<std::uint8_t>(~kFaultNotOperational);
     }
   }
+  evaluateBus();
   return faulted() ? MasterStatus::kNodeFault : MasterStatus::kOk;
+}
+
+void Master::evaluateBus() noexcept {
+  if (m_heardDrive) {
+    m_silentSyncs = 0;
+    m_busSilent = false;
+  } else if (m_started) {
+    ++m_silentSyncs;
+    if (m_silentSyncs >= kBusSilentLimit && !m_busSilent) {
+      m_busSilent = true;
+      m_busSilentTick = m_tick;
+      ++m_counters.busSilent;
+    }
+  }
+  m_heardDrive = false;
 }
 
 MasterStatus Master::collect(std::int64_t timeoutUs) noexcept {
@@ -295,7 +317,7 @@ MasterStatus Master::collect(std::int64_t timeoutUs) noexcept {
 }
 
 bool Master::faulted() const noexcept {
-  if (m_busOff) {
+  if (m_busOff || m_busSilent) {
     return true;
   }
   for (const NodeHealth& h : m_health) {

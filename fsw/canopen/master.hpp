@@ -73,7 +73,9 @@ struct MasterCounters {
   std::uint64_t duplicateTpdo = 0;
   std::uint64_t errorFrames = 0;
   std::uint64_t busOff = 0;
-  std::uint64_t malformed = 0;  ///< transport-level decode failures
+  std::uint64_t malformed = 0;    ///< transport-level decode failures
+  std::uint64_t unsupported = 0;  ///< well-formed frames the port skipped (CAN FD)
+  std::uint64_t busSilent = 0;    ///< times the bus was declared silent
   std::uint64_t emcy = 0;
   std::uint64_t torqueSaturated = 0;  ///< torque commands clipped to the int32 range
 };
@@ -105,8 +107,8 @@ class Master {
   MasterStatus collect(std::int64_t timeoutUs) noexcept;
 
   /// RPDO1 to node i+1 with tau[i] (N·m) and `controlWord`. tau.size() must be
-  /// kNodes. A batching port sends them with the next sendSync() (one datagram). Returns kOk, kBadArgument (size / non-finite, nothing sent),
-  /// kBusOff, kPortError.
+  /// kNodes. A batching port sends them with the next sendSync() (one datagram). Returns kOk,
+  /// kBadArgument (size / non-finite, nothing sent), kBusOff, kPortError.
   MasterStatus sendTorques(std::span<const double> tau, std::uint16_t controlWord) noexcept;
 
   /// Joint i (0-based, < kNodes) as last received. Asserts on a bad index.
@@ -120,9 +122,15 @@ class Master {
     return m_health[node - 1];
   }
   [[nodiscard]] const MasterCounters& counters() const noexcept { return m_counters; }
-  /// True when any node has a fault bit or the bus is off: the FSW goes HOLD.
+  /// True when any node has a fault bit or the bus is off or silent: the FSW goes HOLD.
   [[nodiscard]] bool faulted() const noexcept;
   [[nodiscard]] bool busOff() const noexcept { return m_busOff; }
+  /// True while no drive has sent anything for kBusSilentLimit SYNCs in a row
+  /// (after NMT start): the whole bus is gone, not one drive. Cleared by the
+  /// next frame from any drive.
+  [[nodiscard]] bool busSilent() const noexcept { return m_busSilent; }
+  /// Tick at which the bus was last declared silent (valid when busSilent()).
+  [[nodiscard]] std::uint64_t busSilentTick() const noexcept { return m_busSilentTick; }
   /// Tick at which the bus-off was first seen (valid when busOff()).
   [[nodiscard]] std::uint64_t busOffTick() const noexcept { return m_busOffTick; }
   /// The tick of the SYNC last sent.
@@ -142,6 +150,7 @@ class Master {
   void onEmcy(const CanFrame& f) noexcept;
   void setFault(NodeHealth& h, std::uint8_t bit) noexcept;
   MasterStatus evaluate() noexcept;
+  void evaluateBus() noexcept;
 
   can::CanPort& m_port;
   std::array<JointSample, kNodes> m_joints{};
@@ -153,6 +162,10 @@ class Master {
   bool m_busOff = false;
   std::uint64_t m_busOffTick = 0;
   bool m_syncSent = false;
+  bool m_heardDrive = false;        ///< a frame from a drive since the last evaluate()
+  std::uint32_t m_silentSyncs = 0;  ///< consecutive SYNCs collected with no drive heard
+  bool m_busSilent = false;
+  std::uint64_t m_busSilentTick = 0;
   can::Status m_portStatus = can::Status::kOk;
 };
 

@@ -48,8 +48,10 @@ class JointBus {
   virtual std::uint32_t rejected() const noexcept = 0;
   /// True while the drives or the bus report a fault (the FSW holds).
   virtual bool faulted() const noexcept { return false; }
-  /// Which: bit i drive i+1 in fault, bit 7 the bus is off (telemetry joint_faults).
+  /// Which: bit i drive i+1 in fault, bit 7 the bus is off or silent (telemetry joint_faults).
   virtual std::uint8_t faultBits() const noexcept { return 0; }
+  /// True while the whole bus is silent (no drive heard; its own event).
+  virtual bool busSilent() const noexcept { return false; }
 
  protected:
   ~JointBus() = default;

@@ -3,7 +3,8 @@
 // the simulator's joints over DDS on the other (sim_joints.hpp).
 //   syncarm-bridge --domain D [--run-id R] [--can-transport socketcan|udp] [--can-if IF]
 //                  [--can-udp-ports LOCAL:REMOTE] [--torque-limit NM] [--config FILE]
-//                  [--fault silent|no-heartbeat|bus-off|garbage --fault-node N --fault-tick K]
+//                  [--fault silent|no-heartbeat|bus-off|bus-silent|garbage --fault-node N
+//                   --fault-tick K]
 // Runs until an EpisodeCommand SHUTDOWN or SIGTERM; prints its counters at exit.
 // Ground-side process around flight-style parts: exceptions only in option parsing.
 #include <CLI/CLI.hpp>
@@ -38,8 +39,10 @@ struct Options {
 /// Fault injection for the SIL fault tests (decorates the sim joints), from
 /// the state of `faultTick` on: node `faultNode` goes silent or stops its
 /// heartbeat; or a bus-off error frame is tunneled once (CAN-over-UDP carries
-/// error frames); or every SYNC is followed by three frames the master must
-/// ignore and count (unknown COB-ID, TPDO1 with a wrong DLC, extended id).
+/// error frames); or every drive goes silent at once, no error frame (a
+/// bus-off behind real cannelloni, which forwards none); or every SYNC is
+/// followed by three frames the master must ignore and count (unknown
+/// COB-ID, TPDO1 with a wrong DLC, extended id).
 class FaultAt final : public hil::bridge::JointIo {
  public:
   FaultAt(hil::bridge::SimJoints& sim, const Options& o) : m_sim(sim), m_o(o) {}
@@ -59,6 +62,8 @@ class FaultAt final : public hil::bridge::JointIo {
         e.id = can::kErrFlag | can::kErrBusOff;
         e.dlc = can::kMaxDlc;
         (void)m_port->send(e);
+      } else if (m_o.fault == "bus-silent") {
+        for (std::uint8_t n = 1; n <= co::kNodes; ++n) m_drives->node(n).inject().silent = true;
       } else {
         co::NodeFaultInjection& f =
             m_drives->node(static_cast<std::uint8_t>(m_o.faultNode)).inject();
@@ -201,8 +206,9 @@ int main(int argc, char** argv) {
   app.add_option("--can-udp-ports", o.ports, "CAN-over-UDP: LOCAL:REMOTE ports on 127.0.0.1");
   app.add_option("--torque-limit", o.torqueLimit, "drive torque limit, N m (default: the scenario's)");
   app.add_option("--config", o.config, "scenario file")->capture_default_str();
-  app.add_option("--fault", o.fault, "inject: silent, no-heartbeat (node), bus-off, garbage")
-      ->check(CLI::IsMember({"silent", "no-heartbeat", "bus-off", "garbage"}));
+  app.add_option("--fault", o.fault,
+                 "inject: silent, no-heartbeat (node), bus-off, bus-silent (all drives), garbage")
+      ->check(CLI::IsMember({"silent", "no-heartbeat", "bus-off", "bus-silent", "garbage"}));
   app.add_option("--fault-node", o.faultNode, "node 1..7")->check(CLI::Range(1, 7));
   app.add_option("--fault-tick", o.faultTick, "first episode tick of the fault");
   app.add_option("--state-wait-ms", o.stateWaitMs, "most a SYNC waits for the sim's state")

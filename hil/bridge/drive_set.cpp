@@ -175,7 +175,7 @@ can::Status DriveSet::service(std::int64_t timeoutUs) noexcept {
       if (s != can::Status::kOk) {
         ++m_counters.rxOther;
         if (s == can::Status::kErrorFrame || s == can::Status::kMalformed ||
-            s == can::Status::kBusOff) {
+            s == can::Status::kUnsupported || s == can::Status::kBusOff) {
           continue;
         }
         return s;

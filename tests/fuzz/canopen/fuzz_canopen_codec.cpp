@@ -47,11 +47,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     std::array<can::CanFrame, 64> out{};
     std::size_t count = 0;
-    std::uint8_t seq = 0;
-    if (can::cannelloni::decode(std::span(data, size), out, count, seq) == can::Status::kOk) {
+    can::cannelloni::PacketInfo info;
+    if (can::cannelloni::decode(std::span(data, size), out, count, info) == can::Status::kOk &&
+        info.fdFrames == 0) {  // FD frames are skipped: only classic packets re-encode
       std::array<std::uint8_t, 64 * 13 + 5> buf{};
       std::size_t n = 0;
-      check(can::cannelloni::encode(std::span(out.data(), count), seq, buf, n) == can::Status::kOk);
+      check(can::cannelloni::encode(std::span(out.data(), count), info.seq, buf, n) ==
+            can::Status::kOk);
       check(n == size);
       for (std::size_t i = 0; i < n; ++i) check(buf[i] == data[i]);
     }

@@ -51,8 +51,8 @@ TEST(Cannelloni, RemoteFramesCarryNoDataBytes) {
   EXPECT_EQ(n, 5u + 5u);
   std::array<can::CanFrame, 4> out{};
   std::size_t count = 0;
-  std::uint8_t seq = 0;
-  ASSERT_EQ(cn::decode(std::span(buf.data(), n), out, count, seq), can::Status::kOk);
+  cn::PacketInfo info;
+  ASSERT_EQ(cn::decode(std::span(buf.data(), n), out, count, info), can::Status::kOk);
   ASSERT_EQ(count, 1u);
   EXPECT_EQ(out[0], f);
 }
@@ -63,10 +63,10 @@ TEST(Cannelloni, DecodesABatchedPacket) {
                                          0, 0, 0x07, 0x03, 1, 0x7F, 0, 0, 0x01, 0x23, 0};
   std::array<can::CanFrame, 8> out{};
   std::size_t count = 0;
-  std::uint8_t seq = 0;
-  ASSERT_EQ(cn::decode(pkt, out, count, seq), can::Status::kOk);
+  cn::PacketInfo info;
+  ASSERT_EQ(cn::decode(pkt, out, count, info), can::Status::kOk);
   ASSERT_EQ(count, 3u);
-  EXPECT_EQ(seq, 200);
+  EXPECT_EQ(info.seq, 200);
   EXPECT_EQ(out[0], make(0x080, {0x05}));
   EXPECT_EQ(out[1], make(0x703, {0x7F}));
   EXPECT_EQ(out[2], make(0x123, {}));
@@ -84,8 +84,8 @@ TEST(Cannelloni, RoundTripsEveryDlc) {
   ASSERT_EQ(cn::encode(frames, 1, buf, n), can::Status::kOk);
   std::array<can::CanFrame, 16> out{};
   std::size_t count = 0;
-  std::uint8_t seq = 0;
-  ASSERT_EQ(cn::decode(std::span(buf.data(), n), out, count, seq), can::Status::kOk);
+  cn::PacketInfo info;
+  ASSERT_EQ(cn::decode(std::span(buf.data(), n), out, count, info), can::Status::kOk);
   ASSERT_EQ(count, frames.size());
   for (std::size_t i = 0; i < count; ++i) EXPECT_EQ(out[i], frames[i]);
 }
@@ -93,7 +93,7 @@ TEST(Cannelloni, RoundTripsEveryDlc) {
 TEST(Cannelloni, RefusesMalformedPackets) {
   std::array<can::CanFrame, 2> out{};
   std::size_t count = 9;
-  std::uint8_t seq = 0;
+  cn::PacketInfo info;
   const std::vector<std::vector<std::uint8_t>> bad = {
       {},                                                            // empty
       {2, 0, 0, 0},                                                  // short header
@@ -102,16 +102,17 @@ TEST(Cannelloni, RefusesMalformedPackets) {
       {2, 0, 0, 0, 1, 0, 0, 1},                                      // truncated frame header
       {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 4, 1, 2},                       // truncated data
       {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 9, 1, 2, 3, 4, 5, 6, 7, 8, 9},  // dlc 9
-      {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 0x81, 0, 1},                    // CAN FD
+      {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 0x81, 0},                       // CAN FD, data missing
+      {2, 0, 0, 0, 1, 0, 0, 1, 0x81, 0xC1},                          // CAN FD len 65
       {2, 0, 0, 0, 0, 0xEE},                                         // trailing byte
   };
   for (const auto& p : bad) {
-    EXPECT_EQ(cn::decode(p, out, count, seq), can::Status::kMalformed) << p.size();
+    EXPECT_EQ(cn::decode(p, out, count, info), can::Status::kMalformed) << p.size();
     EXPECT_EQ(count, 0u);
   }
   const std::vector<std::uint8_t> three = {2, 0, 0, 0, 3, 0, 0, 0, 1, 0,
                                            0, 0, 0, 2, 0, 0, 0, 0, 3, 0};
-  EXPECT_EQ(cn::decode(three, out, count, seq), can::Status::kFull);
+  EXPECT_EQ(cn::decode(three, out, count, info), can::Status::kFull);
   EXPECT_EQ(count, 0u);
 }
 
