@@ -13,6 +13,15 @@ inline constexpr EventId kTcRejected = exec::event_range::kIo + 3;    ///< a0 = 
 inline constexpr EventId kTcAccepted = exec::event_range::kIo + 4;    ///< a0 = seq, a1 = kind
 inline constexpr EventId kJointBusFault =
     exec::event_range::kIo + 7;  ///< a0 = joints missing this tick (bits), a1 = episode tick
+/// A telecommand refused for its source: bad-source, too-many-sources or
+/// seq-reused (kTcRejected(seq, status) follows it).
+inline constexpr EventId kTcSourceRejected =
+    exec::event_range::kIo + 8;  ///< a0 = source, a1 = TcStatus
+
+/// The joint bus went silent: no drive sent anything for canopen::kBusSilentLimit
+/// SYNCs (a bus-off behind a tunnel that forwards no error frames).
+inline constexpr EventId kJointBusSilent =
+    exec::event_range::kIo + 12;  ///< a0 = joint_faults bits, a1 = episode tick
 
 /// Topics named in kSampleRejected.
 enum TopicId : int { kTopicNav = 1, kTopicJoint = 2, kTopicTc = 3 };
@@ -22,7 +31,10 @@ enum RejectReason : int {
   kWrongRun = 2,
   kNonFinite = 3,
   kBadQuaternion = 4,
-  kTickMismatch = 5
+  kTickMismatch = 5,
+  kOutOfRange = 6,     ///< a finite value beyond its bound (docs/icd/inputs.md)
+  kBadRotation = 7,    ///< a rotation matrix not orthonormal (2 %) or a reflection
+  kTickBackwards = 8,  ///< an older tick of the episode last accepted (not a resend, not 0)
 };
 
 }  // namespace syncarm::io::events

@@ -65,6 +65,7 @@ void sendMalformedCommands(ground::Ground& g, std::vector<syncarm_msg_Telecomman
   auto tc = std::make_unique<syncarm_msg_Telecommand>();
   std::memset(tc.get(), 0, sizeof(*tc));
   tc->run_id = g.runId();
+  tc->source = g.source();
   tc->seq = g.nextSeq();
   tc->kind = 99;  // unknown kind
   acks.push_back(g.commandRaw(*tc));

@@ -1,8 +1,9 @@
 # syncarm-sil: the SIL launcher and `syncarm upload` (ground side).
 find_package(CLI11 CONFIG REQUIRED)
-add_library(syncarm_ground STATIC ground.cpp report.cpp)
+add_library(syncarm_ground STATIC ground.cpp report.cpp verdict.cpp)
 target_compile_definitions(syncarm_ground PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(syncarm_ground PUBLIC syncarm_io syncarm_nn syncarm_mc PRIVATE syncarm_warnings)
+target_link_libraries(syncarm_ground PUBLIC syncarm_io syncarm_nn syncarm_mc syncarm_canopen
+                      PRIVATE syncarm_warnings)
 
 add_executable(syncarm-sil main.cpp)
 target_compile_definitions(syncarm-sil PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -114,7 +114,14 @@ std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {
   return h;
 }
 
-Ground::Ground(std::uint32_t domainId, std::uint32_t runId) : m_runId(runId) {
+std::uint32_t defaultSource() {
+  static std::uint32_t made = 0;
+  const std::uint32_t n = 1 + (made++ % 255);
+  return ((static_cast<std::uint32_t>(getpid()) & 0xFFFFFFu) << 8) | n;
+}
+
+Ground::Ground(std::uint32_t domainId, std::uint32_t runId, std::uint32_t source)
+    : m_runId(runId), m_source(source != 0 ? source : defaultSource()) {
   using io::IoStatus;
   using io::QosProfile;
   if (m_dds.prepare(domainId, nullptr) != IoStatus::kOk ||
@@ -135,6 +142,7 @@ void Ground::pumpTelemetry() {
 }
 
 syncarm_msg_TelecommandAck Ground::commandRaw(const syncarm_msg_Telecommand& tc, double timeoutS) {
+  const std::uint32_t digest = io::tcDigest(tc);
   const double t0 = nowS();
   double lastSend = -1.0;
   while (nowS() - t0 < timeoutS) {
@@ -146,13 +154,18 @@ syncarm_msg_TelecommandAck Ground::commandRaw(const syncarm_msg_Telecommand& tc,
     (void)m_dds.wait(20'000'000);
     std::optional<syncarm_msg_TelecommandAck> got;
     (void)m_ackR.take([&](const syncarm_msg_TelecommandAck& a) {
-      if (a.run_id == m_runId && a.seq == tc.seq) got = a;
+      // Ours only when it names this very command: another client's ack, or
+      // ours of another command on the same seq, is not the answer.
+      if (a.run_id == m_runId && a.source == tc.source && a.seq == tc.seq && a.kind == tc.kind &&
+          a.digest == digest) {
+        got = a;
+      }
     });
     pumpTelemetry();
     if (got) return *got;
   }
-  throw std::runtime_error("ground: no acknowledgement for telecommand seq " +
-                           std::to_string(tc.seq));
+  throw std::runtime_error("ground: no acknowledgement for telecommand source " +
+                           std::to_string(tc.source) + " seq " + std::to_string(tc.seq));
 }
 
 syncarm_msg_TelecommandAck Ground::command(std::uint8_t kind, std::uint32_t arg0,
@@ -161,6 +174,7 @@ syncarm_msg_TelecommandAck Ground::command(std::uint8_t kind, std::uint32_t arg0
   auto tc = std::make_unique<syncarm_msg_Telecommand>();
   std::memset(tc.get(), 0, sizeof(*tc));
   tc->run_id = m_runId;
+  tc->source = m_source;
   tc->seq = nextSeq();
   tc->kind = kind;
   tc->arg0 = arg0;
@@ -174,7 +188,7 @@ syncarm_msg_TelecommandAck Ground::command(std::uint8_t kind, std::uint32_t arg0
 void Ground::waitFsw(double timeoutS) {
   const syncarm_msg_TelecommandAck a =
       command(static_cast<std::uint8_t>(io::TcKind::kPing), 0, nullptr, 0, {}, timeoutS);
-  m_seq = std::max(m_seq, a.last_seq);  // continue above what the FSW executed last
+  m_seq = std::max(m_seq, a.last_seq);  // continue above what the FSW executed last of this source
 }
 
 syncarm_msg_TelecommandAck Ground::upload(const std::vector<std::uint8_t>& image,

@@ -45,15 +45,23 @@ std::string describe(const JointPath& p);
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t);
 inline constexpr std::uint64_t kHashSeed = 0xCBF29CE484222325ULL;
 
+/// A ground client's default telecommand source id (docs/icd/dds.md
+/// § Several ground clients): (pid mod 2^24) * 256 + n, n = 1, 2, ... the
+/// count of sources this process made (mod 255, never 0). Two launchers (two
+/// pids) and two Ground objects of one process differ; never 0.
+std::uint32_t defaultSource();
+
 class Ground {
  public:
-  Ground(std::uint32_t domainId, std::uint32_t runId);
-  /// Sends one telecommand and waits for its ack (resends every 200 ms).
-  /// Throws on timeout. `seq` 0 picks the next one.
+  /// `source` 0: defaultSource().
+  Ground(std::uint32_t domainId, std::uint32_t runId, std::uint32_t source = 0);
+  /// Sends one telecommand from this client's source with the next seq and
+  /// waits for its ack (resends every 200 ms). Throws on timeout.
   syncarm_msg_TelecommandAck command(std::uint8_t kind, std::uint32_t arg0 = 0,
                                      const std::uint8_t* data = nullptr, std::uint32_t length = 0,
                                      std::optional<std::uint32_t> crc = {}, double timeoutS = 10.0);
-  /// Sends a raw sample as is (malformed-command tests) and waits for its ack.
+  /// Sends a raw sample as is (malformed-command tests) and waits for its
+  /// ack: the ack naming the sample's source, seq, kind and digest.
   syncarm_msg_TelecommandAck commandRaw(const syncarm_msg_Telecommand& tc, double timeoutS = 10.0);
   /// Waits until the FSW answers a PING.
   void waitFsw(double timeoutS = 20.0);
@@ -77,9 +85,11 @@ class Ground {
   std::uint32_t nextSeq() { return ++m_seq; }
   const std::vector<syncarm_msg_Telemetry>& telemetry() const { return m_tm; }
   std::uint32_t runId() const { return m_runId; }
+  std::uint32_t source() const { return m_source; }
 
  private:
   std::uint32_t m_runId;
+  std::uint32_t m_source;
   std::uint32_t m_seq = 0;
   std::uint32_t m_episodeSeq = 0;
   io::DdsDomain m_dds;

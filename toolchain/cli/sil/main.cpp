@@ -2,7 +2,8 @@
 //   syncarm sil --seed S --campaign C [--image IMAGE] [--guidance dls|policy]
 //               [--out DIR] [--domain D] [--trust KEY.pub] [--steps N] [--no-reference]
 //               [--free-run] [--joint-bus can|dds] [--can-transport udp|socketcan] [--can-if IF]
-//   syncarm upload IMAGE [--domain D] [--run-id R]
+//               [--run-id R] [--source S]
+//   syncarm upload IMAGE [--domain D] [--run-id R] [--source S]
 // `sil` writes a loopback-only Cyclone config, starts syncarm-fsw,
 // syncarm-sim and (joint bus over CAN, the default) syncarm-bridge on a private domain, uploads the image (if any), commands
 // SYNC, runs one episode in lockstep with a progress bar, prints the success
@@ -21,11 +22,13 @@
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/io/telecommand.hpp"
 #include "fsw/model/urdf_loader.hpp"
+#include "fsw/nn/key_file.hpp"
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/sil/ground.hpp"
 #include "toolchain/cli/sil/report.hpp"
+#include "toolchain/cli/sil/verdict.hpp"
 
 namespace {
 
@@ -39,6 +42,8 @@ struct Options {
   std::string guidance;
   std::string out = "out/sil";
   std::uint32_t domain = 0;
+  std::uint32_t runId = 1;   ///< the key of every topic (docs/icd/dds.md)
+  std::uint32_t source = 0;  ///< telecommand source; 0: ground::defaultSource()
   std::string trust = SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub";
   std::string config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
   std::uint32_t steps = 0;
@@ -58,6 +63,8 @@ sim::EpisodeResult reference(const Options& o, sim::Campaign campaign) {
   if (!model::loadUrdfFile(cfg.urdfPath.c_str(), robot).ok())
     throw std::runtime_error("URDF load failed");
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
+  // Over CAN the SIL equals the quantized reference to the bit (tests/sil/can).
+  if (o.joints.can) ec.jointPath = tools::canJointQuantization();
   if (o.steps > 0) ec.stepsPerEpisode = static_cast<int>(o.steps);
   std::unique_ptr<gnc::GuidanceLaw> g;
   if (o.guidance == "policy") {
@@ -105,7 +112,8 @@ std::string prepareOut(Options& o) {
 /// syncarm-fsw's command line: domain, guidance, trusted key, image store,
 /// flight configuration (the scenario's) and joint bus.
 std::vector<std::string> fswArgs(const Options& o, const std::string& out) {
-  std::vector<std::string> args = {"--domain", std::to_string(o.domain), "--guidance", o.guidance,
+  std::vector<std::string> args = {"--domain", std::to_string(o.domain), "--run-id",
+                                   std::to_string(o.runId), "--guidance", o.guidance,
                                    "--trust", o.trust, "--store", out + "/policy.img",
                                    "--flight-config",
                                    sim::loadScenarioConfig(o.config).flightConfigPath};
@@ -161,19 +169,31 @@ int runSil(Options o) {
                "joint bus %s\n",
                o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(),
                o.guidance.c_str(), ground::describe(o.joints).c_str());
+  {  // Key custody (docs/key-custody.md): name the trusted key, warn on a committed test key.
+    const std::array<std::uint8_t, nn::kPublicKeySize> k = image::readPublicKey(o.trust);
+    const nn::CommittedTestKey* t = nn::findCommittedTestKey(k);
+    std::fprintf(stderr, "syncarm sil: the FSW trusts key %s (%s)\n", nn::keyIdHex(k).data(),
+                 o.trust.c_str());
+    if (t != nullptr)
+      std::fprintf(stderr, "syncarm sil: WARNING: %s is the committed TEST key: its secret key is "
+                   "public, anyone can sign an image it accepts; never for flight "
+                   "(docs/key-custody.md)\n", t->name);
+  }
   // The children are killed and reaped when they go out of scope: bridge, sim, then FSW.
   ground::Child fsw((binDir() / "syncarm-fsw").string(), fswArgs(o, out), out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(),
-                     {"--domain", std::to_string(o.domain), "--config", o.config},
+                     {"--domain", std::to_string(o.domain), "--run-id", std::to_string(o.runId),
+                      "--config", o.config},
                      out + "/sim.log");
   std::optional<ground::Child> bridge;
   if (o.joints.can) {
     std::vector<std::string> b = ground::bridgeArgs(o.joints, o.domain);
-    b.insert(b.end(), {"--config", o.config});
+    b.insert(b.end(), {"--run-id", std::to_string(o.runId), "--config", o.config});
     bridge.emplace((binDir() / "syncarm-bridge").string(), b, out + "/bridge.log");
     ground::waitForLine(out + "/bridge.log", "syncarm-bridge: up", *bridge);
   }
-  ground::Ground g(o.domain, 1);
+  ground::Ground g(o.domain, o.runId, o.source);
+  std::fprintf(stderr, "syncarm sil: run id %u, telecommand source %u\n", o.runId, g.source());
   g.waitFsw();
   uploadImage(g, o);
   const syncarm_msg_EpisodeStatus r = runEpisode(g, o, campaign);
@@ -186,14 +206,14 @@ int runSil(Options o) {
 }
 
 int runUpload(const std::string& imagePath, std::uint32_t domain, std::uint32_t runId,
-              const std::string& out) {
+              std::uint32_t source, const std::string& out) {
   if (domain == 0) {
     std::ifstream in(out + "/domain");
     if (!(in >> domain))
       throw std::runtime_error("no --domain and no " + out + "/domain (is `syncarm sil` running?)");
   }
   ground::useLoopbackConfig(fs::absolute(out).string() + "/cyclonedds.xml");
-  ground::Ground g(domain, runId);
+  ground::Ground g(domain, runId, source);
   g.waitFsw(10.0);
   const syncarm_msg_TelecommandAck a = g.upload(image::readFile(imagePath));
   std::printf(
@@ -203,6 +223,19 @@ int runUpload(const std::string& imagePath, std::uint32_t domain, std::uint32_t 
   return a.accepted ? 0 : 1;
 }
 
+/// --run-id and --source (docs/icd/dds.md § Several ground clients), both
+/// uint32: CLI11 refuses a negative or too large value, and a source of 0.
+void addRunIdAndSource(CLI::App& app, std::uint32_t& runId, std::uint32_t& source) {
+  app.add_option("--run-id", runId, "run id 0..4294967295, the key of every topic (the FSW's, "
+                                    "the sim's and the bridge's)")
+      ->check(CLI::Range(0u, 0xFFFFFFFFu))
+      ->capture_default_str();
+  app.add_option("--source", source,
+                 "telecommand source id 1..4294967295 (default: pid * 256 + 1, distinct for "
+                 "two launchers)")
+      ->check(CLI::Range(1u, 0xFFFFFFFFu));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,13 +243,14 @@ int main(int argc, char** argv) {
     if (argc > 1 && std::string(argv[1]) == "upload") {
       CLI::App app{"syncarm upload: send a signed policy image to a running syncarm-fsw"};
       std::string imagePath, out = "out/sil";
-      std::uint32_t domain = 0, runId = 1;
+      std::uint32_t domain = 0, runId = 1, source = 0;
       app.add_option("image", imagePath, "policy image")->required();
-      app.add_option("--domain", domain, "DDS domain of the running SIL (default: OUT/domain)");
-      app.add_option("--run-id", runId, "run id")->capture_default_str();
+      app.add_option("--domain", domain, "DDS domain of the running SIL (default: OUT/domain)")
+          ->check(CLI::Range(1, 232));
+      addRunIdAndSource(app, runId, source);
       app.add_option("--out", out, "the SIL's output folder")->capture_default_str();
       CLI11_PARSE(app, argc - 1, argv + 1);
-      return runUpload(imagePath, domain, runId, out);
+      return runUpload(imagePath, domain, runId, source, out);
     }
     CLI::App app{"syncarm sil: one SIL episode (syncarm-sim + syncarm-fsw + syncarm-bridge)"};
     Options o;
@@ -245,6 +279,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"udp", "socketcan"}))
         ->capture_default_str();
     app.add_option("--can-if", o.joints.canIf, "SocketCAN interface")->capture_default_str();
+    addRunIdAndSource(app, o.runId, o.source);
     CLI11_PARSE(app, argc, argv);
     o.joints.can = jointBus == "can";
     o.joints.udp = transport == "udp";

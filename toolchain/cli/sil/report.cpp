@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "toolchain/cli/sil/ground.hpp"
+#include "toolchain/cli/sil/verdict.hpp"
 
 namespace syncarm::tools {
 
@@ -69,21 +70,11 @@ std::string hex(std::uint64_t v) {
   return std::string(b);
 }
 
-/// The verdict line: SIL and reference agree to the bit (DDS joints) or in
-/// outcome (CAN joints, quantized). Nothing without a reference.
+/// The verdict (toolchain/cli/sil/verdict.hpp): bit-identical or differs,
+/// with each differing field. Nothing without a reference.
 void printAgreement(std::FILE* f, const syncarm_msg_EpisodeStatus& r, const sim::EpisodeResult* ref,
                     bool quantized) {
-  if (ref && !quantized) {
-    std::fprintf(f, "%-28s %22s\n", "SIL == reference (bits)", r.hash == ref->hash ? "yes" : "NO");
-  } else if (ref) {
-    // The CAN joint path rounds q, qdot (3.7e-7) and tau (1e-6 N m): not the
-    // same bits, but the same outcome (docs/icd/can.md § Scalings).
-    const bool same = (r.success != 0) == ref->success.success &&
-                      (r.entered != 0) == ref->success.entered &&
-                      static_cast<int>(r.steps) == ref->steps &&
-                      std::abs(r.first_entry - ref->success.firstEntryTime) <= 0.3 + 1e-9;
-    std::fprintf(f, "%-28s %22s\n", "SIL ~ reference (CAN)", same ? "yes, quantized" : "NO");
-  }
+  if (ref != nullptr) std::fputs(verdictText(compareWithReference(r, *ref), quantized).c_str(), f);
 }
 
 /// The SIL-only rows: telemetry hash and count, wall time and the lockstep exchange figures.

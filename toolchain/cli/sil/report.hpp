@@ -17,8 +17,8 @@ void progressBar(const syncarm_msg_EpisodeStatus& s, double wallS);
 std::uint64_t writeTelemetryCsv(const std::string& path,
                                 const std::vector<syncarm_msg_Telemetry>& tm);
 /// The success table: SIL (sim truth + FSW telemetry, column `label`) beside
-/// the reference (if any). `quantized`: the joint path was CAN (compare the
-/// outcome, not the bits).
+/// the reference (if any), then the verdict (verdict.hpp). `quantized`: the
+/// joint path was CAN and `ref` is the CAN-quantized reference.
 void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
                 const std::vector<syncarm_msg_Telemetry>& tm, std::uint64_t tmHash,
                 const sim::EpisodeResult* ref, const std::string& label, bool quantized);

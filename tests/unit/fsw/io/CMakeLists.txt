@@ -4,5 +4,6 @@
 syncarm_add_gtest(test_fsw_io
   SOURCES test_telecommand_fields.cpp test_telecommand_repeat_and_ping.cpp
           test_telecommand_table_commands.cpp test_telecommand_mode.cpp
+          test_telecommand_sources.cpp test_telecommand_multi_client.cpp
   LIBS syncarm_io syncarm_policy_fixtures
   LABELS unit)

@@ -17,6 +17,8 @@
 namespace syncarm::io::test {
 
 inline constexpr std::uint32_t kRunId = 4242;
+/// The ground client (source) of the single-client tests.
+inline constexpr std::uint32_t kSource = 1;
 
 /// The flight rate-group table with overruns logged only (as the SIL's).
 inline constexpr std::array<exec::RateGroupSpec, 4> kLoggedFlightTable =
@@ -38,6 +40,8 @@ class RecordingSink final : public exec::EventSink {
   exec::Event last() const noexcept {
     return m_count == 0 ? exec::Event{} : m_events[(m_count - 1) % kCapacity];
   }
+  /// Stored event `i` (i < min(size(), kCapacity)).
+  exec::Event at(std::size_t i) const noexcept { return m_events[i % kCapacity]; }
   /// How many stored events have this id.
   std::size_t countOf(exec::EventId id) const noexcept {
     std::size_t n = 0;
@@ -52,11 +56,12 @@ class RecordingSink final : public exec::EventSink {
 
 using syncarm::test::ScratchDir;
 
-/// A telecommand of run `runId` with every field but these zero.
+/// A telecommand of run `runId` from `source` with every field but these zero.
 inline void makeTc(syncarm_msg_Telecommand& tc, std::uint32_t runId, std::uint32_t seq, TcKind kind,
-                   std::uint32_t arg0 = 0) {
+                   std::uint32_t arg0 = 0, std::uint32_t source = kSource) {
   std::memset(&tc, 0, sizeof(tc));
   tc.run_id = runId;
+  tc.source = source;
   tc.seq = seq;
   tc.kind = static_cast<std::uint8_t>(kind);
   tc.arg0 = arg0;
@@ -64,8 +69,9 @@ inline void makeTc(syncarm_msg_Telecommand& tc, std::uint32_t runId, std::uint32
 
 /// A CHUNK carrying bytes [at, at + n) of `image` with their CRC-32C.
 inline void makeChunk(syncarm_msg_Telecommand& tc, std::uint32_t runId, std::uint32_t seq,
-                      const std::vector<std::uint8_t>& image, std::size_t at, std::size_t n) {
-  makeTc(tc, runId, seq, TcKind::kChunk, static_cast<std::uint32_t>(at));
+                      const std::vector<std::uint8_t>& image, std::size_t at, std::size_t n,
+                      std::uint32_t source = kSource) {
+  makeTc(tc, runId, seq, TcKind::kChunk, static_cast<std::uint32_t>(at), source);
   std::memcpy(tc.data, image.data() + at, n);
   tc.length = static_cast<std::uint32_t>(n);
   tc.crc = nn::crc32c(image.data() + at, n);

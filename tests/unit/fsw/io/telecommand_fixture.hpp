@@ -68,12 +68,14 @@ class TelecommandFixture : public ::testing::Test {
   /// Hands `tc` to the handler; the ack lands in m_ack.
   TcResult send(const syncarm_msg_Telecommand& tc) { return m_rig->handler.handle(tc, m_ack); }
 
-  /// The ack answers `tc`: a reply for this run, its seq and kind.
+  /// The ack answers `tc`: a reply for this run, its source, seq, kind and digest.
   void expectAnswers(const syncarm_msg_Telecommand& tc, const TcResult& r) const {
     EXPECT_TRUE(r.reply);
     EXPECT_EQ(m_ack.run_id, kRunId);
+    EXPECT_EQ(m_ack.source, tc.source);
     EXPECT_EQ(m_ack.seq, tc.seq);
     EXPECT_EQ(m_ack.kind, tc.kind);
+    EXPECT_EQ(m_ack.digest, tcDigest(tc));
   }
 
   /// Sends `tc` and expects it accepted: ack ok for its seq and kind, one

@@ -1,8 +1,8 @@
 // The two exceptions to "one command, one execution" of docs/icd/dds.md:
 // a repeat of the last executed seq is answered with the stored ack and not
 // executed again (the ground resends until acknowledged), and PING is
-// outside the seq order: always answered, never recorded, its ack's
-// last_seq telling a new ground session where to continue.
+// outside the seq order (any seq, 0 included): always answered, never
+// recorded, its ack's last_seq telling a new ground session where to continue.
 #include "tests/unit/fsw/io/telecommand_fixture.hpp"
 
 namespace syncarm::io::test {
@@ -84,8 +84,11 @@ TEST_F(TelecommandPing, ReportsUploadProgressAndTheActiveImage) {
   EXPECT_EQ(m_ack.image_version, 0u);
 }
 
-TEST_F(TelecommandPing, WithSeqZeroIsBadSeq) {
-  expectRejected(command(0, TcKind::kPing), TcStatus::kBadSeq, "bad-seq");
+TEST_F(TelecommandPing, WithSeqZeroIsAnswered) {
+  // Outside the seq order, so any seq: a new client may PING with 0 before it knows its last_seq.
+  expectPing(0, 0);
+  enterMode(3, Mode::kSync);
+  expectPing(0, 3);
 }
 
 }  // namespace
