@@ -8,6 +8,8 @@ FlightTopology::FlightTopology() noexcept
     : navInput(core.log), telecommands(core.exec, core.tables, core.log) {}
 
 bool FlightTopology::prepareDds(const FlightOptions& o) noexcept {
+  // Joint states beyond the controller's URDF limits: HOLD (docs/icd/inputs.md).
+  if (o.model != nullptr) ddsBus.setRange(jointRangeOf(*o.model), io::BadSample::kAnswerFaulted);
   // DDS entities, in the ICD's order (docs/icd/dds.md).
   return dds.prepare(o.domainId, &core.log) == io::IoStatus::kOk &&
          topics.create(dds) == io::IoStatus::kOk &&

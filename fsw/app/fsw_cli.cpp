@@ -85,13 +85,27 @@ const char* option(const char* a, const char* v, FswCli& c) noexcept {
 }  // namespace
 
 bool parseFswCli(int argc, char** argv, FswCli& out) noexcept {
-  for (int i = 1; i < argc; i += 2) {
+  for (int i = 1; i < argc; ++i) {
+    if (is(argv[i], "--help") || is(argv[i], "-h")) {
+      out.help = true;
+      out.error = nullptr;
+      return true;
+    }
+  }
+  int i = 1;
+  while (i < argc) {
+    if (is(argv[i], "--flight")) {  // the one option without a value
+      out.flight = true;
+      ++i;
+      continue;
+    }
     if (i + 1 >= argc) {
       out.error = "an option is missing its value";
       return false;
     }
     out.error = option(argv[i], argv[i + 1], out);
     if (out.error != nullptr) return false;
+    i += 2;
   }
   if (!out.haveDomain) out.error = "--domain is required";
   else if (out.trustCount == 0) out.error = "at least one --trust KEY.pub is required";
@@ -100,14 +114,28 @@ bool parseFswCli(int argc, char** argv, FswCli& out) noexcept {
   return out.error == nullptr;
 }
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] --trust KEY.pub "
+    "[--trust KEY.pub ...]\n"
+    "       [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS]\n"
+    "       [--joint-bus dds|can] [--can-transport socketcan|udp] [--can-if IF]\n"
+    "       [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS] [--flight]\n"
+    "       syncarm-fsw --help\n"
+    "--flight refuses to start when a --trust key is a committed test key "
+    "(docs/key-custody.md).\n";
+
+}  // namespace
+
 int fswUsage(const char* why) noexcept {
-  std::fprintf(stderr,
-               "syncarm-fsw: %s\nusage: syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] "
-               "--trust KEY.pub [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS]\n"
-               "       [--joint-bus dds|can] [--can-transport socketcan|udp] [--can-if IF]\n"
-               "       [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS]\n",
-               why);
+  std::fprintf(stderr, "syncarm-fsw: %s\n%s", why, kUsage);
   return 2;
+}
+
+int fswHelp() noexcept {
+  std::fputs(kUsage, stdout);
+  return 0;
 }
 
 }  // namespace syncarm::app

@@ -3,9 +3,10 @@
 //   syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] --trust KEY.pub [--trust ...]
 //               [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS]
 //               [--joint-bus dds|can] [--can-transport socketcan|udp] [--can-if IF]
-//               [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS]
+//               [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS] [--flight]
+//   syncarm-fsw --help
 // Every number is checked (digits only, in range); the first problem is
-// named in `error`.
+// named in `error`. --flight refuses a committed test key (docs/key-custody.md).
 #include <array>
 #include <cstdint>
 
@@ -28,13 +29,19 @@ struct FswCli {
   const char* canIf = "vcan0";
   std::uint16_t canLocalPort = 0, canRemotePort = 0;
   std::int64_t tpdoWaitUs = 2'000'000;  ///< lockstep: the sim steps before the drives answer
+  bool flight = false;                  ///< --flight: refuse committed test keys
+  bool help = false;                    ///< --help / -h: print the usage, exit 0
   const char* error = nullptr;          ///< why parsing failed (static string)
 };
 
-/// Parses argv into `out`. Returns false with out.error set on any problem.
+/// Parses argv into `out`. Returns false with out.error set on any problem;
+/// true with out.help set (nothing else checked) when --help or -h is given.
 bool parseFswCli(int argc, char** argv, FswCli& out) noexcept;
 
 /// Prints `why` and the usage to stderr; returns exit code 2.
 int fswUsage(const char* why) noexcept;
+
+/// Prints the usage to stdout (--help); returns exit code 0.
+int fswHelp() noexcept;
 
 }  // namespace syncarm::app

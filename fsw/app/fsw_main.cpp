@@ -2,6 +2,7 @@
 // command line (fsw_cli.hpp), the flight table (fsw/config), the URDF of the
 // controller's model, the joint bus (DDS, or CANopen over SocketCAN /
 // CAN-over-UDP), the trusted keys; then the allocation-free flight loop.
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -78,11 +79,61 @@ int loadConfig(const char* path, app::FlightOptions& o) {
   return 0;
 }
 
+/// Reads the --trust files into `keys` and names each on stderr (key id,
+/// file). A committed test key gets a loud warning, or, with --flight, a
+/// refusal. Returns 0 or 2 (message on stderr).
+int loadTrustedKeys(const app::FswCli& c, nn::TrustedKeys& keys) {
+  for (std::size_t i = 0; i < c.trustCount; ++i) {
+    std::array<std::uint8_t, nn::kPublicKeySize>& k = keys.keys[keys.count];
+    const nn::KeyFileStatus s = nn::readPublicKeyFile(c.trust[i], k);
+    if (s != nn::KeyFileStatus::kOk) {
+      std::fprintf(stderr, "syncarm-fsw: --trust %s: %s\n", c.trust[i], nn::toString(s));
+      return 2;
+    }
+    ++keys.count;
+    const nn::CommittedTestKey* t = nn::findCommittedTestKey(k);
+    std::fprintf(stderr, "syncarm-fsw: trusts key %s (%s)%s%s\n", nn::keyIdHex(k).data(),
+                 c.trust[i], t != nullptr ? ": the committed TEST key " : "",
+                 t != nullptr ? t->name : "");
+    if (t == nullptr) continue;
+    const char* test = t->name;
+    if (c.flight) {
+      std::fprintf(stderr,
+                   "syncarm-fsw: --flight: refusing to start: %s is the committed test key %s "
+                   "(tests/data/keys), whose secret key is public; trust a flight key "
+                   "(docs/key-custody.md)\n",
+                   c.trust[i], test);
+      return 2;
+    }
+    std::fprintf(stderr,
+                 "syncarm-fsw: WARNING: trusting the committed test key %s: anyone can sign an "
+                 "image it accepts; not for flight (--flight refuses it; docs/key-custody.md)\n",
+                 test);
+  }
+  return 0;
+}
+
+/// One WARNING_HI event per trusted committed test key (after init: the log is up).
+void reportTestKeys(const nn::TrustedKeys& keys, exec::EventSink& log) {
+  for (std::size_t i = 0; i < keys.count; ++i) {
+    if (const nn::CommittedTestKey* t = nn::findCommittedTestKey(keys.keys[i]); t != nullptr) {
+      log.report(nn::kTestKeyTrusted, exec::Severity::kWarningHi, static_cast<std::int32_t>(i),
+                 static_cast<std::int32_t>(t - nn::kCommittedTestKeys.data()));
+    }
+  }
+}
+
 }  // namespace
+
+#if defined(SYNCARM_ALLOC_TRACE)
+extern "C" void syncarm_alloc_trace_arm() noexcept;  // tests/support/alloc_trace.hpp
+extern "C" void syncarm_alloc_trace_report() noexcept;
+#endif
 
 int main(int argc, char** argv) {
   app::FswCli cli;
   if (!app::parseFswCli(argc, argv, cli)) return app::fswUsage(cli.error);
+  if (cli.help) return app::fswHelp();
   app::FlightOptions o;
   o.domainId = cli.domainId;
   o.runId = cli.runId;
@@ -92,21 +143,24 @@ int main(int argc, char** argv) {
   const char* table = cli.flightConfig != nullptr ? cli.flightConfig
                                                   : SYNCARM_SOURCE_DIR "/fsw/config/flight.cfg";
   if (const int rc = loadConfig(table, o); rc != 0) return rc;
-  for (std::size_t i = 0; i < cli.trustCount; ++i) {
-    const nn::KeyFileStatus k = nn::readPublicKeyFile(cli.trust[i], o.keys.keys[o.keys.count]);
-    if (k != nn::KeyFileStatus::kOk) {
-      std::fprintf(stderr, "syncarm-fsw: --trust %s: %s\n", cli.trust[i], nn::toString(k));
-      return 2;
-    }
-    ++o.keys.count;
-  }
+  if (const int rc = loadTrustedKeys(cli, o.keys); rc != 0) return rc;
   if (cli.can) {
     if (const int rc = openCanBus(cli, o); rc != 0) return rc;
   }
   if (const int rc = g_app.init(o); rc != 0) return rc;
+  reportTestKeys(o.keys, g_app.core.log);
   std::fprintf(stderr, "syncarm-fsw: up on domain %u, run %u, guidance %s, D = %u, joint bus %s\n",
                o.domainId, o.runId, o.policy ? "policy" : "dls", o.guidanceDeadline,
                !cli.can ? "DDS" : (cli.canUdp ? "CAN-over-UDP" : cli.canIf));
   static app::FlightLoop loop(g_app);
+#if defined(SYNCARM_ALLOC_TRACE)
+  // Only the allocation-counting build (syncarm-fsw-alloccount, tests/soak):
+  // counts per thread from here, after start(), to the loop's end.
+  syncarm_alloc_trace_arm();
+  const int rc = loop.run();
+  syncarm_alloc_trace_report();
+  return rc;
+#else
   return loop.run();
+#endif
 }

@@ -1,5 +1,6 @@
 #include "fsw/app/nav_input.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "fsw/io/io_events.hpp"
@@ -8,6 +9,29 @@ namespace syncarm::app {
 
 namespace ev = io::events;
 
+namespace {
+
+double norm2(const double* v) noexcept { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; }
+
+bool within(const double* v, double bound) noexcept { return norm2(v) <= bound * bound; }
+
+// Row-major R: R R^T = I within kNavUnitTolerance per element, det R > 0.
+bool isRotation(const double* r) noexcept {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double dot =
+          r[3 * i] * r[3 * j] + r[3 * i + 1] * r[3 * j + 1] + r[3 * i + 2] * r[3 * j + 2];
+      const double want = i == j ? 1.0 : 0.0;
+      if (!(std::fabs(dot - want) <= kNavUnitTolerance)) return false;
+    }
+  }
+  const double det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
+                     r[2] * (r[3] * r[7] - r[4] * r[6]);
+  return det > 0.0;
+}
+
+}  // namespace
+
 int checkNavState(const syncarm_msg_NavState& s, std::uint32_t runId) noexcept {
   if (s.run_id != runId) return ev::kWrongRun;
   if (!io::allFinite(s.r0, 3) || !io::allFinite(s.q0, 4) || !io::allFinite(s.w0, 3) ||
@@ -15,8 +39,34 @@ int checkNavState(const syncarm_msg_NavState& s, std::uint32_t runId) noexcept {
       !io::allFinite(s.ee_w, 3) || !io::allFinite(s.ee_v, 3)) {
     return ev::kNonFinite;
   }
+  if (!within(s.r0, kNavMaxPosition) || !within(s.ee_p, kNavMaxPosition) ||
+      !within(s.w0, kNavMaxRate) || !within(s.ee_w, kNavMaxRate) ||
+      !within(s.r0dot, kNavMaxSpeed) || !within(s.ee_v, kNavMaxSpeed)) {
+    return ev::kOutOfRange;
+  }
   const double n2 = s.q0[0] * s.q0[0] + s.q0[1] * s.q0[1] + s.q0[2] * s.q0[2] + s.q0[3] * s.q0[3];
-  return n2 < 0.98 || n2 > 1.02 ? ev::kBadQuaternion : 0;
+  if (n2 < 1.0 - kNavUnitTolerance || n2 > 1.0 + kNavUnitTolerance) return ev::kBadQuaternion;
+  return isRotation(s.ee_R) ? 0 : ev::kBadRotation;
+}
+
+int checkNavOrder(std::uint32_t episode, std::uint32_t tick, bool haveLast,
+                  std::uint32_t lastEpisode, std::uint32_t lastTick) noexcept {
+  const bool older = haveLast && episode == lastEpisode && tick != 0 && tick < lastTick;
+  return older ? ev::kTickBackwards : 0;
+}
+
+io::JointRange jointRangeOf(const model::RobotModel& m) noexcept {
+  io::JointRange r;
+  for (int i = 0; i < 7 && i < m.n; ++i) {
+    const model::JointLimits& l = m.limits[static_cast<std::size_t>(i + 1)];  // body i+1: joint i+1
+    const auto j = static_cast<std::size_t>(i);
+    if (l.lower < l.upper) {  // URDF: lower = upper (0, 0) means no position limit
+      r.lower[j] = l.lower;
+      r.upper[j] = l.upper;
+    }
+    if (l.velocity > 0.0) r.rate[j] = l.velocity;
+  }
+  return r;
 }
 
 io::IoStatus NavInput::prepare(io::DdsDomain& d, const io::Topics& t, std::uint32_t runId,
@@ -26,17 +76,26 @@ io::IoStatus NavInput::prepare(io::DdsDomain& d, const io::Topics& t, std::uint3
   return m_reader.prepare(d, t.nav, io::QosProfile::kStream, true);
 }
 
+bool NavInput::accept(const syncarm_msg_NavState& s) noexcept {
+  int reason = checkNavState(s, m_runId);
+  if (reason == 0) {
+    reason = checkNavOrder(s.episode, s.tick, m_haveAccepted, m_acceptedEpisode, m_acceptedTick);
+  }
+  if (reason != 0) {
+    ++m_navRejected;
+    m_events.report(ev::kSampleRejected, exec::Severity::kWarningLo, ev::kTopicNav, reason);
+    return false;
+  }
+  m_nav = s;
+  m_haveNav = true;
+  m_haveAccepted = true;
+  m_acceptedEpisode = s.episode;
+  m_acceptedTick = s.tick;
+  return true;
+}
+
 void NavInput::poll() noexcept {
-  (void)m_reader.take([&](const syncarm_msg_NavState& s) {
-    const int reason = checkNavState(s, m_runId);
-    if (reason != 0) {
-      ++m_navRejected;
-      m_events.report(ev::kSampleRejected, exec::Severity::kWarningLo, ev::kTopicNav, reason);
-      return;
-    }
-    m_nav = s;
-    m_haveNav = true;
-  });
+  (void)m_reader.take([&](const syncarm_msg_NavState& s) { (void)accept(s); });
   // A bus that cycles on its own (CAN) opens a new episode's first tick.
   if (m_haveNav && m_nav.episode != m_busEpisode) {
     m_busEpisode = m_nav.episode;
@@ -85,6 +144,12 @@ void NavInput::fill(NavFrame& f) noexcept {
                     static_cast<std::int32_t>(m_joint.missing), static_cast<std::int32_t>(f.tick));
   }
   m_busFaultReported = f.jointFault != 0;
+  const bool silent = m_bus->busSilent();  // the whole bus, not one drive: its own event
+  if (silent && !m_busSilentReported) {
+    m_events.report(ev::kJointBusSilent, exec::Severity::kWarningHi,
+                    static_cast<std::int32_t>(m_bus->faultBits()), static_cast<std::int32_t>(f.tick));
+  }
+  m_busSilentReported = silent;
 }
 
 }  // namespace syncarm::app

@@ -10,14 +10,40 @@
 #include "fsw/app/gnc_ports.hpp"
 #include "fsw/exec/event_sink.hpp"
 #include "fsw/io/dds_endpoint.hpp"
+#include "fsw/io/dds_joint_bus.hpp"
 #include "fsw/io/joint_bus.hpp"
 #include "fsw/io/topics.hpp"
+#include "fsw/model/robot_model.hpp"
 
 namespace syncarm::app {
 
+/// Bounds of a plausible NavState (docs/icd/inputs.md). Far outside the
+/// motion-synchronization phase (SPEC §3-§4: base 5 m +- 0.25 m from the
+/// target, spin <= 3.5 deg/s, EE speed < 0.1 m/s), so only a broken
+/// estimator or link reaches them.
+inline constexpr double kNavMaxPosition = 100.0;  ///< m: |r0|, |ee_p|
+inline constexpr double kNavMaxRate = 1.0;        ///< rad/s: |w0|, |ee_w|
+inline constexpr double kNavMaxSpeed = 10.0;      ///< m/s: |r0dot|, |ee_v|
+/// |q0|^2 within 1 +- this; each element of ee_R ee_R^T - I within +- this.
+inline constexpr double kNavUnitTolerance = 0.02;
+
 /// Why a NavState sample is refused (an io::events::RejectReason), 0 when it
-/// is accepted: another run, a non-finite field, a quaternion not unit (2 %).
+/// is accepted, checked in this order: another run (kWrongRun), a NaN or
+/// infinity in a field the FSW uses (kNonFinite), a vector beyond its bound
+/// above (kOutOfRange), q0 not unit (kBadQuaternion), ee_R not a rotation
+/// (kBadRotation). target_q and target_w are not used and not checked.
 int checkNavState(const syncarm_msg_NavState& s, std::uint32_t runId) noexcept;
+
+/// kTickBackwards when (episode, tick) is of the episode last accepted and
+/// older than its tick, other than tick 0 (a restarted simulator begins its
+/// episode again); 0 otherwise (a resend of the same tick, a newer tick, a
+/// new episode, or nothing accepted yet).
+int checkNavOrder(std::uint32_t episode, std::uint32_t tick, bool haveLast,
+                  std::uint32_t lastEpisode, std::uint32_t lastTick) noexcept;
+
+/// The joint-state bounds (DdsJointBus::setRange): the controller's URDF
+/// limits of its first 7 joints (position lower/upper, velocity).
+io::JointRange jointRangeOf(const model::RobotModel& m) noexcept;
 
 class NavInput {
  public:
@@ -28,6 +54,12 @@ class NavInput {
                        io::JointBus& bus) noexcept;
   /// Takes every new sample of both sources. I/O thread.
   void poll() noexcept;
+  /// poll()'s step for one NavState: checked (checkNavState, checkNavOrder)
+  /// and held, or counted (navRejected) and reported (kSampleRejected, a0
+  /// kTopicNav, a1 the reason). Returns whether it is held. I/O thread.
+  bool accept(const syncarm_msg_NavState& s) noexcept;
+  /// The run whose samples are accepted (prepare sets it; unit tests without DDS).
+  void setRunId(std::uint32_t runId) noexcept { m_runId = runId; }
 
   /// A nav sample and a joint measurement of one (episode, tick) are held.
   bool pairReady() const noexcept;
@@ -52,8 +84,11 @@ class NavInput {
   syncarm_msg_NavState m_nav{};
   io::JointMeasurement m_joint{};
   bool m_haveNav = false, m_haveJoint = false;
+  bool m_haveAccepted = false;  ///< a nav sample was accepted since boot
+  std::uint32_t m_acceptedEpisode = 0, m_acceptedTick = 0;  ///< the last one accepted
   std::uint32_t m_busEpisode = 0;  ///< the episode the joint bus was last started for
   bool m_busFaultReported = false;
+  bool m_busSilentReported = false;
   std::uint32_t m_navRejected = 0;
   std::uint32_t m_jointMissingTicks = 0;
 };

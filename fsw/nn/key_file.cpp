@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstddef>
+#include <cstring>
 
 namespace syncarm::nn {
 namespace {
@@ -84,6 +85,26 @@ KeyFileStatus readPublicKeyFile(const char* path,
   }
   key = k;
   return KeyFileStatus::kOk;
+}
+
+const CommittedTestKey* findCommittedTestKey(
+    const std::array<std::uint8_t, kPublicKeySize>& key) noexcept {
+  for (const CommittedTestKey& t : kCommittedTestKeys) {
+    if (std::memcmp(t.publicKey.data(), key.data(), kPublicKeySize) == 0) return &t;
+  }
+  return nullptr;
+}
+
+std::array<char, 2 * kKeyIdSize + 1> keyIdHex(
+    const std::array<std::uint8_t, kPublicKeySize>& key) noexcept {
+  constexpr char kDigits[] = "0123456789abcdef";
+  const std::array<std::uint8_t, kKeyIdSize> id = keyIdOf(key);
+  std::array<char, 2 * kKeyIdSize + 1> out{};
+  for (std::size_t i = 0; i < kKeyIdSize; ++i) {
+    out[2 * i] = kDigits[id[i] >> 4];
+    out[2 * i + 1] = kDigits[id[i] & 0x0F];
+  }
+  return out;
 }
 
 }  // namespace syncarm::nn

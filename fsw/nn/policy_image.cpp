@@ -88,13 +88,14 @@ ImageStatus decodeActivations(const std::uint8_t* image, ImageLayout& l) noexcep
   return ImageStatus::kOk;
 }
 
-// Every payload float finite; observation scales non-zero.
+// Every payload float finite and within kMaxParamMagnitude; observation
+// scales non-zero.
 ImageStatus checkPayload(const std::uint8_t* image, const ImageLayout& l) noexcept {
   const std::uint8_t* p = image + kHeaderSize;
   const std::size_t n = 2 * std::size_t{l.dims[0]} + l.paramCount;
   for (std::size_t i = 0; i < n; ++i) {
     const float v = readF32(p + 4 * i);
-    if (!std::isfinite(v)) return ImageStatus::kBadValue;
+    if (!std::isfinite(v) || std::fabs(v) > kMaxParamMagnitude) return ImageStatus::kBadValue;
     if (i >= l.dims[0] && i < 2 * std::size_t{l.dims[0]} && v == 0.0f)
       return ImageStatus::kBadValue;
   }

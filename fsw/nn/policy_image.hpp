@@ -28,6 +28,12 @@ inline constexpr std::size_t kTrailerSize = kCrcSize + kSignatureSize;
 inline constexpr std::size_t kPublicKeySize = 32;
 inline constexpr std::size_t kKeyIdSize = 8;
 inline constexpr std::size_t kModelIdSize = 32;
+/// Largest magnitude of any payload float (observation offsets and scales,
+/// weights, biases). The trainer's std floor of 1e-3 (policy/train/nets.py)
+/// caps an observation scale at 1e3; the shipped images' largest value is
+/// 200.03 (docs/icd/policy-image.md § Values). A signed image beyond it is
+/// refused (kBadValue): a good signature does not make an absurd network safe.
+inline constexpr float kMaxParamMagnitude = 1.0e4f;
 /// Largest image the flight side accepts (capacity-bound header + payload + trailer).
 inline constexpr std::size_t kMaxImageSize =
     kHeaderSize + 4 * (2 * kMaxWidth + kMaxParams) + kTrailerSize;
@@ -68,7 +74,7 @@ enum class [[nodiscard]] ImageStatus : std::uint8_t{
     kWrongShape,        ///< not 32 inputs, fewer than 7 outputs, or mean count != 7
     kBadActivation,     ///< unknown activation code, or one set for an unused layer
     kBadActionScale,    ///< action scale not finite, <= 0 or above 3 deg/s
-    kBadValue,          ///< a non-finite parameter or a zero observation scale
+    kBadValue,          ///< a parameter non-finite or above kMaxParamMagnitude, or a zero obs scale
     kBadVersion,        ///< image version 0
 };
 

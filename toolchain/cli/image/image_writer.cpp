@@ -1,8 +1,12 @@
 #include "toolchain/cli/image/image_writer.hpp"
 
+#include <fcntl.h>
 #include <sodium.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <bit>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -14,6 +18,20 @@
 
 namespace syncarm::image {
 namespace {
+
+/// Creates `path` (it must not exist) with mode `mode` and writes `text`.
+void writeNewFile(const std::filesystem::path& path, const std::string& text, mode_t mode) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
+  if (fd < 0) {
+    throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno) +
+                             (errno == EEXIST ? " (keygen never overwrites a key)" : ""));
+  }
+  // The mode is exact whatever the umask (0600 stays 0600, 0644 is not narrowed).
+  const bool ok = ::fchmod(fd, mode) == 0 &&
+                  ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  const bool closed = ::close(fd) == 0;
+  if (!ok || !closed) throw std::runtime_error("cannot write " + path.string());
+}
 
 void initSodium() {
   if (sodium_init() < 0) throw std::runtime_error("libsodium initialisation failed");
@@ -145,10 +163,15 @@ KeyPair generateKeyPair() {
 
 void writeKeyPair(const KeyPair& key, const std::filesystem::path& secretPath,
                   const std::filesystem::path& publicPath) {
-  std::ofstream sec(secretPath), pub(publicPath);
-  if (!sec || !pub) throw std::runtime_error("cannot write key files");
-  sec << toHex(key.secretKey.data(), key.secretKey.size()) << "\n";
-  pub << toHex(key.publicKey.data(), key.publicKey.size()) << "\n";
+  // Never over an existing key (a lost secret key cannot be made again); the
+  // secret file readable by its owner only (docs/key-custody.md).
+  writeNewFile(secretPath, toHex(key.secretKey.data(), key.secretKey.size()) + "\n", 0600);
+  try {
+    writeNewFile(publicPath, toHex(key.publicKey.data(), key.publicKey.size()) + "\n", 0644);
+  } catch (...) {
+    std::filesystem::remove(secretPath);  // no half pair left behind
+    throw;
+  }
 }
 
 KeyPair readSecretKey(const std::filesystem::path& path) {

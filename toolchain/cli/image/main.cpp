@@ -15,6 +15,7 @@
 #include <iostream>
 
 #include "fsw/nn/crc32c.hpp"
+#include "fsw/nn/key_file.hpp"
 #include "fsw/nn/policy_image.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 
@@ -82,8 +83,9 @@ int run(int argc, char** argv) {
   std::vector<std::string> pubs;
   std::uint32_t version = 0;
   auto* keygen = app.add_subcommand("keygen", "create an Ed25519 key pair (hex files)");
-  keygen->add_option("--secret", secret, "secret key file to write")->required();
-  keygen->add_option("--public", pub, "public key file to write")->required();
+  keygen->add_option("--secret", secret, "secret key file to create (mode 0600; never overwritten)")
+      ->required();
+  keygen->add_option("--public", pub, "public key file to create (never overwritten)")->required();
   auto* pack = app.add_subcommand("pack", "JSON manifest + raw float32 weights -> unsigned image");
   pack->add_option("--manifest", manifest, "weights manifest (docs/icd/policy-image.md)")
       ->required();
@@ -101,8 +103,12 @@ int run(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (*keygen) {
-    image::writeKeyPair(image::generateKeyPair(), secret, pub);
-    std::printf("wrote %s and %s\n", secret.c_str(), pub.c_str());
+    const image::KeyPair k = image::generateKeyPair();
+    image::writeKeyPair(k, secret, pub);
+    std::printf("wrote %s (secret key, mode 0600: keep it off the repository) and %s\n",
+                secret.c_str(), pub.c_str());
+    std::printf("key id %s, public key %s\n", nn::keyIdHex(k.publicKey).data(),
+                image::toHex(k.publicKey.data(), k.publicKey.size()).c_str());
   } else if (*pack) {
     image::PolicySpec spec = image::readManifest(manifest);
     if (version != 0) spec.imageVersion = version;

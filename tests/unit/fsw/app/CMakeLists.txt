@@ -1,10 +1,11 @@
 # fsw/app unit tests: one file per component (control, guidance with the
 # network law, telemetry, nav input's edge check), each driving the real
 # component — through a FlightCore on its lockstep clock where it runs on the
-# executive (core_rig.hpp) — against SPEC §5-§8 written out. No DDS domain.
+# executive (core_rig.hpp) — against SPEC §5-§8 written out; every bad value
+# of the nav and joint inputs (test_input_values.cpp). No DDS domain.
 syncarm_add_gtest(test_fsw_app
   SOURCES test_control_task.cpp test_guidance_task.cpp test_telemetry_task.cpp
-          test_nav_input.cpp
+          test_nav_input.cpp test_input_values.cpp
   LIBS syncarm_flight_app syncarm_policy_fixtures
   LABELS unit)
 # Its own binary: the allocation counter replaces the process's allocator.
@@ -12,3 +13,9 @@ syncarm_add_gtest(test_fsw_app_no_heap
   SOURCES test_app_no_heap.cpp
   LIBS syncarm_flight_app syncarm_policy_fixtures syncarm_alloc_counter
   LABELS unit)
+# syncarm-fsw's command line and key custody (--help, --flight, the test-key
+# warning), no DDS: the runs stop at a CAN interface that does not exist.
+add_test(NAME cli.fsw.keys_and_help
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fsw_cli_test.sh $<TARGET_FILE:syncarm-fsw>
+                 $<TARGET_FILE:syncarm-image> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.fsw.keys_and_help PROPERTIES LABELS unit)

@@ -9,6 +9,11 @@ syncarm_add_gtest(test_nn_policy_image SOURCES test_policy_image.cpp
                   LIBS syncarm_policy_fixtures LABELS unit)
 syncarm_add_gtest(test_nn_image_corruption SOURCES test_image_corruption.cpp
                   LIBS syncarm_policy_fixtures LABELS unit)
+# Bad values in a well-signed image: refused at verify and at commit (event).
+syncarm_add_gtest(test_nn_image_values SOURCES test_image_values.cpp
+                  LIBS syncarm_tables syncarm_policy_fixtures LABELS unit)
+target_compile_definitions(test_nn_image_values PRIVATE
+  SYNCARM_IMAGES_DIR="${PROJECT_SOURCE_DIR}/policy/images")
 syncarm_add_gtest(test_nn_mlp SOURCES test_mlp.cpp
                   LIBS syncarm_policy_fixtures syncarm_alloc_counter LABELS unit)
 syncarm_add_gtest(test_nn_key_file SOURCES test_key_file.cpp

@@ -2,7 +2,8 @@
 # End-to-end test of the ground tool: keygen, pack (from a JSON manifest +
 # raw float32 weights written here by Python's struct module, i.e. not by
 # the C++ writer), sign, inspect, verify; then rejections (wrong key, one
-# flipped byte, a manifest whose weights file is short).
+# flipped byte, a manifest whose weights file is short); keygen's custody
+# (secret key mode 0600, never over an existing key, the key id printed).
 # Usage: cli_image_test.sh PATH/TO/syncarm-image [SECRET_KEY OUT_IMAGE]
 set -euo pipefail
 tool=$1
@@ -30,8 +31,19 @@ json.dump({"format": "syncarm-policy-weights/1", "model_id": "short", "image_ver
           open("short.json", "w"))
 PY
 fail() { echo "FAIL: $*" >&2; exit 1; }
-"$tool" keygen --secret k.sec --public k.pub
+"$tool" keygen --secret k.sec --public k.pub | tee keygen.txt
 "$tool" keygen --secret other.sec --public other.pub
+# Key custody (docs/key-custody.md): the secret key is the owner's only, a
+# second keygen never overwrites a key, and keygen names the key id.
+[[ $(stat -c %a k.sec) == 600 ]] || fail "secret key mode $(stat -c %a k.sec), want 600"
+grep -q "key id $(head -c 16 k.pub)" keygen.txt || fail "keygen does not name the key id"
+cp k.sec k.sec.orig
+set +e
+"$tool" keygen --secret k.sec --public new.pub 2>err.txt
+rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -q "never overwrites" err.txt || fail "keygen over a key: rc $rc"
+cmp -s k.sec k.sec.orig && [[ ! -e new.pub ]] || fail "keygen touched an existing key"
 "$tool" pack --manifest policy.json --out unsigned.img
 [[ $(stat -c %s unsigned.img) -eq 1120 ]] || fail "image size"
 "$tool" verify --public k.pub unsigned.img && fail "unsigned image verified"

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -79,6 +80,34 @@ TEST(KeyFile, ReadingAllocatesNothing) {
   const syncarm::test::AllocationScope scope;
   EXPECT_EQ(nn::readPublicKeyFile(kTestKey, k), KeyFileStatus::kOk);
   EXPECT_EQ(scope.count(), 0u);
+}
+
+TEST(CommittedTestKeys, AreExactlyThePublicKeysInTestsDataKeys) {
+  // The one definition in code against the files themselves: each *.pub of
+  // tests/data/keys is listed, under its stem, with its bytes.
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator("tests/data/keys")) {
+    if (e.path().extension() != ".pub") continue;
+    ++files;
+    Key k{};
+    ASSERT_EQ(nn::readPublicKeyFile(e.path().c_str(), k), KeyFileStatus::kOk) << e.path();
+    const nn::CommittedTestKey* t = nn::findCommittedTestKey(k);
+    ASSERT_NE(t, nullptr) << e.path() << " is not in kCommittedTestKeys";
+    EXPECT_EQ(e.path().stem().string(), t->name);
+  }
+  EXPECT_EQ(files, nn::kCommittedTestKeys.size());
+}
+
+TEST(CommittedTestKeys, AFreshKeyIsNoneOfThemAndIsNamedByItsKeyId) {
+  const syncarm::image::KeyPair fresh = syncarm::image::generateKeyPair();
+  EXPECT_EQ(nn::findCommittedTestKey(fresh.publicKey), nullptr);
+  Key k{};
+  ASSERT_EQ(nn::readPublicKeyFile(kTestKey, k), KeyFileStatus::kOk);
+  // The first 16 hex digits of the file: the key id an image names (keyIdOf).
+  std::ifstream f(kTestKey);
+  std::string hex;
+  f >> hex;
+  EXPECT_EQ(std::string(nn::keyIdHex(k).data()), hex.substr(0, 16));
 }
 
 TEST(KeyFile, StatusNamesAreDistinct) {

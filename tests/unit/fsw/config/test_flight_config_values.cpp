@@ -1,0 +1,82 @@
+// Every numeric key of the flight table x {nan, inf, -inf, beyond its bound,
+// zero} (issue 15 item 6; docs/icd/inputs.md): refused with its status, the
+// key and the line, the output zeroed; the bound itself is accepted. The
+// bounds are written out here from fsw/config/README.md (each key's upper
+// bound; every value > 0).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "fsw/config/flight_config.hpp"
+
+namespace {
+
+namespace config = syncarm::config;
+using S = config::FlightConfigStatus;
+
+struct Key {
+  const char* name;
+  const char* good;   ///< the shipped value
+  const char* bound;  ///< the largest value accepted
+  const char* over;   ///< just beyond it
+};
+const Key kKeys[] = {
+    {"base_kp", "0.4", "100", "100.001"},
+    {"base_kd", "0.3", "100", "100.001"},
+    {"arm_kp", "2.5", "100", "100.001"},
+    {"arm_kd", "1.25", "100", "100.001"},
+    {"base_torque_max_Nm", "20", "1000", "1000.001"},
+    {"base_force_max_N", "50", "1000", "1000.001"},
+    {"joint_torque_max_Nm", "100", "2000", "2000.001"},
+    {"joint_rate_cmd_max_deg_s", "3", "3", "3.001"},
+    {"success_position_m", "0.05", "1", "1.001"},
+    {"success_angle_deg", "5", "180", "180.001"},
+    {"success_hold_s", "30", "420", "420.001"},
+    {"singularity_threshold", "0.01", "1", "1.001"},
+    {"nav_stale_limit_ticks", "3", "100", "101"},
+    {"guidance_deadline_ticks", "1", "30", "31"},
+};
+
+/// The table with key `k` (line k + 1) set to `value`.
+std::string table(std::size_t k, const char* value) {
+  std::string s;
+  for (std::size_t i = 0; i < std::size(kKeys); ++i) {
+    s += std::string(kKeys[i].name) + " " + (i == k ? value : kKeys[i].good) + "\n";
+  }
+  return s + "urdf model.urdf\n";
+}
+
+TEST(FlightConfigValues, EachKeyNanInfBeyondItsBoundAndZeroIsRefusedWithItsLineAndKey) {
+  for (std::size_t k = 0; k < std::size(kKeys); ++k) {
+    const struct {
+      const char* value;
+      S status;
+    } bad[] = {{"nan", S::kNonFinite},    {"inf", S::kNonFinite},
+               {"-inf", S::kNonFinite},   {kKeys[k].over, S::kOutOfRange},
+               {"1e999", S::kOutOfRange}, {"0", S::kWrongSign},
+               {"-1", S::kWrongSign}};
+    for (const auto& b : bad) {
+      config::FlightConfig c;
+      c.gains.baseKp = 99.0;
+      const config::FlightConfigResult r = config::parseFlightConfig(table(k, b.value), "", c);
+      EXPECT_EQ(r.status, b.status)
+          << kKeys[k].name << " " << b.value << ": " << config::toString(r.status);
+      EXPECT_EQ(r.line, k + 1) << kKeys[k].name << " " << b.value;
+      ASSERT_NE(r.key, nullptr) << kKeys[k].name << " " << b.value;
+      EXPECT_STREQ(r.key, kKeys[k].name);
+      EXPECT_EQ(c.gains.baseKp, 0.0) << "zeroed on failure";
+    }
+  }
+}
+
+TEST(FlightConfigValues, EachKeyAtItsBoundIsAccepted) {
+  for (std::size_t k = 0; k < std::size(kKeys); ++k) {
+    config::FlightConfig c;
+    const config::FlightConfigResult r = config::parseFlightConfig(table(k, kKeys[k].bound), "", c);
+    EXPECT_TRUE(r.ok()) << kKeys[k].name << " " << kKeys[k].bound << ": "
+                        << config::toString(r.status);
+  }
+}
+
+}  // namespace
