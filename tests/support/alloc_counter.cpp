@@ -8,12 +8,19 @@
 
 namespace {
 std::atomic<std::uint64_t> g_allocations{0};
+std::atomic<syncarm::test::AllocationObserver> g_observer{nullptr};
 void countOne() noexcept {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (const syncarm::test::AllocationObserver f = g_observer.load(std::memory_order_acquire))
+    f();
 }
 }  // namespace
 
 namespace syncarm::test {
+void setAllocationObserver(AllocationObserver f) noexcept {
+  g_observer.store(f, std::memory_order_release);
+}
+
 std::uint64_t allocationCount() noexcept {
   return g_allocations.load(std::memory_order_relaxed);
 }

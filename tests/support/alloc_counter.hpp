@@ -21,6 +21,12 @@ std::uint64_t allocationCount() noexcept;
 /// counted. Every zero-allocation test asserts it.
 bool allocCounterIsLive() noexcept;
 
+/// Called on the allocating thread for every allocation counted (after the
+/// count), while installed; nullptr removes it. The per-thread tracer of
+/// syncarm-fsw-alloccount (alloc_trace.hpp) is one.
+using AllocationObserver = void (*)() noexcept;
+void setAllocationObserver(AllocationObserver f) noexcept;
+
 /// Counts the allocations made while it is alive.
 class AllocationScope {
  public:

@@ -1,0 +1,221 @@
+// Zero heap in the flight process (issue 15, item 5): syncarm-fsw-alloccount
+// (syncarm-fsw's own sources with the per-thread tracer of
+// tests/support/alloc_trace.hpp, armed right after the executive's start())
+// runs real SIL episodes, and its census at shutdown shows
+//   - the counter is live: a probe malloc and operator new on the I/O thread
+//     are both counted, and Cyclone's own threads are seen allocating;
+//   - the executive's threads allocate nothing;
+//   - every allocation on the FSW I/O thread (the thread of FlightLoop: DDS
+//     and CAN calls) is made inside Cyclone DDS (libddsc), called from one of
+//     the documented flight functions (kKnownIoCallers; the why and what would
+//     remove each: tests/soak/README.md) — none is the flight code's own.
+// Two lifetimes: DDS joint path with DLS guidance (telecommands of every
+// kind, rejected ones too, and an upload + commit), and the CAN-over-UDP
+// joint path through syncarm-bridge with the shipped policy uploaded.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fsw/exec/rate_group_table.hpp"
+#include "fsw/io/telecommand.hpp"
+#include "tests/soak/soak_rig.hpp"
+#include "toolchain/cli/image/image_writer.hpp"
+
+namespace syncarm::test {
+namespace {
+
+/// The flight functions whose Cyclone calls allocate on the I/O thread
+/// (mangled-name fragments, matched in the first frame of syncarm-fsw).
+/// First use of a writer, reader, hash table or transmit buffer (measured: 3 to 9).
+constexpr std::uint64_t kFirstUseAllocations = 16;
+
+const std::vector<std::string> kKnownIoCallers = {
+    "TelemetryOutput7publish",   // dds_write of a Telemetry frame (RELIABLE)
+    "TelecommandInput4poll",     // dds_write of a TelecommandAck (RELIABLE)
+    "CommandOutput4send",        // dds_write of the tick's commands (BEST_EFFORT)
+    "DdsJointBus11sendTorques",  // dds_write of JointTorques (BEST_EFFORT)
+    "DdsJointBus10pollStates",   // dds_take of JointState
+};
+
+struct Census {
+  bool probeMalloc = false, probeNew = false;
+  long ioTid = 0;
+  std::map<long, std::pair<std::string, std::uint64_t>> threads;  // tid -> name, count
+  struct Site {
+    std::uint64_t count = 0;
+    long tid = 0;
+    std::vector<std::string> frames;
+  };
+  std::vector<Site> sites;
+  bool ended = false;
+};
+
+Census readCensus(const std::string& log) {
+  Census c;
+  std::ifstream in(log);
+  const std::string tag = "syncarm-alloc: ";
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(tag, 0) != 0) continue;
+    std::istringstream w(line.substr(tag.size()));
+    std::string kind;
+    w >> kind;
+    if (kind == "probe") {
+      c.probeMalloc = line.find("malloc=1") != std::string::npos;
+      c.probeNew = line.find("new=1") != std::string::npos;
+    } else if (kind == "thread") {
+      long tid = 0;
+      std::string name, origin;
+      std::uint64_t n = 0;
+      w >> tid >> name >> origin >> n;
+      c.threads[tid] = {name, n};
+      if (origin == "io") c.ioTid = tid;
+    } else if (kind == "site") {
+      Census::Site s;
+      w >> s.count >> s.tid;
+      for (std::string f; w >> f;)
+        if (f != "<-") s.frames.push_back(f);
+      c.sites.push_back(s);
+    } else if (kind == "end") {
+      c.ended = true;
+    }
+  }
+  return c;
+}
+
+/// The executive's thread names: its driver and one per rate group.
+std::set<std::string> executiveThreadNames() {
+  std::set<std::string> names = {"exec-driver"};
+  for (const exec::RateGroupSpec& g : exec::kFlightRateGroups) names.insert(g.name);
+  return names;
+}
+
+/// Runs the census assertions; returns the I/O thread's count per known caller.
+/// `writes`: the FSW's RELIABLE writes (telemetry frames + telecommand
+/// acks), each of which may cost Cyclone up to three allocations: the CDR
+/// buffer's growth, a serdata to refill the pool, a writer-history node
+/// (docs/results/soak/README.md).
+std::map<std::string, std::uint64_t> checkCensus(const Census& c, const std::string& log,
+                                                 std::uint64_t writes) {
+  std::map<std::string, std::uint64_t> perCaller;
+  EXPECT_TRUE(c.ended) << log << " has no allocation census (did syncarm-fsw-alloccount exit?)";
+  EXPECT_TRUE(c.probeMalloc && c.probeNew) << "the counter is blind on the I/O thread";
+  EXPECT_NE(c.ioTid, 0);
+  if (c.threads.count(c.ioTid) == 0) return perCaller;
+  const std::set<std::string> execNames = executiveThreadNames();
+  int execThreads = 0;
+  std::uint64_t others = 0;
+  for (const auto& [tid, t] : c.threads) {
+    if (execNames.count(t.first) != 0) {
+      ++execThreads;
+      EXPECT_EQ(t.second, 0u) << "executive thread " << t.first << " allocated";
+    } else if (tid != c.ioTid) {
+      others += t.second;
+    }
+  }
+  EXPECT_GE(execThreads, 1) << "no executive thread in the census";
+  EXPECT_GT(others, 0u) << "no allocation seen on Cyclone's threads: the counter is blind there";
+  std::uint64_t ioSum = 0;
+  for (const Census::Site& s : c.sites) {
+    if (s.tid != c.ioTid) continue;
+    ioSum += s.count;
+    std::size_t own = 0;
+    while (own < s.frames.size() && s.frames[own].find("syncarm-fsw-alloccount+") != 0) ++own;
+    EXPECT_LT(own, s.frames.size()) << "an I/O-thread allocation with no flight frame";
+    if (own == s.frames.size()) continue;
+    EXPECT_GE(own, 1u) << "the flight code allocated itself: " << s.frames[own];
+    EXPECT_EQ(s.frames[0].find("libddsc"), 0u) << "not inside Cyclone: " << s.frames[0];
+    std::string caller;
+    for (const std::string& k : kKnownIoCallers)
+      if (s.frames[own].find(k) != std::string::npos) caller = k;
+    EXPECT_FALSE(caller.empty()) << "an undocumented I/O-thread allocation site: " << s.frames[own];
+    perCaller[caller.empty() ? s.frames[own] : caller] += s.count;
+  }
+  EXPECT_EQ(ioSum, c.threads.at(c.ioTid).second) << "every I/O-thread allocation has its stack";
+  // Per reliable write, not per tick: at most 3 per write, plus first uses.
+  EXPECT_LE(ioSum, 3 * writes + kFirstUseAllocations) << writes << " reliable writes";
+  for (const auto& [k, n] : perCaller) std::printf("I/O thread: %llu allocations in %s\n",
+                                                  static_cast<unsigned long long>(n), k.c_str());
+  std::printf("I/O thread: %llu allocations for %llu reliable writes\n",
+              static_cast<unsigned long long>(ioSum), static_cast<unsigned long long>(writes));
+  return perCaller;
+}
+
+RigOptions options(const std::string& tag, const std::string& guidance, bool can) {
+  RigOptions o;
+  o.binDir = SYNCARM_BIN_DIR;
+  o.fswExe = "syncarm-fsw-alloccount";
+  o.guidance = guidance;
+  o.canJoints = can;
+  o.outDir = (std::filesystem::temp_directory_path() /
+              ("syncarm-alloc-" + tag + "-" + std::to_string(getpid())))
+                 .string();
+  return o;
+}
+
+std::vector<std::uint8_t> shippedImage() {
+  std::ifstream d(SYNCARM_SOURCE_DIR "/policy/images/DEFAULT");
+  std::string name;
+  d >> name;
+  return image::readFile(SYNCARM_SOURCE_DIR "/policy/images/" + name);
+}
+
+constexpr std::uint32_t kSteps = 300;  // 90 s of mission time per episode
+
+/// The FSW's reliable writes as its own last frame counts them: frames sent
+/// (seq) and telecommands acked, plus the few after it (mode change, HOLD,
+/// SHUTDOWN frames and acks).
+std::uint64_t reliableWrites(const ground::Ground& g) {
+  if (g.telemetry().empty()) return 0;
+  const syncarm_msg_Telemetry& t = g.telemetry().back();
+  return std::uint64_t{t.seq} + t.tc_accepted + t.tc_rejected + 8;
+}
+
+TEST(FswAllocations, DdsJointsDlsTelecommandsAndUpload) {
+  const RigOptions o = options("dds", "dls", false);
+  std::uint64_t writes = 0;
+  {
+    SoakRig rig(o);
+    ground::Ground& g = rig.ground();
+    using io::TcKind;
+    EXPECT_EQ(g.command(static_cast<std::uint8_t>(TcKind::kPing)).accepted, 1);
+    EXPECT_EQ(g.command(static_cast<std::uint8_t>(TcKind::kMode), 7).accepted, 0);  // bad argument
+    EXPECT_EQ(g.command(99).accepted, 0);                                           // bad kind
+    EXPECT_EQ(g.command(static_cast<std::uint8_t>(TcKind::kCommit)).accepted, 0);   // nothing uploaded
+    EXPECT_EQ(g.upload(shippedImage()).accepted, 1);
+    for (std::uint64_t seed : {1, 2}) EXPECT_EQ(rig.episode(seed, 0, kSteps).state, 2);
+    EXPECT_EQ(g.command(static_cast<std::uint8_t>(TcKind::kMode), 2).accepted, 1);  // HOLD
+    g.pumpTelemetry();
+    writes = reliableWrites(g);
+    EXPECT_EQ(rig.stop(), 0);
+  }
+  (void)checkCensus(readCensus(o.outDir + "/fsw.log"), o.outDir + "/fsw.log", writes);
+  if (!HasFailure()) std::filesystem::remove_all(o.outDir);
+}
+
+TEST(FswAllocations, CanJointsShippedPolicy) {
+  const RigOptions o = options("can", "policy", true);
+  std::uint64_t writes = 0;
+  {
+    SoakRig rig(o);
+    EXPECT_EQ(rig.ground().upload(shippedImage()).accepted, 1);
+    for (std::uint64_t seed : {1, 2}) EXPECT_EQ(rig.episode(seed, 0, kSteps).state, 2);
+    writes = reliableWrites(rig.ground());
+    EXPECT_EQ(rig.stop(), 0);
+  }
+  const std::map<std::string, std::uint64_t> perCaller =
+      checkCensus(readCensus(o.outDir + "/fsw.log"), o.outDir + "/fsw.log", writes);
+  // The CAN joint bus is the flight code's own (a UDP socket): never in Cyclone.
+  EXPECT_EQ(perCaller.count("DdsJointBus11sendTorques") + perCaller.count("DdsJointBus10pollStates"),
+            0u);
+  if (!HasFailure()) std::filesystem::remove_all(o.outDir);
+}
+
+}  // namespace
+}  // namespace syncarm::test
