@@ -56,7 +56,10 @@ void ControlTask::stale(exec::TaskContext& ctx) {
 
 void ControlTask::command(exec::TaskContext& ctx, const NavFrame& n) {
   const RateCommand& r = ratesIn.get();
-  const bool follow = ctx.mode() == exec::Mode::kSync && r.valid != 0 && r.episode == n.episode;
+  // A command from a later tick than this one is of another episode with the
+  // same number (a restarted simulator counts from 1 again): not followed.
+  const bool follow = ctx.mode() == exec::Mode::kSync && r.valid != 0 &&
+                      r.episode == n.episode && r.tick <= n.tick;
   const gnc::ArmVector cmd =
       follow ? gnc::ArmVector(Eigen::Map<const gnc::ArmVector>(r.qmdot.data()))
              : gnc::ArmVector::Zero();

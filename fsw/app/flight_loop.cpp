@@ -103,14 +103,16 @@ int FlightLoop::run() noexcept {
     const bool pair = m_t.navInput.pairReady();
     if (m_answered && m_t.navInput.navIs(m_lastEpisode, m_lastTick)) {
       // A resend of the tick we answered: our reply was lost. The nav alone
-      // tells (a CAN joint bus answers each SYNC once, never a resend).
+      // tells (a CAN joint bus answers each SYNC once, never a resend). It is
+      // no fresh nav: a sim that only resends (it never gets the joint bus's
+      // torques: a dead bridge) is stale like a silent one.
       m_t.commandOutput.send(m_lastCommands, m_lastWasLast, true);
       m_t.navInput.consume(pair);
-      m_lastActivityNs = exec::monotonicNs();
     } else if (pair) {
-      onPair();
-    } else if (m_inEpisode &&
-               exec::monotonicNs() - m_lastActivityNs >= m_t.core.options.staleTimeoutNs) {
+      onPair();  // a fresh tick: the stale clock starts again
+    }
+    if (m_inEpisode &&
+        exec::monotonicNs() - m_lastActivityNs >= m_t.core.options.staleTimeoutNs) {
       releaseTick(TickKind::kStale);  // the sim went silent: a tick on stale data
     }
   }

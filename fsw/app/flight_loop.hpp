@@ -6,8 +6,10 @@
 //     executive tick, wait for the control job, send its commands;
 //   - the nav of the tick already answered again (our reply was lost): send
 //     the same commands again;
-//   - silence for staleTimeoutNs during an episode: release a tick on stale
-//     data (control counts it and holds after its stale limit).
+//   - no fresh tick for staleTimeoutNs during an episode (silence, or only
+//     resends of the tick answered: the sim lacks another reply, e.g. of a
+//     dead CAN bridge): release a tick on stale data (control counts it and
+//     holds after its stale limit).
 // An episode's first tick is released on an executive tick of the same
 // phase in the guidance period (episode tick = executive tick mod 30): idle
 // ticks are released before it when needed, so guidance runs at episode

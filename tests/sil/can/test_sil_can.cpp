@@ -207,6 +207,16 @@ TEST(SilCanFaults, ABusOffTunneledFromTheBridgeHoldsInTheTickItArrives) {
   EXPECT_EQ(g_lastFaultBits & 0x80, 0x80) << "bus-off";
 }
 
+TEST(SilCanFaults, ABusGoneSilentWithoutErrorFramesHoldsWithinTwoTicks) {
+  // Every drive silent from the SYNC of tick 150, no error frame: what a
+  // bus-off behind real cannelloni looks like. Unanswered at 150 and 151:
+  // declared silent in 151 (kBusSilentLimit = 2), HOLD from the next boundary.
+  const long hold = holdTickWith({"--fault", "bus-silent", "--fault-tick", "150"}, 20);
+  ASSERT_GE(hold, 151);
+  EXPECT_LE(hold - 150, 2) << "first HOLD frame at tick " << hold;
+  EXPECT_EQ(g_lastFaultBits, 0xFF) << "every drive and the bus bit: the bus, not one drive";
+}
+
 TEST(SilCanFaults, GarbageFramesAreIgnoredCountedAndChangeNothing) {
   // Every tick, three frames outside the subset (unknown COB-ID, a TPDO1 with
   // DLC 3, a 29-bit id) ahead of the drives' TPDO1s: same bits as a clean bus.

@@ -8,6 +8,12 @@ target_compile_definitions(syncarm_sil_fixture PUBLIC SYNCARM_BIN_DIR="$<TARGET_
 add_dependencies(syncarm_sil_fixture syncarm-fsw syncarm-sim syncarm-bridge)
 
 syncarm_add_gtest(test_sil_dds
-  SOURCES test_sil_equality.cpp test_sil_faults.cpp test_sil_upload.cpp
+  SOURCES test_sil_equality.cpp test_sil_faults.cpp test_sil_upload.cpp test_sil_multi_client.cpp
+  LIBS syncarm_sil_fixture
+  LABELS sil)
+
+# Processes that die (issue 15): sim and FSW killed and restarted.
+syncarm_add_gtest(test_sil_restart
+  SOURCES test_sil_restart.cpp
   LIBS syncarm_sil_fixture
   LABELS sil)

@@ -7,13 +7,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "fsw/canopen/codec.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "fsw/nn/mlp.hpp"
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
+#include "toolchain/cli/sil/verdict.hpp"
 
 namespace syncarm::test {
 namespace fs = std::filesystem;
@@ -60,10 +60,9 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
   fs::create_directories(m_out);
   ground::useLoopbackConfig(m_out + "/cyclonedds.xml");
   const std::string d = std::to_string(m_domain);
-  const std::string bin = SYNCARM_BIN_DIR;
   std::vector<std::string> fswArgs = {"--domain", d, "--run-id", run, "--guidance", guidance, "--trust",
                                       SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
-                                      "--store", m_out + "/policy.img", "--flight-config",
+                                      "--store", storePath(), "--flight-config",
                                       flightTableWithDeadline(m_out, guidanceDeadline)};
   for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
   // SYNCARM_SIL_STALE_MS overrides the test's choice (the emulated vcan guest).
@@ -71,19 +70,49 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
   fswArgs.insert(fswArgs.end(), {"--stale-timeout-ms", envMs != nullptr
                                                            ? std::string(envMs)
                                                            : std::to_string(staleTimeoutMs)});
-  m_fsw = std::make_unique<ground::Child>(bin + "/syncarm-fsw", fswArgs, m_out + "/fsw.log");
-  m_sim = std::make_unique<ground::Child>(
-      bin + "/syncarm-sim", std::vector<std::string>{"--domain", d, "--run-id", run},
-      m_out + "/sim.log");
+  m_args[0] = fswArgs;
+  m_args[1] = {"--domain", d, "--run-id", run};
+  spawn(Proc::kFsw);
+  spawn(Proc::kSim);
   if (joints.can) {
-    std::vector<std::string> bridgeArgs = ground::bridgeArgs(joints, m_domain);
-    bridgeArgs.insert(bridgeArgs.end(), {"--run-id", run});
-    m_bridge = std::make_unique<ground::Child>(bin + "/syncarm-bridge", bridgeArgs,
-                                               m_out + "/bridge.log");
-    ground::waitForLine(m_out + "/bridge.log", "syncarm-bridge: up", *m_bridge);
+    m_args[2] = ground::bridgeArgs(joints, m_domain);
+    m_args[2].insert(m_args[2].end(), {"--run-id", run});
+    spawn(Proc::kBridge);
   }
   m_ground = std::make_unique<ground::Ground>(m_domain, m_slot->runId());
   m_ground->waitFsw();
+}
+
+std::unique_ptr<ground::Child>& SilPair::child(Proc p) {
+  return p == Proc::kFsw ? m_fsw : p == Proc::kSim ? m_sim : m_bridge;
+}
+
+void SilPair::spawn(Proc p) {
+  static const char* const kNames[3] = {"fsw", "sim", "bridge"};
+  const auto i = static_cast<std::size_t>(p);
+  const std::string name = kNames[i];
+  // The first start logs to <name>.log, a restart n to <name>.<n>.log.
+  const int n = m_starts[i]++;
+  const std::string log = m_out + "/" + name + (n == 0 ? "" : "." + std::to_string(n)) + ".log";
+  child(p) = std::make_unique<ground::Child>(SYNCARM_BIN_DIR "/syncarm-" + name, m_args[i], log);
+  if (p == Proc::kBridge) ground::waitForLine(log, "syncarm-bridge: up", *m_bridge);
+}
+
+void SilPair::kill(Proc p) {
+  std::unique_ptr<ground::Child>& c = child(p);
+  ASSERT_NE(c, nullptr);
+  c->kill();
+  ASSERT_GE(c->wait(10.0), 0) << "not reaped after SIGKILL";
+  m_dead[static_cast<std::size_t>(p)] = true;
+}
+
+void SilPair::restart(Proc p) {
+  std::unique_ptr<ground::Child>& c = child(p);
+  ASSERT_NE(c, nullptr);
+  if (!m_dead[static_cast<std::size_t>(p)]) kill(p);  // still running: a kill and a restart
+  m_dead[static_cast<std::size_t>(p)] = false;
+  spawn(p);
+  if (p == Proc::kFsw) m_ground->waitFsw();
 }
 
 void SilPair::stop() {
@@ -94,12 +123,14 @@ void SilPair::stop() {
     if (c != nullptr) (void)c->wait(20.0);  // sanitizer builds shut down slowly
   // A sanitizer report in a child (ASan, UBSan, TSan print to its stderr,
   // which is its log) fails the test, whatever the episode's outcome.
-  for (const char* log : {"/fsw.log", "/sim.log", "/bridge.log"}) {
-    std::ifstream in(m_out + log);
+  for (const fs::directory_entry& e : fs::directory_iterator(m_out)) {  // restarts' logs too
+    if (e.path().extension() != ".log") continue;
+    const std::string log = e.path().filename().string();
+    std::ifstream in(e.path());
     for (std::string line; std::getline(in, line);) {
       const bool report = line.find("Sanitizer") != std::string::npos ||
                           line.find("runtime error:") != std::string::npos;
-      EXPECT_FALSE(report) << m_out << log << ": " << line;
+      EXPECT_FALSE(report) << m_out << "/" << log << ": " << line;
       if (report) ::setenv("SYNCARM_KEEP_SIL", "1", 1);  // keep the logs to read
     }
   }
@@ -169,6 +200,8 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
 }
 
 void expectStatusEqualsReference(const syncarm_msg_EpisodeStatus& s, const sim::EpisodeResult& r) {
+  const auto diff = tools::compareWithReference(s, r);  // the launcher's verdict agrees
+  EXPECT_TRUE(diff.empty()) << tools::verdictText(diff, false);
   EXPECT_EQ(s.hash, r.hash);
   EXPECT_EQ(static_cast<int>(s.steps), r.steps);
   EXPECT_EQ(s.success != 0, r.success.success);
@@ -184,23 +217,8 @@ void expectStatusEqualsReference(const syncarm_msg_EpisodeStatus& s, const sim::
   EXPECT_EQ(s.singular != 0, r.terminatedSingular);
 }
 
-namespace {
-double roundTrip(double v, double countsPerUnit) {
-  std::int32_t c = 0;
-  (void)canopen::toCounts(v, countsPerUnit, c);  // saturation: as the drives do
-  return canopen::fromCounts(c, countsPerUnit);
-}
-}  // namespace
-
 sim::JointPathModel canJointQuantization() {
-  namespace co = canopen;
-  sim::JointPathModel m;
-  m.measure = [](double& q, double& qdot) {
-    q = roundTrip(q, co::kPositionCountsPerRad);
-    qdot = roundTrip(qdot, co::kVelocityCountsPerRadPerSec);
-  };
-  m.actuate = [](double tau) { return roundTrip(tau, co::kTorqueCountsPerNm); };
-  return m;
+  return tools::canJointQuantization();  // the launcher's, defined once
 }
 
 image::PolicySpec gentleSpec(std::uint32_t version) {

@@ -55,11 +55,25 @@ class SilPair {
   /// Telemetry hash of every frame received.
   std::uint64_t telemetryHash() const;
 
+  /// Processes that die (issue 15): SIGKILL one now and reap it; restart()
+  /// starts it again with the same arguments (the FSW: the same table store)
+  /// and waits until it is up (the FSW: answers a PING). Logs: <name>.<n>.log.
+  enum class Proc : std::uint8_t { kFsw, kSim, kBridge };
+  void kill(Proc p);
+  void restart(Proc p);
+  /// The FSW's persisted policy image (--store).
+  std::string storePath() const { return m_out + "/policy.img"; }
+
  private:
+  void spawn(Proc p);
+  std::unique_ptr<ground::Child>& child(Proc p);
   std::unique_ptr<SilSlot> m_slot;  ///< held until the processes are gone
   std::uint32_t m_domain = 0;
   std::string m_out;
   std::unique_ptr<ground::Child> m_fsw, m_sim, m_bridge;
+  std::vector<std::string> m_args[3];  ///< per Proc, for restart()
+  int m_starts[3] = {0, 0, 0};
+  bool m_dead[3] = {false, false, false};  ///< killed by kill(), not restarted yet
   bool m_stopped = false;
   std::unique_ptr<ground::Ground> m_ground;
 };

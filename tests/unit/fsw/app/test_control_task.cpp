@@ -104,6 +104,26 @@ TEST_P(ControlLet, ACommandOfAnotherEpisodeIsIgnoredAndANewEpisodeRestartsTheRef
   EXPECT_EQ(m_rig->mode(), Mode::kSync);  // a new episode is not a mode change
 }
 
+TEST_P(ControlLet, AnEpisodeOfTheSameNumberFromARestartedSimulatorIgnoresTheOldCommand) {
+  // A restarted simulator counts episodes from 1 again (issue 15, processes
+  // that die): the command of the old episode 1 (release at its tick 30) is
+  // still in force when the new episode 1 begins; it is of a later tick than
+  // the new one's, so it is not followed (ticks before D hold the pose).
+  const std::uint32_t d = GetParam();
+  start({Law::kStub, d});
+  m_rig->command(Mode::kSync);
+  run(1, 0, 60);
+  m_x.q.qm(2) += 0.04;
+  ReferenceControl ref(m_rig->model);
+  ref.startEpisode(m_x);
+  for (std::uint32_t k = 0; k < 70; ++k) {
+    ASSERT_EQ(m_rig->tick(m_x, 1, k), Status::kOk);
+    ASSERT_TRUE(sameTau(m_rig->actuators(), ref.tau(m_x, k, letCommand(60 + k, d, 60))))
+        << "D = " << d << ", episode tick " << k;
+  }
+  EXPECT_EQ(m_rig->eventsWithId(events::kEpisodeStart).size(), 2u);
+}
+
 INSTANTIATE_TEST_SUITE_P(ControlDeadlines, ControlLet, ::testing::Values(1u, 30u),
                          [](const auto& p) { return "D" + std::to_string(p.param); });
 
