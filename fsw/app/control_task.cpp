@@ -42,6 +42,8 @@ void ControlTask::hold(exec::TaskContext& ctx, HoldReason why) {
 void ControlTask::stale(exec::TaskContext& ctx) {
   m_out.out().valid = 0;  // no command is sent on stale data
   if (m_inEpisode) {
+    // The bus named first: its fault explains the missing tick (no joint answers).
+    if (navIn.get().jointFault != 0) hold(ctx, HoldReason::kJointBus);
     ++m_s.navAge;
     ++m_s.navStaleTicks;
     if (m_s.navAge == m_c.staleLimit) {

@@ -8,7 +8,8 @@
 //
 // Faults: no fresh nav for `staleLimit` consecutive ticks of an episode ->
 // HOLD (nav-stale, event kNavStale), no command sent on stale data; the
-// joint bus reporting a fault (NavFrame::jointFault) -> HOLD (joint-bus);
+// joint bus reporting a fault (NavFrame::jointFault, on fresh and stale
+// ticks alike) -> HOLD (joint-bus);
 // a state the controller refuses (non-finite) -> no command, event.
 // Idle frames (between episodes) run nothing and count nothing.
 #include "fsw/app/gnc_ports.hpp"

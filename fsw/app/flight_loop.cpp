@@ -57,6 +57,7 @@ void FlightLoop::releaseTick(TickKind kind) noexcept {
     f.flags = kNavIdle;
   } else {
     f.flags |= kNavStale;  // same frame, same seq: control counts it, guidance skips it
+    m_t.navInput.markJointBus(f);
   }
   if (m_t.core.clock.release(m_execTick++) != exec::Status::kOk) {
     m_shutdown = true;  // the executive stopped: nothing more can run

@@ -138,6 +138,10 @@ void NavInput::fill(NavFrame& f) noexcept {
   f.qmdot = m_joint.qmdot;
   f.jointMissing = m_joint.missing;
   if (m_joint.missing != 0) ++m_jointMissingTicks;
+  markJointBus(f);
+}
+
+void NavInput::markJointBus(NavFrame& f) noexcept {
   f.jointFault = m_bus->faulted() ? 1U : 0U;
   if (f.jointFault != 0 && !m_busFaultReported) {
     m_events.report(ev::kJointBusFault, exec::Severity::kWarningHi,

@@ -69,6 +69,10 @@ class NavInput {
   const syncarm_msg_NavState& nav() const noexcept { return m_nav; }
   /// Fills the state part of `f` (all but seq) from the held pair.
   void fill(NavFrame& f) noexcept;
+  /// The joint bus's fault state into `f` (jointFault), with its events at an
+  /// onset. Also on a stale tick: a bus that went silent with the sim's
+  /// answers (a dead bridge in lockstep) is named, not only the stale nav.
+  void markJointBus(NavFrame& f) noexcept;
   /// Forgets the held nav sample (and the joint one with `joint`).
   void consume(bool joint) noexcept;
 

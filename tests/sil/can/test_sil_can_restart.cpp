@@ -103,7 +103,8 @@ TEST(SilCanRestart,
   // joint torques and resends tick k; the FSW answers with BaseWrench(k) but
   // gets no fresh tick, so it sends no SYNC and its drive-lost count (2
   // SYNCs) cannot run. Its stale clock does: HOLD nav-stale at the 4th tick
-  // without fresh nav, 4 x --stale-timeout-ms after the last fresh tick.
+  // without fresh nav, 4 x --stale-timeout-ms after the last fresh tick
+  // (a stale tick names the bus instead when the bus knows of a fault: not here).
   const syncarm_msg_Telemetry hold = awaitHold(p, 30.0);
   const double holdAfterS = nowS() - killedAtS;
   ASSERT_NE(hold.seq, 0U) << "no HOLD frame after the bridge was killed";

@@ -201,6 +201,20 @@ TEST_F(ControlTest, StaleNavForTheLimitSendsNothingAndHoldsWithReasonNavStale) {
   EXPECT_EQ(m_rig->mode(), Mode::kHold);
 }
 
+TEST_F(ControlTest, AStaleTickWhoseJointBusIsFaultedHoldsWithReasonJointBusAtOnce) {
+  start();
+  m_rig->command(Mode::kSync);
+  run(1, 0, 10);
+  m_rig->core.nav.out().jointFault = 1;  // FlightLoop marks a stale tick with the bus's state
+  stale();
+  EXPECT_EQ(m_rig->control().navAge, 1u);
+  EXPECT_EQ(m_rig->control().holdRequest, reason(HoldReason::kJointBus));
+  stale();
+  EXPECT_EQ(m_rig->mode(), Mode::kHold);
+  for (int i = 0; i < 5; ++i) stale();  // past the nav-stale limit: the bus stays the reason
+  EXPECT_EQ(m_rig->control().holdRequest, reason(HoldReason::kJointBus));
+}
+
 TEST_F(ControlTest, FewerConsecutiveStaleTicksThanTheLimitDoNotHold) {
   start({Law::kStub, 1, 5});
   m_rig->command(Mode::kSync);
