@@ -18,10 +18,11 @@ if [ -n "$SYNCARM_PROBE" ]; then
   printf '\052' | dd of=/dev/port bs=1 seek=244 count=1 2>/dev/null
   poweroff -f
 fi
-# Dependencies first (can-dev, vcan, can, can-raw; virtio_ring, virtio, ...);
+# Dependencies first (can-dev, vcan, can, can-raw; virtio_ring, virtio, ...;
+# sch_netem, sch_prio, cls_u32 for tests/sil/netem);
 # a few rounds settle any order the list gets wrong.
 pending="can-dev vcan can can-raw virtio_ring virtio virtio_pci_modern_dev virtio_pci_legacy_dev
-         virtio_pci 9pnet 9pnet_virtio netfs fscache 9p"
+         virtio_pci 9pnet 9pnet_virtio netfs fscache 9p sch_netem sch_prio cls_u32"
 for round in 1 2 3 4; do
   left=""
   for m in $pending; do
