@@ -96,8 +96,12 @@ void FlightLoop::onPair() noexcept {
 int FlightLoop::run() noexcept {
   m_lastActivityNs = exec::monotonicNs();
   while (!m_shutdown) {
-    const io::IoStatus w =
-        m_t.dds.wait(m_inEpisode ? m_t.core.options.staleTimeoutNs : kIdleWaitNs);
+    // A CAN joint bus collecting its drives' answers waits on its own port
+    // (in slices): DDS is only looked at, so a resend is answered meanwhile.
+    const std::int64_t waitNs = m_t.bus->awaitingStates() ? 0
+                                : m_inEpisode             ? m_t.core.options.staleTimeoutNs
+                                                          : kIdleWaitNs;
+    const io::IoStatus w = m_t.dds.wait(waitNs);
     if (w == io::IoStatus::kDdsError) return 3;
     handleTelecommands();
     m_t.navInput.poll();

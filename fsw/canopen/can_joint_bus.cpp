@@ -1,7 +1,19 @@
 // JointBus over the CANopen master.
 #include "fsw/canopen/can_joint_bus.hpp"
 
+#include <algorithm>
+#include <chrono>
+
 namespace syncarm::canopen {
+namespace {
+
+std::int64_t monotonicNs() noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
 
 io::IoStatus CanJointBus::start(std::uint32_t episode, std::uint32_t tick) noexcept {
   if (m_master.configure() != MasterStatus::kOk ||
@@ -38,10 +50,31 @@ io::IoStatus CanJointBus::pollStates(io::JointMeasurement& out) noexcept {
   if (!m_open) {
     return io::IoStatus::kTimeout;  // nothing new until the next SYNC
   }
+  const std::int64_t now = monotonicNs();
+  if (!m_collecting) {
+    m_master.beginCollect();
+    m_collecting = true;
+    m_lastHeardNs = now;
+    m_rxAtLastHeard = m_master.counters().rxFrames;
+  }
+  const bool portFailed = m_master.gather(std::min(kSliceUs, m_waitUs)) == MasterStatus::kPortError;
+  const std::int64_t after = monotonicNs();
+  if (m_master.counters().rxFrames != m_rxAtLastHeard) {
+    m_rxAtLastHeard = m_master.counters().rxFrames;
+    m_lastHeardNs = after;
+  }
+  // The window ends when every drive answered or the bus was quiet for the
+  // whole wait (collect()'s rule, in slices).
+  const bool closed = m_master.answeredAll() || after - m_lastHeardNs >= m_waitUs * 1000;
+  if (!portFailed && !closed) {
+    return io::IoStatus::kTimeout;
+  }
   m_open = false;
-  if (m_master.collect(m_waitUs) == MasterStatus::kPortError) {
+  m_collecting = false;
+  if (portFailed) {
     return io::IoStatus::kDdsError;
   }
+  (void)m_master.endCollect();  // its verdict shows in faulted() and the missing bits
   io::JointMeasurement m;
   m.episode = m_episode;
   m.tick = m_tick;

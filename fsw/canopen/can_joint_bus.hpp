@@ -44,10 +44,16 @@ class CanJointBus final : public io::JointBus {
 
   /// Once per SYNC: the TPDO1s answering it, `out` stamped with the
   /// (episode, tick) it opened, kOk; joints that stayed silent through the
-  /// window keep their last value with their `missing` bit set. kTimeout when
-  /// there is nothing new (already delivered, or no SYNC open); kDdsError for
-  /// a port failure.
+  /// window (no frame for `tpdoWaitUs`) keep their last value with their
+  /// `missing` bit set. Each call waits at most kSliceUs: kTimeout while the
+  /// window is open (the caller keeps serving the sim's resends meanwhile:
+  /// a lost BaseWrench must not cost the tick's joints), or when there is
+  /// nothing new (already delivered, or no SYNC open); kDdsError for a port failure.
   io::IoStatus pollStates(io::JointMeasurement& out) noexcept override;
+  /// A SYNC's answer is being collected: poll again soon (within kSliceUs).
+  [[nodiscard]] bool awaitingStates() const noexcept override { return m_open; }
+  /// The longest one pollStates() call waits on the port.
+  static constexpr std::int64_t kSliceUs = 2'000;
 
   /// Frames from outside refused (unknown COB-ID, wrong DLC, bad value,
   /// malformed, CAN FD skipped).
@@ -68,6 +74,9 @@ class CanJointBus final : public io::JointBus {
   std::uint32_t m_episode = 0;  ///< stamp of the tick the last SYNC opened
   std::uint32_t m_tick = 0;
   bool m_open = false;  ///< the last SYNC expects an answer not yet delivered
+  bool m_collecting = false;        ///< beginCollect() done for the open SYNC
+  std::int64_t m_lastHeardNs = 0;   ///< monotonic time of the window's last frame (or its start)
+  std::uint64_t m_rxAtLastHeard = 0;
 };
 
 }  // namespace syncarm::canopen

@@ -302,13 +302,21 @@ void Master::evaluateBus() noexcept {
 }
 
 MasterStatus Master::collect(std::int64_t timeoutUs) noexcept {
-  for (std::size_t i = 0; i < kNodes; ++i) {
-    m_joints[i].fresh = m_answered[i];  // TPDO1s drained with the SYNC stay fresh
-  }
-  const MasterStatus p = pump(timeoutUs, /*late=*/false);
+  beginCollect();
+  const MasterStatus p = gather(timeoutUs);
   if (p == MasterStatus::kPortError) {
     return p;
   }
+  return endCollect();
+}
+
+void Master::beginCollect() noexcept {
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    m_joints[i].fresh = m_answered[i];  // TPDO1s drained with the SYNC stay fresh
+  }
+}
+
+MasterStatus Master::endCollect() noexcept {
   const MasterStatus e = evaluate();
   if (m_busOff) {
     return MasterStatus::kBusOff;

@@ -106,6 +106,18 @@ class Master {
   /// kBusOff, kPortError.
   MasterStatus collect(std::int64_t timeoutUs) noexcept;
 
+  /// collect() in pieces, for a caller that must keep serving other inputs
+  /// while the drives answer: beginCollect() once per SYNC, gather() as often
+  /// as needed (receives for up to `sliceUs` while TPDO1s are missing, then
+  /// what is queued; kOk, kBusOff, kPortError), endCollect() to close the
+  /// window (health; kOk, kNodeFault, kBusOff). The same frames give the
+  /// same result as one collect().
+  void beginCollect() noexcept;
+  MasterStatus gather(std::int64_t sliceUs) noexcept { return pump(sliceUs, /*late=*/false); }
+  MasterStatus endCollect() noexcept;
+  /// Every node not flagged lost has answered the last SYNC.
+  [[nodiscard]] bool answeredAll() const noexcept { return allExpectedAnswered(); }
+
   /// RPDO1 to node i+1 with tau[i] (N·m) and `controlWord`. tau.size() must be
   /// kNodes. A batching port sends them with the next sendSync() (one datagram). Returns kOk,
   /// kBadArgument (size / non-finite, nothing sent), kBusOff, kPortError.

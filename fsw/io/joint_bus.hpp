@@ -52,6 +52,9 @@ class JointBus {
   virtual std::uint8_t faultBits() const noexcept { return 0; }
   /// True while the whole bus is silent (no drive heard; its own event).
   virtual bool busSilent() const noexcept { return false; }
+  /// True while an answer is being collected that pollStates() will deliver
+  /// soon: the caller polls again without a long wait (CAN: a SYNC is open).
+  virtual bool awaitingStates() const noexcept { return false; }
 
  protected:
   ~JointBus() = default;

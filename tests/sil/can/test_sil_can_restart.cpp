@@ -104,13 +104,22 @@ TEST(SilCanRestart,
   // gets no fresh tick, so it sends no SYNC and its drive-lost count (2
   // SYNCs) cannot run. Its stale clock does: HOLD nav-stale at the 4th tick
   // without fresh nav, 4 x --stale-timeout-ms after the last fresh tick
-  // (a stale tick names the bus instead when the bus knows of a fault: not here).
+  // A stale tick names the bus instead when the master already counted two
+  // unanswered SYNCs (the kill fell after the drives got a SYNC it never
+  // answered): HOLD joint-bus, no later than the nav-stale bound. Which of
+  // the two depends on where in the exchange the kill lands.
   const syncarm_msg_Telemetry hold = awaitHold(p, 30.0);
   const double holdAfterS = nowS() - killedAtS;
   ASSERT_NE(hold.seq, 0U) << "no HOLD frame after the bridge was killed";
-  EXPECT_EQ(hold.hold_reason, static_cast<std::uint8_t>(app::HoldReason::kNavStale));
-  EXPECT_EQ(hold.nav_age, 4U);
-  EXPECT_EQ(hold.nav_stale, 4U);
+  if (hold.hold_reason == static_cast<std::uint8_t>(app::HoldReason::kJointBus)) {
+    EXPECT_NE(hold.joint_faults, 0U) << "joint-bus HOLD without a fault bit";
+    EXPECT_GE(hold.nav_age, 1U);
+    EXPECT_LE(hold.nav_age, 4U);
+  } else {
+    EXPECT_EQ(hold.hold_reason, static_cast<std::uint8_t>(app::HoldReason::kNavStale));
+    EXPECT_EQ(hold.nav_age, 4U);
+    EXPECT_EQ(hold.nav_stale, 4U);
+  }
   EXPECT_GE(hold.episode_tick, seenTick);
   // The sim gives the tick up after SimOptions::abortNs (20 s): aborted.
   const syncarm_msg_EpisodeStatus s = p.finish();

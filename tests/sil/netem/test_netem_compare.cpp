@@ -106,11 +106,12 @@ std::string lockstepRow(const std::string& cond, const std::string& path, const 
   return t.str();
 }
 
-// Lockstep over DDS recovers every loss: the same bits as the clean run.
-// Over CAN-over-UDP ("can": netem on the DDS legs only; "tunnel": on the
-// CAN datagrams too) a run either equals the clean run, or the difference
-// shows in its own telemetry (ticks with a joint missing, HOLD) or status
-// (aborted): never a different result that looks clean.
+// Lockstep over DDS, and over CAN-over-UDP with netem on the DDS legs
+// ("can"), recovers every loss: the same bits as the clean run. With netem
+// on the CAN datagrams too ("tunnel": CAN has no resend of its own, a lost
+// SYNC or TPDO1 is lost) a run either equals the clean run, or the
+// difference shows in its own telemetry (ticks with a joint missing, HOLD)
+// or status (aborted): never a different result that looks clean.
 TEST(NetemCompare, LockstepUnderEveryConditionEqualsTheCleanRunOrSaysWhy) {
   const std::vector<std::string> conds = conditions();
   ASSERT_FALSE(conds.empty()) << "SYNCARM_NETEM_CONDITIONS not set (guest_netem.sh sets it)";
@@ -149,7 +150,7 @@ TEST(NetemCompare, LockstepUnderEveryConditionEqualsTheCleanRunOrSaysWhy) {
       for (const std::string& k : netem::resultKeys()) same = same && r.text(k) == clean.text(k);
       const bool sameTm = r.text("tm.hash") == clean.text("tm.hash");
       const std::uint64_t state = r.u("result.state"), missing = r.u("tm.joint_missing");
-      if (path == std::string("dds")) {
+      if (path != std::string("tunnel")) {
         EXPECT_EQ(state, 2U) << what;
         expectSameResult(r, clean, what);
         EXPECT_TRUE(sameTm) << what << ": telemetry hash";

@@ -180,7 +180,16 @@ TEST(CanBusSilent, OverATunnelFdFramesAreSkippedAndASilentBusHolds) {
   for (; k < kUpTicks + 6 && declared == 0; ++k) {
     if (k < kUpTicks) t.send(TunnelPeer::answers(static_cast<std::uint8_t>(k)));
     io::JointMeasurement m;
-    ASSERT_EQ(jb.pollStates(m), io::IoStatus::kOk) << k;
+    // pollStates() waits in slices: kTimeout while the window is open.
+    io::IoStatus st = io::IoStatus::kTimeout;
+    for (int slice = 0; slice < 1000 && st == io::IoStatus::kTimeout; ++slice) {
+      st = jb.pollStates(m);
+      if (st == io::IoStatus::kTimeout) {
+        EXPECT_TRUE(jb.awaitingStates()) << k;
+      }
+    }
+    ASSERT_EQ(st, io::IoStatus::kOk) << k;
+    EXPECT_FALSE(jb.awaitingStates());
     EXPECT_EQ(m.missing, k < kUpTicks ? 0u : 0x7Fu) << k;
     if (jb.busSilent()) declared = k;
     io::JointCommand c;

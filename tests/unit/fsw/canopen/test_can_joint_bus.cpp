@@ -15,8 +15,8 @@ struct BusRig {
   br::RigidJoints joints{kInertia, kDt};
   br::DriveSet drives{joints, kLimit};
   co::Master master{bus.port(0)};
-  co::CanJointBus jb{master, 0};
-  BusRig() {
+  co::CanJointBus jb;
+  explicit BusRig(std::int64_t tpdoWaitUs = 0) : jb(master, tpdoWaitUs) {
     drives.attachShared(bus.port(1));
     EXPECT_EQ(drives.configure(), can::Status::kOk);
     EXPECT_EQ(drives.boot(), can::Status::kOk);
@@ -46,6 +46,29 @@ TEST(CanJointBus, MeasurementsCarryTheTickTheirSyncOpened) {
   }
   EXPECT_FALSE(r.jb.faulted());
   EXPECT_EQ(r.jb.rejected(), 0u);
+}
+
+TEST(CanJointBus, AnAnswerStillOnItsWayLeavesTheCallerFreeAndArrivesWhole) {
+  BusRig r(10'000'000);  // a 10 s window: it closes on the answers, not on time
+  io::JointMeasurement m;
+  ASSERT_EQ(r.jb.pollStates(m), io::IoStatus::kOk);  // tick 0, answered at start
+  io::JointCommand c;
+  c.episode = 4;
+  c.tick = 0;
+  c.tau = kTau;
+  ASSERT_EQ(r.jb.sendTorques(c), io::IoStatus::kOk);  // SYNC 1; the drives not yet served
+  for (int call = 0; call < 5; ++call) {
+    // Each call returns after one slice: the FSW answers the sim's resends meanwhile.
+    EXPECT_EQ(r.jb.pollStates(m), io::IoStatus::kTimeout) << call;
+    EXPECT_TRUE(r.jb.awaitingStates());
+  }
+  (void)r.drives.service(0);  // the drives answer SYNC 1 late
+  ASSERT_EQ(r.jb.pollStates(m), io::IoStatus::kOk);
+  EXPECT_FALSE(r.jb.awaitingStates());
+  EXPECT_EQ(m.tick, 1u);
+  EXPECT_EQ(m.missing, 0u) << "a late answer is not a missing joint";
+  EXPECT_NEAR(m.qm[0], analyticQ(2.0, 1), 1e-6);
+  EXPECT_FALSE(r.jb.faulted());
 }
 
 TEST(CanJointBus, AStoppedDriveRaisesTheHoldFlagWithinTwoTicksEvenWhenPolledOften) {
