@@ -117,8 +117,10 @@ TEST(SilCanRestart,
     EXPECT_LE(hold.nav_age, 4U);
   } else {
     EXPECT_EQ(hold.hold_reason, static_cast<std::uint8_t>(app::HoldReason::kNavStale));
-    EXPECT_EQ(hold.nav_age, 4U);
-    EXPECT_EQ(hold.nav_stale, 4U);
+    // 3: a periodic frame due on the HOLD tick, with its job's (previous) status.
+    EXPECT_GE(hold.nav_age, 3U);
+    EXPECT_LE(hold.nav_age, 4U);
+    EXPECT_EQ(hold.nav_stale, hold.nav_age);
   }
   EXPECT_GE(hold.episode_tick, seenTick);
   // The sim gives the tick up after SimOptions::abortNs (20 s): aborted.

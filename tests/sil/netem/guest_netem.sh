@@ -20,6 +20,9 @@ export SYNCARM_NETEM_STEPS="${3:-${SYNCARM_NETEM_STEPS:-20}}"
 out=${SYNCARM_OUT:?run through run_vcan.sh --out}
 # ip netns keeps its namespace handles under /run/netns; the host's /run
 # is read-only here (9p), so a tmpfs of the guest's own.
+for tool in ip tc; do
+  command -v $tool >/dev/null || { echo "guest_netem: no $tool on this host (package iproute2: toolchain/bootstrap --qemu)"; exit 98; }
+done
 mount -t tmpfs tmpfs /run || exit 95
 mkdir -p /run/netns
 rm -f "$out"/*.rec "$out"/*.qdisc "$out"/netem_tables.md
@@ -49,7 +52,7 @@ run_in() {
   # Each run bounded: a hung run fails alone, the guest goes on.
   timeout -k 5 "${SYNCARM_NETEM_RUN_S:-150}" ip netns exec "$ns" env "$@" SYNCARM_NETEM_COND="$cond" SYNCARM_NETEM_PATH="$path" \
     "$bin" --gtest_filter="$filter" || fails=$((fails + 1))
-  echo "guest_netem: $cond $path: $(echo "$(date +%s.%N) - $t0" | bc) s"
+  echo "guest_netem: $cond $path: $(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }') s"
   ip netns exec "$ns" tc -s qdisc show dev lo >"$out/$cond.$path.qdisc"
   ip netns del "$ns"
 }

@@ -205,9 +205,11 @@ TEST(NetemRun, FreeRunBlackout) {
   ASSERT_EQ(r.u("hold"), 1U) << "no HOLD after a silence of 6 stale timeouts";
   EXPECT_EQ(r.u("hold.reason"), 2U) << "nav-stale";
   // The stale limit (3rd stale tick) asks for HOLD; it is in force from the
-  // next tick boundary: the HOLD frame is the 4th stale tick.
-  EXPECT_EQ(r.u("hold.nav_age"), kStaleLimit + 1);
-  EXPECT_EQ(r.u("hold.stale_delta"), kStaleLimit + 1);
+  // next tick boundary: the HOLD frame is the 4th stale tick (or, when a
+  // periodic frame is due on it, that frame first, with the 3rd's status).
+  EXPECT_GE(r.u("hold.nav_age"), kStaleLimit);
+  EXPECT_LE(r.u("hold.nav_age"), kStaleLimit + 1);
+  EXPECT_EQ(r.u("hold.stale_delta"), r.u("hold.nav_age"));
   EXPECT_GE(r.u("hold.episode_tick"), from) << "last fresh tick: after the status that began it";
   EXPECT_EQ(r.u("sync.stale_delta"), 0U) << "no stale tick before the blackout";
 }
