@@ -17,21 +17,6 @@ namespace {
 
 using Proc = SilPair::Proc;
 
-/// The kill points' generator: SYNCARM_RESTART_SEED (default 15) plus
-/// `salt`, one per test, so the tests kill at different ticks.
-std::mt19937_64 restartRng(std::uint64_t salt) {
-  const char* s = std::getenv("SYNCARM_RESTART_SEED");
-  const std::uint64_t seed = s != nullptr ? std::strtoull(s, nullptr, 10) : 15;
-  std::printf("restart seed %llu + %llu (SYNCARM_RESTART_SEED)\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(salt));
-  ::testing::Test::RecordProperty("restart_seed", std::to_string(seed));
-  return std::mt19937_64(seed + salt);
-}
-
-double nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 /// Pumps telemetry (a PING each 50 ms) until a HOLD frame, up to `timeoutS`;
 /// returns it, or a frame with seq 0.
 syncarm_msg_Telemetry awaitHold(SilPair& p, double timeoutS) {
@@ -82,22 +67,11 @@ TEST(SilCanRestart,
      BridgeKilledAtARandomTickHoldsWithinTheStaleBoundAndARestartedBridgeRunsTheReference) {
   std::mt19937_64 rng = restartRng(11);
   SilPair p("dls", "", ground::JointPath{}, kStaleMs);
-  // After the status of a random hundred, a random 0..50 ms more.
-  const std::uint32_t after = 100 * std::uniform_int_distribution<std::uint32_t>(1, 30)(rng);
-  const int delayMs = std::uniform_int_distribution<int>(0, 50)(rng);
   p.start(3, sim::Campaign::kNominal, 200);
-  std::uint32_t seenTick = 0;
-  double killedAtS = 0.0;
-  (void)p.ground().waitEpisode(
-      [&](const syncarm_msg_EpisodeStatus& st) {
-        if (seenTick == 0 && st.tick >= after) {
-          seenTick = st.tick;
-          std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
-          p.kill(Proc::kBridge);
-          killedAtS = nowS();
-        }
-      },
-      [&] { return seenTick == 0; }, 300.0);
+  const KillPoint kp = killInEpisode(p, Proc::kBridge, rng);
+  const std::uint32_t after = kp.after, seenTick = kp.seenTick;
+  const int delayMs = kp.delayMs;
+  const double killedAtS = kp.killedAtS;
   ASSERT_GT(seenTick, 0U);
   // In lockstep a dead bridge stops the clock: the sim never gets tick k's
   // joint torques and resends tick k; the FSW answers with BaseWrench(k) but

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
@@ -161,6 +164,38 @@ void SilPair::start(std::uint64_t seed, sim::Campaign c, std::uint32_t steps) {
 syncarm_msg_EpisodeStatus SilPair::finish(
     const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus) {
   return m_ground->waitEpisode(onStatus, {}, 900.0);
+}
+
+std::mt19937_64 restartRng(std::uint64_t salt) {
+  const char* s = std::getenv("SYNCARM_RESTART_SEED");
+  const std::uint64_t seed = s != nullptr ? std::strtoull(s, nullptr, 10) : 15;
+  std::printf("restart seed %llu + %llu (SYNCARM_RESTART_SEED)\n",
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(salt));
+  ::testing::Test::RecordProperty("restart_seed", std::to_string(seed));
+  return std::mt19937_64(seed + salt);
+}
+
+double nowS() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+KillPoint killInEpisode(SilPair& p, SilPair::Proc proc, std::mt19937_64& rng,
+                        syncarm_msg_EpisodeStatus* end) {
+  KillPoint k;
+  k.after = 100 * std::uniform_int_distribution<std::uint32_t>(1, 30)(rng);
+  k.delayMs = std::uniform_int_distribution<int>(0, 50)(rng);
+  const syncarm_msg_EpisodeStatus s = p.ground().waitEpisode(
+      [&](const syncarm_msg_EpisodeStatus& st) {
+        if (k.seenTick == 0 && st.tick >= k.after) {
+          k.seenTick = st.tick;
+          std::this_thread::sleep_for(std::chrono::milliseconds(k.delayMs));
+          p.kill(proc);
+          k.killedAtS = nowS();
+        }
+      },
+      [&] { return end != nullptr || k.seenTick == 0; }, 300.0);
+  if (end != nullptr) *end = s;
+  return k;
 }
 
 std::uint64_t SilPair::telemetryHash() const {

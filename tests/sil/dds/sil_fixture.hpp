@@ -6,6 +6,7 @@
 // and a ground station. Plus the in-process
 // reference runner for the same seed (the independent result to compare).
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,27 @@ class SilPair {
   bool m_stopped = false;
   std::unique_ptr<ground::Ground> m_ground;
 };
+
+/// The restart tests' kill points: SYNCARM_RESTART_SEED (default 15) plus
+/// `salt`, one per test, so the tests kill at different ticks (printed).
+std::mt19937_64 restartRng(std::uint64_t salt);
+
+/// Steady-clock seconds (the restart tests' wall figures; never asserted).
+double nowS();
+
+/// Where a restart test killed a process during a running episode.
+struct KillPoint {
+  std::uint32_t after = 0;     ///< the status tick waited for (a random hundred, 100..3000)
+  int delayMs = 0;             ///< then a random 0..50 ms more
+  std::uint32_t seenTick = 0;  ///< the status tick seen (0: the episode never got there)
+  double killedAtS = 0.0;      ///< nowS() at the kill
+};
+
+/// Draws a kill point from `rng`, waits for it in `p`'s running episode and
+/// kills `proc`. Returns at the kill, or, with `end`, once the episode's
+/// final status is in (written to `end`).
+KillPoint killInEpisode(SilPair& p, SilPair::Proc proc, std::mt19937_64& rng,
+                        syncarm_msg_EpisodeStatus* end = nullptr);
 
 /// The reference runner (sim/mc) with the DLS baseline, or with the policy
 /// image `policyImage` (bytes) when non-empty; `joints`: its joint path

@@ -29,23 +29,8 @@ namespace {
 
 using Proc = SilPair::Proc;
 
-/// The kill points' generator: SYNCARM_RESTART_SEED (default 15) plus
-/// `salt`, one per test, so the tests kill at different ticks.
-std::mt19937_64 restartRng(std::uint64_t salt) {
-  const char* s = std::getenv("SYNCARM_RESTART_SEED");
-  const std::uint64_t seed = s != nullptr ? std::strtoull(s, nullptr, 10) : 15;
-  std::printf("restart seed %llu + %llu (SYNCARM_RESTART_SEED)\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(salt));
-  ::testing::Test::RecordProperty("restart_seed", std::to_string(seed));
-  return std::mt19937_64(seed + salt);
-}
-
 std::uint8_t k(io::TcKind kind) {
   return static_cast<std::uint8_t>(kind);
-}
-
-double nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::vector<std::uint8_t> readFile(const std::string& path) {
@@ -86,23 +71,13 @@ constexpr std::uint32_t kSteps = 20;  // 600 ticks: the fresh episodes
 TEST(SilRestart, SimKilledAtARandomTickHoldsOnStaleNavAndARestartedSimRunsTheReference) {
   std::mt19937_64 rng = restartRng(1);
   SilPair p("dls", "", SilPair::ddsJoints(), kStaleMs);
-  // Kill the sim at a random point of a 200-step episode: after the status
-  // of a random hundred, a random 0..50 ms more (~0..150 ticks).
-  const std::uint32_t after = 100 * std::uniform_int_distribution<std::uint32_t>(1, 30)(rng);
-  const int delayMs = std::uniform_int_distribution<int>(0, 50)(rng);
+  // Kill the sim at a random point of a 200-step episode (~0..150 ticks
+  // after the status of a random hundred).
   p.start(2, sim::Campaign::kNominal, 200);
-  std::uint32_t seenTick = 0;
-  double killedAtS = 0.0;
-  (void)p.ground().waitEpisode(
-      [&](const syncarm_msg_EpisodeStatus& st) {
-        if (seenTick == 0 && st.tick >= after) {
-          seenTick = st.tick;
-          std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
-          p.kill(Proc::kSim);
-          killedAtS = nowS();
-        }
-      },
-      [&] { return seenTick == 0; }, 300.0);
+  const KillPoint kp = killInEpisode(p, Proc::kSim, rng);
+  const std::uint32_t after = kp.after, seenTick = kp.seenTick;
+  const int delayMs = kp.delayMs;
+  const double killedAtS = kp.killedAtS;
   ASSERT_GT(seenTick, 0U);
   const std::size_t before = p.ground().telemetry().size();
   const syncarm_msg_Telemetry hold = awaitFrame(
@@ -268,21 +243,12 @@ TEST(SilRestart, FswKilledDuringUploadsAndCommitsKeepsTheCommittedPolicyAndBoots
 TEST(SilRestart, FswKilledMidEpisodeTheSimAbortsAndARestartedFswServesTheNextEpisode) {
   std::mt19937_64 rng = restartRng(3);
   SilPair p("dls");
-  const std::uint32_t after = 100 * std::uniform_int_distribution<std::uint32_t>(1, 30)(rng);
-  const int delayMs = std::uniform_int_distribution<int>(0, 50)(rng);
   p.start(4, sim::Campaign::kNominal, 200);
-  std::uint32_t seenTick = 0;
-  double killedAtS = 0.0;
-  const syncarm_msg_EpisodeStatus s = p.ground().waitEpisode(
-      [&](const syncarm_msg_EpisodeStatus& st) {
-        if (seenTick == 0 && st.tick >= after) {
-          seenTick = st.tick;
-          std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
-          p.kill(Proc::kFsw);
-          killedAtS = nowS();
-        }
-      },
-      {}, 300.0);
+  syncarm_msg_EpisodeStatus s{};
+  const KillPoint kp = killInEpisode(p, Proc::kFsw, rng, &s);
+  const std::uint32_t after = kp.after, seenTick = kp.seenTick;
+  const int delayMs = kp.delayMs;
+  const double killedAtS = kp.killedAtS;
   const double abortAfterS = nowS() - killedAtS;
   ASSERT_GT(seenTick, 0U);
   // The sim resends the unanswered tick every 50 ms (SimOptions::resendNs)
