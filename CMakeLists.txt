@@ -14,6 +14,21 @@ option(SYNCARM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# Same bits on every CPU (docs/determinism.md). One contraction policy on
+# every target and architecture: no fused multiply-add unless the source
+# says so (GCC's default for aarch64 and for -march with FMA is to fuse).
+# Eigen's SIMD kernels sum in an order set by the packet width and fuse on
+# NEON (vfmaq): it runs its scalar code everywhere, so -march changes speed
+# only. The transcendental functions come from fsw/core/det_math, not libm.
+add_compile_options(-ffp-contract=off)
+add_compile_definitions(EIGEN_DONT_VECTORIZE)
+# The instruction set: a build option for speed only (the tests/cross hash
+# table shows the same bits for native, x86-64 and aarch64 builds).
+set(SYNCARM_ARCH "" CACHE STRING "-march for every target (empty: the compiler's default)")
+if(SYNCARM_ARCH)
+  add_compile_options(-march=${SYNCARM_ARCH})
+endif()
+
 # Warnings are errors on our own targets only (not on generated or third-party code).
 add_library(syncarm_warnings INTERFACE)
 target_compile_options(syncarm_warnings INTERFACE -Wall -Wextra -Werror)

@@ -2,29 +2,35 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 
-# Instruction set for the engine kernel. Default on x86-64 hosts: "native"
-# (the build machine's ISA; on this project's AMD EPYC that is AVX-512, 25%
-# faster than AVX2 here). Set "x86-64-v3" for binaries that must run on any
-# AVX2 machine, or empty for the compiler default (e.g. when cross-compiling).
-# The result bits do not depend on the choice, as long as FMA is available:
-# the kernel accumulates every output in input order whatever the vector width.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
-  set(SYNCARM_NN_ARCH "native" CACHE STRING "-march for fsw/nn (empty: compiler default)")
-else()
-  set(SYNCARM_NN_ARCH "" CACHE STRING "-march for fsw/nn (empty: compiler default)")
+# Instruction set of the engine kernel (forward.cpp): speed only, never
+# results (docs/determinism.md, "NN engine bits"). Empty, the default: the
+# kernel is built at the target's baseline and, on x86-64, also as AVX2 and
+# AVX-512 clones picked at run time, so one binary runs on any x86-64 and is
+# fast on this project's AVX-512 EPYC. Set (e.g. "native", "x86-64-v3") to
+# build the kernel for that one -march only, without clones; the binary then
+# needs that ISA to run.
+# Caches made before issue 16 hold the old default "native" under the old help
+# string: reset that one to the new default (an explicit -D keeps its value).
+get_property(_nn_arch_help CACHE SYNCARM_NN_ARCH PROPERTY HELPSTRING)
+if(_nn_arch_help STREQUAL "-march for fsw/nn (empty: compiler default)" AND
+   SYNCARM_NN_ARCH STREQUAL "native")
+  unset(SYNCARM_NN_ARCH CACHE)
 endif()
+set(SYNCARM_NN_ARCH "" CACHE STRING
+    "-march for the fsw/nn kernel, speed only (empty: baseline + run-time AVX2/AVX-512 clones)")
 
-add_library(syncarm_nn STATIC crc32c.cpp policy_image.cpp mlp.cpp key_file.cpp)
+add_library(syncarm_nn STATIC crc32c.cpp policy_image.cpp mlp.cpp forward.cpp key_file.cpp)
 target_link_libraries(syncarm_nn PUBLIC syncarm_core PkgConfig::SODIUM PRIVATE syncarm_warnings)
-# The kernel needs -O3 (full unrolling of the panel loop), FMA contraction,
-# and -fno-trapping-math (so the selects of the tanh loop if-convert and
-# vectorize; the engine never relies on FP exceptions). None reassociates:
-# the evaluation order is fixed by the source, results are deterministic.
-# Only the kernel gets them, and the instruction set: the image parser, the
-# CRC and the key reader run at boot and on upload, on whatever CPU runs the
-# flight process (the vcan test's emulated CPU has no AVX-512).
-set_source_files_properties(mlp.cpp PROPERTIES COMPILE_OPTIONS
-                            "-O3;-ffp-contract=fast;-fno-trapping-math")
+# The kernel needs -O3 (full unrolling of the panel loop) and
+# -fno-trapping-math (so the selects of the tanh loop if-convert and
+# vectorize; the engine never relies on FP exceptions). -ffp-contract=off is
+# repeated here because the kernel's bits depend on it: a multiply and an add
+# are never fused into an FMA (GCC fuses by default for aarch64 and for any
+# -march with FMA, NEON intrinsics included). Nothing reassociates: the
+# evaluation order is fixed by the source.
+set(_nn_kernel_flags -O3 -ffp-contract=off -fno-trapping-math)
 if(SYNCARM_NN_ARCH)
-  set_property(SOURCE mlp.cpp APPEND PROPERTY COMPILE_OPTIONS -march=${SYNCARM_NN_ARCH})
+  list(APPEND _nn_kernel_flags -march=${SYNCARM_NN_ARCH})
+  set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_DEFINITIONS SYNCARM_NN_SINGLE_ISA)
 endif()
+set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_OPTIONS ${_nn_kernel_flags})

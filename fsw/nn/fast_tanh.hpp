@@ -11,6 +11,8 @@ namespace syncarm::nn {
 
 /// tanh(x) for float x (NaN in gives NaN out). Selects only, no branches:
 /// a loop over it vectorizes when built with -fno-trapping-math (fsw/nn is).
+/// Built with -ffp-contract=off, each Horner step is a rounded multiply then
+/// a rounded add on every CPU (no FMA), so the bits do not depend on the ISA.
 inline float fastTanh(float x) noexcept {
   constexpr float kClamp = 7.90531110763549805f;
   float xc = x > kClamp ? kClamp : x;

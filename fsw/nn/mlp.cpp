@@ -3,33 +3,10 @@
 #include <cmath>
 
 #include "fsw/core/assert.hpp"
-#include "fsw/nn/fast_tanh.hpp"
+#include "fsw/nn/dense_kernel.hpp"
 
 namespace syncarm::nn {
 namespace {
-
-// y[0, panels * P) = b + W x for one packed layer. The P accumulators of a
-// panel stay in registers while the panel's weights stream by once, in
-// order: the loop the compiler vectorizes with no reassociation (so the
-// result does not depend on the vector width chosen).
-template <std::size_t P>
-void denseLayer(const float* __restrict w, const float* __restrict bias, std::size_t in,
-                std::size_t panels, const float* __restrict x, float* __restrict y) noexcept {
-  for (std::size_t p = 0; p < panels; ++p) {
-    float acc[P];
-    for (std::size_t k = 0; k < P; ++k) acc[k] = bias[p * P + k];
-    const float* wp = w + p * in * P;
-    for (std::size_t j = 0; j < in; ++j) {
-      const float xj = x[j];
-      for (std::size_t k = 0; k < P; ++k) acc[k] += wp[j * P + k] * xj;
-    }
-    for (std::size_t k = 0; k < P; ++k) y[p * P + k] = acc[k];
-  }
-}
-
-void tanhInPlace(float* __restrict y, std::size_t n) noexcept {
-  for (std::size_t i = 0; i < n; ++i) y[i] = fastTanh(y[i]);
-}
 
 void packLayer(const std::uint8_t* src, std::size_t in, std::size_t rows, std::size_t out,
                PackedLayer& layer, float* params) noexcept {
@@ -87,32 +64,17 @@ EvalStatus evaluate(const MlpModel& model, MlpData& data, const std::array<float
   action.fill(0.0f);
   if (model.layerCount == 0) return EvalStatus::kNoModel;
   float* x = data.a.data();
-  float* y = data.b.data();
   for (std::size_t i = 0; i < kObsDim; ++i) {
     if (!std::isfinite(obs[i])) return EvalStatus::kNonFiniteInput;
     x[i] = (obs[i] - model.obsOffset[i]) * model.obsScale[i];
   }
-  for (std::size_t l = 0; l < model.layerCount; ++l) {
-    const PackedLayer& pl = model.layers[l];
-    const float* w = model.params.data() + pl.weightOffset;
-    const float* b = model.params.data() + pl.biasOffset;
-    const std::size_t panels = pl.outPadded / pl.panel;
-    if (pl.panel == kPanelWide) {
-      denseLayer<kPanelWide>(w, b, pl.in, panels, x, y);
-    } else {
-      denseLayer<kPanelNarrow>(w, b, pl.in, panels, x, y);
-    }
-    if (pl.activation == Activation::kTanh) tanhInPlace(y, pl.outPadded);
-    float* t = x;  // this layer's output is the next one's input
-    x = y;
-    y = t;
-  }
-  for (std::size_t i = 0; i < kActionDim; ++i) data.mean[i] = x[i];
+  const float* h = kernel::runLayers(model, x, data.b.data());
+  for (std::size_t i = 0; i < kActionDim; ++i) data.mean[i] = h[i];
   for (std::size_t i = 0; i < kActionDim; ++i) {
-    if (!std::isfinite(x[i])) return EvalStatus::kNonFiniteOutput;
+    if (!std::isfinite(h[i])) return EvalStatus::kNonFiniteOutput;
   }
   for (std::size_t i = 0; i < kActionDim; ++i) {
-    const float c = x[i] > 1.0f ? 1.0f : (x[i] < -1.0f ? -1.0f : x[i]);
+    const float c = h[i] > 1.0f ? 1.0f : (h[i] < -1.0f ? -1.0f : h[i]);
     action[i] = c * model.actionScale;
   }
   return EvalStatus::kOk;

@@ -6,7 +6,8 @@
 // MlpData is the caller's preallocated workspace. Both are plain fixed-size
 // structs: put them in static storage (an MlpModel is ~1.2 MB). Evaluation
 // allocates nothing, takes no locks, reads no clock, and is deterministic:
-// the same model and observation give the same bits.
+// the same model and observation give the same bits, on every CPU and build
+// (dense_kernel.hpp).
 //
 // Only the first kActionDim (mean) rows of the last layer are packed and
 // computed; the std head (outputs 7..13) is a training-only quantity.

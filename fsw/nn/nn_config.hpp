@@ -16,9 +16,9 @@ inline constexpr std::size_t kMaxLayers = 7;
 /// Widest layer (inputs or outputs) an image may declare.
 inline constexpr std::size_t kMaxWidth = 512;
 /// Panel width, in floats, of the engine's packed weight layout for wide
-/// layers: 10 AVX2 accumulators, enough independent FMA chains to cover the
-/// FMA latency (8 would be exactly at the limit and measured 12% slower),
-/// and 300 outputs pad to 320 only.
+/// layers: 5 AVX-512, 10 AVX2 or 20 NEON accumulators, enough independent
+/// add chains to cover the latency (64 measured 12% slower with AVX2, when
+/// the kernel still fused), and 300 outputs pad to 320 only.
 inline constexpr std::size_t kPanelWide = 80;
 /// Panel width for narrow layers (out <= kPanelNarrow), e.g. the 7-output head.
 inline constexpr std::size_t kPanelNarrow = 16;

@@ -49,10 +49,12 @@ sodium.h
 # Folders of system and allowed third-party headers: <prefix/...>.
 PREFIXES = ("sys/", "linux/", "asm/", "net/", "netinet/", "arpa/", "bits/", "Eigen/", "dds/")
 
-# One exception, named with its reason: the URDF of the controller's model is
+# The exceptions, each named with its reason: the URDF of the controller's model is
 # parsed with Debian's tinyxml2 (SPEC §3), in this one file only.
 FILE_EXCEPTIONS = {
     "fsw/model/urdf_loader.cpp": {"tinyxml2.h"},
+    # The NN kernel's NEON path: the compiler's own intrinsics (issue 16).
+    "fsw/nn/dense_kernel.hpp": {"arm_neon.h"},
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*(?:"([^"]*)"|<([^>]*)>|(.*))')

@@ -3,9 +3,11 @@
 add_executable(bench_nn bench_nn.cpp roofline.cpp)
 target_link_libraries(bench_nn PRIVATE syncarm_nn syncarm_policy_fixtures benchmark::benchmark
                       Eigen3::Eigen syncarm_warnings)
-# Same instruction set as the engine, so the Eigen comparison is like for like.
-target_compile_options(bench_nn PRIVATE -O3 -ffp-contract=fast)
+# -O3, no contraction, like the engine's kernel. The roofline picks its vector
+# width at run time (the widest the engine's clones use on this CPU).
+target_compile_options(bench_nn PRIVATE -O3 -ffp-contract=off)
 if(SYNCARM_NN_ARCH)
+  # Same instruction set as a single-ISA engine build (SYNCARM_NN_ARCH set).
   # GCC 12 flags its own AVX-512 intrinsics, inlined from Eigen, as
   # (maybe-)uninitialized (`__m512 __Y = __Y;`): a false positive in system
   # headers, "maybe" at -O2 and certain under ASan's instrumentation.

@@ -1,15 +1,18 @@
 #pragma once
-// Measures this CPU's peak float FMA rate and its read bandwidth for a
-// buffer of a given size (the engine's weight working set), for the
-// roofline bound of bench_nn: t >= max(FMAs / FMA rate, bytes / bandwidth).
+// Measures this CPU's peak float multiply-add rate and its read bandwidth
+// for a buffer of a given size (the engine's weight working set), for the
+// roofline bound of bench_nn: t >= max(mul-adds / rate, bytes / bandwidth).
+// ("FMA" in the names: one multiply and one add, unfused, as the engine's
+// bit-exact kernel computes them.)
 
 #include <cstddef>
 
 namespace syncarm::bench {
 
-/// Float FMAs per second with the engine's widest vectors (16 lanes with
-/// AVX-512, else 8), 12 independent chains (enough to hide the FMA latency
-/// on current x86 cores), one thread, best of 400 short trials.
+/// Float multiply-adds (a rounded multiply, then a rounded add) per second
+/// with the widest vectors the engine's run-time clone uses on this CPU (16
+/// lanes with AVX-512, 8 with AVX2, else 4), 12 independent chains (enough to
+/// hide the latency on current x86 cores), one thread, best of 400 short trials.
 double measureFmaRate();
 
 /// Bytes per second reading `bytes` sequentially, repeatedly (so the buffer
