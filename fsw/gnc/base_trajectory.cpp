@@ -1,6 +1,6 @@
 #include "fsw/gnc/base_trajectory.hpp"
 
-#include <cmath>
+#include "fsw/model/rotation.hpp"
 
 namespace syncarm::gnc {
 
@@ -17,8 +17,8 @@ BaseReference BaseTrajectory::at(double t) const {
   ref.w0 = m_w0;
   const double rate = m_w0.norm();
   if (rate > 0.0) {
-    const Eigen::AngleAxisd spin(rate * t, m_w0 / rate);
-    ref.q0 = (m_q0 * Eigen::Quaterniond(spin)).normalized();
+    const Eigen::Quaterniond spin = model::axisAngleQuaternion(m_w0 / rate, rate * t);
+    ref.q0 = (m_q0 * spin).normalized();
   } else {
     ref.q0 = m_q0;
   }

@@ -5,19 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fsw/core/det_math.hpp"
 #include "fsw/gnc/observation.hpp"
+#include "fsw/model/rotation.hpp"
 
 namespace syncarm::gnc {
 namespace {
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
-
-/// Rotation vector (axis * angle, rad) of a rotation matrix.
-Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
-}
 
 }  // namespace
 
@@ -43,7 +39,7 @@ Vector6 DlsGuidance::taskTwist(const GuidanceInput& in, const model::Jacobian6U&
   const Vector6 baseTwist = J.leftCols<6>() * in.state.u.head<6>();
   xi.head<3>() = in.desired.w - baseTwist.head<3>();
   xi.tail<3>() = in.desired.v - baseTwist.tail<3>();
-  xi.head<3>() += m_params.kRot * (in.measured.R * rotationVector(dcm));
+  xi.head<3>() += m_params.kRot * (in.measured.R * model::rotationVector(dcm));
   xi.tail<3>() += m_params.kPos * (RIB * in.observation.segment<3>(kObsR));
   return xi;
 }
@@ -56,7 +52,7 @@ ArmVector DlsGuidance::nullSpaceGradient(const model::Configuration& q, double l
     m_probe.qm = q.qm;
     m_probe.qm(i) += m_params.fdStep;
     const double w = manipulability(armJacobian(model::eeJacobian(*m_model, *m_data, m_probe)));
-    g(i) = (std::log(std::max(w, 1e-300)) - logW0) / m_params.fdStep;
+    g(i) = (det::log(std::max(w, 1e-300)) - logW0) / m_params.fdStep;
   }
   return g;
 }
@@ -85,7 +81,7 @@ Status DlsGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
 
   if (m_params.kNull > 0.0) {
     const ArmVector z =
-        m_params.kNull * nullSpaceGradient(in.state.q, std::log(std::max(w0, 1e-300)));
+        m_params.kNull * nullSpaceGradient(in.state.q, det::log(std::max(w0, 1e-300)));
     // Exact projector I - J^+ J (J^+ = J^T (J J^T)^-1); the tiny diagonal only
     // keeps the factorization defined at an exact singularity.
     const Eigen::LDLT<Matrix6> plain(JJt + 1e-12 * Matrix6::Identity());

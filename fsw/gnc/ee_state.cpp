@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fsw/core/det_math.hpp"
+
 namespace syncarm::gnc {
 
 EeState measureEe(const model::RobotModel& model, model::RobotData& data, const RobotState& x) {
@@ -21,7 +23,7 @@ double rotationAngle(const Eigen::Matrix3d& R) {
   // atan2 of |vee(R - R^T)| / 2 = sin(theta) and (tr R - 1) / 2 = cos(theta).
   const Eigen::Vector3d s(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
   const double c = std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0);
-  return std::atan2(0.5 * s.norm(), c);
+  return det::atan2(0.5 * s.norm(), c);
 }
 
 EeErrors eeErrors(const Eigen::Quaterniond& qIB, const EeState& ee, const EeState& desired) {

@@ -18,8 +18,7 @@
 // tests/unit/fsw/model/test_joint_axis.cpp checks the two kinds equal to the
 // bit on random states; tests/bench/model times both (docs/model.md).
 
-#include <cmath>
-
+#include "fsw/core/det_math.hpp"
 #include "fsw/model/robot_model.hpp"
 
 namespace syncarm::model::detail {
@@ -60,8 +59,9 @@ struct UnitAxis {
 
   /// axisRotation(sigma e_K, q) with its zero terms dropped (same bits).
   void setRotation(Eigen::Matrix3d& R, const Transform& /*identity*/, double q) const {
-    const double s = std::sin(q);
-    const double c = std::cos(q);
+    double s = 0.0;
+    double c = 0.0;
+    det::sincos(q, s, c);
     const double t = 1.0 - c;
     R.setZero();
     R(K, K) = t * sigma * sigma + c;

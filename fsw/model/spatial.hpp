@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "fsw/model/config.hpp"
+#include "fsw/model/rotation.hpp"  // axisRotation
 
 namespace syncarm::model {
 
@@ -52,18 +53,6 @@ struct Transform {
     return out;
   }
 };
-
-/// Rotation by angle q about the unit axis a (Rodrigues).
-inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double q) {
-  const double s = std::sin(q);
-  const double c = std::cos(q);
-  const double t = 1.0 - c;
-  Eigen::Matrix3d r;
-  r << t * a.x() * a.x() + c, t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
-      t * a.x() * a.y() + s * a.z(), t * a.y() * a.y() + c, t * a.y() * a.z() - s * a.x(),
-      t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), t * a.z() * a.z() + c;
-  return r;
-}
 
 /// Motion cross product v x m (RBDA eq. 2.31).
 inline Vector6 crossMotion(const Vector6& v, const Vector6& m) {

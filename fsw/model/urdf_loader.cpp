@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fsw/model/rotation.hpp"
+
 namespace syncarm::model {
 namespace {
 
@@ -87,9 +89,11 @@ LoadResult parseOrigin(const tinyxml2::XMLElement* parent, const char* owner, Tr
     return fail(LoadStatus::kBadNumber, "%s: <origin rpy=\"%s\"> is not 3 numbers", owner, t);
   }
   out.p = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-  out.R = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-           Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+  // URDF: R = Rz(yaw) Ry(pitch) Rx(roll), composed as quaternions as Eigen's
+  // AngleAxis products are (fsw/model/rotation.hpp, det::sincos).
+  out.R = (axisAngleQuaternion(Eigen::Vector3d::UnitZ(), rpy[2]) *
+           axisAngleQuaternion(Eigen::Vector3d::UnitY(), rpy[1]) *
+           axisAngleQuaternion(Eigen::Vector3d::UnitX(), rpy[0]))
               .toRotationMatrix();
   return {};
 }

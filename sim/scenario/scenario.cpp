@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "fsw/core/det_math.hpp"
+#include "fsw/model/rotation.hpp"
 #include "sim/scenario/rng.hpp"
 
 namespace syncarm::sim {
@@ -15,15 +17,18 @@ constexpr double kPi = std::numbers::pi;
 /// at `azimuth`, then rolled about its own x by `roll`.
 Eigen::Matrix3d eeRotation(double tilt, double azimuth, double roll) {
   const Eigen::Matrix3d nominal = ScenarioSample::baseAttitude0().toRotationMatrix();
-  const Eigen::Vector3d tiltAxis(std::cos(azimuth), std::sin(azimuth), 0.0);
-  return Eigen::AngleAxisd(tilt, tiltAxis).toRotationMatrix() * nominal *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  double sinAz = 0.0;
+  double cosAz = 0.0;
+  det::sincos(azimuth, sinAz, cosAz);
+  const Eigen::Vector3d tiltAxis(cosAz, sinAz, 0.0);
+  return model::axisRotation(tiltAxis, tilt) * nominal *
+         model::axisRotation(Eigen::Vector3d::UnitX(), roll);
 }
 
 }  // namespace
 
 Eigen::Quaterniond ScenarioSample::baseAttitude0() {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(-0.5 * kPi, Eigen::Vector3d::UnitY()));
+  return model::axisAngleQuaternion(Eigen::Vector3d::UnitY(), -0.5 * kPi);
 }
 
 bool parseCampaign(const std::string& name, Campaign& out) {
@@ -70,7 +75,10 @@ ScenarioSample sampleScenario(const ScenarioParams& p, double faceZ,
   // Uniform by area on the disc: radius = R sqrt(u).
   const double rho = p.goalRadius * std::sqrt(rng.uniform01());
   const double phi = rng.uniform(0.0, 2.0 * kPi);
-  s.graspPointT = {rho * std::cos(phi), rho * std::sin(phi), faceZ};
+  double sinPhi = 0.0;
+  double cosPhi = 0.0;
+  det::sincos(phi, sinPhi, cosPhi);
+  s.graspPointT = {rho * cosPhi, rho * sinPhi, faceZ};
   // Stand-off along the face's outward normal -z_T.
   s.eePositionT = s.graspPointT - Eigen::Vector3d(0.0, 0.0, p.standoff);
   s.tilt = rng.uniform(0.0, p.approachTiltMax);

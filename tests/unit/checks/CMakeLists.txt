@@ -17,3 +17,12 @@ add_test(NAME checks_layering_links
                  ${CMAKE_COMMAND})
 set_tests_properties(checks_layering checks_layering_planted checks_layering_links
                      PROPERTIES LABELS unit)
+
+# No libm transcendental or Eigen AngleAxis on the trajectory paths (issue 16):
+# toolchain/checks/check_det_math.py on the tree, and on planted calls.
+add_test(NAME checks_det_math
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/toolchain/checks/check_det_math.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME checks_det_math_planted
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_det_math.py)
+set_tests_properties(checks_det_math checks_det_math_planted PROPERTIES LABELS unit)

@@ -2,6 +2,10 @@ syncarm_add_gtest(test_fsw_gnc
   SOURCES test_controller.cpp test_guidance_support.cpp test_dls_guidance.cpp
   LIBS syncarm_gnc
   LABELS unit)
+# GCC 12 warns that Eigen's scalar code (EIGEN_DONT_VECTORIZE, every
+# architecture) may read a dynamic-size object (capacity 18) before it is
+# written, e.g. in maxCoeff: a false positive inside Eigen.
+set_property(SOURCE test_controller.cpp APPEND PROPERTY COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # Its own binary: the allocation counter replaces the process's allocator.
 syncarm_add_gtest(test_fsw_gnc_no_allocation
   SOURCES test_no_allocation.cpp
