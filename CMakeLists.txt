@@ -25,8 +25,12 @@ add_compile_definitions(EIGEN_DONT_VECTORIZE)
 # The instruction set: a build option for speed only (the tests/cross hash
 # table shows the same bits for native, x86-64 and aarch64 builds).
 set(SYNCARM_ARCH "" CACHE STRING "-march for every target (empty: the compiler's default)")
+# With an ISA that has FMA, GCC 12's SLP vectorizer fuses a*b - c and a*b + d
+# pairs into vfmaddsub/vfmsubadd even under -ffp-contract=off (seen in
+# Eigen's Quaternion::toRotationMatrix at -march=native): no SLP then.
+# tests/cross/check_no_fma.sh scans the objects for fused instructions.
 if(SYNCARM_ARCH)
-  add_compile_options(-march=${SYNCARM_ARCH})
+  add_compile_options(-march=${SYNCARM_ARCH} -fno-tree-slp-vectorize)
 endif()
 
 # Warnings are errors on our own targets only (not on generated or third-party code).

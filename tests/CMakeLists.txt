@@ -11,6 +11,29 @@ function(syncarm_add_gtest name)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# syncarm_target_runner(var target): the command by which a test script runs
+# an executable target given as an argument. Natively its path; in a cross
+# build a wrapper (build/emulated/<target>) that runs it under
+# CMAKE_CROSSCOMPILING_EMULATOR: ctest adds the emulator only to a test whose
+# COMMAND is the target itself, and there is no binfmt_misc to do it.
+function(syncarm_target_runner var target)
+  if(NOT CMAKE_CROSSCOMPILING OR NOT CMAKE_CROSSCOMPILING_EMULATOR)
+    set(${var} $<TARGET_FILE:${target}> PARENT_SCOPE)
+    return()
+  endif()
+  set(wrapper ${CMAKE_BINARY_DIR}/emulated/${target})
+  get_property(done GLOBAL PROPERTY syncarm_runner_${target})
+  if(NOT done)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" emu)
+    file(GENERATE OUTPUT ${wrapper}
+         CONTENT "#!/bin/sh\nexec '${emu}' '$<TARGET_FILE:${target}>' \"$@\"\n"
+         FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                          WORLD_READ WORLD_EXECUTE)
+    set_property(GLOBAL PROPERTY syncarm_runner_${target} TRUE)
+  endif()
+  set(${var} ${wrapper} PARENT_SCOPE)
+endfunction()
+
 # syncarm_unrunnable_test(name why labels): registers `name` as a test that
 # fails, printing why it cannot run (a missing package and how to get it).
 # Tests never skip in silence: a prerequisite that is missing fails loudly.
@@ -30,6 +53,9 @@ function(syncarm_python_test name script)
     if(SYNCARM_SANITIZE AND NOT SYNCARM_SANITIZE STREQUAL "OFF")
       set(why "syncarm_env is not built in a sanitizer build (an instrumented module cannot load into /usr/bin/python3): run it in the default preset")
     endif()
+    if(CMAKE_CROSSCOMPILING)
+      set(why "syncarm_env is not built in a cross build (it would be for the target's Python): run it in the default preset")
+    endif()
     syncarm_unrunnable_test(${name} "${why}" "unit;python")
     return()
   endif()
@@ -42,7 +68,7 @@ function(syncarm_python_test name script)
 endfunction()
 
 add_subdirectory(support)
-foreach(sub unit sil timing fuzz bench soak)
+foreach(sub unit sil timing fuzz bench soak cross)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

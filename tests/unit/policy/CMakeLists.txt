@@ -6,7 +6,7 @@ foreach(img IN LISTS _shipped)
   get_filename_component(_name ${img} NAME_WE)
   get_filename_component(_dir ${img} DIRECTORY)
   add_test(NAME policy_image_golden_${_name}
-           COMMAND $<TARGET_FILE:syncarm-policy-check> --image ${img} --golden ${_dir}/${_name}.golden.bin
+           COMMAND syncarm-policy-check --image ${img} --golden ${_dir}/${_name}.golden.bin
                    --public ${PROJECT_SOURCE_DIR}/tests/data/keys/policy_test.pub --tol 1e-5)
   set_tests_properties(policy_image_golden_${_name} PROPERTIES LABELS unit)
 endforeach()

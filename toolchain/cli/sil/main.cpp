@@ -3,12 +3,16 @@
 //               [--out DIR] [--domain D] [--trust KEY.pub] [--steps N] [--no-reference]
 //               [--free-run] [--joint-bus can|dds] [--can-transport udp|socketcan] [--can-if IF]
 //               [--run-id R] [--source S]
+//               [--fsw-arch x86_64|aarch64] [--fsw-bin PATH] [--stale-timeout-ms MS]
 //   syncarm upload IMAGE [--domain D] [--run-id R] [--source S]
 // `sil` writes a loopback-only Cyclone config, starts syncarm-fsw,
 // syncarm-sim and (joint bus over CAN, the default) syncarm-bridge on a private domain, uploads the image (if any), commands
 // SYNC, runs one episode in lockstep with a progress bar, prints the success
 // table (beside the in-process reference runner's result for the same seed),
-// writes the telemetry CSV and its hash, then shuts both processes down.
+// writes the telemetry CSV and its hash and OUT/result.json, then shuts
+// the processes down. --fsw-arch aarch64: the flight binary
+// (build/aarch64/bin/syncarm-fsw) under qemu-user, sim and bridge native
+// (fsw_launch.hpp).
 // Ground tool: exceptions are caught here and turned into a message + exit 1.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -27,7 +31,9 @@
 #include "sim/mc/policy_guidance.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/sil/ground.hpp"
+#include "toolchain/cli/sil/fsw_launch.hpp"
 #include "toolchain/cli/sil/report.hpp"
+#include "toolchain/cli/sil/result_file.hpp"
 #include "toolchain/cli/sil/verdict.hpp"
 
 namespace {
@@ -50,7 +56,17 @@ struct Options {
   bool reference = true;
   bool freeRun = false;
   ground::JointPath joints;
+  std::string fswArch = tools::hostArch();
+  std::string fswBin;         ///< empty: the tree of fswArch (fsw_launch.hpp)
+  std::uint32_t staleMs = 0;  ///< FSW --stale-timeout-ms; 0: its own, or kEmulatedStaleMs
 };
+
+/// The FSW's stale timeout under qemu-user (as the TCG guest's tests/sil/vcan/
+/// guest_sil.sh): an emulated FSW's slow pass is not a silent sim. Only the
+/// launcher's choice for this run; the flight default (250 ms) is unchanged.
+constexpr std::uint32_t kEmulatedStaleMs = 5000;
+/// How long the launcher waits for the first PING ack: qemu-user starts slowly.
+constexpr double kNativeStartS = 20.0, kEmulatedStartS = 120.0;
 
 fs::path binDir() {
   return fs::read_symlink("/proc/self/exe").parent_path();
@@ -109,15 +125,20 @@ std::string prepareOut(Options& o) {
   return out;
 }
 
-/// syncarm-fsw's command line: domain, guidance, trusted key, image store,
-/// flight configuration (the scenario's) and joint bus.
-std::vector<std::string> fswArgs(const Options& o, const std::string& out) {
-  std::vector<std::string> args = {"--domain", std::to_string(o.domain), "--run-id",
+/// syncarm-fsw's command line: (qemu's prefix,) domain, guidance, trusted
+/// key, image store, flight configuration (the scenario's), joint bus and,
+/// when chosen, the stale timeout.
+std::vector<std::string> fswArgs(const Options& o, const tools::FswLaunch& fsw,
+                                 const std::string& out) {
+  std::vector<std::string> args = fsw.prefix;
+  args.insert(args.end(), {"--domain", std::to_string(o.domain), "--run-id",
                                    std::to_string(o.runId), "--guidance", o.guidance,
                                    "--trust", o.trust, "--store", out + "/policy.img",
                                    "--flight-config",
-                                   sim::loadScenarioConfig(o.config).flightConfigPath};
+                                   sim::loadScenarioConfig(o.config).flightConfigPath});
   for (const std::string& a : ground::fswJointArgs(o.joints, o.domain)) args.push_back(a);
+  const std::uint32_t stale = o.staleMs != 0 ? o.staleMs : fsw.emulated ? kEmulatedStaleMs : 0;
+  if (stale != 0) args.insert(args.end(), {"--stale-timeout-ms", std::to_string(stale)});
   return args;
 }
 
@@ -147,28 +168,36 @@ syncarm_msg_EpisodeStatus runEpisode(ground::Ground& g, const Options& o, sim::C
 /// The telemetry CSV, the success table beside the in-process reference
 /// (unless --no-reference) and the plots.
 void report(const ground::Ground& g, const syncarm_msg_EpisodeStatus& r, const Options& o,
-            sim::Campaign campaign, const std::string& out) {
+            const tools::FswLaunch& fsw, sim::Campaign campaign, const std::string& out) {
   const std::uint64_t tmHash = tools::writeTelemetryCsv(out + "/telemetry.csv", g.telemetry());
   std::optional<sim::EpisodeResult> ref;
   if (o.reference) ref = reference(o, campaign);
-  tools::printTable(stdout, r, g.telemetry(), tmHash, ref ? &*ref : nullptr,
-                    "SIL, joints " + (o.joints.can ? std::string(o.joints.udp ? "CAN/UDP" : "vcan")
-                                                   : std::string("DDS")),
-                    o.joints.can);
+  const std::string label =
+      "SIL, joints " +
+      (o.joints.can ? std::string(o.joints.udp ? "CAN/UDP" : "vcan") : std::string("DDS")) +
+      (fsw.emulated ? ", FSW " + fsw.arch : std::string());
+  tools::printTable(stdout, r, g.telemetry(), tmHash, ref ? &*ref : nullptr, label, o.joints.can);
   std::fflush(stdout);
+  const tools::RunInfo info{fsw.arch, fsw.emulated, fsw.commandLine(), ground::describe(o.joints),
+                            o.seed, o.campaign, o.guidance};
+  tools::writeResultJson(out + "/result.json", info, r, tmHash, g.telemetry().size(),
+                         ref ? &*ref : nullptr);
   tools::plot(out);
 }
 
 int runSil(Options o) {
   const sim::Campaign campaign = resolveOptions(o);
+  const tools::FswLaunch fswRun =
+      tools::resolveFsw(o.fswArch, o.fswBin, binDir().string(), SYNCARM_SOURCE_DIR);
   const std::string out = prepareOut(o);
   if (o.freeRun && o.joints.can)
     throw std::runtime_error("--free-run needs --joint-bus dds (the CAN path is lockstep)");
   std::fprintf(stderr,
                "syncarm sil: domain %u (loopback only), seed %llu, campaign %s, guidance %s, "
-               "joint bus %s\n",
+               "joint bus %s\nsyncarm sil: FSW %s%s: %s\n",
                o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(),
-               o.guidance.c_str(), ground::describe(o.joints).c_str());
+               o.guidance.c_str(), ground::describe(o.joints).c_str(), fswRun.arch.c_str(),
+               fswRun.emulated ? " (qemu-user)" : "", fswRun.commandLine().c_str());
   {  // Key custody (docs/key-custody.md): name the trusted key, warn on a committed test key.
     const std::array<std::uint8_t, nn::kPublicKeySize> k = image::readPublicKey(o.trust);
     const nn::CommittedTestKey* t = nn::findCommittedTestKey(k);
@@ -180,7 +209,7 @@ int runSil(Options o) {
                    "(docs/key-custody.md)\n", t->name);
   }
   // The children are killed and reaped when they go out of scope: bridge, sim, then FSW.
-  ground::Child fsw((binDir() / "syncarm-fsw").string(), fswArgs(o, out), out + "/fsw.log");
+  ground::Child fsw(fswRun.exe, fswArgs(o, fswRun, out), out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(),
                      {"--domain", std::to_string(o.domain), "--run-id", std::to_string(o.runId),
                       "--config", o.config},
@@ -194,11 +223,11 @@ int runSil(Options o) {
   }
   ground::Ground g(o.domain, o.runId, o.source);
   std::fprintf(stderr, "syncarm sil: run id %u, telecommand source %u\n", o.runId, g.source());
-  g.waitFsw();
+  g.waitFsw(fswRun.emulated ? kEmulatedStartS : kNativeStartS);
   uploadImage(g, o);
   const syncarm_msg_EpisodeStatus r = runEpisode(g, o, campaign);
   g.shutdown();
-  report(g, r, o, campaign, out);
+  report(g, r, o, fswRun, campaign, out);
   (void)fsw.wait(5.0);
   (void)simp.wait(5.0);
   if (bridge) (void)bridge->wait(5.0);
@@ -234,6 +263,19 @@ void addRunIdAndSource(CLI::App& app, std::uint32_t& runId, std::uint32_t& sourc
                  "telecommand source id 1..4294967295 (default: pid * 256 + 1, distinct for "
                  "two launchers)")
       ->check(CLI::Range(1u, 0xFFFFFFFFu));
+}
+
+/// --fsw-arch, --fsw-bin, --stale-timeout-ms: which FSW runs, and how (fsw_launch.hpp).
+void addFswOptions(CLI::App& app, Options& o) {
+  app.add_option("--fsw-arch", o.fswArch,
+                 "the FSW's architecture: the host's, or aarch64 (build/aarch64/bin/syncarm-fsw "
+                 "under qemu-aarch64 -L /)")
+      ->check(CLI::IsMember({"x86_64", "aarch64"}))
+      ->capture_default_str();
+  app.add_option("--fsw-bin", o.fswBin, "the syncarm-fsw executable (an ELF of --fsw-arch)");
+  app.add_option("--stale-timeout-ms", o.staleMs,
+                 "the FSW's stale timeout (default: its own 250 ms; 5000 under qemu-user)")
+      ->check(CLI::Range(1, 60000));
 }
 
 }  // namespace
@@ -280,10 +322,14 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--can-if", o.joints.canIf, "SocketCAN interface")->capture_default_str();
     addRunIdAndSource(app, o.runId, o.source);
+    addFswOptions(app, o);
     CLI11_PARSE(app, argc, argv);
     o.joints.can = jointBus == "can";
     o.joints.udp = transport == "udp";
     return runSil(o);
+  } catch (const tools::MissingTool& e) {
+    std::fprintf(stderr, "\nsyncarm sil: %s\n", e.what());
+    return tools::kMissingToolExit;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nsyncarm sil: %s\n", e.what());
     return 1;

@@ -15,7 +15,8 @@ syncarm_add_gtest(test_fsw_app_no_heap
   LABELS unit)
 # syncarm-fsw's command line and key custody (--help, --flight, the test-key
 # warning), no DDS: the runs stop at a CAN interface that does not exist.
+syncarm_target_runner(fsw_exe syncarm-fsw)
+syncarm_target_runner(image_tool syncarm-image)
 add_test(NAME cli.fsw.keys_and_help
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fsw_cli_test.sh $<TARGET_FILE:syncarm-fsw>
-                 $<TARGET_FILE:syncarm-image> ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fsw_cli_test.sh ${fsw_exe} ${image_tool} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.fsw.keys_and_help PROPERTIES LABELS unit)
