@@ -6,6 +6,7 @@ Markdown to OUT/hash_table.md and stdout; exits 1 if any hash differs or a
 row could not run (it never skips one)."""
 
 import argparse
+import concurrent.futures
 import csv
 import json
 import pathlib
@@ -69,18 +70,25 @@ def main():
     image = root / "policy/images" / (root / "policy/images/DEFAULT").read_text().strip()
     args.out.mkdir(parents=True, exist_ok=True)
 
-    table, failures = [], []
     build = args.build.resolve()
-    for i, (name, prefix) in enumerate(rows(root, build)):
+
+    def one(i, name, prefix):
+        """(name, hashes or None, wall s, error or None) of row i."""
         start = time.monotonic()
         try:
             folder = run_row(root, build, here, (args.out / f"row{i}").resolve(), image, args.episodes, prefix)
-            result = {g: hashes(folder / g) for g in ("dls", "policy")}
+            result, error = {g: hashes(folder / g) for g in ("dls", "policy")}, None
         except (RuntimeError, OSError, KeyError, ValueError) as e:
-            failures.append(f"{name}: {e}")
-            result = None
-        table.append((name, result, time.monotonic() - start))
-        print(f"hash_table: {name}: {'ran' if result else 'FAILED'} in {table[-1][2]:.0f} s", flush=True)
+            result, error = None, f"{name}: {e}"
+        print(f"hash_table: {name}: {'ran' if result else 'FAILED'} in {time.monotonic() - start:.0f} s",
+              flush=True)
+        return name, result, time.monotonic() - start, error
+
+    # Two rows at a time (the host's two cores): the emulated rows dominate.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        table = list(pool.map(lambda r: one(*r), [(i, n, p) for i, (n, p) in enumerate(rows(root, build))]))
+    failures = [e for *_, e in table if e]
+    table = [(n, r, w) for n, r, w, _ in table]
 
     ref = next((r for _, r, _ in table if r), None)
     head = "| build and CPU | " + " | ".join(
