@@ -19,7 +19,7 @@ def rows(root: pathlib.Path, build: pathlib.Path):
     """(name, command prefix running syncarm-mc) for each build and CPU."""
     default = build / "bin/syncarm-mc"
     return [
-        ("x86-64, `-march=native` (build/native, this host: AVX-512, FMA)",
+        ("x86-64, `-march=native` (build/native: every target for the CPU it was built on)",
          [str(root / "build/native/bin/syncarm-mc")]),
         (f"x86-64, `-march=x86-64` ({build.name})", [str(default)]),
         (f"{build.name} under `qemu-x86_64 -cpu Nehalem` (no FMA, no AVX)",
