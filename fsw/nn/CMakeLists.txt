@@ -32,5 +32,10 @@ set(_nn_kernel_flags -O3 -ffp-contract=off -fno-trapping-math)
 if(SYNCARM_NN_ARCH)
   list(APPEND _nn_kernel_flags -march=${SYNCARM_NN_ARCH})
   set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_DEFINITIONS SYNCARM_NN_SINGLE_ISA)
+elseif(SYNCARM_SANITIZE STREQUAL "thread")
+  # The clones' ifunc resolver runs while the loader relocates, before the
+  # ThreadSanitizer runtime is up; instrumented, it crashes every binary that
+  # links the engine. The TSan build keeps one baseline kernel, still checked.
+  set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_DEFINITIONS SYNCARM_NN_SINGLE_ISA)
 endif()
 set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_OPTIONS ${_nn_kernel_flags})

@@ -30,8 +30,9 @@ syncarm_msg_Telemetry awaitHold(SilPair& p, double timeoutS) {
   return syncarm_msg_Telemetry{};
 }
 
-// Above any stall of a loaded host (a stale tick changes the result): 1 s.
-constexpr int kStaleMs = 1000;
+// Above any stall of a loaded host (a stale tick changes the result):
+// SilPair::kRestartStaleMs.
+constexpr int kStaleMs = SilPair::kRestartStaleMs;
 constexpr std::uint32_t kSteps = 20;
 
 /// After a bridge restart (boot-up, then the next episode's NMT start): a

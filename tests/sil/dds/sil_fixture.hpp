@@ -35,6 +35,15 @@ class SilPair {
                    int staleTimeoutMs = kLockstepStaleMs,
                    std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline);
   static constexpr int kLockstepStaleMs = 5000;
+  /// The restart tests' timeout: short, so the HOLD comes soon after a kill,
+  /// yet above the stall of a freshly started process's first ticks. Under
+  /// ThreadSanitizer a cold process stalls past 1 s (measured: the fresh
+  /// episode after a restart then had a stale tick and left the reference).
+#if defined(__SANITIZE_THREAD__)
+  static constexpr int kRestartStaleMs = 4000;
+#else
+  static constexpr int kRestartStaleMs = 1000;
+#endif
   static ground::JointPath ddsJoints() {
     ground::JointPath p;
     p.can = false;

@@ -64,8 +64,9 @@ syncarm_msg_Telemetry awaitFrame(SilPair& p, std::size_t from,
 }
 
 // The lockstep tests keep the stale timeout above any stall of a loaded host
-// (a stale tick changes the result); 1 s: the HOLD still comes in ~4 s.
-constexpr int kStaleMs = 1000;
+// (a stale tick changes the result); 1 s (4 s under TSan): the HOLD comes
+// 4 timeouts after the kill.
+constexpr int kStaleMs = SilPair::kRestartStaleMs;
 constexpr std::uint32_t kSteps = 20;  // 600 ticks: the fresh episodes
 
 TEST(SilRestart, SimKilledAtARandomTickHoldsOnStaleNavAndARestartedSimRunsTheReference) {
