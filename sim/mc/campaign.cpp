@@ -1,5 +1,7 @@
 #include "sim/mc/campaign.hpp"
 
+#include <exception>
+#include <mutex>
 #include <thread>
 
 #include "sim/scenario/rng.hpp"
@@ -39,28 +41,33 @@ ScenarioSample sampleEpisode(const ScenarioConfig& cfg, Campaign campaign, std::
                         cfg.nominalQm, cfg.distance, episodeSeed(seed, index));
 }
 
-CampaignResult runCampaign(const ScenarioConfig& cfg, const EpisodeConfig& ec,
-                           const CampaignSpec& spec, const GuidanceFactory& makeGuidance,
-                           std::atomic<int>* completed) {
-  CampaignResult result;
-  const auto n = static_cast<std::size_t>(spec.episodes);
-  result.episodes.resize(n);
-  result.series.resize(static_cast<std::size_t>(std::min(spec.seriesEpisodes, spec.episodes)));
-  std::atomic<int> next{0};
+void runEpisodes(const ScenarioConfig& cfg, const EpisodeConfig& ec, const CampaignSpec& spec,
+                 const GuidanceFactory& makeGuidance, const NextEpisode& next,
+                 const EpisodeDone& done) {
+  std::mutex failMutex;
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
   auto worker = [&]() {
-    EpisodeRunner runner(ec);
-    std::unique_ptr<gnc::GuidanceLaw> guidance = makeGuidance(ec);
-    for (int i = next++; i < spec.episodes; i = next++) {
-      const ScenarioSample s =
-          sampleEpisode(cfg, spec.campaign, spec.seed, static_cast<std::uint64_t>(i));
-      const auto k = static_cast<std::size_t>(i);
-      if (k < result.series.size()) {
-        SeriesRecorder rec(runner, result.series[k], spec.seriesStride);
-        result.episodes[k] = runner.run(s, *guidance, &rec);
-      } else {
-        result.episodes[k] = runner.run(s, *guidance);
+    try {
+      EpisodeRunner runner(ec);
+      std::unique_ptr<gnc::GuidanceLaw> guidance = makeGuidance(ec);
+      for (int i = next(); i >= 0 && !failed; i = next()) {
+        const ScenarioSample s =
+            sampleEpisode(cfg, spec.campaign, spec.seed, static_cast<std::uint64_t>(i));
+        std::vector<SeriesRow> series;
+        EpisodeResult r;
+        if (i < spec.seriesEpisodes) {
+          SeriesRecorder rec(runner, series, spec.seriesStride);
+          r = runner.run(s, *guidance, &rec);
+        } else {
+          r = runner.run(s, *guidance);
+        }
+        done(i, std::move(r), std::move(series));
       }
-      if (completed != nullptr) ++*completed;
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failMutex);
+      if (!failure) failure = std::current_exception();
+      failed = true;
     }
   };
   const int jobs = std::max(1, std::min(spec.jobs, spec.episodes));
@@ -68,18 +75,46 @@ CampaignResult runCampaign(const ScenarioConfig& cfg, const EpisodeConfig& ec,
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+CampaignResult runCampaign(const ScenarioConfig& cfg, const EpisodeConfig& ec,
+                           const CampaignSpec& spec, const GuidanceFactory& makeGuidance,
+                           std::atomic<int>* completed) {
+  CampaignResult result;
+  result.episodes.resize(static_cast<std::size_t>(spec.episodes));
+  result.series.resize(static_cast<std::size_t>(std::min(spec.seriesEpisodes, spec.episodes)));
+  std::atomic<int> nextIndex{0};
+  const NextEpisode next = [&]() {
+    const int i = nextIndex++;
+    return i < spec.episodes ? i : -1;
+  };
+  const EpisodeDone done = [&](int i, EpisodeResult&& r, std::vector<SeriesRow>&& series) {
+    const auto k = static_cast<std::size_t>(i);  // each index is written by one worker only
+    result.episodes[k] = std::move(r);
+    if (k < result.series.size()) result.series[k] = std::move(series);
+    if (completed != nullptr) ++*completed;
+  };
+  runEpisodes(cfg, ec, spec, makeGuidance, next, done);
   return result;
 }
 
-std::uint64_t campaignHash(const CampaignResult& r) {
+std::uint64_t campaignHash(std::span<const std::uint64_t> episodeHashes) {
   std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (const EpisodeResult& e : r.episodes) {
+  for (const std::uint64_t e : episodeHashes) {
     for (int b = 0; b < 8; ++b) {
-      h ^= (e.hash >> (8 * b)) & 0xFFU;
+      h ^= (e >> (8 * b)) & 0xFFU;
       h *= 0x100000001B3ULL;
     }
   }
   return h;
+}
+
+std::uint64_t campaignHash(const CampaignResult& r) {
+  std::vector<std::uint64_t> hashes;
+  hashes.reserve(r.episodes.size());
+  for (const EpisodeResult& e : r.episodes) hashes.push_back(e.hash);
+  return campaignHash(hashes);
 }
 
 }  // namespace syncarm::sim

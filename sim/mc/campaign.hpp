@@ -2,11 +2,13 @@
 // A Monte Carlo campaign on std::thread workers (ground side: may allocate).
 // Episode i always gets the scenario episodeSeed(seed, i) and runs alone in
 // one EpisodeRunner, so the results — and their bits — do not depend on the
-// number of jobs or on scheduling; they are stored by index.
+// number of jobs, on scheduling or on which process runs it (syncarm mc
+// spreads episodes over MPI ranks with runEpisodes); they are stored by index.
 
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "sim/mc/episode.hpp"
@@ -45,12 +47,25 @@ struct CampaignResult {
 /// Makes one guidance law per worker.
 using GuidanceFactory = std::function<std::unique_ptr<gnc::GuidanceLaw>(const EpisodeConfig&)>;
 
-/// Runs the campaign. `completed` (optional) counts finished episodes for a progress bar.
+/// Hands a worker the index of its next episode; -1 when none is left.
+using NextEpisode = std::function<int()>;
+/// Takes one finished episode and its series (empty unless index < seriesEpisodes).
+using EpisodeDone = std::function<void(int index, EpisodeResult&&, std::vector<SeriesRow>&&)>;
+
+/// Runs episodes on spec.jobs threads until `next` says -1. Both callbacks
+/// are called from the worker threads (concurrently: they must be safe).
+/// An exception in a worker stops the others' next fetch and is rethrown.
+void runEpisodes(const ScenarioConfig& cfg, const EpisodeConfig& ec, const CampaignSpec& spec,
+                 const GuidanceFactory& makeGuidance, const NextEpisode& next,
+                 const EpisodeDone& done);
+
+/// Runs the whole campaign. `completed` (optional) counts finished episodes for a progress bar.
 CampaignResult runCampaign(const ScenarioConfig& cfg, const EpisodeConfig& ec,
                            const CampaignSpec& spec, const GuidanceFactory& makeGuidance,
                            std::atomic<int>* completed = nullptr);
 
 /// Order-independent digest of a campaign: FNV-1a over the episode hashes in index order.
+std::uint64_t campaignHash(std::span<const std::uint64_t> episodeHashes);
 std::uint64_t campaignHash(const CampaignResult& r);
 
 }  // namespace syncarm::sim

@@ -1,16 +1,24 @@
-// syncarm-mc: Monte Carlo campaigns of the in-process closed loop (issue 3).
+// syncarm-mc: Monte Carlo campaigns of the in-process closed loop (issues 3, 17).
 //   syncarm mc --guidance dls|policy --campaign C --episodes N --seed S
 //              --jobs J --out DIR [--series K] [--series-stride M] [--config F]
 //              [--image POLICY.img [--public KEY.pub]]   (for --guidance policy)
-// Ground tool: exceptions are caught here and turned into a message + exit 1.
+//              [--resume | --shard I/T | --merge]
+// Under mpirun or srun every rank runs J threads and rank 0 hands out the
+// episodes (episode_dispatch.hpp). Finished episodes stream to DIR/journal
+// (journal.hpp), which --resume, --shard and --merge read back.
+// Ground tool: exceptions are caught here and turned into a message + exit 1
+// (under MPI: every rank is stopped).
 
 #include <sodium.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "fsw/gnc/dls_guidance.hpp"
@@ -18,6 +26,9 @@
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
+#include "toolchain/cli/mc/campaign_manifest.hpp"
+#include "toolchain/cli/mc/episode_dispatch.hpp"
+#include "toolchain/cli/mc/journal.hpp"
 #include "toolchain/cli/mc/mc_output.hpp"
 
 namespace {
@@ -37,7 +48,28 @@ struct Options {
   int substeps = 1;
   std::string image;                    ///< policy image (--guidance policy)
   std::vector<std::string> publicKeys;  ///< trusted keys: full acceptance check
+  bool resume = false;                  ///< continue the campaign in --out
+  bool merge = false;                   ///< run nothing: write the files from the journal
+  std::string shard;                    ///< "I/T": only episodes i with i % T == I
 };
+
+/// One task of a job array: episodes i with i % count == index.
+struct Shard {
+  bool on = false;
+  int index = 0;
+  int count = 1;
+};
+
+/// Parses "I/T" with 0 <= I < T.
+bool parseShard(const std::string& text, Shard& shard) {
+  int i = -1, t = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &t, &tail) != 2 || t < 1 || i < 0 || i >= t) {
+    return false;
+  }
+  shard = {true, i, t};
+  return true;
+}
 
 /// Redraws the progress bar on stderr until every episode is done.
 void progress(const std::atomic<int>& done, int total, const std::atomic<bool>& finished) {
@@ -61,7 +93,16 @@ void progress(const std::atomic<int>& done, int total, const std::atomic<bool>& 
 
 /// Checks the options CLI11 cannot (names, the image a policy needs) and
 /// parses the campaign; false (with a message on stderr) means exit code 2.
-bool validOptions(const Options& o, sim::Campaign& campaign) {
+bool validOptions(const Options& o, sim::Campaign& campaign, Shard& shard) {
+  if (static_cast<int>(o.resume) + static_cast<int>(o.merge) + static_cast<int>(!o.shard.empty()) > 1) {
+    std::fprintf(stderr, "syncarm mc: --resume, --shard and --merge exclude each other\n");
+    return false;
+  }
+  if (!o.shard.empty() && !parseShard(o.shard, shard)) {
+    std::fprintf(stderr, "syncarm mc: --shard wants I/T with 0 <= I < T, not '%s'\n",
+                 o.shard.c_str());
+    return false;
+  }
   if (!sim::parseCampaign(o.campaign, campaign)) {
     std::fprintf(
         stderr, "syncarm mc: unknown campaign '%s' (nominal, spin-error, large-target, mismatch)\n",
@@ -110,32 +151,92 @@ sim::GuidanceFactory policyFactory(const Options& o) {
   };
 }
 
-/// Runs the campaign with the progress bar drawn beside it; wallS is its wall time [s].
-sim::CampaignResult runWithProgress(const sim::ScenarioConfig& cfg, const sim::EpisodeConfig& ec,
-                                    const sim::CampaignSpec& spec,
-                                    const sim::GuidanceFactory& factory, double& wallS) {
-  std::atomic<int> done{0};
+/// Runs `work` with the progress bar drawn beside it (rank 0 only); returns its wall time [s].
+template <typename Work>
+double withProgress(bool show, const std::atomic<int>& done, int total, Work&& work) {
   std::atomic<bool> finished{false};
-  std::thread bar(progress, std::cref(done), spec.episodes, std::cref(finished));
+  std::thread bar;
+  if (show) bar = std::thread(progress, std::cref(done), total, std::cref(finished));
   const auto t0 = std::chrono::steady_clock::now();
-  sim::CampaignResult result;
   try {
-    result = sim::runCampaign(cfg, ec, spec, factory, &done);
+    work();
   } catch (...) {
     // Stop the bar's thread before the exception leaves: a joinable thread would terminate.
     finished = true;
-    bar.join();
+    if (bar.joinable()) bar.join();
     throw;
   }
-  wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   finished = true;
-  bar.join();
-  return result;
+  if (bar.joinable()) bar.join();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int run(const Options& o) {
+/// What defines this campaign's results (checked against DIR/campaign.json).
+tools::CampaignManifest manifestOf(const Options& o) {
+  tools::CampaignManifest m{o.guidance, o.campaign, o.seed,
+                            o.episodes, o.series,   o.seriesStride,
+                            o.substeps, tools::fileCrc(o.config), 0};
+  if (o.guidance == "policy") m.imageCrc = tools::fileCrc(o.image);
+  return m;
+}
+
+/// Rank 0: readies DIR for this mode and returns the episodes already done.
+std::vector<tools::EpisodeRecord> prepareFolder(const Options& o, const Shard& shard) {
+  const tools::CampaignManifest m = manifestOf(o);
+  if (o.merge || o.resume) {
+    tools::checkManifest(o.out, m);
+  } else if (shard.on) {
+    tools::claimManifest(o.out, m);  // every array task: the first creates it
+  } else {
+    tools::clearJournal(o.out);  // a fresh campaign in an old folder
+    tools::writeManifest(o.out, m);
+  }
+  if (!o.merge && !o.resume && shard.count <= 1) return {};
+  tools::JournalContents j = tools::readJournal(o.out);
+  std::fprintf(stderr,
+               "syncarm mc: journal of %s: %zu episodes in %d file(s), %d torn tail(s) dropped, "
+               "%d duplicate(s)\n",
+               o.out.c_str(), j.records.size(), j.files, j.tornTails, j.duplicates);
+  return std::move(j.records);
+}
+
+/// The indices of this shard not yet in `have` (sorted by index), ascending.
+std::vector<int> pendingEpisodes(const Options& o, const Shard& shard,
+                                 const std::vector<tools::EpisodeRecord>& have) {
+  std::vector<bool> done(static_cast<std::size_t>(o.episodes), false);
+  for (const tools::EpisodeRecord& r : have) {
+    if (r.index < done.size()) done[r.index] = true;
+  }
+  std::vector<int> pending;
+  for (int i = 0; i < o.episodes; ++i) {
+    if (!done[static_cast<std::size_t>(i)] && i % shard.count == shard.index) pending.push_back(i);
+  }
+  return pending;
+}
+
+/// Rank 0 after the run: the final files, or (incomplete) exit 1 naming what is missing.
+int writeOutputs(const Options& o, std::vector<tools::EpisodeRecord>& all,
+                 const sim::EpisodeConfig& ec, tools::McRun& info) {
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+  const std::vector<int> missing = pendingEpisodes(o, Shard{}, all);
+  if (!missing.empty() || all.size() != static_cast<std::size_t>(o.episodes)) {
+    std::fprintf(stderr, "syncarm mc: %s is incomplete: %zu of %d episodes missing (first: %d)\n",
+                 o.out.c_str(), missing.size(), o.episodes, missing.empty() ? -1 : missing[0]);
+    return 1;
+  }
+  tools::writeEpisodes(o.out + "/episodes.csv", all);
+  tools::writeSeries(o.out + "/series.csv", all);
+  tools::writeSummary(o.out + "/summary.json", all, ec, info);
+  tools::writeRunInfo(o.out + "/run.json", info);
+  std::fprintf(stderr, "syncarm mc: wrote %s/{episodes.csv,series.csv,summary.json,run.json}\n",
+               o.out.c_str());
+  return 0;
+}
+
+int run(const Options& o, const tools::World& world) {
   sim::Campaign campaign;
-  if (!validOptions(o, campaign)) return 2;
+  Shard shard;
+  if (!validOptions(o, campaign, shard)) return 2;
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
   model::RobotModel robot;
   const model::LoadResult lr = model::loadUrdfFile(cfg.urdfPath.c_str(), robot);
@@ -146,17 +247,39 @@ int run(const Options& o) {
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   ec.plantSubsteps = o.substeps;
   const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
-  const sim::GuidanceFactory factory = o.guidance == "policy" ? policyFactory(o) : dlsFactory();
-  std::filesystem::create_directories(o.out);
-  double wall = 0.0;
-  const sim::CampaignResult result = runWithProgress(cfg, ec, spec, factory, wall);
-  tools::writeEpisodes(o.out + "/episodes.csv", result, ec);
-  tools::writeSeries(o.out + "/series.csv", result);
-  tools::writeSummary(o.out + "/summary.json", result, ec,
-                      {o.guidance, o.campaign, o.seed, o.jobs, wall});
-  std::fprintf(stderr, "syncarm mc: wrote %s/{episodes.csv,series.csv,summary.json}\n",
-               o.out.c_str());
-  return 0;
+  const bool lead = world.rank == 0;
+  std::vector<tools::EpisodeRecord> all;
+  std::vector<int> pending;
+  if (lead) {
+    all = prepareFolder(o, shard);
+    pending = pendingEpisodes(o, shard, all);
+  }
+  tools::McRun info{o.guidance, o.campaign, o.seed, world.size, o.jobs};
+  info.episodesResumed = static_cast<int>(all.size());
+  if (!o.merge) {
+    const sim::GuidanceFactory factory = o.guidance == "policy" ? policyFactory(o) : dlsFactory();
+    std::optional<tools::JournalWriter> journal;
+    if (lead) journal.emplace(o.out, shard.on ? "shard-" + std::to_string(shard.index) : "run");
+    std::atomic<int> done{static_cast<int>(all.size())};
+    const tools::RecordSink sink = [&](tools::EpisodeRecord&& r) {
+      journal->append(r);
+      info.stepsRun += r.summary.steps;
+      ++info.episodesRun;
+      all.push_back(std::move(r));
+      ++done;
+    };
+    const int total = static_cast<int>(all.size() + pending.size());
+    info.wallSeconds = withProgress(lead, done, total, [&] {
+      tools::dispatchEpisodes(world, cfg, ec, spec, factory, pending, sink);
+    });
+  }
+  if (!lead) return 0;
+  if (shard.on) {
+    std::fprintf(stderr, "syncarm mc: shard %d/%d done: %d episodes run, %d were in the journal\n",
+                 shard.index, shard.count, info.episodesRun, info.episodesResumed);
+    return 0;
+  }
+  return writeOutputs(o, all, ec, info);
 }
 
 }  // namespace
@@ -172,7 +295,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--seed", o.seed, "64-bit master seed")->capture_default_str();
-  app.add_option("--jobs", o.jobs, "worker threads")
+  app.add_option("--jobs", o.jobs, "worker threads (per rank under MPI)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--out", o.out, "output folder")->capture_default_str();
@@ -189,11 +312,35 @@ int main(int argc, char** argv) {
   app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  app.add_flag("--resume", o.resume,
+               "continue the campaign in --out: keep the journal's episodes, run the rest");
+  app.add_option("--shard", o.shard,
+                 "I/T: run only episodes i with i % T == I into the journal (a job-array task)");
+  app.add_flag("--merge", o.merge, "run nothing: write the output files from the journal");
+  tools::World world;
   try {
-    return run(o);
+    world = tools::joinWorld(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nsyncarm mc: %s\n", e.what());
+    std::fprintf(stderr, "syncarm mc: %s\n", e.what());
     return 1;
   }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = world.rank == 0 ? app.exit(e) : 2;
+    if (world.mpi && code != 0) tools::abortWorld(world, code);
+    tools::leaveWorld(world);
+    return code;
+  }
+  int code = 1;
+  try {
+    code = run(o, world);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nsyncarm mc (rank %d of %d): %s\n", world.rank, world.size, e.what());
+    tools::abortWorld(world, 1);
+  }
+  // A refusal on rank 0 (bad options, incomplete merge) must not leave other ranks waiting.
+  if (code != 0 && world.size > 1) tools::abortWorld(world, code);
+  tools::leaveWorld(world);
+  return code;
 }

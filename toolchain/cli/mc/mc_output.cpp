@@ -25,14 +25,10 @@ struct File {
   std::FILE* f;
 };
 
-int holdSteps(const sim::EpisodeConfig& ec, double hold) {
-  return static_cast<int>(std::ceil(hold / (ec.controlPeriod * ec.ticksPerStep) - 1e-9));
-}
 
 }  // namespace
 
-void writeEpisodes(const std::string& path, const sim::CampaignResult& r,
-                   const sim::EpisodeConfig& ec) {
+void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> records) {
   File out(path);
   std::fprintf(out.f,
                "episode,seed,grasp_x_m,grasp_y_m,spin_rate_deg_s,spin_error_deg_s,success,"
@@ -42,39 +38,34 @@ void writeEpisodes(const std::string& path, const sim::CampaignResult& r,
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_pos_m_hold%g", w);
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_theta_deg_hold%g", w);
   std::fprintf(out.f, ",hash\n");
-  for (std::size_t i = 0; i < r.episodes.size(); ++i) {
-    const sim::EpisodeResult& e = r.episodes[i];
+  for (const EpisodeRecord& rec : records) {
+    const sim::EpisodeResult& e = rec.summary;
     const gnc::SuccessReport& s = e.success;
     std::fprintf(out.f,
-                 "%zu,%" PRIu64
+                 "%" PRIu64 ",%" PRIu64
                  ",%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.9g,"
                  "%.9g,%" PRIu64 ",%" PRIu64 ",%" PRIu64,
-                 i, e.sample.seed, e.sample.graspPointT.x(), e.sample.graspPointT.y(),
+                 rec.index, e.sample.seed, e.sample.graspPointT.x(), e.sample.graspPointT.y(),
                  e.sample.spinRate * kDeg, e.sample.spinError * kDeg, s.success ? 1 : 0,
                  s.firstEntryTime, s.longestInside, s.totalInside, s.final.rAx, s.final.rTx,
                  s.final.theta * kDeg, e.terminatedSingular ? 1 : 0, e.steps, e.rewardSum,
                  e.minSigma, e.saturation.baseTorqueTicks, e.saturation.baseForceTicks,
                  e.saturation.jointTorqueTicks);
-    for (double w : kHoldWindows) {
-      std::fprintf(out.f, ",%.9g", sim::tightestPosition(e, holdSteps(ec, w), ec.thresholds.angle));
-    }
-    for (double w : kHoldWindows) {
-      std::fprintf(out.f, ",%.9g",
-                   sim::tightestAngle(e, holdSteps(ec, w), ec.thresholds.position) * kDeg);
-    }
+    for (double v : rec.tightPosition) std::fprintf(out.f, ",%.9g", v);
+    for (double v : rec.tightAngle) std::fprintf(out.f, ",%.9g", v * kDeg);
     std::fprintf(out.f, ",%016" PRIx64 "\n", e.hash);
   }
 }
 
-void writeSeries(const std::string& path, const sim::CampaignResult& r) {
+void writeSeries(const std::string& path, std::span<const EpisodeRecord> records) {
   File out(path);
   std::fprintf(out.f, "episode,t_s,r_ax_m,r_tx_m,r_m,theta_deg");
   for (int j = 1; j <= gnc::kArmJoints; ++j) std::fprintf(out.f, ",qm%d_deg", j);
   for (int j = 1; j <= gnc::kArmJoints; ++j) std::fprintf(out.f, ",cmd%d_deg_s", j);
   std::fprintf(out.f, ",base_att_err_deg,reward,sigma_min\n");
-  for (std::size_t i = 0; i < r.series.size(); ++i) {
-    for (const sim::SeriesRow& row : r.series[i]) {
-      std::fprintf(out.f, "%zu,%.2f,%.9g,%.9g,%.9g,%.9g", i, row.t, row.errors.rAx, row.errors.rTx,
+  for (const EpisodeRecord& rec : records) {
+    for (const sim::SeriesRow& row : rec.series) {
+      std::fprintf(out.f, "%" PRIu64 ",%.2f,%.9g,%.9g,%.9g,%.9g", rec.index, row.t, row.errors.rAx, row.errors.rTx,
                    row.errors.rNorm, row.errors.theta * kDeg);
       for (int j = 0; j < gnc::kArmJoints; ++j) std::fprintf(out.f, ",%.9g", row.qm(j) * kDeg);
       for (int j = 0; j < gnc::kArmJoints; ++j) std::fprintf(out.f, ",%.9g", row.command(j) * kDeg);
@@ -95,10 +86,11 @@ struct Stats {
   nlohmann::json tight = nlohmann::json::object();
 };
 
-Stats computeStats(const sim::CampaignResult& r, const sim::EpisodeConfig& ec) {
+Stats computeStats(std::span<const EpisodeRecord> records) {
   Stats s;
-  s.n = static_cast<double>(r.episodes.size());
-  for (const auto& e : r.episodes) {
+  s.n = static_cast<double>(records.size());
+  for (const EpisodeRecord& rec : records) {
+    const sim::EpisodeResult& e = rec.summary;
     s.successes += e.success.success ? 1 : 0;
     s.singular += e.terminatedSingular ? 1 : 0;
     s.longestSum += e.success.longestInside;
@@ -111,22 +103,24 @@ Stats computeStats(const sim::CampaignResult& r, const sim::EpisodeConfig& ec) {
       s.firstMax = std::max(s.firstMax, e.success.firstEntryTime);
     }
   }
-  for (double w : kHoldWindows) {
+  for (std::size_t w = 0; w < kHoldWindowCount; ++w) {
     // Every episode succeeds at a threshold above the largest per-episode tightest value.
     double pos = 0.0, ang = 0.0;
-    for (const auto& e : r.episodes) {
-      pos = std::max(pos, sim::tightestPosition(e, holdSteps(ec, w), ec.thresholds.angle));
-      ang = std::max(ang, sim::tightestAngle(e, holdSteps(ec, w), ec.thresholds.position) * kDeg);
+    for (const EpisodeRecord& rec : records) {
+      pos = std::max(pos, rec.tightPosition[w]);
+      ang = std::max(ang, rec.tightAngle[w] * kDeg);
     }
-    s.tight[std::to_string(static_cast<int>(w)) + "s"] = {{"position_m", pos}, {"theta_deg", ang}};
+    s.tight[std::to_string(static_cast<int>(kHoldWindows[w])) + "s"] = {{"position_m", pos},
+                                                                        {"theta_deg", ang}};
   }
   return s;
 }
 
 void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run,
                   const char* hash) {
-  std::printf("syncarm mc: %s guidance, campaign %s, %.0f episodes, seed %" PRIu64 ", %d jobs\n",
-              run.guidance.c_str(), run.campaign.c_str(), s.n, run.seed, run.jobs);
+  std::printf("syncarm mc: %s guidance, campaign %s, %.0f episodes, seed %" PRIu64
+              ", %d rank(s) x %d jobs\n",
+              run.guidance.c_str(), run.campaign.c_str(), s.n, run.seed, run.ranks, run.jobs);
   std::printf("  success (r_ax, r_tx < %.3g m, theta < %.3g deg, held %.3g s): %.1f %% (%d/%.0f)\n",
               ec.thresholds.position, ec.thresholds.angle * kDeg, ec.thresholds.hold,
               100.0 * s.successes / s.n, s.successes, s.n);
@@ -138,22 +132,22 @@ void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run
       s.tight["30s"]["position_m"].get<double>(), s.tight["30s"]["theta_deg"].get<double>());
   std::printf("  singular terminations %d, saturated ticks %" PRIu64 ", campaign hash %s\n",
               s.singular, s.satTicks, hash);
-  std::printf("  wall %.1f s, %.0f agent steps/s\n", run.wallSeconds,
-              s.steps / std::max(run.wallSeconds, 1e-9));
+  std::printf("  this run: %d episodes in %.1f s (%.3g episodes/s, %.0f agent steps/s), %d from the journal\n",
+              run.episodesRun, run.wallSeconds, run.episodesRun / std::max(run.wallSeconds, 1e-9),
+              run.stepsRun / std::max(run.wallSeconds, 1e-9), run.episodesResumed);
 }
 
 }  // namespace
 
-void writeSummary(const std::string& path, const sim::CampaignResult& r,
+void writeSummary(const std::string& path, std::span<const EpisodeRecord> records,
                   const sim::EpisodeConfig& ec, const McRun& run) {
-  const Stats s = computeStats(r, ec);
+  const Stats s = computeStats(records);
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016" PRIx64, sim::campaignHash(r));
+  std::snprintf(hash, sizeof hash, "%016" PRIx64, campaignHash(records));
   const nlohmann::json j = {{"guidance", run.guidance},
                             {"campaign", run.campaign},
                             {"seed", run.seed},
-                            {"episodes", r.episodes.size()},
-                            {"jobs", run.jobs},
+                            {"episodes", records.size()},
                             {"thresholds",
                              {{"position_m", ec.thresholds.position},
                               {"theta_deg", ec.thresholds.angle * kDeg},
@@ -166,11 +160,21 @@ void writeSummary(const std::string& path, const sim::CampaignResult& r,
                             {"terminated_singular", s.singular},
                             {"saturated_ticks", s.satTicks},
                             {"tightest_thresholds_100pct", s.tight},
-                            {"campaign_hash", hash},
-                            {"wall_s", run.wallSeconds},
-                            {"agent_steps_per_s", s.steps / std::max(run.wallSeconds, 1e-9)}};
+                            {"campaign_hash", hash}};
   std::ofstream(path) << j.dump(2) << "\n";
   printSummary(s, ec, run, hash);
+}
+
+void writeRunInfo(const std::string& path, const McRun& run) {
+  const double wall = std::max(run.wallSeconds, 1e-9);
+  const nlohmann::json j = {{"ranks", run.ranks},
+                            {"jobs_per_rank", run.jobs},
+                            {"episodes_run", run.episodesRun},
+                            {"episodes_from_journal", run.episodesResumed},
+                            {"wall_s", run.wallSeconds},
+                            {"episodes_per_s", run.episodesRun / wall},
+                            {"agent_steps_per_s", run.stepsRun / wall}};
+  std::ofstream(path) << j.dump(2) << "\n";
 }
 
 }  // namespace syncarm::tools

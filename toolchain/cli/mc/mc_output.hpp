@@ -3,31 +3,37 @@
 //   episodes.csv  one row per episode (README.md lists the columns)
 //   series.csv    one row per agent step of the selected episodes
 //   summary.json  the printed summary, machine-readable
+//   run.json      how this invocation ran: ranks, threads, wall time, rate
+// The first three depend on the campaign only (the same bytes for any ranks,
+// threads, shards or resumes); run.json is the one that changes.
 
+#include <span>
 #include <string>
 
-#include "sim/mc/campaign.hpp"
+#include "toolchain/cli/mc/episode_record.hpp"
 
 namespace syncarm::tools {
-
-/// Hold windows (s) for which the tightest thresholds are written (Figure 11).
-inline constexpr double kHoldWindows[] = {10.0, 30.0, 60.0, 90.0};
 
 struct McRun {
   std::string guidance;
   std::string campaign;
   std::uint64_t seed = 0;
-  int jobs = 1;
-  double wallSeconds = 0.0;
+  int ranks = 1;
+  int jobs = 1;              ///< threads per rank
+  double wallSeconds = 0.0;  ///< this invocation
+  int episodesRun = 0;       ///< by this invocation
+  int episodesResumed = 0;   ///< taken from the journal
+  double stepsRun = 0.0;     ///< agent steps of the episodes this invocation ran
 };
 
 /// Writes episodes.csv. Throws std::runtime_error when the file cannot be written.
-void writeEpisodes(const std::string& path, const sim::CampaignResult& r,
-                   const sim::EpisodeConfig& ec);
+void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> records);
 /// Writes series.csv (all kept episodes in one file, `episode` column first).
-void writeSeries(const std::string& path, const sim::CampaignResult& r);
+void writeSeries(const std::string& path, std::span<const EpisodeRecord> records);
 /// Prints the §4-style summary to stdout and writes it as JSON.
-void writeSummary(const std::string& path, const sim::CampaignResult& r,
+void writeSummary(const std::string& path, std::span<const EpisodeRecord> records,
                   const sim::EpisodeConfig& ec, const McRun& run);
+/// Writes run.json.
+void writeRunInfo(const std::string& path, const McRun& run);
 
 }  // namespace syncarm::tools

@@ -1,0 +1,157 @@
+// The journal that makes `syncarm mc` resumable: a record survives the
+// round trip bit for bit; a frame cut short is told apart from a damaged one;
+// a torn tail and duplicates are dropped, a conflicting duplicate refused;
+// the manifest refuses to mix two campaigns.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/unit/sim/mc/mc_fixtures.hpp"
+#include "toolchain/cli/mc/campaign_manifest.hpp"
+#include "toolchain/cli/mc/journal.hpp"
+
+namespace syncarm::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Records of three short real episodes (0 and 1 keep a series).
+const std::vector<EpisodeRecord>& records() {
+  static const std::vector<EpisodeRecord> recs = [] {
+    sim::EpisodeConfig ec = sim::test::episodeConfig();
+    ec.stepsPerEpisode = 60;
+    const sim::CampaignSpec spec{sim::Campaign::kNominal, 5, 3, 1, 2, 1};
+    sim::CampaignResult r = sim::runCampaign(sim::test::scenario(), ec, spec, sim::test::makeDls);
+    std::vector<EpisodeRecord> out;
+    for (std::size_t i = 0; i < 3; ++i) {
+      std::vector<sim::SeriesRow> series = i < 2 ? r.series[i] : std::vector<sim::SeriesRow>{};
+      EpisodeRecord rec = makeRecord(i, r.episodes[i], std::move(series), ec);
+      // The reduction to tightest values is sim::tightestPosition on the full per-step errors.
+      EXPECT_EQ(rec.tightPosition[1],
+                sim::tightestPosition(r.episodes[i], holdSteps(ec, kHoldWindows[1]), ec.thresholds.angle));
+      out.push_back(std::move(rec));
+    }
+    return out;
+  }();
+  return recs;
+}
+
+std::vector<std::uint8_t> frame(const EpisodeRecord& r) {
+  std::vector<std::uint8_t> b;
+  encodeRecord(r, b);
+  return b;
+}
+
+fs::path freshDir(const char* name) {
+  const fs::path d = fs::temp_directory_path() / ("syncarm_mc_journal_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(EpisodeRecord, RoundTripsBitForBit) {
+  for (const EpisodeRecord& r : records()) {
+    const std::vector<std::uint8_t> b = frame(r);
+    EpisodeRecord back;
+    std::size_t used = 0;
+    ASSERT_EQ(decodeRecord(b, back, used), DecodeStatus::kOk);
+    EXPECT_EQ(used, b.size());
+    EXPECT_EQ(frame(back), b);
+    EXPECT_EQ(back.summary.hash, r.summary.hash);
+    EXPECT_EQ(back.summary.rewardSum, r.summary.rewardSum);
+    EXPECT_EQ(back.series.size(), r.series.size());
+    if (!r.series.empty()) {
+      EXPECT_EQ(back.series.back().qm, r.series.back().qm);
+    }
+  }
+  EXPECT_EQ(records()[0].series.size(), 60U);
+  EXPECT_TRUE(records()[2].series.empty());
+}
+
+TEST(EpisodeRecord, ACutShortFrameIsTruncatedAndAFlippedBitIsACrcError) {
+  const std::vector<std::uint8_t> b = frame(records()[1]);
+  EpisodeRecord r;
+  std::size_t used = 0;
+  for (std::size_t n = 0; n < b.size(); n += 97) {
+    EXPECT_EQ(decodeRecord({b.data(), n}, r, used), DecodeStatus::kTruncated) << n;
+  }
+  EXPECT_EQ(decodeRecord({b.data(), b.size() - 1}, r, used), DecodeStatus::kTruncated);
+  for (std::size_t at : {std::size_t{8}, b.size() / 2, b.size() - 5}) {
+    std::vector<std::uint8_t> bad = b;
+    bad[at] ^= 0x10;
+    EXPECT_EQ(decodeRecord(bad, r, used), DecodeStatus::kBadCrc) << at;
+  }
+  std::vector<std::uint8_t> magic = b;
+  magic[0] ^= 1;
+  EXPECT_EQ(decodeRecord(magic, r, used), DecodeStatus::kBadMagic);
+}
+
+TEST(Journal, ATornTailIsDroppedDuplicatesMergeAndAConflictIsRefused) {
+  const fs::path dir = freshDir("torn");
+  std::string first;
+  {
+    JournalWriter w(dir, "run");
+    for (const EpisodeRecord& r : records()) w.append(r);
+    first = w.path();
+  }
+  // A writer killed in the middle of its last record.
+  fs::resize_file(first, fs::file_size(first) - 5);
+  JournalContents c = readJournal(dir);
+  ASSERT_EQ(c.records.size(), 2U);
+  EXPECT_EQ(c.tornTails, 1);
+  EXPECT_EQ(c.records[1].summary.hash, records()[1].summary.hash);
+  {
+    JournalWriter again(dir, "run");  // a resumed run writes a file of its own
+    EXPECT_NE(again.path(), first);
+    again.append(records()[2]);
+    again.append(records()[0]);  // ran twice (e.g. by two shards): same bytes
+  }
+  c = readJournal(dir);
+  ASSERT_EQ(c.records.size(), 3U);
+  EXPECT_EQ(c.duplicates, 1);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(frame(c.records[i]), frame(records()[i]));
+  EXPECT_EQ(campaignHash(c.records), campaignHash(records()));
+  {
+    EpisodeRecord other = records()[1];
+    other.summary.hash ^= 1;
+    JournalWriter w(dir, "shard-1");
+    w.append(other);
+  }
+  EXPECT_THROW(readJournal(dir), std::runtime_error);
+}
+
+TEST(Journal, DamageInsideAFileIsAnError) {
+  const fs::path dir = freshDir("damaged");
+  std::string path;
+  {
+    JournalWriter w(dir, "run");
+    w.append(records()[0]);
+    w.append(records()[1]);
+    path = w.path();
+  }
+  {
+    std::FILE* f = std::fopen(path.c_str(), "r+b");
+    ASSERT_NE(f, nullptr);
+    std::fseek(f, 40, SEEK_SET);
+    std::fputc(0x55, f);
+    std::fclose(f);
+  }
+  EXPECT_THROW(readJournal(dir), std::runtime_error);
+}
+
+TEST(CampaignManifest, ASecondCampaignInTheFolderIsRefused) {
+  const fs::path dir = freshDir("manifest");
+  const CampaignManifest m{"dls", "nominal", 1, 10, 2, 1, 1, 0x1234, 0};
+  claimManifest(dir, m);
+  claimManifest(dir, m);  // a second shard of the same campaign
+  checkManifest(dir, m);
+  CampaignManifest other = m;
+  other.seed = 2;
+  EXPECT_THROW(claimManifest(dir, other), std::runtime_error);
+  EXPECT_THROW(checkManifest(dir, other), std::runtime_error);
+  EXPECT_THROW(checkManifest(freshDir("none"), m), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace syncarm::tools
