@@ -60,7 +60,8 @@ void waitFor(MPI_Request& req) {
 }
 
 /// Rank 0's main thread: answers every remote thread until each has had its -1.
-void serveRemotes(Coordinator& c, int remoteThreads) {
+void serveRemotes(Coordinator& c, int remoteThreads, DispatchStats& stats) {
+  using Clock = std::chrono::steady_clock;
   std::vector<std::uint8_t> bytes;
   for (int byes = 0; byes < remoteThreads;) {
     MPI_Status st;
@@ -70,6 +71,7 @@ void serveRemotes(Coordinator& c, int remoteThreads) {
       std::this_thread::sleep_for(kPoll);
       continue;
     }
+    const Clock::time_point t0 = Clock::now();
     int count = 0;
     MPI_Get_count(&st, MPI_BYTE, &count);
     bytes.resize(static_cast<std::size_t>(count));
@@ -84,10 +86,13 @@ void serveRemotes(Coordinator& c, int remoteThreads) {
                                  decodeStatusName(s) + ")");
       }
       c.finished(std::move(r));
+      ++stats.remoteRecords;
+      stats.bytesReceived += static_cast<std::uint64_t>(count);
     }
     const int index = c.next();
     MPI_Send(&index, 1, MPI_INT, st.MPI_SOURCE, kTagAssign, MPI_COMM_WORLD);
     if (index < 0) ++byes;
+    stats.serviceSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
   }
 }
 
@@ -116,17 +121,18 @@ void runRemote(const sim::ScenarioConfig& cfg, const sim::EpisodeConfig& ec,
 
 }  // namespace
 
-void dispatchEpisodes(const World& world, const sim::ScenarioConfig& cfg,
+DispatchStats dispatchEpisodes(const World& world, const sim::ScenarioConfig& cfg,
                       const sim::EpisodeConfig& ec, const sim::CampaignSpec& spec,
                       const sim::GuidanceFactory& makeGuidance, const std::vector<int>& pending,
                       const RecordSink& sink) {
   // runEpisodes starts min(jobs, episodes) threads: the count rank 0 waits for.
   sim::CampaignSpec threads = spec;
   threads.jobs = std::max(1, std::min(spec.jobs, spec.episodes));
+  DispatchStats stats;
   if (world.size == 1) {
     Coordinator c(pending, sink);
     runLocal(cfg, ec, threads, makeGuidance, c);
-    return;
+    return stats;
   }
 #if SYNCARM_MC_MPI
   // Every thread of a rank > 0 gets one -1 at the end: rank 0 counts them.
@@ -135,7 +141,7 @@ void dispatchEpisodes(const World& world, const sim::ScenarioConfig& cfg,
   MPI_Gather(&jobs, 1, MPI_INT, jobsPerRank.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (world.rank != 0) {
     runRemote(cfg, ec, threads, makeGuidance);
-    return;
+    return stats;
   }
   Coordinator c(pending, sink);
   std::exception_ptr localFailure;
@@ -147,13 +153,14 @@ void dispatchEpisodes(const World& world, const sim::ScenarioConfig& cfg,
     }
   });
   try {
-    serveRemotes(c, std::accumulate(jobsPerRank.begin() + 1, jobsPerRank.end(), 0));
+    serveRemotes(c, std::accumulate(jobsPerRank.begin() + 1, jobsPerRank.end(), 0), stats);
   } catch (...) {
     local.join();
     throw;
   }
   local.join();
   if (localFailure) std::rethrow_exception(localFailure);
+  return stats;
 #else
   (void)ec;
   throw std::runtime_error("a world of several ranks without MPI");

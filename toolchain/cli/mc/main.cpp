@@ -224,9 +224,11 @@ int writeOutputs(const Options& o, std::vector<tools::EpisodeRecord>& all,
                  o.out.c_str(), missing.size(), o.episodes, missing.empty() ? -1 : missing[0]);
     return 1;
   }
+  const auto t0 = std::chrono::steady_clock::now();
   tools::writeEpisodes(o.out + "/episodes.csv", all);
   tools::writeSeries(o.out + "/series.csv", all);
   tools::writeSummary(o.out + "/summary.json", all, ec, info);
+  info.writeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   tools::writeRunInfo(o.out + "/run.json", info);
   std::fprintf(stderr, "syncarm mc: wrote %s/{episodes.csv,series.csv,summary.json,run.json}\n",
                o.out.c_str());
@@ -269,13 +271,17 @@ int run(const Options& o, const tools::World& world) {
       ++done;
     };
     const int total = static_cast<int>(all.size() + pending.size());
+    tools::DispatchStats stats;
     info.wallSeconds = withProgress(lead, done, total, [&] {
-      tools::dispatchEpisodes(world, cfg, ec, spec, factory, pending, sink);
+      stats = tools::dispatchEpisodes(world, cfg, ec, spec, factory, pending, sink);
     });
+    info.remoteRecords = stats.remoteRecords;
+    info.remoteBytes = stats.bytesReceived;
+    info.serviceSeconds = stats.serviceSeconds;
   }
   if (!lead) return 0;
   if (shard.on) {
-    std::fprintf(stderr, "syncarm mc: shard %d/%d done: %d episodes run, %d were in the journal\n",
+    std::fprintf(stderr, "syncarm mc: shard %d/%d done: %d episodes run; the journal held %d before\n",
                  shard.index, shard.count, info.episodesRun, info.episodesResumed);
     return 0;
   }

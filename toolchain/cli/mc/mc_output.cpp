@@ -173,7 +173,11 @@ void writeRunInfo(const std::string& path, const McRun& run) {
                             {"episodes_from_journal", run.episodesResumed},
                             {"wall_s", run.wallSeconds},
                             {"episodes_per_s", run.episodesRun / wall},
-                            {"agent_steps_per_s", run.stepsRun / wall}};
+                            {"agent_steps_per_s", run.stepsRun / wall},
+                            {"remote_records", run.remoteRecords},
+                            {"remote_bytes", run.remoteBytes},
+                            {"lead_service_s", run.serviceSeconds},
+                            {"write_s", run.writeSeconds}};
   std::ofstream(path) << j.dump(2) << "\n";
 }
 

@@ -24,6 +24,10 @@ struct McRun {
   int episodesRun = 0;       ///< by this invocation
   int episodesResumed = 0;   ///< taken from the journal
   double stepsRun = 0.0;     ///< agent steps of the episodes this invocation ran
+  int remoteRecords = 0;     ///< episodes rank 0 received from other ranks
+  std::uint64_t remoteBytes = 0;
+  double serviceSeconds = 0.0;  ///< rank 0's time serving them
+  double writeSeconds = 0.0;    ///< sorting and writing the final files
 };
 
 /// Writes episodes.csv. Throws std::runtime_error when the file cannot be written.
