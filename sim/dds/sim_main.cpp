@@ -1,5 +1,6 @@
 // syncarm-sim: the simulator process of the SIL (sim/dds/sim_server.hpp).
 //   syncarm-sim --domain D [--run-id R] [--config scenario.json] [--resend-ms MS]
+//               [--replay FILE]
 // Ground side: exceptions are caught here (message + exit 1).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--config", o.config, "scenario file")->capture_default_str();
   app.add_option("--resend-ms", resendMs, "lockstep: resend an unanswered tick after")
       ->capture_default_str();
+  app.add_option("--replay", o.replayPath,
+                 "write the replay rows (10 Hz plant state, docs/icd/replay.md) to this CSV");
   CLI11_PARSE(app, argc, argv);
   o.resendNs = static_cast<std::int64_t>(resendMs) * 1'000'000;
   try {

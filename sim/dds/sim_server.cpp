@@ -8,8 +8,9 @@
 
 #include "fsw/exec/rt_thread.hpp"
 #include "fsw/model/urdf_loader.hpp"
-#include "sim/mc/episode_truth.hpp"
 #include "sim/mc/campaign.hpp"
+#include "sim/mc/episode_truth.hpp"
+#include "sim/mc/replay_file.hpp"
 
 namespace syncarm::sim {
 namespace {
@@ -41,6 +42,20 @@ SimServer::SimServer(const SimOptions& o) : m_o(o), m_cfg(loadScenarioConfig(o.c
       m_statusW.prepare(m_dds, m_topics.episodeStatus, QosProfile::kCommand) != IoStatus::kOk) {
     throw std::runtime_error("DDS set-up failed on domain " + std::to_string(o.domainId));
   }
+  if (!o.replayPath.empty()) {
+    m_replay.reset(std::fopen(o.replayPath.c_str(), "w"));
+    if (!m_replay) throw std::runtime_error("cannot write " + o.replayPath);
+    writeReplayHeader(m_replay.get());
+  }
+}
+
+// The runner's episode index is the launcher's (episode 0 of --seed); the sim
+// numbers the episodes it ran from 0 (docs/icd/replay.md).
+void SimServer::replayRow(const model::RobotModel& model, model::RobotData& data,
+                          std::uint32_t tick) {
+  if (!m_replay || tick % kReplayTicks != 0) return;
+  const ReplayRow row = makeReplayRow(model, data, m_sample, m_plant.state(), tick);
+  writeReplayRow(m_replay.get(), m_episode - 1, row);
 }
 
 SimServer::Command SimServer::pollCommands() {
@@ -202,12 +217,15 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
   std::uint32_t k = 0;
   bool last = false;
   std::int64_t due = exec::monotonicNs();
+  model::RobotData replayData(run.model);
   status(1, 0, &truth.result());
   while (true) {
     publishTick(k, last);
+    replayRow(run.model, replayData, k);
     if (lockstep) {
       if (!awaitCommands(k, tau)) {
         m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        if (m_replay) std::fflush(m_replay.get());
         status(3, k, &truth.result());
         return;
       }
@@ -227,6 +245,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
     if (k % 100 == 0) status(1, k, &truth.result());
   }
   m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (m_replay) std::fflush(m_replay.get());  // complete rows before the result is out
   status(m_stop ? 3 : 2, k, &truth.result());
 }
 

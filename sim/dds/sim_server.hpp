@@ -10,9 +10,13 @@
 // At the end of every agent step the episode is scored as the reference
 // runner scores it (episode_truth.hpp); the last tick (end or singular) is
 // published with flags bit 0 and answered but not integrated. Progress is an
-// EpisodeStatus every 100 ticks, the result one with state done. Ground
-// side: may allocate.
+// EpisodeStatus every 100 ticks, the result one with state done. With
+// `replayPath`, every 10th tick's plant state also goes to a replay.csv
+// (docs/icd/replay.md; saturation columns empty: the FSW clamps, not the
+// sim). Ground side: may allocate.
 #include <cstdint>
+#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +33,7 @@ struct SimOptions {
   std::string config;                     ///< scenario file
   std::int64_t resendNs = 50'000'000;     ///< lockstep: resend a tick not answered within this
   std::int64_t abortNs = 20'000'000'000;  ///< lockstep: give up a tick after this
+  std::string replayPath;                 ///< replay.csv to write (empty: none)
 };
 
 class SimServer {
@@ -49,6 +54,7 @@ class SimServer {
   bool awaitCommands(std::uint32_t tick, model::VectorU& tau);
   void takeCommands(std::uint32_t tick, bool anyTick, model::VectorU& tau, bool& gotW, bool& gotT);
   void status(std::uint8_t state, std::uint32_t tick, const EpisodeResult* r);
+  void replayRow(const model::RobotModel& model, model::RobotData& data, std::uint32_t tick);
 
   SimOptions m_o;
   ScenarioConfig m_cfg;
@@ -74,6 +80,7 @@ class SimServer {
   std::vector<double> m_exchangeUs;
   double m_wallS = 0.0;
   std::uint32_t m_resends = 0;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> m_replay{nullptr, &std::fclose};
 };
 
 }  // namespace syncarm::sim

@@ -33,6 +33,20 @@ class SeriesRecorder final : public EpisodeObserver {
   int m_stride;
 };
 
+/// What a kept episode records: the series (per step) and the replay (per 10 ticks).
+class KeptEpisode final : public EpisodeObserver {
+ public:
+  KeptEpisode(const EpisodeRunner& runner, std::vector<SeriesRow>& series,
+              std::vector<ReplayRow>& replay, int stride)
+      : m_series(runner, series, stride), m_replay(runner, replay) {}
+  void onStep(const StepRecord& r, const PlantState& s) override { m_series.onStep(r, s); }
+  void onTick(std::int64_t tick, const PlantState& s) override { m_replay.onTick(tick, s); }
+
+ private:
+  SeriesRecorder m_series;
+  ReplayRecorder m_replay;
+};
+
 }  // namespace
 
 ScenarioSample sampleEpisode(const ScenarioConfig& cfg, Campaign campaign, std::uint64_t seed,
@@ -55,14 +69,15 @@ void runEpisodes(const ScenarioConfig& cfg, const EpisodeConfig& ec, const Campa
         const ScenarioSample s =
             sampleEpisode(cfg, spec.campaign, spec.seed, static_cast<std::uint64_t>(i));
         std::vector<SeriesRow> series;
+        std::vector<ReplayRow> replay;
         EpisodeResult r;
         if (i < spec.seriesEpisodes) {
-          SeriesRecorder rec(runner, series, spec.seriesStride);
+          KeptEpisode rec(runner, series, replay, spec.seriesStride);
           r = runner.run(s, *guidance, &rec);
         } else {
           r = runner.run(s, *guidance);
         }
-        done(i, std::move(r), std::move(series));
+        done(i, std::move(r), std::move(series), std::move(replay));
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(failMutex);
@@ -84,15 +99,20 @@ CampaignResult runCampaign(const ScenarioConfig& cfg, const EpisodeConfig& ec,
   CampaignResult result;
   result.episodes.resize(static_cast<std::size_t>(spec.episodes));
   result.series.resize(static_cast<std::size_t>(std::min(spec.seriesEpisodes, spec.episodes)));
+  result.replay.resize(result.series.size());
   std::atomic<int> nextIndex{0};
   const NextEpisode next = [&]() {
     const int i = nextIndex++;
     return i < spec.episodes ? i : -1;
   };
-  const EpisodeDone done = [&](int i, EpisodeResult&& r, std::vector<SeriesRow>&& series) {
+  const EpisodeDone done = [&](int i, EpisodeResult&& r, std::vector<SeriesRow>&& series,
+                               std::vector<ReplayRow>&& replay) {
     const auto k = static_cast<std::size_t>(i);  // each index is written by one worker only
     result.episodes[k] = std::move(r);
-    if (k < result.series.size()) result.series[k] = std::move(series);
+    if (k < result.series.size()) {
+      result.series[k] = std::move(series);
+      result.replay[k] = std::move(replay);
+    }
     if (completed != nullptr) ++*completed;
   };
   runEpisodes(cfg, ec, spec, makeGuidance, next, done);

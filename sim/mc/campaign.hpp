@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/mc/episode.hpp"
+#include "sim/mc/replay_recorder.hpp"
 
 namespace syncarm::sim {
 
@@ -35,13 +36,14 @@ struct CampaignSpec {
   std::uint64_t seed = 1;
   int episodes = 1;
   int jobs = 1;
-  int seriesEpisodes = 0;  ///< episodes 0..k-1 keep a time series
+  int seriesEpisodes = 0;  ///< episodes 0..k-1 keep a time series and the replay rows
   int seriesStride = 1;    ///< keep every k-th step of those
 };
 
 struct CampaignResult {
   std::vector<EpisodeResult> episodes;         ///< by index
   std::vector<std::vector<SeriesRow>> series;  ///< by index, first seriesEpisodes
+  std::vector<std::vector<ReplayRow>> replay;  ///< by index, first seriesEpisodes (10 Hz)
 };
 
 /// Makes one guidance law per worker.
@@ -49,8 +51,10 @@ using GuidanceFactory = std::function<std::unique_ptr<gnc::GuidanceLaw>(const Ep
 
 /// Hands a worker the index of its next episode; -1 when none is left.
 using NextEpisode = std::function<int()>;
-/// Takes one finished episode and its series (empty unless index < seriesEpisodes).
-using EpisodeDone = std::function<void(int index, EpisodeResult&&, std::vector<SeriesRow>&&)>;
+/// Takes one finished episode, its series and its replay rows (both empty
+/// unless index < seriesEpisodes).
+using EpisodeDone = std::function<void(int index, EpisodeResult&&, std::vector<SeriesRow>&&,
+                                       std::vector<ReplayRow>&&)>;
 
 /// Runs episodes on spec.jobs threads until `next` says -1. Both callbacks
 /// are called from the worker threads (concurrently: they must be safe).

@@ -90,6 +90,7 @@ void EpisodeRunner::controlTick(const gnc::ArmVector& qmdotCmd) {
   m_plant.step(m_control.tau, m_config.controlPeriod);
   m_integrator.advance(m_config.controlPeriod);
   ++m_tick;
+  if (m_observer != nullptr) m_observer->onTick(m_tick, m_plant.state());
 }
 
 const StepRecord& EpisodeRunner::step(const gnc::ArmVector& qmdotCmd) {
@@ -117,6 +118,13 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   result.angErr.reserve(static_cast<std::size_t>(m_config.stepsPerEpisode));
   reset(sample);
   guidance.reset();
+  m_observer = observer;
+  // Cleared on every way out (a throwing guidance too): step() alone tells no one.
+  struct Detach {
+    EpisodeObserver*& slot;
+    ~Detach() { slot = nullptr; }
+  } detach{m_observer};
+  if (observer != nullptr) observer->onTick(0, m_plant.state());
   result.minSigma = m_record.sigmaMin;
   gnc::ArmVector cmd;
   do {

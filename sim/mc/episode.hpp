@@ -104,6 +104,12 @@ class EpisodeObserver {
  public:
   virtual ~EpisodeObserver() = default;
   virtual void onStep(const StepRecord& r, const PlantState& s) = 0;
+  /// The plant state after `tick` control ticks: at 0 (after reset) and after
+  /// every tick of run(). Read-only: the episode's bits do not depend on it.
+  virtual void onTick(std::int64_t tick, const PlantState& s) {
+    (void)tick;
+    (void)s;
+  }
 };
 
 /// One closed loop. Construct with a config (kept by reference), then
@@ -132,6 +138,7 @@ class EpisodeRunner {
   /// The synchronized base reference q0* at the current time.
   gnc::BaseReference baseReference() const;
   const EpisodeConfig& config() const { return m_config; }
+  const ScenarioSample& sample() const { return m_sample; }
 
  private:
   void controlTick(const gnc::ArmVector& qmdotCmd);
@@ -156,6 +163,7 @@ class EpisodeRunner {
   StepRecord m_record;
   std::int64_t m_tick = 0;
   std::uint64_t m_hash = 0;
+  EpisodeObserver* m_observer = nullptr;  ///< set during run(): told of every tick
 };
 
 /// Tightest position threshold (m) at which the episode still succeeds with

@@ -6,7 +6,8 @@ a campaign whose rank was killed finishes with --resume as if nothing happened.
 
 identity: DLS, 12 episodes of 150 s, under `mpirun -np N` for N = 1, 2, 4 and
   2 ranks x 2 threads, plus the shipped policy on 2 ranks: episodes.csv,
-  series.csv and summary.json byte-identical to `syncarm-mc --jobs 1`.
+  series.csv, replay.csv, replay.json and summary.json byte-identical to
+  `syncarm-mc --jobs 1`.
 resume: the same campaign on 2 ranks; once the journal holds 3 episodes one
   rank is killed with SIGKILL (rank 1, a worker; then, in a second run, rank
   0, the journal's writer); `mpirun --resume` finishes it. The final files
@@ -27,7 +28,7 @@ import sys
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-FILES = ("episodes.csv", "series.csv", "summary.json")
+FILES = ("episodes.csv", "series.csv", "replay.csv", "replay.json", "summary.json")
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
 EPISODES = 12
 
@@ -74,7 +75,7 @@ def journal_records(out):
         at = 0
         while at + 8 <= len(b):
             magic, length = struct.unpack_from("<II", b, at)
-            if magic != 0x31434D53 or at + 8 + length + 4 > len(b):
+            if magic != 0x32434D53 or at + 8 + length + 4 > len(b):
                 break
             idx.append(struct.unpack_from("<Q", b, at + 8)[0])
             at += 8 + length + 4

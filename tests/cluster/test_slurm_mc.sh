@@ -2,7 +2,7 @@
 # A campaign through a real single-node Slurm (issue 17): starts
 # toolchain/cluster/local-slurm, runs the same small DLS campaign as an srun
 # MPI job (2 ranks) and as a job array (3 shards) plus merge, and checks that
-# both give episodes.csv, series.csv and summary.json byte-identical to
+# both give episodes.csv, series.csv, replay.csv and summary.json byte-identical to
 # `syncarm-mc --jobs 1` run directly. Fails (never skips) when a package or
 # daemon is missing. Usage: test_slurm_mc.sh SYNCARM_MC SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -54,7 +54,7 @@ echo "== job array, 3 shards + merge"
   -- "${campaign[@]}" --out "$work/array" || fail "job array failed"
 
 for run in mpi array; do
-  for f in episodes.csv series.csv summary.json; do
+  for f in episodes.csv series.csv replay.csv summary.json; do
     cmp "$work/ref/$f" "$work/$run/$f" || fail "$run/$f differs from the --jobs 1 run"
   done
 done

@@ -43,15 +43,8 @@ def timed(cmd, out, fresh=True):
     return wall, info
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--mc", required=True)
-    ap.add_argument("--episodes", type=int, default=16)
-    ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--out", default="build/default/bench/mc_scaling")
-    a = ap.parse_args()
-    work = pathlib.Path(a.out).resolve()
-    work.mkdir(parents=True, exist_ok=True)
+def configurations(a, work):
+    """(throughput runs of full episodes, overhead runs of one-step episodes, the tiny options)."""
     full = ["--guidance", "dls", "--campaign", "nominal", "--seed", "1", "--series", "0"]
     e = str(a.episodes)
     configs = {
@@ -71,6 +64,19 @@ def main():
         "np4 tiny x4": [*MPIRUN, "-np", "4", a.mc, *tiny, "--episodes", "4", "--jobs", "1"],
         "proc tiny x1": [a.mc, *tiny, "--episodes", "1", "--jobs", "1"],
     }
+    return configs, overhead, tiny
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--mc", required=True)
+    ap.add_argument("--episodes", type=int, default=16)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--out", default="build/default/bench/mc_scaling")
+    a = ap.parse_args()
+    work = pathlib.Path(a.out).resolve()
+    work.mkdir(parents=True, exist_ok=True)
+    configs, overhead, tiny = configurations(a, work)
     res = {k: [] for k in [*configs, *overhead, "merge x400"]}
     for r in range(a.repeat):
         for name, cmd in {**configs, **overhead}.items():
@@ -80,6 +86,13 @@ def main():
         src = work / "np2_tiny_x400"
         res["merge x400"].append(timed([a.mc, *tiny, "--episodes", "400", "--merge", "--out", src], src, fresh=False))
         print("round %d/%d done" % (r + 1, a.repeat), flush=True)
+    report(a, configs, res)
+    (work / "results.json").write_text(json.dumps({k: [[w, i] for w, i in v] for k, v in res.items()}, indent=1))
+
+
+def report(a, configs, res):
+    """Prints the two markdown tables (medians)."""
+    e = str(a.episodes)
     med = lambda name, f: statistics.median(f(w, i) for w, i in res[name])
     print("\n| configuration (%s episodes of 420 s) | wall s | episodes/s | ratio to 1 process, --jobs 1 |" % e)
     print("|---|---|---|---|")
@@ -106,7 +119,6 @@ def main():
     for n in (0, 1, 2, 4):
         label = "one process, no MPI" if n == 0 else "mpirun -np %d" % n
         print("| start-up + 1 one-step episode per rank, %s | %.3f s | wall |" % (label, start[n]))
-    (work / "results.json").write_text(json.dumps({k: [[w, i] for w, i in v] for k, v in res.items()}, indent=1))
 
 
 if __name__ == "__main__":

@@ -40,8 +40,10 @@ void runLocal(const sim::ScenarioConfig& cfg, const sim::EpisodeConfig& ec,
               Coordinator& c) {
   sim::runEpisodes(
       cfg, ec, spec, makeGuidance, [&c] { return c.next(); },
-      [&](int i, sim::EpisodeResult&& r, std::vector<sim::SeriesRow>&& series) {
-        c.finished(makeRecord(static_cast<std::uint64_t>(i), r, std::move(series), ec));
+      [&](int i, sim::EpisodeResult&& r, std::vector<sim::SeriesRow>&& series,
+          std::vector<sim::ReplayRow>&& replay) {
+        c.finished(makeRecord(static_cast<std::uint64_t>(i), r, std::move(series),
+                              std::move(replay), ec));
       });
 }
 
@@ -112,8 +114,11 @@ void runRemote(const sim::ScenarioConfig& cfg, const sim::EpisodeConfig& ec,
     waitFor(req);
     return index;
   };
-  auto done = [&](int i, sim::EpisodeResult&& r, std::vector<sim::SeriesRow>&& series) {
-    encodeRecord(makeRecord(static_cast<std::uint64_t>(i), r, std::move(series), ec), handIn);
+  auto done = [&](int i, sim::EpisodeResult&& r, std::vector<sim::SeriesRow>&& series,
+                  std::vector<sim::ReplayRow>&& replay) {
+    encodeRecord(
+        makeRecord(static_cast<std::uint64_t>(i), r, std::move(series), std::move(replay), ec),
+        handIn);
   };
   sim::runEpisodes(cfg, ec, spec, makeGuidance, next, done);
 }

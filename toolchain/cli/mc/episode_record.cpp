@@ -10,7 +10,8 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the frame is written little-endian");
 
-constexpr std::uint32_t kMagic = 0x3143'4D53;  // "SMC1"
+// "SMC2": the payload gained the replay rows (SMC1 frames are refused, not misread).
+constexpr std::uint32_t kMagic = 0x3243'4D53;
 constexpr std::size_t kHeader = 8;             // magic, payload length
 constexpr std::size_t kTrailer = 4;            // CRC-32C
 constexpr std::uint32_t kMaxPayload = 64U << 20;
@@ -28,6 +29,12 @@ class Writer {
   }
   void vec(const gnc::ArmVector& v) {
     for (int i = 0; i < v.size(); ++i) put(v(i));
+  }
+  void vec3(const Eigen::Vector3d& v) {
+    for (int i = 0; i < 3; ++i) put(v(i));
+  }
+  void quat(const Eigen::Quaterniond& q) {
+    for (double c : {q.w(), q.x(), q.y(), q.z()}) put(c);
   }
 
  private:
@@ -52,6 +59,13 @@ class Reader {
   void vec(gnc::ArmVector& v) {
     for (int i = 0; i < v.size(); ++i) v(i) = get<double>();
   }
+  void vec3(Eigen::Vector3d& v) {
+    for (int i = 0; i < 3; ++i) v(i) = get<double>();
+  }
+  void quat(Eigen::Quaterniond& q) {
+    const double w = get<double>(), x = get<double>(), y = get<double>(), z = get<double>();
+    q = Eigen::Quaterniond(w, x, y, z);
+  }
   bool ok() const { return m_ok; }
   bool atEnd() const { return m_at == m_in.size(); }
   std::size_t left() const { return m_in.size() - m_at; }
@@ -63,6 +77,54 @@ class Reader {
 };
 
 constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 2);
+// tick; r0, q_IB, qm, q_IT, goal, q_IG, ee, q_IEE, r_ax, r_tx, theta; known flag; 3 counters.
+constexpr std::size_t kReplayRowBytes =
+    8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3;
+
+void putReplay(Writer& w, const std::vector<sim::ReplayRow>& rows) {
+  w.put<std::uint64_t>(rows.size());
+  for (const sim::ReplayRow& row : rows) {
+    w.put(row.tick);
+    w.vec3(row.r0);
+    w.quat(row.qIB);
+    w.vec(row.qm);
+    w.quat(row.qIT);
+    w.vec3(row.goal);
+    w.quat(row.qIG);
+    w.vec3(row.ee);
+    w.quat(row.qIEE);
+    for (double v : {row.rAx, row.rTx, row.theta}) w.put(v);
+    w.put<std::uint8_t>(row.saturationKnown);
+    w.put(row.saturation.baseTorqueTicks);
+    w.put(row.saturation.baseForceTicks);
+    w.put(row.saturation.jointTorqueTicks);
+  }
+}
+
+bool getReplay(Reader& rd, std::vector<sim::ReplayRow>& rows) {
+  const auto n = rd.get<std::uint64_t>();
+  if (!rd.ok() || n > rd.left() / kReplayRowBytes) return false;
+  rows.resize(n);
+  for (sim::ReplayRow& row : rows) {
+    row.tick = rd.get<std::int64_t>();
+    rd.vec3(row.r0);
+    rd.quat(row.qIB);
+    rd.vec(row.qm);
+    rd.quat(row.qIT);
+    rd.vec3(row.goal);
+    rd.quat(row.qIG);
+    rd.vec3(row.ee);
+    rd.quat(row.qIEE);
+    for (double* v : {&row.rAx, &row.rTx, &row.theta}) *v = rd.get<double>();
+    const auto known = rd.get<std::uint8_t>();
+    if (known > 1) return false;  // strict: a flag is 0 or 1
+    row.saturationKnown = known != 0;
+    row.saturation.baseTorqueTicks = rd.get<std::uint64_t>();
+    row.saturation.baseForceTicks = rd.get<std::uint64_t>();
+    row.saturation.jointTorqueTicks = rd.get<std::uint64_t>();
+  }
+  return rd.ok();
+}
 
 void putPayload(Writer& w, const EpisodeRecord& r) {
   const sim::EpisodeResult& e = r.summary;
@@ -71,6 +133,7 @@ void putPayload(Writer& w, const EpisodeRecord& r) {
   w.put(e.sample.seed);
   w.put(e.sample.graspPointT.x());
   w.put(e.sample.graspPointT.y());
+  w.put(e.sample.graspPointT.z());  // replay.json's grasp point
   w.put(e.sample.spinRate);
   w.put(e.sample.spinError);
   w.put<std::uint8_t>(s.success);
@@ -97,6 +160,7 @@ void putPayload(Writer& w, const EpisodeRecord& r) {
     w.put(row.reward);
     w.put(row.sigmaMin);
   }
+  putReplay(w, r.replay);
 }
 
 bool getPayload(Reader& rd, EpisodeRecord& r) {
@@ -106,6 +170,7 @@ bool getPayload(Reader& rd, EpisodeRecord& r) {
   e.sample.seed = rd.get<std::uint64_t>();
   e.sample.graspPointT.x() = rd.get<double>();
   e.sample.graspPointT.y() = rd.get<double>();
+  e.sample.graspPointT.z() = rd.get<double>();
   e.sample.spinRate = rd.get<double>();
   e.sample.spinError = rd.get<double>();
   s.success = rd.get<std::uint8_t>() != 0;
@@ -135,7 +200,7 @@ bool getPayload(Reader& rd, EpisodeRecord& r) {
     row.reward = rd.get<double>();
     row.sigmaMin = rd.get<double>();
   }
-  return rd.ok() && rd.atEnd();
+  return getReplay(rd, r.replay) && rd.ok() && rd.atEnd();
 }
 
 std::uint32_t load32(const std::uint8_t* p) {
@@ -147,7 +212,8 @@ std::uint32_t load32(const std::uint8_t* p) {
 }  // namespace
 
 EpisodeRecord makeRecord(std::uint64_t index, const sim::EpisodeResult& r,
-                         std::vector<sim::SeriesRow> series, const sim::EpisodeConfig& ec) {
+                         std::vector<sim::SeriesRow> series, std::vector<sim::ReplayRow> replay,
+                         const sim::EpisodeConfig& ec) {
   EpisodeRecord rec;
   rec.index = index;
   for (std::size_t w = 0; w < kHoldWindowCount; ++w) {
@@ -161,6 +227,7 @@ EpisodeRecord makeRecord(std::uint64_t index, const sim::EpisodeResult& r,
   rec.summary.angErr.clear();
   rec.summary.angErr.shrink_to_fit();
   rec.series = std::move(series);
+  rec.replay = std::move(replay);
   return rec;
 }
 

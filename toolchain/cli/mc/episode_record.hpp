@@ -1,6 +1,6 @@
 #pragma once
 // One finished episode as `syncarm mc` keeps it: every number its output
-// files need (episodes.csv row, summary statistics, series rows), and a
+// files need (episodes.csv row, summary statistics, series and replay rows), and a
 // framed binary form for the journal and for MPI messages. The output files
 // are written from records only, so a campaign gathered from ranks, shards or
 // a resumed journal gives the same bytes as one uninterrupted run.
@@ -21,13 +21,15 @@ struct EpisodeRecord {
   std::array<double, kHoldWindowCount> tightPosition{};  ///< m, per kHoldWindows entry
   std::array<double, kHoldWindowCount> tightAngle{};     ///< rad
   std::vector<sim::SeriesRow> series;
+  std::vector<sim::ReplayRow> replay;  ///< 10 Hz rows (replay.csv); empty unless kept
 };
 
 /// The record of episode `index` (its per-step errors reduced to the tightest thresholds).
 EpisodeRecord makeRecord(std::uint64_t index, const sim::EpisodeResult& r,
-                         std::vector<sim::SeriesRow> series, const sim::EpisodeConfig& ec);
+                         std::vector<sim::SeriesRow> series, std::vector<sim::ReplayRow> replay,
+                         const sim::EpisodeConfig& ec);
 
-/// Appends the framed record: magic, payload length, payload, CRC-32C of the payload.
+/// Appends the framed record: magic ("SMC2"), payload length, payload, CRC-32C of the payload.
 void encodeRecord(const EpisodeRecord& r, std::vector<std::uint8_t>& out);
 
 enum class DecodeStatus { kOk, kTruncated, kBadMagic, kBadLength, kBadCrc };

@@ -216,7 +216,8 @@ std::vector<int> pendingEpisodes(const Options& o, const Shard& shard,
 
 /// Rank 0 after the run: the final files, or (incomplete) exit 1 naming what is missing.
 int writeOutputs(const Options& o, std::vector<tools::EpisodeRecord>& all,
-                 const sim::EpisodeConfig& ec, tools::McRun& info) {
+                 const sim::ScenarioConfig& cfg, const sim::EpisodeConfig& ec,
+                 tools::McRun& info) {
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
   const std::vector<int> missing = pendingEpisodes(o, Shard{}, all);
   if (!missing.empty() || all.size() != static_cast<std::size_t>(o.episodes)) {
@@ -227,10 +228,13 @@ int writeOutputs(const Options& o, std::vector<tools::EpisodeRecord>& all,
   const auto t0 = std::chrono::steady_clock::now();
   tools::writeEpisodes(o.out + "/episodes.csv", all);
   tools::writeSeries(o.out + "/series.csv", all);
+  tools::writeReplay(o.out + "/replay.csv", o.out + "/replay.json", all, cfg, o.config);
   tools::writeSummary(o.out + "/summary.json", all, ec, info);
   info.writeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   tools::writeRunInfo(o.out + "/run.json", info);
-  std::fprintf(stderr, "syncarm mc: wrote %s/{episodes.csv,series.csv,summary.json,run.json}\n",
+  std::fprintf(stderr,
+               "syncarm mc: wrote %s/{episodes.csv,series.csv,replay.csv,replay.json,summary.json,"
+               "run.json}\n",
                o.out.c_str());
   return 0;
 }
@@ -285,7 +289,7 @@ int run(const Options& o, const tools::World& world) {
                  shard.index, shard.count, info.episodesRun, info.episodesResumed);
     return 0;
   }
-  return writeOutputs(o, all, ec, info);
+  return writeOutputs(o, all, cfg, ec, info);
 }
 
 }  // namespace

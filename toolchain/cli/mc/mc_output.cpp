@@ -10,6 +10,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/mc/replay_file.hpp"
+
 namespace syncarm::tools {
 namespace {
 
@@ -73,6 +75,24 @@ void writeSeries(const std::string& path, std::span<const EpisodeRecord> records
                    row.sigmaMin);
     }
   }
+}
+
+void writeReplay(const std::string& csvPath, const std::string& jsonPath,
+                 std::span<const EpisodeRecord> records, const sim::ScenarioConfig& cfg,
+                 const std::string& scenarioPath) {
+  std::vector<sim::ReplayEpisode> kept;
+  {
+    File out(csvPath);
+    sim::writeReplayHeader(out.f);
+    for (const EpisodeRecord& rec : records) {
+      if (rec.replay.empty()) continue;
+      for (const sim::ReplayRow& row : rec.replay) sim::writeReplayRow(out.f, rec.index, row);
+      const sim::EpisodeResult& e = rec.summary;
+      kept.push_back({rec.index, e.sample.seed, e.sample.graspPointT, e.success.firstEntryTime,
+                      e.success.success});
+    }
+  }
+  sim::writeReplayJson(jsonPath, cfg, scenarioPath, kept);
 }
 
 namespace {

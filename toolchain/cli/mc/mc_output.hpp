@@ -2,9 +2,11 @@
 // Output files and the printed summary of `syncarm mc` (ground side).
 //   episodes.csv  one row per episode (README.md lists the columns)
 //   series.csv    one row per agent step of the selected episodes
+//   replay.csv    one row every 10 control ticks of the same episodes, and
+//   replay.json   what a viewer needs beside them (docs/icd/replay.md)
 //   summary.json  the printed summary, machine-readable
 //   run.json      how this invocation ran: ranks, threads, wall time, rate
-// The first three depend on the campaign only (the same bytes for any ranks,
+// All but run.json depend on the campaign only (the same bytes for any ranks,
 // threads, shards or resumes); run.json is the one that changes.
 
 #include <span>
@@ -34,6 +36,11 @@ struct McRun {
 void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> records);
 /// Writes series.csv (all kept episodes in one file, `episode` column first).
 void writeSeries(const std::string& path, std::span<const EpisodeRecord> records);
+/// Writes replay.csv (the kept episodes' 10 Hz rows, `episode` column first)
+/// and replay.json (scenarioPath: the --config file).
+void writeReplay(const std::string& csvPath, const std::string& jsonPath,
+                 std::span<const EpisodeRecord> records, const sim::ScenarioConfig& cfg,
+                 const std::string& scenarioPath);
 /// Prints the §4-style summary to stdout and writes it as JSON.
 void writeSummary(const std::string& path, std::span<const EpisodeRecord> records,
                   const sim::EpisodeConfig& ec, const McRun& run);

@@ -9,7 +9,8 @@
 // syncarm-sim and (joint bus over CAN, the default) syncarm-bridge on a private domain, uploads the image (if any), commands
 // SYNC, runs one episode in lockstep with a progress bar, prints the success
 // table (beside the in-process reference runner's result for the same seed),
-// writes the telemetry CSV and its hash and OUT/result.json, then shuts
+// writes the telemetry CSV and its hash, OUT/result.json and the replay
+// (OUT/replay.csv from syncarm-sim, OUT/replay.json here), then shuts
 // the processes down. --fsw-arch aarch64: the flight binary
 // (build/aarch64/bin/syncarm-fsw) under qemu-user, sim and bridge native
 // (fsw_launch.hpp).
@@ -29,6 +30,7 @@
 #include "fsw/nn/key_file.hpp"
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
+#include "sim/mc/replay_file.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/sil/ground.hpp"
 #include "toolchain/cli/sil/fsw_launch.hpp"
@@ -122,6 +124,8 @@ std::string prepareOut(Options& o) {
   std::ofstream(out + "/domain") << o.domain << "\n";
   fs::remove(out + "/policy.img");
   fs::remove(out + "/bridge.log");  // a DDS run has no bridge: no stale log
+  fs::remove(out + "/replay.csv");
+  fs::remove(out + "/replay.json");
   return out;
 }
 
@@ -185,6 +189,16 @@ void report(const ground::Ground& g, const syncarm_msg_EpisodeStatus& r, const O
   tools::plot(out);
 }
 
+/// OUT/replay.json beside the sim's OUT/replay.csv: the scenario is episode 0
+/// of --seed (as the sim draws it), success and first entry the sim's result.
+void writeReplayInfo(const Options& o, sim::Campaign campaign, const syncarm_msg_EpisodeStatus& r,
+                     const std::string& out) {
+  const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
+  const sim::ScenarioSample s = sim::sampleEpisode(cfg, campaign, o.seed, 0);
+  const sim::ReplayEpisode e{0, s.seed, s.graspPointT, r.first_entry, r.success != 0};
+  sim::writeReplayJson(out + "/replay.json", cfg, o.config, {&e, 1});
+}
+
 int runSil(Options o) {
   const sim::Campaign campaign = resolveOptions(o);
   const tools::FswLaunch fswRun =
@@ -212,7 +226,7 @@ int runSil(Options o) {
   ground::Child fsw(fswRun.exe, fswArgs(o, fswRun, out), out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(),
                      {"--domain", std::to_string(o.domain), "--run-id", std::to_string(o.runId),
-                      "--config", o.config},
+                      "--config", o.config, "--replay", out + "/replay.csv"},
                      out + "/sim.log");
   std::optional<ground::Child> bridge;
   if (o.joints.can) {
@@ -228,6 +242,7 @@ int runSil(Options o) {
   const syncarm_msg_EpisodeStatus r = runEpisode(g, o, campaign);
   g.shutdown();
   report(g, r, o, fswRun, campaign, out);
+  writeReplayInfo(o, campaign, r, out);
   (void)fsw.wait(5.0);
   (void)simp.wait(5.0);
   if (bridge) (void)bridge->wait(5.0);

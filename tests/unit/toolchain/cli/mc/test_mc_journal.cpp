@@ -1,12 +1,15 @@
 // The journal that makes `syncarm mc` resumable: a record survives the
 // round trip bit for bit; a frame cut short is told apart from a damaged one;
 // a torn tail and duplicates are dropped, a conflicting duplicate refused;
-// the manifest refuses to mix two campaigns.
+// the manifest refuses to mix two campaigns. Records carry the replay rows
+// (docs/icd/replay.md) and are refused in the older SMC1 framing.
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 
+#include "fsw/nn/crc32c.hpp"
 #include "tests/unit/sim/mc/mc_fixtures.hpp"
 #include "toolchain/cli/mc/campaign_manifest.hpp"
 #include "toolchain/cli/mc/journal.hpp"
@@ -26,7 +29,8 @@ const std::vector<EpisodeRecord>& records() {
     std::vector<EpisodeRecord> out;
     for (std::size_t i = 0; i < 3; ++i) {
       std::vector<sim::SeriesRow> series = i < 2 ? r.series[i] : std::vector<sim::SeriesRow>{};
-      EpisodeRecord rec = makeRecord(i, r.episodes[i], std::move(series), ec);
+      std::vector<sim::ReplayRow> replay = i < 2 ? r.replay[i] : std::vector<sim::ReplayRow>{};
+      EpisodeRecord rec = makeRecord(i, r.episodes[i], std::move(series), std::move(replay), ec);
       // The reduction to tightest values is sim::tightestPosition on the full per-step errors.
       EXPECT_EQ(rec.tightPosition[1],
                 sim::tightestPosition(r.episodes[i], holdSteps(ec, kHoldWindows[1]), ec.thresholds.angle));
@@ -60,13 +64,69 @@ TEST(EpisodeRecord, RoundTripsBitForBit) {
     EXPECT_EQ(frame(back), b);
     EXPECT_EQ(back.summary.hash, r.summary.hash);
     EXPECT_EQ(back.summary.rewardSum, r.summary.rewardSum);
+    EXPECT_EQ(back.summary.sample.graspPointT, r.summary.sample.graspPointT);
     EXPECT_EQ(back.series.size(), r.series.size());
     if (!r.series.empty()) {
       EXPECT_EQ(back.series.back().qm, r.series.back().qm);
     }
+    ASSERT_EQ(back.replay.size(), r.replay.size());
+    for (std::size_t k = 0; k < r.replay.size(); ++k) {
+      const sim::ReplayRow &a = back.replay[k], &b = r.replay[k];
+      EXPECT_EQ(a.tick, b.tick);
+      EXPECT_EQ(a.r0, b.r0);
+      EXPECT_EQ(a.qIB.coeffs(), b.qIB.coeffs());
+      EXPECT_EQ(a.qm, b.qm);
+      EXPECT_EQ(a.qIT.coeffs(), b.qIT.coeffs());
+      EXPECT_EQ(a.goal, b.goal);
+      EXPECT_EQ(a.qIG.coeffs(), b.qIG.coeffs());
+      EXPECT_EQ(a.ee, b.ee);
+      EXPECT_EQ(a.qIEE.coeffs(), b.qIEE.coeffs());
+      EXPECT_EQ(a.rAx, b.rAx);
+      EXPECT_EQ(a.rTx, b.rTx);
+      EXPECT_EQ(a.theta, b.theta);
+      EXPECT_EQ(a.saturationKnown, b.saturationKnown);
+      EXPECT_EQ(a.saturation.jointTorqueTicks, b.saturation.jointTorqueTicks);
+      EXPECT_EQ(a.saturation.baseForceTicks, b.saturation.baseForceTicks);
+      EXPECT_EQ(a.saturation.baseTorqueTicks, b.saturation.baseTorqueTicks);
+    }
   }
   EXPECT_EQ(records()[0].series.size(), 60U);
   EXPECT_TRUE(records()[2].series.empty());
+  // 60 steps of 30 ticks, a row every 10 ticks from tick 0: 181 rows, the
+  // last at the episode's end with the runner's final errors to the bit.
+  const EpisodeRecord& kept = records()[0];
+  ASSERT_EQ(kept.replay.size(), 181U);
+  EXPECT_EQ(kept.replay.front().tick, 0);
+  EXPECT_EQ(kept.replay.back().tick, 1800);
+  EXPECT_EQ(kept.replay.back().rAx, kept.summary.success.final.rAx);
+  EXPECT_EQ(kept.replay.back().theta, kept.summary.success.final.theta);
+  EXPECT_EQ(kept.replay.back().saturation.jointTorqueTicks,
+            kept.summary.saturation.jointTorqueTicks);
+  EXPECT_TRUE(records()[2].replay.empty());
+  // Every quaternion of the rows in memory is a unit one (the file keeps 9 digits).
+  for (const sim::ReplayRow& row : kept.replay) {
+    for (const Eigen::Quaterniond* q : {&row.qIB, &row.qIT, &row.qIG, &row.qIEE})
+      EXPECT_NEAR(q->norm(), 1.0, 1e-12) << row.tick;
+  }
+}
+
+TEST(EpisodeRecord, AnSmc1FrameOrABadReplayFlagIsRefused) {
+  std::vector<std::uint8_t> b = frame(records()[0]);
+  EpisodeRecord r;
+  std::size_t used = 0;
+  std::vector<std::uint8_t> old = b;
+  old[3] = '1';  // "SMC1": the frame before the replay rows
+  EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
+  EXPECT_EQ(b[0], 'S');
+  EXPECT_EQ(b[3], '2');
+  // The last replay row's saturation flag (before its 3 counters and the CRC)
+  // set to 2, the CRC made right again: decode is strict about the flag.
+  const std::size_t flag = b.size() - 4 - 3 * 8 - 1;
+  ASSERT_EQ(b[flag], 1);
+  b[flag] = 2;
+  const std::uint32_t crc = nn::crc32c(b.data() + 8, b.size() - 12);
+  std::memcpy(b.data() + b.size() - 4, &crc, sizeof crc);
+  EXPECT_EQ(decodeRecord(b, r, used), DecodeStatus::kBadLength);
 }
 
 TEST(EpisodeRecord, ACutShortFrameIsTruncatedAndAFlippedBitIsACrcError) {
