@@ -68,7 +68,7 @@ function(syncarm_python_test name script)
 endfunction()
 
 add_subdirectory(support)
-foreach(sub unit sil timing fuzz bench soak cross cluster)
+foreach(sub unit sil timing fuzz bench soak cross cluster browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
