@@ -28,3 +28,20 @@ foreach(case render end sil)
     set_tests_properties(browser.replay_${case} PROPERTIES LABELS browser TIMEOUT 180)
   endif()
 endforeach()
+
+# The live page (toolchain/view/live.py + syncarm-tap) following a short SIL run.
+if(CMAKE_CROSSCOMPILING)
+  syncarm_unrunnable_test(browser.live_page
+    "the browser tests run host binaries: run them in the default preset" browser)
+elseif(NOT SYNCARM_CHROMIUM)
+  syncarm_unrunnable_test(browser.live_page "${syncarm_browser_missing}" browser)
+elseif(NOT TARGET syncarm-sil OR NOT TARGET syncarm-tap)
+  syncarm_unrunnable_test(browser.live_page
+    "needs syncarm-sil and syncarm-tap (Cyclone DDS: toolchain/bootstrap --dds, then re-configure)" browser)
+else()
+  add_test(NAME browser.live_page
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/live_page_test.py
+                   --sil $<TARGET_FILE:syncarm-sil> --tap $<TARGET_FILE:syncarm-tap>
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/live_page)
+  set_tests_properties(browser.live_page PROPERTIES LABELS browser TIMEOUT 120)
+endif()

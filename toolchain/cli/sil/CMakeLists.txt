@@ -8,5 +8,5 @@ target_link_libraries(syncarm_ground PUBLIC syncarm_io syncarm_nn syncarm_mc syn
 add_executable(syncarm-sil main.cpp)
 target_compile_definitions(syncarm-sil PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(syncarm-sil PRIVATE syncarm_ground syncarm_image_writer CLI11::CLI11 syncarm_warnings)
-# The launcher starts these three (an aarch64 FSW comes from build/aarch64: fsw_launch.hpp).
-add_dependencies(syncarm-sil syncarm-fsw syncarm-sim syncarm-bridge)
+# The launcher starts these (an aarch64 FSW comes from build/aarch64: fsw_launch.hpp; the tap with --view).
+add_dependencies(syncarm-sil syncarm-fsw syncarm-sim syncarm-bridge syncarm-tap)

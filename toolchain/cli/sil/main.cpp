@@ -4,6 +4,7 @@
 //               [--free-run] [--joint-bus can|dds] [--can-transport udp|socketcan] [--can-if IF]
 //               [--run-id R] [--source S]
 //               [--fsw-arch x86_64|aarch64] [--fsw-bin PATH] [--stale-timeout-ms MS]
+//               [--view [--view-port P]]   (the read-only live page: toolchain/view/live.py)
 //   syncarm upload IMAGE [--domain D] [--run-id R] [--source S]
 // `sil` writes a loopback-only Cyclone config, starts syncarm-fsw,
 // syncarm-sim and (joint bus over CAN, the default) syncarm-bridge on a private domain, uploads the image (if any), commands
@@ -19,6 +20,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +63,8 @@ struct Options {
   std::string fswArch = tools::hostArch();
   std::string fswBin;         ///< empty: the tree of fswArch (fsw_launch.hpp)
   std::uint32_t staleMs = 0;  ///< FSW --stale-timeout-ms; 0: its own, or kEmulatedStaleMs
+  bool view = false;          ///< --view: serve the live page (toolchain/view/live.py)
+  std::uint32_t viewPort = 8766;
 };
 
 /// The FSW's stale timeout under qemu-user (as the TCG guest's tests/sil/vcan/
@@ -72,6 +76,31 @@ constexpr double kNativeStartS = 20.0, kEmulatedStartS = 120.0;
 
 fs::path binDir() {
   return fs::read_symlink("/proc/self/exe").parent_path();
+}
+
+/// --view: the live page's server (toolchain/view/live.py with bin/syncarm-tap, read-only
+/// on this run's domain and run id), started before the FSW so that it sees the first
+/// frame; log OUT/live.log. Throws when it does not come up within 10 s.
+void startLiveView(const Options& o, const std::string& out, std::optional<ground::Child>& live) {
+  if (!o.view) return;
+  live.emplace("/usr/bin/python3",
+               std::vector<std::string>{SYNCARM_SOURCE_DIR "/toolchain/view/live.py", "--domain",
+                                        std::to_string(o.domain), "--run-id",
+                                        std::to_string(o.runId), "--port",
+                                        std::to_string(o.viewPort), "--tap",
+                                        (binDir() / "syncarm-tap").string(), "--scenario",
+                                        o.config},
+               out + "/live.log");
+  ground::waitForLine(out + "/live.log", "serving http://", *live, 10.0);
+  std::fprintf(stderr, "syncarm sil: live page (read-only) on http://127.0.0.1:%u/ (log %s/live.log)\n",
+               o.viewPort, out.c_str());
+}
+
+/// Stops the live page's server (SIGTERM: it stops its tap and exits 0).
+void stopLiveView(std::optional<ground::Child>& live) {
+  if (!live) return;
+  (void)::kill(live->pid(), SIGTERM);
+  (void)live->wait(5.0);  // the destructor kills it if it did not exit
 }
 
 /// The in-process reference runner's result for the same seed and guidance.
@@ -222,6 +251,8 @@ int runSil(Options o) {
                    "public, anyone can sign an image it accepts; never for flight "
                    "(docs/key-custody.md)\n", t->name);
   }
+  std::optional<ground::Child> live;
+  startLiveView(o, out, live);
   // The children are killed and reaped when they go out of scope: bridge, sim, then FSW.
   ground::Child fsw(fswRun.exe, fswArgs(o, fswRun, out), out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(),
@@ -246,6 +277,7 @@ int runSil(Options o) {
   (void)fsw.wait(5.0);
   (void)simp.wait(5.0);
   if (bridge) (void)bridge->wait(5.0);
+  stopLiveView(live);
   return r.state == 2 ? 0 : 1;
 }
 
@@ -338,6 +370,11 @@ int main(int argc, char** argv) {
     app.add_option("--can-if", o.joints.canIf, "SocketCAN interface")->capture_default_str();
     addRunIdAndSource(app, o.runId, o.source);
     addFswOptions(app, o);
+    app.add_flag("--view", o.view,
+                 "serve the read-only live page during the episode (toolchain/view/live.py)");
+    app.add_option("--view-port", o.viewPort, "the live page's HTTP port")
+        ->check(CLI::Range(1, 65535))
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     o.joints.can = jointBus == "can";
     o.joints.udp = transport == "udp";
