@@ -15,6 +15,9 @@ with the mean. The env runs in a rollout process of its own
 (rollout.py); with --overlap (default) it collects rollout k+1 with the
 actor of update k while this process computes update k+1, so the wall time
 is about the larger of env and update time rather than their sum.
+With --workers K the rollout runs in K processes over torch.distributed
+(gloo), each stepping n/K of the envs (dist_rollout.py); deterministic for
+a fixed K, and K = 1 gives the bits of the default.
 
 Optional warm start (--bc-iters K > 0): DAgger-style behaviour cloning of
 the DLS baseline (fsw/gnc/dls_guidance, issue 3): iteration 0 rolls out the
@@ -30,7 +33,8 @@ every checkpoint, the pending rollout is saved with it).
 
 Outputs in --out: config.json, progress.csv (one row per PPO iteration),
 episodes.csv (every finished training episode), bc.csv, checkpoint.pt
-(latest, resumable), summary.json, reward.png (paper Figure 4).
+(latest, resumable), summary.json, reward.png (paper Figure 4); with
+--workers also exchange.csv and workers.csv (timings, dist_rollout.py).
 """
 
 import json
@@ -49,7 +53,7 @@ import torch  # noqa: E402
 import bc  # noqa: E402
 from nets import Actor, Critic, ObsNorm  # noqa: E402
 import ppo_args  # noqa: E402
-from rollout import RolloutWorker  # noqa: E402
+from dist_rollout import WorkerError, check_resume, make_rollout_worker  # noqa: E402
 from run_log import open_logs, progress, write_config  # noqa: E402
 
 torch.set_num_threads(1)
@@ -118,6 +122,7 @@ class Trainer:
 
     def load(self):
         ck = torch.load(os.path.join(self.args.out, "checkpoint.pt"))
+        check_resume(ck["args"], self.args)
         self.actor.load_state_dict(ck["actor"])
         self.critic.load_state_dict(ck["critic"])
         self.opt.load_state_dict(ck["opt"])
@@ -324,7 +329,7 @@ class Trainer:
             self.load()
         write_config(a, resumed)
         (epf, epw), (prf, prw) = open_logs(a.out, "a" if resumed else "w")
-        self.worker, self.worker_fresh = RolloutWorker(a), True
+        self.worker, self.worker_fresh = make_rollout_worker(a, resumed), True
         try:
             self.train(epw, prf, prw)
         finally:
@@ -352,7 +357,11 @@ def a_batch(args):
 def main(argv=None):
     args = parse(argv)
     print("ppo: BLAS " + ", ".join(blas.require_fast_blas()), file=sys.stderr)
-    s = Trainer(args).run()
+    try:
+        s = Trainer(args).run()
+    except WorkerError as e:  # --workers: a dead, failed or silent rollout worker
+        sys.stderr.write("\nppo: %s\n" % e)
+        sys.exit(1)
     print(json.dumps(s, indent=2))
 
 

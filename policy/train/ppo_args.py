@@ -22,6 +22,10 @@ def parse(argv=None, description=None):
       help="threads of the env in the rollout process (1: it has one core, the update the other)")
     a("--overlap", action=argparse.BooleanOptionalAction, default=True,
       help="collect the next rollout while updating (the actor one update behind)")
+    a("--workers", type=int, default=0,
+      help="K rollout worker processes over torch.distributed (gloo), envs split evenly; 0: the one rollout process")
+    a("--worker-timeout-s", type=float, default=600.0,
+      help="with --workers: a gloo exchange silent this long fails the run (a dead worker fails it at once)")
     a("--rollout", type=int, default=280,
       help="agent steps per env per PPO iteration (280 x --checkpoint-every 5 = one 1400-step episode)")
     a("--total-steps", type=int, default=2_000_000, help="PPO env steps (BC steps not counted)")

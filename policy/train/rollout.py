@@ -20,16 +20,20 @@ EPISODE_KEYS = ("episode_index", "episode_return", "episode_length", "episode_su
                 "episode_first_entry", "episode_longest_inside")
 
 
-def collect(env, actor, norm, steps, obs, noise_seed, warmup_left):
+def collect(env, actor, norm, steps, obs, noise_seed, warmup_left, rows=None):
     """Steps `env` `steps` times from `obs` with actions sampled from `actor`.
 
     Returns (next obs, batch dict, timers). The normalizer is updated with every
     observation the actor sees while warmup_left > 0 env steps remain, then frozen
     (ObsNorm: fixed offsets and scales, as the flight image stores them).
+    rows = (lo, hi, n_all): env holds envs [lo, hi) of an n_all-env batch split over
+    processes (dist_worker.py): their noise is rows lo..hi-1 of that batch's draw and
+    each step counts n_all env steps of warm-up.
     """
     import torch
 
     n = env.n
+    lo, hi, n_all = rows or (0, n, n)
     gen = torch.Generator().manual_seed(noise_seed)
     O = np.zeros((steps + 1, n, 32), np.float32)
     A = np.zeros((steps, n, 7), np.float32)
@@ -45,12 +49,12 @@ def collect(env, actor, norm, steps, obs, noise_seed, warmup_left):
         tp = time.perf_counter()
         if not norm.frozen:
             norm.update(O[t])
-            warmup_left -= n
+            warmup_left -= n_all
             if warmup_left <= 0:
                 norm.freeze()
         with torch.no_grad():
             mean, std = actor(norm(torch.from_numpy(O[t])))
-            act = mean + std * torch.randn(mean.shape, generator=gen)
+            act = mean + std * torch.randn((n_all, mean.shape[1]), generator=gen)[lo:hi]
             LP[t] = torch.distributions.Normal(mean, std).log_prob(act).sum(-1).numpy()
         A[t] = act.numpy()
         te = time.perf_counter()

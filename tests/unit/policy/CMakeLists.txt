@@ -24,3 +24,9 @@ syncarm_python_test(policy_smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py)
 # Pure PPO (issue 14): a short run learns; same seed, same bits; resume is exact.
 syncarm_python_test(policy_ppo_learns ${CMAKE_CURRENT_SOURCE_DIR}/ppo_test.py --case learns)
 syncarm_python_test(policy_ppo_determinism ${CMAKE_CURRENT_SOURCE_DIR}/ppo_test.py --case determinism)
+
+# PPO across processes (issue 17): --workers K over torch.distributed (gloo);
+# same K, same bits; K = 1 is the single-process trainer; a dead worker fails the run.
+syncarm_python_test(policy_ppo_workers_identity ${CMAKE_CURRENT_SOURCE_DIR}/ppo_workers_test.py --case identity)
+syncarm_python_test(policy_ppo_workers_layout ${CMAKE_CURRENT_SOURCE_DIR}/ppo_workers_test.py --case layout)
+set_tests_properties(policy_ppo_workers_identity policy_ppo_workers_layout PROPERTIES TIMEOUT 180)
