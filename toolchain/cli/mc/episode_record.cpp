@@ -16,7 +16,8 @@ constexpr std::size_t kHeader = 8;             // magic, payload length
 constexpr std::size_t kTrailer = 4;            // CRC-32C
 constexpr std::uint32_t kMaxPayload = 64U << 20;
 
-/// Appends fixed-width little-endian fields.
+/// Appends fixed-width little-endian fields. Writer and Reader share one
+/// field list (payload() below), so the two directions cannot drift apart.
 class Writer {
  public:
   explicit Writer(std::vector<std::uint8_t>& out) : m_out(out) {}
@@ -27,21 +28,32 @@ class Writer {
     m_out.resize(at + sizeof v);
     std::memcpy(m_out.data() + at, &v, sizeof v);
   }
-  void vec(const gnc::ArmVector& v) {
-    for (int i = 0; i < v.size(); ++i) put(v(i));
+  template <typename T>
+  void field(const T& v) {
+    put(v);
   }
-  void vec3(const Eigen::Vector3d& v) {
-    for (int i = 0; i < 3; ++i) put(v(i));
+  void field(const bool& b) { put<std::uint8_t>(b ? 1 : 0); }
+  void field(const int& v) { put<std::int64_t>(v); }
+  template <int N>
+  void field(const Eigen::Matrix<double, N, 1>& v) {
+    for (int i = 0; i < N; ++i) put(v(i));
   }
-  void quat(const Eigen::Quaterniond& q) {
+  void field(const Eigen::Quaterniond& q) {
     for (double c : {q.w(), q.x(), q.y(), q.z()}) put(c);
+  }
+  /// A row count, then each row.
+  template <typename Row, typename Each>
+  void rows(const std::vector<Row>& v, std::size_t, Each each) {
+    put<std::uint64_t>(v.size());
+    for (const Row& row : v) each(row);
   }
 
  private:
   std::vector<std::uint8_t>& m_out;
 };
 
-/// Reads what Writer wrote; `ok` turns false (and stays) past the end.
+/// Reads what Writer wrote; `ok` turns false (and stays) past the end, on a
+/// flag other than 0 or 1, or on a row count the bytes left cannot hold.
 class Reader {
  public:
   explicit Reader(std::span<const std::uint8_t> in) : m_in(in) {}
@@ -56,15 +68,33 @@ class Reader {
     m_at += sizeof v;
     return v;
   }
-  void vec(gnc::ArmVector& v) {
-    for (int i = 0; i < v.size(); ++i) v(i) = get<double>();
+  template <typename T>
+  void field(T& v) {
+    v = get<T>();
   }
-  void vec3(Eigen::Vector3d& v) {
-    for (int i = 0; i < 3; ++i) v(i) = get<double>();
+  void field(bool& b) {
+    const auto u = get<std::uint8_t>();
+    if (u > 1) m_ok = false;
+    b = u != 0;
   }
-  void quat(Eigen::Quaterniond& q) {
+  void field(int& v) { v = static_cast<int>(get<std::int64_t>()); }
+  template <int N>
+  void field(Eigen::Matrix<double, N, 1>& v) {
+    for (int i = 0; i < N; ++i) v(i) = get<double>();
+  }
+  void field(Eigen::Quaterniond& q) {
     const double w = get<double>(), x = get<double>(), y = get<double>(), z = get<double>();
     q = Eigen::Quaterniond(w, x, y, z);
+  }
+  template <typename Row, typename Each>
+  void rows(std::vector<Row>& v, std::size_t rowBytes, Each each) {
+    const auto n = get<std::uint64_t>();
+    if (!m_ok || n > left() / rowBytes) {
+      m_ok = false;
+      return;
+    }
+    v.resize(n);
+    for (Row& row : v) each(row);
   }
   bool ok() const { return m_ok; }
   bool atEnd() const { return m_at == m_in.size(); }
@@ -81,126 +111,56 @@ constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 2
 constexpr std::size_t kReplayRowBytes =
     8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3;
 
-void putReplay(Writer& w, const std::vector<sim::ReplayRow>& rows) {
-  w.put<std::uint64_t>(rows.size());
-  for (const sim::ReplayRow& row : rows) {
-    w.put(row.tick);
-    w.vec3(row.r0);
-    w.quat(row.qIB);
-    w.vec(row.qm);
-    w.quat(row.qIT);
-    w.vec3(row.goal);
-    w.quat(row.qIG);
-    w.vec3(row.ee);
-    w.quat(row.qIEE);
-    for (double v : {row.rAx, row.rTx, row.theta}) w.put(v);
-    w.put<std::uint8_t>(row.saturationKnown);
-    w.put(row.saturation.baseTorqueTicks);
-    w.put(row.saturation.baseForceTicks);
-    w.put(row.saturation.jointTorqueTicks);
-  }
-}
-
-bool getReplay(Reader& rd, std::vector<sim::ReplayRow>& rows) {
-  const auto n = rd.get<std::uint64_t>();
-  if (!rd.ok() || n > rd.left() / kReplayRowBytes) return false;
-  rows.resize(n);
-  for (sim::ReplayRow& row : rows) {
-    row.tick = rd.get<std::int64_t>();
-    rd.vec3(row.r0);
-    rd.quat(row.qIB);
-    rd.vec(row.qm);
-    rd.quat(row.qIT);
-    rd.vec3(row.goal);
-    rd.quat(row.qIG);
-    rd.vec3(row.ee);
-    rd.quat(row.qIEE);
-    for (double* v : {&row.rAx, &row.rTx, &row.theta}) *v = rd.get<double>();
-    const auto known = rd.get<std::uint8_t>();
-    if (known > 1) return false;  // strict: a flag is 0 or 1
-    row.saturationKnown = known != 0;
-    row.saturation.baseTorqueTicks = rd.get<std::uint64_t>();
-    row.saturation.baseForceTicks = rd.get<std::uint64_t>();
-    row.saturation.jointTorqueTicks = rd.get<std::uint64_t>();
-  }
-  return rd.ok();
-}
-
-void putPayload(Writer& w, const EpisodeRecord& r) {
-  const sim::EpisodeResult& e = r.summary;
-  const gnc::SuccessReport& s = e.success;
-  w.put(r.index);
-  w.put(e.sample.seed);
-  w.put(e.sample.graspPointT.x());
-  w.put(e.sample.graspPointT.y());
-  w.put(e.sample.graspPointT.z());  // replay.json's grasp point
-  w.put(e.sample.spinRate);
-  w.put(e.sample.spinError);
-  w.put<std::uint8_t>(s.success);
-  w.put<std::uint8_t>(s.entered);
-  w.put<std::uint8_t>(e.terminatedSingular);
-  for (double v : {s.firstEntryTime, s.longestInside, s.totalInside, s.final.rAx, s.final.rTx,
-                   s.final.rNorm, s.final.theta, e.rewardSum, e.minSigma})
-    w.put(v);
-  w.put<std::int64_t>(e.steps);
-  w.put(e.saturation.baseTorqueTicks);
-  w.put(e.saturation.baseForceTicks);
-  w.put(e.saturation.jointTorqueTicks);
-  w.put(e.saturation.clampedComponents);
-  for (double v : r.tightPosition) w.put(v);
-  for (double v : r.tightAngle) w.put(v);
-  w.put(e.hash);
-  w.put<std::uint64_t>(r.series.size());
-  for (const sim::SeriesRow& row : r.series) {
-    for (double v : {row.t, row.errors.rAx, row.errors.rTx, row.errors.rNorm, row.errors.theta})
-      w.put(v);
-    w.vec(row.qm);
-    w.vec(row.command);
-    for (int i = 0; i < 3; ++i) w.put(row.baseAttitudeError(i));
-    w.put(row.reward);
-    w.put(row.sigmaMin);
-  }
-  putReplay(w, r.replay);
-}
-
-bool getPayload(Reader& rd, EpisodeRecord& r) {
-  sim::EpisodeResult& e = r.summary;
-  gnc::SuccessReport& s = e.success;
-  r.index = rd.get<std::uint64_t>();
-  e.sample.seed = rd.get<std::uint64_t>();
-  e.sample.graspPointT.x() = rd.get<double>();
-  e.sample.graspPointT.y() = rd.get<double>();
-  e.sample.graspPointT.z() = rd.get<double>();
-  e.sample.spinRate = rd.get<double>();
-  e.sample.spinError = rd.get<double>();
-  s.success = rd.get<std::uint8_t>() != 0;
-  s.entered = rd.get<std::uint8_t>() != 0;
-  e.terminatedSingular = rd.get<std::uint8_t>() != 0;
-  for (double* v : {&s.firstEntryTime, &s.longestInside, &s.totalInside, &s.final.rAx,
-                    &s.final.rTx, &s.final.rNorm, &s.final.theta, &e.rewardSum, &e.minSigma})
-    *v = rd.get<double>();
-  e.steps = static_cast<int>(rd.get<std::int64_t>());
-  e.saturation.baseTorqueTicks = rd.get<std::uint64_t>();
-  e.saturation.baseForceTicks = rd.get<std::uint64_t>();
-  e.saturation.jointTorqueTicks = rd.get<std::uint64_t>();
-  e.saturation.clampedComponents = rd.get<std::uint64_t>();
-  for (double& v : r.tightPosition) v = rd.get<double>();
-  for (double& v : r.tightAngle) v = rd.get<double>();
-  e.hash = rd.get<std::uint64_t>();
-  const auto rows = rd.get<std::uint64_t>();
-  if (!rd.ok() || rows > rd.left() / kSeriesRowBytes) return false;
-  r.series.resize(rows);
-  for (sim::SeriesRow& row : r.series) {
-    for (double* v : {&row.t, &row.errors.rAx, &row.errors.rTx, &row.errors.rNorm,
-                      &row.errors.theta})
-      *v = rd.get<double>();
-    rd.vec(row.qm);
-    rd.vec(row.command);
-    for (int i = 0; i < 3; ++i) row.baseAttitudeError(i) = rd.get<double>();
-    row.reward = rd.get<double>();
-    row.sigmaMin = rd.get<double>();
-  }
-  return getReplay(rd, r.replay) && rd.ok() && rd.atEnd();
+/// The payload's fields in order (docs/icd/mc-journal.md): Io is Writer with
+/// a const record or Reader with a record to fill.
+template <typename Io, typename Record>
+void payloadFields(Io& io, Record& r) {
+  auto& e = r.summary;
+  auto& s = e.success;
+  io.field(r.index);
+  io.field(e.sample.seed);
+  io.field(e.sample.graspPointT);  // x, y, z (z: replay.json's grasp point)
+  io.field(e.sample.spinRate);
+  io.field(e.sample.spinError);
+  io.field(s.success);
+  io.field(s.entered);
+  io.field(e.terminatedSingular);
+  for (auto* v : {&s.firstEntryTime, &s.longestInside, &s.totalInside, &s.final.rAx, &s.final.rTx,
+                  &s.final.rNorm, &s.final.theta, &e.rewardSum, &e.minSigma})
+    io.field(*v);
+  io.field(e.steps);
+  io.field(e.saturation.baseTorqueTicks);
+  io.field(e.saturation.baseForceTicks);
+  io.field(e.saturation.jointTorqueTicks);
+  io.field(e.saturation.clampedComponents);
+  for (auto& v : r.tightPosition) io.field(v);
+  for (auto& v : r.tightAngle) io.field(v);
+  io.field(e.hash);
+  io.rows(r.series, kSeriesRowBytes, [&io](auto& row) {
+    for (auto* v : {&row.t, &row.errors.rAx, &row.errors.rTx, &row.errors.rNorm, &row.errors.theta})
+      io.field(*v);
+    io.field(row.qm);
+    io.field(row.command);
+    io.field(row.baseAttitudeError);
+    io.field(row.reward);
+    io.field(row.sigmaMin);
+  });
+  io.rows(r.replay, kReplayRowBytes, [&io](auto& row) {
+    io.field(row.tick);
+    io.field(row.r0);
+    io.field(row.qIB);
+    io.field(row.qm);
+    io.field(row.qIT);
+    io.field(row.goal);
+    io.field(row.qIG);
+    io.field(row.ee);
+    io.field(row.qIEE);
+    for (auto* v : {&row.rAx, &row.rTx, &row.theta}) io.field(*v);
+    io.field(row.saturationKnown);
+    io.field(row.saturation.baseTorqueTicks);
+    io.field(row.saturation.baseForceTicks);
+    io.field(row.saturation.jointTorqueTicks);
+  });
 }
 
 std::uint32_t load32(const std::uint8_t* p) {
@@ -236,7 +196,7 @@ void encodeRecord(const EpisodeRecord& r, std::vector<std::uint8_t>& out) {
   Writer w(out);
   w.put(kMagic);
   w.put<std::uint32_t>(0);  // length, patched below
-  putPayload(w, r);
+  payloadFields(w, r);
   const std::size_t payload = out.size() - start - kHeader;
   const auto length = static_cast<std::uint32_t>(payload);
   std::memcpy(out.data() + start + 4, &length, sizeof length);
@@ -254,7 +214,8 @@ DecodeStatus decodeRecord(std::span<const std::uint8_t> in, EpisodeRecord& r, st
   if (nn::crc32c(payload, length) != load32(payload + length)) return DecodeStatus::kBadCrc;
   Reader rd({payload, length});
   r = EpisodeRecord{};
-  if (!getPayload(rd, r)) return DecodeStatus::kBadLength;
+  payloadFields(rd, r);
+  if (!rd.ok() || !rd.atEnd()) return DecodeStatus::kBadLength;
   used = kHeader + length + kTrailer;
   return DecodeStatus::kOk;
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "fsw/exec/exec_config.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "toolchain/cli/tap/json_line.hpp"
 #include "toolchain/cli/tap/tap_frames.hpp"
@@ -34,7 +35,7 @@ std::string eventLine(const char* severity, const char* source, double tS,
 
 std::vector<std::string> EventDeriver::onTelemetry(const syncarm_msg_Telemetry& t) {
   std::vector<std::string> out;
-  const double tS = t.episode_tick * 0.01;
+  const double tS = t.episode_tick * exec::kMinorFrameS;
   if (!m_last || t.seq < m_last->seq) {
     out.push_back(eventLine(m_last ? "warning" : "info", "telemetry", tS,
                             std::string(m_last ? "telemetry seq went back (FSW restarted?): "
@@ -66,7 +67,7 @@ std::vector<std::string> EventDeriver::onTelemetry(const syncarm_msg_Telemetry& 
 
 void EventDeriver::counters(const syncarm_msg_Telemetry& p, const syncarm_msg_Telemetry& t,
                             std::vector<std::string>& out) const {
-  const double tS = t.episode_tick * 0.01;
+  const double tS = t.episode_tick * exec::kMinorFrameS;
   for (std::size_t g = 0; g < exec::kFlightRateGroups.size(); ++g) {
     const std::string n = exec::kFlightRateGroups[g].name;
     grew((n + " overruns").c_str(), p.overruns[g], t.overruns[g], tS, out);
@@ -91,7 +92,7 @@ std::vector<std::string> EventDeriver::onStatus(const syncarm_msg_EpisodeStatus&
     m_lastStatus = s;
     return out;
   }
-  const double tS = s.tick * 0.01;
+  const double tS = s.tick * exec::kMinorFrameS;
   std::string text = "episode " + std::to_string(s.episode) + " " + episodeStateName(s.state);
   if (s.state == 1) text += " (" + std::to_string(s.total_steps) + " agent steps)";
   if (s.state == 2)

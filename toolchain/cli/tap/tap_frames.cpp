@@ -1,8 +1,10 @@
 #include "toolchain/cli/tap/tap_frames.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "fsw/exec/status.hpp"
+#include "fsw/exec/exec_config.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/io/topics.hpp"
 #include "toolchain/cli/tap/json_line.hpp"
@@ -10,7 +12,6 @@
 namespace syncarm::tap {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;  // M_PI, as report.cpp's theta in degrees
 
 /// |q| within 2 % of 1 (the FSW's own nav check, docs/icd/dds.md).
 bool unitQuaternion(const double* q) noexcept {
@@ -71,14 +72,14 @@ std::string telemetryLine(const syncarm_msg_Telemetry& t) {
   JsonLine j;
   j.str("type", "telemetry").num("run_id", t.run_id).num("seq", t.seq);
   j.num("exec_tick", std::uint64_t{t.exec_tick}).num("episode", t.episode);
-  j.num("episode_tick", t.episode_tick).num("t_s", t.episode_tick * 0.01);
+  j.num("episode_tick", t.episode_tick).num("t_s", t.episode_tick * exec::kMinorFrameS);
   j.num("mode", t.mode).str("mode_name", modeName(t.mode));
   j.num("hold_reason", t.hold_reason).str("hold_reason_name", holdReasonName(t.hold_reason));
   j.num("guidance", t.guidance).str("guidance_name", t.guidance == 1 ? "policy" : "dls");
   j.num("inside", t.inside).num("image_version", t.image_version);
   j.num("image_switch_tick", t.image_switch_tick).num("nav_age", t.nav_age);
   j.num("r_ax", t.r_ax).num("r_tx", t.r_tx).num("theta", t.theta);
-  j.num("theta_deg", t.theta * 180.0 / kPi).num("sigma_min", t.sigma_min);
+  j.num("theta_deg", t.theta * 180.0 / std::numbers::pi).num("sigma_min", t.sigma_min);
   j.num("first_entry", t.first_entry).num("longest_inside", t.longest_inside);
   j.num("total_inside", t.total_inside).num("sat_base_torque", t.sat_base_torque);
   j.num("sat_base_force", t.sat_base_force).num("sat_joint_torque", t.sat_joint_torque);
@@ -102,7 +103,8 @@ std::string statusLine(const syncarm_msg_EpisodeStatus& s) {
   j.str("type", "status").num("run_id", s.run_id).num("seq", s.seq).num("episode", s.episode);
   j.num("state", s.state).str("state_name", episodeStateName(s.state));
   j.flag("success", s.success != 0).flag("entered", s.entered != 0);
-  j.flag("singular", s.singular != 0).num("tick", s.tick).num("t_s", s.tick * 0.01);
+  j.flag("singular", s.singular != 0).num("tick", s.tick);
+  j.num("t_s", s.tick * exec::kMinorFrameS);
   j.num("steps", s.steps).num("total_steps", s.total_steps);
   j.num("first_entry", s.first_entry).num("longest_inside", s.longest_inside);
   j.num("total_inside", s.total_inside).num("final_r_ax", s.final_r_ax);
@@ -115,7 +117,7 @@ std::string statusLine(const syncarm_msg_EpisodeStatus& s) {
 std::string stateLine(const syncarm_msg_NavState& n, const syncarm_msg_JointState& js) {
   JsonLine j;
   j.str("type", "state").num("run_id", n.run_id).num("episode", n.episode).num("tick", n.tick);
-  j.num("t_s", n.tick * 0.01).array("r0", n.r0, 3).array("q_IB", n.q0, 4);
+  j.num("t_s", n.tick * exec::kMinorFrameS).array("r0", n.r0, 3).array("q_IB", n.q0, 4);
   j.array("q_IT", n.target_q, 4).array("goal_p", n.ee_p, 3).array("goal_R", n.ee_R, 9);
   j.num("joint_tick", js.tick).array("qm", js.qm, 7);
   return j.line();
