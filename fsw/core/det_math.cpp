@@ -169,9 +169,27 @@ void sincos(double x, double& s, double& c) noexcept {
     s = c = x - x;
     return;
   }
+  // Both kernels once, then the quadrant's signs and swap (reducedSinCos).
   const detail::Reduced r = detail::reducePio2(x);
-  s = reducedSinCos(r, 0);
-  c = reducedSinCos(r, 1);
+  const double sk = sinKernel(r.hi, r.lo);
+  const double ck = cosKernel(r.hi, r.lo);
+  switch (r.n & 3) {
+    case 0:
+      s = sk;
+      c = ck;
+      return;
+    case 1:
+      s = ck;
+      c = -sk;
+      return;
+    case 2:
+      s = -sk;
+      c = -ck;
+      return;
+    default:
+      s = -ck;
+      c = sk;
+  }
 }
 
 double atan(double x) noexcept {

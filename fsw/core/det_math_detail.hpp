@@ -7,6 +7,8 @@
 #include <bit>
 #include <cstdint>
 
+#include "fsw/core/det_math_constants.hpp"
+
 namespace syncarm::det::detail {
 
 /// hi + lo, |lo| <= ulp(hi) / 2 unless stated otherwise.
@@ -66,7 +68,33 @@ struct Reduced {
   double lo;
 };
 
+/// Payne-Hanek reduction of a finite ax >= kCodyWaiteLimit (det_reduce.cpp).
+Reduced reducePayneHanek(double ax);
+
+constexpr double kCodyWaiteLimit = 1.6e6;  // |n| <= 1018592 < 2^20
+
+/// Cody-Waite reduction of |x| < kCodyWaiteLimit: n = round(x 2/pi) < 2^20;
+/// pi/2 in three 33-bit pieces (n * piece exact) and a rounded fourth: ~152
+/// bits of pi/2, so the remainder keeps > 70 correct bits after any
+/// cancellation there.
+inline Reduced reduceCodyWaite(double x) {
+  namespace k = constants;
+  // Round to nearest integer by the 1.5 * 2^52 shift (exact, |x 2/pi| < 2^51).
+  const double fn = (x * k::kInvPio2 + 0x1.8p52) - 0x1.8p52;
+  const double r = x - fn * k::kPio2_1;  // exact: both products exact, |r| < 1
+  const DoubleDouble a = twoSum(r, -(fn * k::kPio2_2));
+  const DoubleDouble b = twoSum(a.hi, -(fn * k::kPio2_3));
+  const double lo = (a.lo + b.lo) - fn * k::kPio2_3t;
+  const DoubleDouble y = fastTwoSum(b.hi, lo);
+  return {static_cast<int>(fn), y.hi, y.lo};
+}
+
 /// The reduction of a finite x (any size; |x| > pi/4 for it to be useful).
-Reduced reducePio2(double x);
+inline Reduced reducePio2(double x) {
+  if (absOf(x) < kCodyWaiteLimit) return reduceCodyWaite(x);
+  Reduced r = reducePayneHanek(absOf(x));
+  if (signOf(x)) r = {-r.n, -r.hi, -r.lo};
+  return r;
+}
 
 }  // namespace syncarm::det::detail

@@ -1,8 +1,6 @@
-// Argument reduction by pi/2 for det::sin/cos (fsw/core/det_math.hpp).
-//   |x| < 1.6e6: Cody-Waite. n = round(x 2/pi) < 2^20; pi/2 in three 33-bit
-//     pieces (n * piece exact) and a rounded fourth: ~152 bits of pi/2, so
-//     the remainder keeps > 70 correct bits after any cancellation there.
-//   beyond: Payne-Hanek with integers. x = m 2^e (m 53 bits); the bits of
+// Argument reduction by pi/2 for det::sin/cos (fsw/core/det_math.hpp) of
+// |x| >= 1.6e6 (below, Cody-Waite: det_math_detail.hpp, inline as it is the
+// path every flight angle takes): Payne-Hanek with integers. x = m 2^e (m 53 bits); the bits of
 //     2/pi that would put multiples of 4 into x 2/pi are skipped, the next
 //     192 are multiplied by m (mod 2^192): quadrant and a 190-bit fraction,
 //     times pi/2 in 128-bit fixed point. Any double's remainder is > 2^-62
@@ -18,19 +16,6 @@ namespace {
 namespace k = constants;
 using U64 = std::uint64_t;
 __extension__ typedef unsigned __int128 U128;
-
-constexpr double kCodyWaiteLimit = 1.6e6;  // |n| <= 1018592 < 2^20
-
-Reduced reduceCodyWaite(double x) {
-  // Round to nearest integer by the 1.5 * 2^52 shift (exact, |x 2/pi| < 2^51).
-  const double fn = (x * k::kInvPio2 + 0x1.8p52) - 0x1.8p52;
-  const double r = x - fn * k::kPio2_1;  // exact: both products exact, |r| < 1
-  const DoubleDouble a = twoSum(r, -(fn * k::kPio2_2));
-  const DoubleDouble b = twoSum(a.hi, -(fn * k::kPio2_3));
-  const double lo = (a.lo + b.lo) - fn * k::kPio2_3t;
-  const DoubleDouble y = fastTwoSum(b.hi, lo);
-  return {static_cast<int>(fn), y.hi, y.lo};
-}
 
 /// 64 bits of 2/pi from bit `bit` of kTwoOverPi (bit 0: msb of word 0).
 U64 twoOverPiWord(int bit) {
@@ -59,6 +44,8 @@ DoubleDouble fixedTimesPio2(U64 f2, U64 f1, int shift) {
   const double lo = static_cast<double>(((t1 & 0x7FF) << 53) | (t0 >> 11)) * pow2(11 - e);
   return fastTwoSum(hi, lo);
 }
+
+}  // namespace
 
 Reduced reducePayneHanek(double ax) {  // finite, ax >= kCodyWaiteLimit
   const U64 b = bitsOf(ax);
@@ -105,15 +92,6 @@ Reduced reducePayneHanek(double ax) {  // finite, ax >= kCodyWaiteLimit
   DoubleDouble r = fixedTimesPio2(f2, f1, shift + lz);
   if (negative) r = {-r.hi, -r.lo};
   return {n & 3, r.hi, r.lo};
-}
-
-}  // namespace
-
-Reduced reducePio2(double x) {
-  if (absOf(x) < kCodyWaiteLimit) return reduceCodyWaite(x);
-  Reduced r = reducePayneHanek(absOf(x));
-  if (signOf(x)) r = {-r.n, -r.hi, -r.lo};
-  return r;
 }
 
 }  // namespace syncarm::det::detail
