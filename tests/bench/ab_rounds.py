@@ -50,7 +50,7 @@ def main():
         if any(len(per[b]) != args.rounds for b in args.binaries):
             sys.exit(f"ab_rounds: {name} is missing from a round of some binary")
         med = {b: statistics.median(per[b]) for b in args.binaries}
-        cells = [f"{med[b]:.0f} ({min(per[b]):.0f}–{max(per[b]):.0f})" for b in args.binaries]
+        cells = [f"{med[b]:.4g} ({min(per[b]):.4g}–{max(per[b]):.4g})" for b in args.binaries]
         for b in args.binaries[1:]:
             r = [x / y for x, y in zip(per[b], per[ref])]
             cells.append(f"{med[b] / med[ref]:.2f} ({min(r):.2f}–{max(r):.2f})")
