@@ -1,10 +1,10 @@
 // Argument reduction by pi/2 for det::sin/cos (fsw/core/det_math.hpp) of
-// |x| >= 1.6e6 (below, Cody-Waite: det_math_detail.hpp, inline as it is the
-// path every flight angle takes): Payne-Hanek with integers. x = m 2^e (m 53 bits); the bits of
-//     2/pi that would put multiples of 4 into x 2/pi are skipped, the next
-//     192 are multiplied by m (mod 2^192): quadrant and a 190-bit fraction,
-//     times pi/2 in 128-bit fixed point. Any double's remainder is > 2^-62
-//     (its nearest approach to a multiple of pi/2), so >= 64 bits survive.
+// |x| >= 1.6e6; below that, Cody-Waite (inline in det_math_detail.hpp: every
+// flight angle takes it). Payne-Hanek with integers: x = m 2^e (m 53 bits);
+// the bits of 2/pi that would put multiples of 4 into x 2/pi are skipped,
+// the next 192 are multiplied by m (mod 2^192): quadrant and a 190-bit
+// fraction, times pi/2 in 128-bit fixed point. Any double's remainder is
+// > 2^-62 (its nearest approach to a multiple of pi/2), so >= 64 bits survive.
 #include <bit>
 
 #include "fsw/core/det_math_constants.hpp"
