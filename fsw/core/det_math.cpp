@@ -57,18 +57,19 @@ double cosKernel(double x, double y) {
   return w + (((1.0 - w) - hz) + (z * r - x * y));
 }
 
-/// sin (which == 0) or cos (which == 1) of a finite x, |x| > pi/4.
+/// sin x for x = q pi/2 + y, from sin y and cos y (cos x is q + 1): odd q
+/// takes cos y, q = 2, 3 (mod 4) the negative. The one quadrant rule.
+double byQuadrant(int q, double sinY, double cosY) {
+  const double v = (q & 1) != 0 ? cosY : sinY;
+  return (q & 2) != 0 ? -v : v;
+}
+
+/// sin (which == 0) or cos (which == 1) of a finite x, |x| > pi/4: only the
+/// kernel that the quadrant takes.
 double reducedSinCos(const detail::Reduced& r, int which) {
-  switch ((r.n + which) & 3) {
-    case 0:
-      return sinKernel(r.hi, r.lo);
-    case 1:
-      return cosKernel(r.hi, r.lo);
-    case 2:
-      return -sinKernel(r.hi, r.lo);
-    default:
-      return -cosKernel(r.hi, r.lo);
-  }
+  const int q = r.n + which;
+  if ((q & 1) != 0) return byQuadrant(q, 0.0, cosKernel(r.hi, r.lo));
+  return byQuadrant(q, sinKernel(r.hi, r.lo), 0.0);
 }
 
 constexpr double kPio4 = k::kPio4Hi;  // just below pi/4: kernels take |x| <= it directly
@@ -169,27 +170,12 @@ void sincos(double x, double& s, double& c) noexcept {
     s = c = x - x;
     return;
   }
-  // Both kernels once, then the quadrant's signs and swap (reducedSinCos).
+  // One reduction, both kernels once.
   const detail::Reduced r = detail::reducePio2(x);
-  const double sk = sinKernel(r.hi, r.lo);
-  const double ck = cosKernel(r.hi, r.lo);
-  switch (r.n & 3) {
-    case 0:
-      s = sk;
-      c = ck;
-      return;
-    case 1:
-      s = ck;
-      c = -sk;
-      return;
-    case 2:
-      s = -sk;
-      c = -ck;
-      return;
-    default:
-      s = -ck;
-      c = sk;
-  }
+  const double sinY = sinKernel(r.hi, r.lo);
+  const double cosY = cosKernel(r.hi, r.lo);
+  s = byQuadrant(r.n, sinY, cosY);
+  c = byQuadrant(r.n + 1, sinY, cosY);
 }
 
 double atan(double x) noexcept {

@@ -3,15 +3,14 @@
 #include <cmath>
 #include <numbers>
 
-#include "fsw/exec/status.hpp"
 #include "fsw/exec/exec_config.hpp"
+#include "fsw/exec/status.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/io/topics.hpp"
 #include "toolchain/cli/tap/json_line.hpp"
 
 namespace syncarm::tap {
 namespace {
-
 
 /// |q| within 2 % of 1 (the FSW's own nav check, docs/icd/dds.md).
 bool unitQuaternion(const double* q) noexcept {
