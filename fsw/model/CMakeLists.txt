@@ -10,7 +10,7 @@ target_link_libraries(syncarm_model PUBLIC syncarm_core Eigen3::Eigen PRIVATE ti
 target_compile_options(syncarm_model PRIVATE -O3)
 # Forward kinematics stores each joint's rotation as scalars and reads it
 # back at once: GCC's SLP vectorizer turns those reads into packed loads that
-# stall on store forwarding (perf annotate). Without SLP the pass is 0.84x
+# stall on store forwarding (perf annotate). Without SLP the pass is 0.86x
 # the pre-issue-16 time instead of 1.0x (docs/determinism.md § Speed:
 # dynamics). Same bits: SLP only packs the same scalar operations.
 set_source_files_properties(kinematics.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
