@@ -1,18 +1,29 @@
 #!/usr/bin/python3
 """Per-label summary of one ctest run, printed after ctest's own.
 
-usage: test_summary.py BUILD_DIR JUNIT_XML OPT_IN_LABEL...
+usage: test_summary.py [--json FILE] BUILD_DIR JUNIT_XML OPT_IN_LABEL...
 
 Reads the registered tests and their labels (ctest --show-only=json-v1) and
 the results (ctest --output-junit). Prints, per label, the tests registered,
-passed, failed, skipped and not run; then the opt-in labels left out. Exits 1
-when a test outside the opt-in labels was skipped or not run: a test that
-cannot run must say so by failing, never by skipping in silence.
+passed, failed, skipped, not run for a CPU feature, and not run; then the
+opt-in labels left out. --json writes the same counts per label (.ci/run's
+phase table reads them).
+
+Exits 1 when a test outside the opt-in labels was skipped or not run: a test
+that cannot run must say so by failing, never by skipping in silence. The
+one exception is a test that skipped because this CPU lacks a feature and no
+emulator here has it: it prints "[cpu] not run: needs FEATURE"
+(tests/unit/fsw/nn/test_mlp_bits_isa.cpp) and is listed by that feature. A
+missing package still fails.
 """
+import argparse
 import json
+import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+
+CPU_NOT_RUN = re.compile(r"\[cpu\] not run: needs (\w+)")
 
 
 def registered(build_dir):
@@ -26,44 +37,64 @@ def registered(build_dir):
 
 
 def results(junit):
-    status = {}
+    """{test: status}, and {test: CPU feature} for those not run for one."""
+    status, needs = {}, {}
     for case in ET.parse(junit).getroot().iter("testcase"):
+        name = case.get("name")
         if case.find("failure") is not None or case.get("status") == "fail":
-            status[case.get("name")] = "failed"
+            status[name] = "failed"
         elif case.find("skipped") is not None or case.get("status") in ("notrun", "disabled"):
-            status[case.get("name")] = "skipped"
+            out = case.findtext("system-out") or ""
+            cpu = CPU_NOT_RUN.search(out)
+            status[name] = "no cpu" if cpu else "skipped"
+            if cpu:
+                needs[name] = cpu.group(1)
         else:
-            status[case.get("name")] = "passed"
-    return status
+            status[name] = "passed"
+    return status, needs
 
 
 def main():
-    build_dir, junit, opt_in = sys.argv[1], sys.argv[2], set(sys.argv[3:])
-    labels, status = registered(build_dir), results(junit)
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--json")
+    ap.add_argument("build_dir")
+    ap.add_argument("junit")
+    ap.add_argument("opt_in", nargs="*")
+    a = ap.parse_args()
+    opt_in = set(a.opt_in)
+    labels = registered(a.build_dir)
+    status, needs = results(a.junit)
+    cols = ["tests", "passed", "failed", "skipped", "no cpu", "not run"]
     rows = {}
     for name, labs in labels.items():
         for lab in labs:
-            row = rows.setdefault(lab, {"tests": 0, "passed": 0, "failed": 0, "skipped": 0,
-                                        "not run": 0})
+            row = rows.setdefault(lab, dict.fromkeys(cols, 0))
             row["tests"] += 1
             row[status.get(name, "not run")] += 1
-    cols = ["tests", "passed", "failed", "skipped", "not run"]
     print("\nsyncarm test: tests per label")
     print("  %-10s" % "label" + "".join("%9s" % c for c in cols))
     for lab in sorted(rows):
         note = "   (opt-in)" if lab in opt_in else ""
         print("  %-10s" % lab + "".join("%9d" % rows[lab][c] for c in cols) + note)
     silent = sorted(n for n, labs in labels.items()
-                    if status.get(n, "not run") in ("skipped",) and not set(labs) & opt_in)
-    counts = {s: sum(1 for v in status.values() if v == s) for s in ("passed", "failed", "skipped")}
+                    if status.get(n, "not run") == "skipped" and not set(labs) & opt_in)
+    counts = {s: sum(1 for v in status.values() if v == s)
+              for s in ("passed", "failed", "skipped", "no cpu")}
     left_out = {lab: [n for n, labs in labels.items() if lab in labs and n not in status]
                 for lab in sorted(opt_in)}
-    print("syncarm test: %d run: %d passed, %d failed, %d skipped" %
-          (len(status), counts["passed"], counts["failed"], counts["skipped"]))
+    print("syncarm test: %d run: %d passed, %d failed, %d skipped, %d not run for a CPU feature" %
+          (len(status), counts["passed"], counts["failed"], counts["skipped"], counts["no cpu"]))
+    for feature in sorted(set(needs.values())):
+        names = sorted(n for n, f in needs.items() if f == feature)
+        print("syncarm test: not run: needs %s (this CPU lacks it; no emulator here has it): %s" %
+              (feature, ", ".join(names)))
     for lab, names in left_out.items():
         if names:
             print("syncarm test: opt-in label '%s' not run (%d: %s); run it with "
                   "toolchain/syncarm test -L %s" % (lab, len(names), ", ".join(names), lab))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"labels": rows, "not_run_cpu": needs}, f, indent=1)
     if silent:
         print("syncarm test: FAILED: skipped outside the opt-in labels: " + ", ".join(silent))
         return 1

@@ -2,6 +2,7 @@
 # (README.md). Without chromium (or, for the SIL case, without the DDS build's
 # syncarm-sil) a test is registered as a failing one that names what is missing;
 # the scripts check three.js (npm ci), python3-pil and matplotlib at run time.
+syncarm_tests_need(LABELS browser TARGETS syncarm-mc syncarm-sil syncarm-tap)
 find_program(SYNCARM_CHROMIUM chromium)
 set(syncarm_browser_missing
   "needs Debian's chromium, python3-pil and three.js (apt-get install chromium python3-pil npm; cd toolchain/view && npm ci: toolchain/bootstrap --browser), then re-configure")

@@ -1,6 +1,7 @@
 # A campaign through a real single-node Slurm (label cluster; README.md).
 # The daemons come from Debian's munge and slurm-wlm; without them the test
 # is registered as one that fails and names the packages.
+syncarm_tests_need(LABELS cluster TARGETS syncarm-mc)
 find_program(SYNCARM_SLURMCTLD slurmctld PATHS /usr/sbin)
 find_program(SYNCARM_SLURMD slurmd PATHS /usr/sbin)
 find_program(SYNCARM_MUNGED munged PATHS /usr/sbin)

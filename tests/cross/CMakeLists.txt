@@ -9,6 +9,9 @@ endif()
 set(_here ${CMAKE_CURRENT_SOURCE_DIR})
 set(SYNCARM_CROSS_AARCH64_TARGETS syncarm-mc syncarm-fsw test_fsw_core_golden test_nn_mlp_bits)
 
+# This tree's side of the comparisons.
+syncarm_tests_need(LABELS cross TARGETS syncarm-mc syncarm-sim syncarm-bridge syncarm-sil
+                   test_fsw_core_golden test_nn_mlp_bits)
 add_test(NAME cross.build.native COMMAND ${_here}/build_variant.sh native syncarm-mc)
 add_test(NAME cross.build.aarch64
          COMMAND ${_here}/build_variant.sh aarch64 ${SYNCARM_CROSS_AARCH64_TARGETS})

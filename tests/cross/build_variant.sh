@@ -12,7 +12,5 @@ else
   "$root/toolchain/bootstrap" --dds
 fi
 cd "$root"
-if [[ ! -f build/$preset/build.ninja ]]; then
-  cmake --preset "$preset" >/dev/null
-fi
+toolchain/configure "$preset"
 cmake --build --preset "$preset" --target "$@"

@@ -15,9 +15,7 @@ mkdir -p "$root/build"
 log="$root/build/fuzz.$target.build.log"
 (
   flock 9
-  if [[ ! -f "$build/build.ninja" ]]; then
-    cmake --preset fuzz -S "$root" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
-  fi
+  "$root/toolchain/configure" fuzz >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
   cmake --build "$build" --target "$target" >>"$log" 2>&1 || { cat "$log" >&2; exit 1; }
 ) 9>"$root/build/fuzz.lock"
 work=$(mktemp -d)

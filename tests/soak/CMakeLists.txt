@@ -15,6 +15,7 @@ add_test(NAME soak.FswFlatOver206Episodes
                  --csv ${CMAKE_BINARY_DIR}/soak.csv --episodes 206 --guidance policy
                  --image ${PROJECT_SOURCE_DIR}/policy/images/${syncarm_default_image})
 set_tests_properties(soak.FswFlatOver206Episodes PROPERTIES LABELS soak TIMEOUT 21600)
+syncarm_tests_need(LABELS soak TARGETS syncarm-soak syncarm-fsw syncarm-sim syncarm-bridge)
 
 # bin/syncarm-fsw-alloccount: syncarm-fsw's own sources with the per-thread
 # allocation tracer (tests/support/alloc_trace.hpp) armed after start() and

@@ -14,4 +14,4 @@ target_link_libraries(syncarm_alloc_trace PUBLIC syncarm_alloc_counter PRIVATE s
 add_library(syncarm_sil_slot STATIC sil_slot.cpp)
 target_link_libraries(syncarm_sil_slot PUBLIC syncarm_ground PRIVATE syncarm_warnings)
 
-syncarm_add_gtest(test_support_sil_slot SOURCES test_sil_slot.cpp LIBS syncarm_sil_slot LABELS unit)
+syncarm_add_gtest(test_support_sil_slot SOURCES test_sil_slot.cpp LIBS syncarm_sil_slot LABELS "unit;threads")

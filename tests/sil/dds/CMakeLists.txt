@@ -20,12 +20,9 @@ syncarm_add_gtest(test_sil_restart
 
 # The SIL's replay (syncarm-sim --replay, the launcher's replay.json) equals
 # the runner's for the same seed: a 6 s episode over the DDS joint path.
-# Not in the TSan preset: it builds only syncarm_tsan_tests (the threaded
-# tests and the processes they start), not syncarm-sil or syncarm-mc.
-if(NOT SYNCARM_SANITIZE STREQUAL "thread")
-  add_test(NAME sil.replay_equals_runner
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sil_replay.py
-                   --sil $<TARGET_FILE:syncarm-sil> --mc $<TARGET_FILE:syncarm-mc>
-                   --work ${CMAKE_CURRENT_BINARY_DIR}/sil_replay)
-  set_tests_properties(sil.replay_equals_runner PROPERTIES LABELS sil TIMEOUT 180)
-endif()
+add_test(NAME sil.replay_equals_runner
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sil_replay.py
+                 --sil $<TARGET_FILE:syncarm-sil> --mc $<TARGET_FILE:syncarm-mc>
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/sil_replay)
+set_tests_properties(sil.replay_equals_runner PROPERTIES LABELS sil TIMEOUT 180)
+syncarm_tests_need(LABELS sil TARGETS syncarm-sil syncarm-mc)

@@ -6,6 +6,7 @@ add_executable(test_sil_netem test_sil_netem.cpp test_netem_compare.cpp netem_re
 target_link_libraries(test_sil_netem PRIVATE syncarm_sil_fixture GTest::gtest GTest::gtest_main
                       syncarm_warnings)
 
+syncarm_tests_need(LABELS netem TARGETS test_sil_netem)
 set(_netem_run ${PROJECT_SOURCE_DIR}/tests/sil/vcan/run_vcan.sh --cache ${CMAKE_BINARY_DIR}/vcan --timeout 560)
 set(_netem_guest ${CMAKE_CURRENT_SOURCE_DIR}/guest_netem.sh $<TARGET_FILE:test_sil_netem>)
 # Lockstep over DDS and over CAN-over-UDP (netem on the DDS legs), and

@@ -25,6 +25,7 @@ add_test(NAME vcan.sil
          COMMAND ${_vcan_run} --cache ${_vcan_cache} --timeout 540 --out ${CMAKE_CURRENT_BINARY_DIR}/sil
                  -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_sil.sh $<TARGET_FILE:test_sil_vcan>)
 set_tests_properties(vcan.sil PROPERTIES LABELS vcan TIMEOUT 600 RESOURCE_LOCK vcan_kernel_cache)
+syncarm_tests_need(LABELS vcan TARGETS test_hil_socketcan test_sil_vcan)
 # The accelerator choice (vcan_accel.sh), asserted from the harness's stderr
 # by check_accel.sh: a failed KVM probe runs the guest under TCG; a guest that
 # KVM fails (forced "ok" probe; here QEMU cannot start KVM) is rerun under TCG;

@@ -2,6 +2,7 @@
 
 # The shipped image: the flight engine reproduces its actor (golden from export.py).
 file(GLOB _shipped ${PROJECT_SOURCE_DIR}/policy/images/*.img)
+syncarm_tests_need(LABELS unit TARGETS syncarm-policy-check)
 foreach(img IN LISTS _shipped)
   get_filename_component(_name ${img} NAME_WE)
   get_filename_component(_dir ${img} DIRECTORY)
@@ -18,6 +19,7 @@ add_test(NAME policy_train_full
          COMMAND ${PROJECT_SOURCE_DIR}/policy/train/train_shipped.sh ${CMAKE_BINARY_DIR}/policy-train-full
                  1 ${CMAKE_BINARY_DIR})
 set_tests_properties(policy_train_full PROPERTIES LABELS slow TIMEOUT 10800)
+syncarm_tests_need(LABELS slow TARGETS syncarm_env syncarm-image syncarm-policy-check syncarm-mc)
 
 syncarm_python_test(policy_smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py)
 

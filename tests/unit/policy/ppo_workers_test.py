@@ -142,6 +142,10 @@ def case_layout(build, tmp):
             time.sleep(0.1)
         pids = worker_pids(proc.pid)
         assert sorted(pids) == [0, 1], pids
+        # Stopped, then killed: by then the learner waits on worker 1's reply, where a dead peer's reset
+        # arrives before its exit status and was once reported as a timeout (issue 26).
+        os.kill(pids[1], signal.SIGSTOP)
+        time.sleep(1.0)
         os.kill(pids[1], signal.SIGKILL)
         err = proc.communicate(timeout=60)[1]
     finally:

@@ -6,4 +6,4 @@ syncarm_add_gtest(test_fsw_io
           test_telecommand_table_commands.cpp test_telecommand_mode.cpp
           test_telecommand_sources.cpp test_telecommand_multi_client.cpp
   LIBS syncarm_io syncarm_policy_fixtures
-  LABELS unit)
+  LABELS "unit;threads")

@@ -123,7 +123,10 @@ TEST(UrdfLoader, TooManyJointsIsRejected) {
   std::string links;
   std::string parent = "base";
   for (int i = 0; i <= kMaxJoints; ++i) {
-    const std::string name = "l" + std::to_string(i);
+    // Appended, not "l" + ...: GCC 12 at -O3 (the release preset) raises a
+    // false -Wrestrict inside that operator+ (GCC bug 105651).
+    std::string name = "l";
+    name += std::to_string(i);
     links += rodLink(parent, name, 0.5, "0 0 1", 1, 0.5, 0.1);
     parent = name;
   }

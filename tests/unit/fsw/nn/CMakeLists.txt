@@ -23,9 +23,10 @@ syncarm_add_gtest(test_nn_key_file SOURCES test_key_file.cpp
 syncarm_target_runner(image_tool syncarm-image)
 add_test(NAME cli.image.roundtrip COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_image_test.sh ${image_tool})
 set_tests_properties(cli.image.roundtrip PROPERTIES LABELS unit)
+syncarm_tests_need(LABELS unit TARGETS syncarm-image)
 
 syncarm_add_gtest(test_nn_mlp_torch SOURCES test_mlp_torch.cpp
-                  LIBS syncarm_policy_fixtures LABELS unit)
+                  LIBS syncarm_policy_fixtures LABELS "unit;threads")
 target_compile_definitions(test_nn_mlp_torch PRIVATE
   SYNCARM_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/torch_reference.py")
 

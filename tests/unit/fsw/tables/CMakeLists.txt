@@ -6,4 +6,4 @@ syncarm_add_gtest(test_tables_image_store SOURCES test_image_store.cpp
                   LIBS syncarm_tables LABELS unit)
 # Processes that die (issue 15): a saver SIGKILLed at random instants.
 syncarm_add_gtest(test_tables_image_store_kill SOURCES test_image_store_kill.cpp
-                  LIBS syncarm_tables LABELS unit)
+                  LIBS syncarm_tables LABELS "unit;threads")

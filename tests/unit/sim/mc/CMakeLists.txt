@@ -1,7 +1,7 @@
 syncarm_add_gtest(test_sim_mc
   SOURCES test_closed_loop.cpp test_episode.cpp
   LIBS syncarm_mc
-  LABELS unit)
+  LABELS "unit;threads")
 syncarm_add_gtest(test_sim_mc_policy
   SOURCES test_policy_guidance.cpp
   LIBS syncarm_mc syncarm_policy_fixtures

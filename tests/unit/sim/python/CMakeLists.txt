@@ -6,4 +6,4 @@ syncarm_python_test(sim_python_env ${CMAKE_CURRENT_SOURCE_DIR}/test_env.py)
 syncarm_add_gtest(test_sim_batch_env
   SOURCES test_batch_env.cpp
   LIBS syncarm_batch_env syncarm_alloc_counter
-  LABELS unit)
+  LABELS "unit;threads")

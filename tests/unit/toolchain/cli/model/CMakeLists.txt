@@ -1,5 +1,6 @@
 # The model eval tool against an independent NumPy model (Debian python3-numpy).
 syncarm_target_runner(model_tool syncarm-model)
+syncarm_tests_need(LABELS unit TARGETS syncarm-model)
 add_test(NAME model_eval_vs_numpy
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_model_eval.py
                  ${model_tool} ${PROJECT_SOURCE_DIR}/sim/models/servicer.urdf
