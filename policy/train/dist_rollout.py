@@ -144,9 +144,16 @@ class DistRollout:
         except SilentWorker as e:  # its peers may have given up since: this one is the cause
             self._fail("%s: %s" % (what, e))
         except RuntimeError as e:
-            time.sleep(0.5)  # let a dying worker's exit code arrive, so the message can name it
+            self._await_exit()
             self._check_alive(what)
             self._fail("%s: %s" % (what, e))
+
+    def _await_exit(self, grace_s=5.0):
+        """Up to grace_s for a worker to exit: a dead peer's reset reaches gloo before its exit status is
+        reapable (the kernel closes its sockets first), so one poll right after the error can miss it."""
+        t_end = time.monotonic() + grace_s
+        while all(p.poll() is None for p in self.procs) and time.monotonic() < t_end:
+            time.sleep(0.005)
 
     def _broadcast(self, obj):
         buf = to_bytes(obj)
@@ -180,11 +187,17 @@ class DistRollout:
         """Tensor w from worker w, all receives posted at once: arrival order does not matter."""
         works = [dist.irecv(x, w + 1) for w, x in enumerate(tensors)]
         for w, work in enumerate(works):
+            t = time.monotonic()
             try:
                 work.wait(self.timeout)
             except RuntimeError as e:
-                raise SilentWorker("rollout worker %d (pid %d) sent nothing for %.0f s (--worker-timeout-s): %s" % (
-                    w, self.procs[w].pid, self.timeout.total_seconds(), e)) from None
+                who = "rollout worker %d (pid %d)" % (w, self.procs[w].pid)
+                # Only a wait that lasted the timeout is a silent worker; an earlier error (a dead peer's
+                # reset) goes to _gloo, which names the exit status it finds, else this error.
+                if time.monotonic() - t < self.timeout.total_seconds():
+                    raise RuntimeError("%s: %s" % (who, e)) from None
+                raise SilentWorker("%s sent nothing for %.0f s (--worker-timeout-s): %s" % (
+                    who, self.timeout.total_seconds(), e)) from None
 
     def wait(self):
         try:
