@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fsw/io/telecommand.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::test {
 namespace fs = std::filesystem;
@@ -25,7 +26,7 @@ ProcSample sampleProcess(int pid) {
   std::ifstream in(dir + "/status");
   if (!in) return s;
   const std::string text =
-      "\n" + std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      test::prefixed("\n", std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
   s.rssKb = statusField(text, "VmRSS:");
   s.threads = statusField(text, "Threads:");
   std::error_code ec;

@@ -11,6 +11,7 @@
 
 #include "fsw/app/gnc_ports.hpp"
 #include "tests/sil/dds/sil_fixture.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::test {
 namespace {
@@ -114,7 +115,7 @@ TEST(SilCan, WholeStepDeadlineAndPolicyEqualTheQuantizedReference) {
 TEST(SilCan, SameSeedTwiceOverUdpIsBitIdenticalAndASecondEpisodeRuns) {
   std::uint64_t state[2] = {0, 0}, tm[2] = {0, 0};
   for (int run = 0; run < 2; ++run) {
-    SilPair p("dls", "#" + std::to_string(run), udpJoints());
+    SilPair p("dls", syncarm::test::prefixed("#", std::to_string(run)), udpJoints());
     p.start(11, sim::Campaign::kNominal, 100);
     const syncarm_msg_EpisodeStatus s = p.finish();
     ASSERT_EQ(s.state, 2);

@@ -17,6 +17,7 @@
 #include "sim/mc/policy_guidance.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
 #include "toolchain/cli/sil/verdict.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::test {
 namespace fs = std::filesystem;
@@ -96,7 +97,7 @@ void SilPair::spawn(Proc p) {
   const std::string name = kNames[i];
   // The first start logs to <name>.log, a restart n to <name>.<n>.log.
   const int n = m_starts[i]++;
-  const std::string log = m_out + "/" + name + (n == 0 ? "" : "." + std::to_string(n)) + ".log";
+  const std::string log = m_out + "/" + name + (n == 0 ? "" : prefixed(".", std::to_string(n))) + ".log";
   child(p) = std::make_unique<ground::Child>(SYNCARM_BIN_DIR "/syncarm-" + name, m_args[i], log);
   if (p == Proc::kBridge) ground::waitForLine(log, "syncarm-bridge: up", *m_bridge);
 }

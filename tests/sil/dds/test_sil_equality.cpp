@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "tests/sil/dds/sil_fixture.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::test {
 namespace {
@@ -92,7 +93,7 @@ TEST(SilDeterminism, SameSeedTwiceGivesIdenticalTelemetryHash) {
   std::uint64_t hash[2] = {0, 0}, state[2] = {0, 0};
   std::size_t frames[2] = {0, 0};
   for (int run = 0; run < 2; ++run) {
-    SilPair p("dls", "#" + std::to_string(run));  // a fresh pair of processes, its own domain
+    SilPair p("dls", prefixed("#", std::to_string(run)));  // a fresh pair of processes, its own domain
     p.start(11, sim::Campaign::kNominal, 400);
     const syncarm_msg_EpisodeStatus s = p.finish();
     ASSERT_EQ(s.state, 2);

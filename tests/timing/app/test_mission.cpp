@@ -25,6 +25,7 @@
 #include "sim/mission/lockstep_mission.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::test {
 namespace {
@@ -211,7 +212,7 @@ TEST_P(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Deadlines, MissionPolicy, ::testing::Values(1u, 30u),
-                         [](const auto& info) { return "D" + std::to_string(info.param); });
+                         [](const auto& info) { return syncarm::test::prefixed("D", std::to_string(info.param)); });
 
 TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
   ASSERT_TRUE(allocCounterIsLive());

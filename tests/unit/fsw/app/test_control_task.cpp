@@ -14,6 +14,7 @@
 #include "fsw/exec/exec_events.hpp"
 #include "tests/unit/fsw/app/core_rig.hpp"
 #include "tests/unit/fsw/app/reference_control.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::app::test {
 namespace {
@@ -125,7 +126,7 @@ TEST_P(ControlLet, AnEpisodeOfTheSameNumberFromARestartedSimulatorIgnoresTheOldC
 }
 
 INSTANTIATE_TEST_SUITE_P(ControlDeadlines, ControlLet, ::testing::Values(1u, 30u),
-                         [](const auto& p) { return "D" + std::to_string(p.param); });
+                         [](const auto& p) { return syncarm::test::prefixed("D", std::to_string(p.param)); });
 
 TEST_F(ControlTest, TheCommandIsClippedToTheJointRateLimit) {
   start();

@@ -15,6 +15,7 @@
 #include "fsw/gnc/singularity.hpp"
 #include "fsw/nn/mlp.hpp"
 #include "tests/unit/fsw/app/core_rig.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::app::test {
 namespace {
@@ -94,7 +95,7 @@ TEST_P(GuidanceLet, ThePolicyWithNoImageHoldsWithReasonNoPolicyAtTickD) {
 }
 
 INSTANTIATE_TEST_SUITE_P(GuidanceDeadlines, GuidanceLet, ::testing::Values(1u, 7u, 30u),
-                         [](const auto& p) { return "D" + std::to_string(p.param); });
+                         [](const auto& p) { return syncarm::test::prefixed("D", std::to_string(p.param)); });
 
 TEST_F(GuidanceTest, AFailingLawIsAZeroCommandACountAndAnEvent) {
   start();

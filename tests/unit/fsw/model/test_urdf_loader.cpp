@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "tests/unit/fsw/model/model_fixtures.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace syncarm::model::test {
 namespace {
@@ -123,10 +124,7 @@ TEST(UrdfLoader, TooManyJointsIsRejected) {
   std::string links;
   std::string parent = "base";
   for (int i = 0; i <= kMaxJoints; ++i) {
-    // Appended, not "l" + ...: GCC 12 at -O3 (the release preset) raises a
-    // false -Wrestrict inside that operator+ (GCC bug 105651).
-    std::string name = "l";
-    name += std::to_string(i);
+    const std::string name = syncarm::test::prefixed("l", std::to_string(i));
     links += rodLink(parent, name, 0.5, "0 0 1", 1, 0.5, 0.1);
     parent = name;
   }

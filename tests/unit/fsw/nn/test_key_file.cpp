@@ -12,6 +12,7 @@
 
 #include "tests/support/alloc_counter.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace {
 
@@ -56,7 +57,7 @@ TEST(KeyFile, EveryRefusalHasItsStatusAndZeroesTheKey) {
       {"long", std::string(66, '0') + "\n", KeyFileStatus::kBadLength},
       {"very long", std::string(4096, '0'), KeyFileStatus::kBadLength},
       {"secret key", std::string(128, '0') + "\n", KeyFileStatus::kBadLength},
-      {"leading space", " " + std::string(63, '0') + "\n", KeyFileStatus::kBadHex},
+      {"leading space", syncarm::test::prefixed(" ", std::string(63, '0') + "\n"), KeyFileStatus::kBadHex},
       {"not hex", std::string(63, '0') + "g\n", KeyFileStatus::kBadHex},
       {"tab inside", std::string(32, '0') + "\t" + std::string(31, '0'), KeyFileStatus::kBadHex},
   };
