@@ -24,7 +24,10 @@ set_tests_properties(cross.build.native cross.build.aarch64 PROPERTIES
 add_test(NAME cross.hash_table
          COMMAND /usr/bin/python3 ${_here}/hash_table.py --build ${CMAKE_BINARY_DIR}
                  --out ${CMAKE_CURRENT_BINARY_DIR}/hash_table)
-set_tests_properties(cross.hash_table PROPERTIES LABELS cross TIMEOUT 2400
+# COST (here and at the other long tests: seconds of a CI run): ctest starts
+# the costliest first, so a fresh tree, which has no timing history yet, does
+# not end on one long test alone.
+set_tests_properties(cross.hash_table PROPERTIES LABELS cross TIMEOUT 2400 COST 180
                      FIXTURES_REQUIRED "cross_native;cross_aarch64"
                      RESOURCE_LOCK vcan_kernel_cache)
 

@@ -9,5 +9,5 @@ else()
   add_test(NAME fuzz.canopen.codec
            COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzz.sh fuzz_canopen_codec
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus 60)
-  set_tests_properties(fuzz.canopen.codec PROPERTIES LABELS fuzz TIMEOUT 1500)
+  set_tests_properties(fuzz.canopen.codec PROPERTIES LABELS fuzz TIMEOUT 1500 COST 70)
 endif()

@@ -9,5 +9,5 @@ else()
   add_test(NAME fuzz.nn.policy_image
            COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzz.sh fuzz_policy_image
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus 60)
-  set_tests_properties(fuzz.nn.policy_image PROPERTIES LABELS fuzz TIMEOUT 1500)
+  set_tests_properties(fuzz.nn.policy_image PROPERTIES LABELS fuzz TIMEOUT 1500 COST 70)
 endif()

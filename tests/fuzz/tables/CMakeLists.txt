@@ -8,5 +8,5 @@ else()
   add_test(NAME fuzz.tables.chunks
            COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzz.sh fuzz_table_chunks
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus 60)
-  set_tests_properties(fuzz.tables.chunks PROPERTIES LABELS fuzz TIMEOUT 1500)
+  set_tests_properties(fuzz.tables.chunks PROPERTIES LABELS fuzz TIMEOUT 1500 COST 70)
 endif()

@@ -13,7 +13,8 @@ set(_netem_guest ${CMAKE_CURRENT_SOURCE_DIR}/guest_netem.sh $<TARGET_FILE:test_s
 # free-running, under each condition; and the blackout (default run).
 add_test(NAME netem.sil
          COMMAND ${_netem_run} --out ${CMAKE_CURRENT_BINARY_DIR}/sil -- ${_netem_guest} "dds can free blackout" 20)
-set_tests_properties(netem.sil PROPERTIES LABELS netem TIMEOUT 600 RESOURCE_LOCK vcan_kernel_cache)
+set_tests_properties(netem.sil PROPERTIES LABELS netem TIMEOUT 600 COST 160
+                     RESOURCE_LOCK vcan_kernel_cache)
 # Lockstep over CAN-over-UDP with netem on the tunnel too (tunnel): minutes
 # (a lost frame in the tunnel stalls a tick for the 2 s TPDO wait, or
 # aborts the episode after the sim's 20 s), so opt-in (label slow), 10 agent steps.

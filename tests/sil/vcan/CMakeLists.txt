@@ -17,14 +17,15 @@ add_test(NAME vcan.socketcan
 add_test(NAME vcan.candump
          COMMAND ${_vcan_run} --cache ${_vcan_cache} --out ${CMAKE_CURRENT_BINARY_DIR}/candump
                  -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_candump.sh $<TARGET_FILE:test_hil_socketcan>)
-set_tests_properties(vcan.socketcan vcan.candump PROPERTIES LABELS vcan TIMEOUT 600
+set_tests_properties(vcan.socketcan vcan.candump PROPERTIES LABELS vcan TIMEOUT 600 COST 40
                      RESOURCE_LOCK vcan_kernel_cache)
 # One SIL episode over vcan0 and over CAN-over-UDP inside the guest
 # (tests/sil/can/test_sil_vcan.cpp), the vcan0 run recorded with candump.
 add_test(NAME vcan.sil
          COMMAND ${_vcan_run} --cache ${_vcan_cache} --timeout 540 --out ${CMAKE_CURRENT_BINARY_DIR}/sil
                  -- ${CMAKE_CURRENT_SOURCE_DIR}/guest_sil.sh $<TARGET_FILE:test_sil_vcan>)
-set_tests_properties(vcan.sil PROPERTIES LABELS vcan TIMEOUT 600 RESOURCE_LOCK vcan_kernel_cache)
+set_tests_properties(vcan.sil PROPERTIES LABELS vcan TIMEOUT 600 COST 30
+                     RESOURCE_LOCK vcan_kernel_cache)
 syncarm_tests_need(LABELS vcan TARGETS test_hil_socketcan test_sil_vcan)
 # The accelerator choice (vcan_accel.sh), asserted from the harness's stderr
 # by check_accel.sh: a failed KVM probe runs the guest under TCG; a guest that
@@ -38,4 +39,4 @@ foreach(_case probe-fail kvm-error auto args fake-kvm)
 endforeach()
 set_tests_properties(vcan.accel.probe-fail vcan.accel.kvm-error vcan.accel.auto vcan.accel.args
                      vcan.accel.fake-kvm
-                     PROPERTIES LABELS vcan TIMEOUT 600 RESOURCE_LOCK vcan_kernel_cache)
+                     PROPERTIES LABELS vcan TIMEOUT 600 COST 30 RESOURCE_LOCK vcan_kernel_cache)

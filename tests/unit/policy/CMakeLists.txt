@@ -32,3 +32,5 @@ syncarm_python_test(policy_ppo_determinism ${CMAKE_CURRENT_SOURCE_DIR}/ppo_test.
 syncarm_python_test(policy_ppo_workers_identity ${CMAKE_CURRENT_SOURCE_DIR}/ppo_workers_test.py --case identity)
 syncarm_python_test(policy_ppo_workers_layout ${CMAKE_CURRENT_SOURCE_DIR}/ppo_workers_test.py --case layout)
 set_tests_properties(policy_ppo_workers_identity policy_ppo_workers_layout PROPERTIES TIMEOUT 180)
+set_tests_properties(policy_ppo_learns policy_ppo_determinism policy_ppo_workers_identity
+                     policy_ppo_workers_layout PROPERTIES COST 30)

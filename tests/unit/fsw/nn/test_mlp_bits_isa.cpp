@@ -42,6 +42,10 @@ std::uint64_t caseHash(const test::bits::Case& c, Forward forward) {
   return hash;
 }
 
+// QEMU's Haswell less the system features its TCG lacks (it warns of each on
+// stderr otherwise): AVX2, FMA, no AVX-512. The haswell preset uses the same.
+constexpr const char* kHaswell = "Haswell-noTSX,-pcid,-x2apic,-tsc-deadline,-invpcid";
+
 // What a copy's -march needs of the CPU, and an emulated CPU that has it.
 struct Isa {
   const char* feature;       // the one reported when missing ("avx2", "avx512f")
@@ -49,7 +53,7 @@ struct Isa {
   const char* emulatorCpu;   // a qemu-x86_64 -cpu model that has them, or nullptr
 };
 const Isa kV3{"avx2", [] { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); },
-              "Haswell"};
+              kHaswell};
 const Isa kV4{"avx512f", [] { return kV3.present() && __builtin_cpu_supports("avx512f"); }, nullptr};
 
 constexpr const char* kEmulator = "/usr/bin/qemu-x86_64";  // Debian's qemu-user
