@@ -46,10 +46,13 @@ std::string recordPath(const std::string& path) {
 }
 
 /// Telemetry is reliable, but under loss the repair of the episode's last
-/// frame can arrive after the sim's final status: wait for it (10 s at most)
-/// so a late frame is not counted as a lost one.
+/// frame can arrive after the sim's final status: wait for it so a late frame
+/// is not counted as a lost one. 60 s is a liveness bound (no frame by then:
+/// the FSW is gone), not a timing rule: with 5 % loss on both directions, in
+/// the TCG guest on a loaded host, the repair once took more than 10 s (a
+/// cold CI run, issue 26), as the writer's heartbeats back off.
 void awaitLastFrame(SilPair& p, const syncarm_msg_EpisodeStatus& s) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   auto have = [&] {
     const std::vector<syncarm_msg_Telemetry>& tm = p.ground().telemetry();
     return !tm.empty() && tm.back().episode == s.episode && tm.back().episode_tick >= s.tick;
