@@ -32,17 +32,20 @@ void FlightLoop::publishTelemetry(bool lastTick) noexcept {
   const HoldReason why =
       holdReason(mode, m_holdCommanded, m_t.core.controlStatus.pending().holdRequest,
                  m_t.core.guidanceStatus.pending().holdRequest, m_t.core.exec.health(exec::kControl));
-  if (exec::isReleaseTick(m_t.core.table[exec::kTelemetry], m_execTick - 1) &&
-      m_t.core.exec.waitForJob(exec::kTelemetry, kJobWaitNs) == exec::Status::kOk) {
-    m_t.telemetryOutput.publish(m_t.core.telemetry.pending(), mode, why, edge());
-  }
+  const bool periodic = exec::isReleaseTick(m_t.core.table[exec::kTelemetry], m_execTick - 1) &&
+                        m_t.core.exec.waitForJob(exec::kTelemetry, kJobWaitNs) == exec::Status::kOk;
   if (mode != m_lastMode || lastTick) {
-    // An extra frame at a mode change and at the end of an episode, from this
-    // tick's jobs (one thread: every job of the tick is done) and the health.
+    // A mode change or an episode's end: the frame from this tick's jobs (one
+    // thread: every job of the tick is done) and the health. It is also the
+    // tick's periodic frame when one is due: that one carries the status its
+    // job latched at release (the previous tick's) and would go out stamped
+    // with this tick's mode, one frame mixing two ticks.
     syncarm_msg_Telemetry t = m_t.core.telemetry.published();
     fillTelemetry(m_t.core.controlStatus.pending(), m_t.core.guidanceStatus.pending(),
                   m_t.core.exec.telemetryPort().published(), t);
     m_t.telemetryOutput.publish(t, mode, why, edge());
+  } else if (periodic) {
+    m_t.telemetryOutput.publish(m_t.core.telemetry.pending(), mode, why, edge());
   }
   m_lastMode = mode;
 }

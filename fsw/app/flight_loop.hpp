@@ -14,7 +14,9 @@
 // phase in the guidance period (episode tick = executive tick mod 30): idle
 // ticks are released before it when needed, so guidance runs at episode
 // ticks 30n whatever came before. Telemetry frames go out at each telemetry
-// release, at a mode change and at an episode's last tick.
+// release, at a mode change and at an episode's last tick, at most one per
+// tick: on a mode change or a last tick the frame is filled from that tick's
+// jobs, also when a telemetry release falls on it.
 #include <cstdint>
 
 #include "fsw/app/flight_topology.hpp"

@@ -7,6 +7,7 @@
 // Faults: each with its detection latency asserted in ticks.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <thread>
 
 #include "fsw/app/gnc_ports.hpp"
@@ -22,11 +23,12 @@ ground::JointPath udpJoints(std::vector<std::string> extra = {}) {
   return p;
 }
 
-/// The first telemetry frame in HOLD, or nullptr.
-const syncarm_msg_Telemetry* firstHold(const std::vector<syncarm_msg_Telemetry>& tm) {
+/// The first telemetry frame in HOLD (a copy: the ground appends to `tm` on
+/// every later command, which moves its frames), or none.
+std::optional<syncarm_msg_Telemetry> firstHold(const std::vector<syncarm_msg_Telemetry>& tm) {
   for (const syncarm_msg_Telemetry& t : tm)
-    if (t.mode == 2) return &t;
-  return nullptr;
+    if (t.mode == 2) return t;
+  return std::nullopt;
 }
 
 constexpr std::uint32_t kSteps = 300;  // 90 s of mission time, 9000 ticks
@@ -145,10 +147,14 @@ long holdTickWith(const std::vector<std::string>& bridgeExtra, std::uint32_t ste
   p.start(3, sim::Campaign::kNominal, steps);
   const syncarm_msg_EpisodeStatus s = p.finish();
   EXPECT_EQ(s.state, 2) << "the FSW keeps answering in HOLD: the episode runs to its end";
-  const syncarm_msg_Telemetry* h = firstHold(p.ground().telemetry());
+  // Copied before stop(): its SHUTDOWN telecommand takes the telemetry still
+  // in flight into the same vector (a frame that came after the episode's
+  // status, as the last tick's can on a loaded host), and a reallocation
+  // there left a pointer into the old storage dangling.
+  const std::optional<syncarm_msg_Telemetry> h = firstHold(p.ground().telemetry());
   p.stop();
   if (bridgeLog != nullptr) *bridgeLog = p.bridgeLog();
-  if (h == nullptr) return -1;
+  if (!h) return -1;
   EXPECT_EQ(h->hold_reason, static_cast<std::uint8_t>(app::HoldReason::kJointBus));
   EXPECT_NE(h->joint_faults, 0) << "the HOLD frame names the faulty drive or bus-off";
   g_lastFaultBits = h->joint_faults;
@@ -206,6 +212,29 @@ TEST(SilCanFaults, ABusOffTunneledFromTheBridgeHoldsInTheTickItArrives) {
   ASSERT_GE(hold, 150);
   EXPECT_LE(hold - 150, 1) << "first HOLD frame at tick " << hold;
   EXPECT_EQ(g_lastFaultBits & 0x80, 0x80) << "bus-off";
+}
+
+TEST(SilCanFaults, AHoldOnATelemetryTickIsOneFrameFilledFromThatTick) {
+  // Bus-off ahead of tick 106's TPDO1s: HOLD from tick 107, a telemetry
+  // release (a first episode starts at executive tick 0). That tick sends one
+  // frame, the HOLD tick's own: not the periodic frame of its release (tick
+  // 106's status) stamped HOLD and then a second one.
+  constexpr std::uint32_t kHoldTick = 107;
+  ASSERT_TRUE(exec::isReleaseTick(exec::kFlightRateGroups[exec::kTelemetry], kHoldTick));
+  SilPair p("dls", "", udpJoints({"--fault", "bus-off", "--fault-tick", "106"}));
+  p.start(3, sim::Campaign::kNominal, 5);
+  ASSERT_EQ(p.finish().state, 2);
+  const std::vector<syncarm_msg_Telemetry> tm = p.ground().telemetry();
+  ASSERT_FALSE(tm.empty());
+  ASSERT_EQ(tm.front().exec_tick, 0U);
+  const std::optional<syncarm_msg_Telemetry> h = firstHold(tm);
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->exec_tick, kHoldTick);
+  EXPECT_EQ(h->episode_tick, kHoldTick) << "the status of the tick before, stamped HOLD";
+  EXPECT_EQ(h->hold_reason, static_cast<std::uint8_t>(app::HoldReason::kJointBus));
+  std::size_t frames = 0;
+  for (const syncarm_msg_Telemetry& t : tm) frames += t.exec_tick == kHoldTick ? 1 : 0;
+  EXPECT_EQ(frames, 1U) << "frames of executive tick " << kHoldTick;
 }
 
 TEST(SilCanFaults, ABusGoneSilentWithoutErrorFramesHoldsWithinTwoTicks) {

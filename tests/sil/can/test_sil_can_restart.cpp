@@ -78,24 +78,36 @@ TEST(SilCanRestart,
   // joint torques and resends tick k; the FSW answers with BaseWrench(k) but
   // gets no fresh tick, so it sends no SYNC and its drive-lost count (2
   // SYNCs) cannot run. Its stale clock does: HOLD nav-stale at the 4th tick
-  // without fresh nav, 4 x --stale-timeout-ms after the last fresh tick
-  // A stale tick names the bus instead when the master already counted two
-  // unanswered SYNCs (the kill fell after the drives got a SYNC it never
-  // answered): HOLD joint-bus, no later than the nav-stale bound. Which of
-  // the two depends on where in the exchange the kill lands.
+  // without fresh nav, 4 x --stale-timeout-ms after the last fresh tick.
+  // Where the kill lands decides the rest:
+  //  - after the drives answered tick k (the bridge waits for SYNC(k+1)):
+  //    the FSW's SYNC(k+1) goes unanswered; no further tick is fresh;
+  //  - after the bridge published the torques of tick k, before it answered
+  //    SYNC(k+1) (it waits for the sim's step: most kills): the sim sends
+  //    tick k+1, the FSW holds its nav and collects the drives' answers for
+  //    --tpdo-wait-ms (2 s), longer than the stale timeout, so stale ticks
+  //    run in that window; then tick k+1 is delivered, every joint missing
+  //    (fresh nav: nav_age back to 0), and its SYNC(k+2) goes unanswered
+  //    too. Once the master counted two unanswered SYNCs a stale tick names
+  //    the bus: HOLD joint-bus, no later than the nav-stale bound.
+  // The HOLD frame is the HOLD tick's (a periodic frame due on that tick is
+  // this one), so each reason has its nav_age; nav_stale counts the stale
+  // ticks since boot, those in the collection window included: counted in
+  // executive ticks against the episode's first frame.
   const syncarm_msg_Telemetry hold = awaitHold(p, 30.0);
   const double holdAfterS = nowS() - killedAtS;
   ASSERT_NE(hold.seq, 0U) << "no HOLD frame after the bridge was killed";
+  const syncarm_msg_Telemetry start = p.ground().telemetry().front();
+  ASSERT_EQ(start.mode, 1);
+  ASSERT_EQ(start.episode_tick, 0U);
+  EXPECT_EQ(hold.nav_stale - start.nav_stale, staleTicksBetween(start, hold));
   if (hold.hold_reason == static_cast<std::uint8_t>(app::HoldReason::kJointBus)) {
     EXPECT_NE(hold.joint_faults, 0U) << "joint-bus HOLD without a fault bit";
     EXPECT_GE(hold.nav_age, 1U);
     EXPECT_LE(hold.nav_age, 4U);
   } else {
     EXPECT_EQ(hold.hold_reason, static_cast<std::uint8_t>(app::HoldReason::kNavStale));
-    // 3: a periodic frame due on the HOLD tick, with its job's (previous) status.
-    EXPECT_GE(hold.nav_age, 3U);
-    EXPECT_LE(hold.nav_age, 4U);
-    EXPECT_EQ(hold.nav_stale, hold.nav_age);
+    EXPECT_EQ(hold.nav_age, 4U);
   }
   EXPECT_GE(hold.episode_tick, seenTick);
   // The sim gives the tick up after SimOptions::abortNs (20 s): aborted.
@@ -105,10 +117,10 @@ TEST(SilCanRestart,
   EXPECT_EQ(s.tick, hold.episode_tick) << "the tick whose joint torques never came";
   std::printf(
       "bridge killed %d ms after the status of tick %u (after %u): last fresh tick %u; "
-      "HOLD frame (reason %u, nav_age %u, joint_faults 0x%02x, joint_missing %u) "
+      "HOLD frame (reason %u, nav_age %u, nav_stale %u, joint_faults 0x%02x, joint_missing %u) "
       "%.2f s after the kill (bound 4 x %d ms); sim aborted tick %u after %u resends, "
       "%.1f s after the kill\n",
-      delayMs, seenTick, after, hold.episode_tick, hold.hold_reason, hold.nav_age,
+      delayMs, seenTick, after, hold.episode_tick, hold.hold_reason, hold.nav_age, hold.nav_stale,
       hold.joint_faults, hold.joint_missing, holdAfterS, kStaleMs, s.tick, s.resends, abortAfterS);
   p.restart(Proc::kBridge);
   runAfterBridgeRestart(p);

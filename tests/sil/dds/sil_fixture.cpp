@@ -180,6 +180,17 @@ double nowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+std::uint32_t staleTicksBetween(const syncarm_msg_Telemetry& start,
+                                const syncarm_msg_Telemetry& to) {
+  EXPECT_EQ(to.episode, start.episode) << "frames of two episodes";
+  EXPECT_GE(to.exec_tick, start.exec_tick);
+  EXPECT_GE(to.episode_tick, start.episode_tick);
+  const std::uint64_t exec = to.exec_tick - start.exec_tick;
+  const std::uint64_t fresh = to.episode_tick - start.episode_tick;
+  EXPECT_GE(exec, fresh) << "more episode ticks than executive ticks";
+  return static_cast<std::uint32_t>(exec - fresh);
+}
+
 KillPoint killInEpisode(SilPair& p, SilPair::Proc proc, std::mt19937_64& rng,
                         syncarm_msg_EpisodeStatus* end) {
   KillPoint k;

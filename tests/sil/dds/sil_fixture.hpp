@@ -103,6 +103,19 @@ struct KillPoint {
   double killedAtS = 0.0;      ///< nowS() at the kill
 };
 
+/// The ticks the FSW ran on stale nav from frame `start` to frame `to` of one
+/// episode, counted in its executive ticks: in an episode every tick it
+/// releases is fresh (the episode tick advances by one) or stale (it does
+/// not), so this is the executive ticks between the two less the episode
+/// ticks. Both must be frames filled from their own tick's jobs: the
+/// episode's first (its mode change to SYNC at tick 0) and a mode-change
+/// frame such as the first in HOLD. `to.nav_stale - start.nav_stale` must
+/// equal it whatever a loaded host did (a stale tick before a kill is the
+/// FSW's rule at work, not an error); `to.nav_age` says how many of them
+/// follow the last fresh tick.
+std::uint32_t staleTicksBetween(const syncarm_msg_Telemetry& start,
+                                const syncarm_msg_Telemetry& to);
+
 /// Draws a kill point from `rng`, waits for it in `p`'s running episode and
 /// kills `proc`. Returns at the kill, or, with `end`, once the episode's
 /// final status is in (written to `end`).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <thread>
 
@@ -52,10 +53,23 @@ TEST(SilFaults, SimKilledMidEpisodeFswHoldsOnStaleNav) {
   EXPECT_EQ(hold->hold_reason, 2) << "hold reason should be nav-stale";
   // Detected at the 3rd tick without fresh nav (kNavStale), HOLD applied at
   // the next tick boundary (a task's mode request takes effect at its job's
-  // deadline): the HOLD frame is the 4th stale tick.
+  // deadline): the HOLD frame is the 4th stale tick's, whatever executive
+  // tick it falls on (a periodic frame due there is this one).
   EXPECT_EQ(hold->nav_age, 4U);
-  EXPECT_EQ(hold->nav_stale, 4U);
+  // nav_stale counts since boot, in ticks: every tick the FSW ran without
+  // fresh nav, the 4 after the last fresh tick and any before it (a loaded
+  // host that stalls the sim for a stale timeout, 250 ms, gets one: the
+  // FSW's rule, not an error).
+  const syncarm_msg_Telemetry& start = p.ground().telemetry().front();
+  ASSERT_EQ(start.mode, 1);
+  ASSERT_EQ(start.episode_tick, 0U);
+  EXPECT_EQ(hold->nav_stale - start.nav_stale, staleTicksBetween(start, *hold));
   EXPECT_GE(hold->episode_tick + 1, killedAt);  // the last fresh tick: just before the kill
+  std::printf(
+      "sim killed at the status of tick %u: last fresh tick %u, HOLD frame at exec tick "
+      "%llu, nav_age %u, nav_stale %u (%u before the last fresh tick)\n",
+      killedAt, hold->episode_tick, static_cast<unsigned long long>(hold->exec_tick), hold->nav_age,
+      hold->nav_stale, hold->nav_stale - hold->nav_age);
   (void)s;
 }
 

@@ -88,12 +88,15 @@ TEST(SilRestart, SimKilledAtARandomTickHoldsOnStaleNavAndARestartedSimRunsTheRef
   EXPECT_EQ(hold.hold_reason, static_cast<std::uint8_t>(app::HoldReason::kNavStale));
   // Bound: stale limit 3 ticks (flight table) -> detected at the 3rd tick
   // without fresh nav, HOLD from the next tick: the 4th stale tick, i.e.
-  // 4 x --stale-timeout-ms after the last answer. When a periodic frame is
-  // due on that tick it comes first: stamped HOLD, with the status its job
-  // read (the 3rd stale tick's); the mode-change frame follows with the 4th.
-  EXPECT_GE(hold.nav_age, 3U);
-  EXPECT_LE(hold.nav_age, 4U);
-  EXPECT_EQ(hold.nav_stale, hold.nav_age);
+  // 4 x --stale-timeout-ms after the last answer. The HOLD frame is that
+  // tick's (a periodic frame due on it is this one).
+  EXPECT_EQ(hold.nav_age, 4U);
+  // nav_stale (since boot) counts every tick run without fresh nav, counted
+  // in executive ticks from the episode's first frame.
+  const syncarm_msg_Telemetry start = p.ground().telemetry().front();
+  ASSERT_EQ(start.mode, 1);
+  ASSERT_EQ(start.episode_tick, 0U);
+  EXPECT_EQ(hold.nav_stale - start.nav_stale, staleTicksBetween(start, hold));
   EXPECT_GE(hold.episode_tick, seenTick);  // the last fresh tick: at or after the status seen
   std::printf(
       "sim killed %d ms after the status of tick %u (after %u); last fresh tick %u; "

@@ -197,7 +197,7 @@ TEST(NetemCompare, FreeRunHoldsExactlyWhenTheStaleBoundIsReached) {
       if (hold) {
         EXPECT_EQ(r.u("end_seen"), 0U) << cond << ": HOLD though the last tick arrived";
         EXPECT_EQ(r.u("hold.reason"), 2U) << cond;
-        EXPECT_GE(r.u("hold.nav_age"), kStaleLimit) << cond;  // 3: a periodic frame first
+        EXPECT_GE(r.u("hold.nav_age"), kStaleLimit) << cond;  // 4: the HOLD tick's own frame (issue 26)
         EXPECT_LE(r.u("hold.nav_age"), kStaleLimit + 1) << cond;
       } else {
         EXPECT_EQ(r.u("tm.mode"), 1U) << cond;

@@ -215,6 +215,8 @@ void Ground::startEpisode(std::uint64_t seed, std::uint8_t campaign, std::uint32
   c.lockstep = lockstep ? 1 : 0;
   c.seed = seed;
   c.steps = steps;
+  m_lockstep = lockstep;
+  m_episodeFrom = m_tm.size();
   const double t0 = nowS();
   double lastSend = -1.0;
   while (nowS() - t0 < 20.0) {
@@ -246,12 +248,9 @@ syncarm_msg_EpisodeStatus Ground::waitEpisode(
       if (s.state >= 2) end = s;
     });
     pumpTelemetry();
+    dropStaleAcks();
     if (end) {
-      // Telemetry of the last ticks may still be in flight.
-      for (int i = 0; i < 10; ++i) {
-        (void)m_dds.wait(20'000'000);
-        pumpTelemetry();
-      }
+      awaitLastFrame(*end);
       return *end;
     }
     if (poll && !poll()) break;
@@ -259,6 +258,26 @@ syncarm_msg_EpisodeStatus Ground::waitEpisode(
   syncarm_msg_EpisodeStatus s{};
   s.state = 3;
   return s;
+}
+
+void Ground::awaitLastFrame(const syncarm_msg_EpisodeStatus& end) {
+  const bool due = m_lockstep && end.state == 2;
+  const auto arrived = [&] {
+    for (std::size_t i = std::min(m_episodeFrom, m_tm.size()); i < m_tm.size(); ++i)
+      if (m_tm[i].episode == end.episode && m_tm[i].episode_tick == end.tick) return true;
+    return false;
+  };
+  const double t0 = nowS();
+  while (nowS() - t0 < (due ? kLastFrameWaitS : 0.2)) {
+    if (due && arrived()) return;
+    (void)m_dds.wait(20'000'000);
+    pumpTelemetry();
+    dropStaleAcks();
+  }
+}
+
+void Ground::dropStaleAcks() {
+  (void)m_ackR.take([](const syncarm_msg_TelecommandAck&) {});
 }
 
 void Ground::shutdown() {

@@ -74,7 +74,9 @@ class Ground {
                     bool lockstep = true);
   /// Serves DDS (telemetry, status) until the episode ends; `onStatus` sees
   /// every status; `poll` runs between waits (return false to stop waiting).
-  /// Returns the final status (state 2 done or 3 aborted).
+  /// Returns the final status (state 2 done or 3 aborted). A lockstep episode
+  /// that is done returns once the FSW's frame of its last tick is in
+  /// telemetry() too (awaitLastFrame).
   syncarm_msg_EpisodeStatus waitEpisode(
       const std::function<void(const syncarm_msg_EpisodeStatus&)>& onStatus,
       const std::function<bool()>& poll = {}, double timeoutS = 3600.0);
@@ -88,10 +90,24 @@ class Ground {
   std::uint32_t source() const { return m_source; }
 
  private:
+  /// After the final status: the FSW sends the frame of a lockstep episode's
+  /// last tick with its last answer, yet it can arrive after the sim's status
+  /// (a loaded host); a done episode waits for it, by its (episode, tick), up
+  /// to kLastFrameWaitS (an FSW gone since: a liveness bound, not a timing
+  /// rule). Otherwise (aborted, free run: no such frame) 200 ms for what is
+  /// in flight.
+  void awaitLastFrame(const syncarm_msg_EpisodeStatus& end);
+  /// Drops acks no command waits for (repeats' answers): a sample left in a
+  /// reader keeps the waitset triggered, and every wait would return at once.
+  void dropStaleAcks();
+  static constexpr double kLastFrameWaitS = 10.0;
+
   std::uint32_t m_runId;
   std::uint32_t m_source;
   std::uint32_t m_seq = 0;
   std::uint32_t m_episodeSeq = 0;
+  bool m_lockstep = true;         ///< of the episode started last
+  std::size_t m_episodeFrom = 0;  ///< telemetry().size() when it was started
   io::DdsDomain m_dds;
   io::Topics m_topics;
   io::Writer<syncarm_msg_Telecommand> m_tcW;
