@@ -45,25 +45,6 @@ std::string recordPath(const std::string& path) {
   return out + "/" + cond + "." + path + ".rec";
 }
 
-/// Telemetry is reliable, but under loss the repair of the episode's last
-/// frame can arrive after the sim's final status: wait for it so a late frame
-/// is not counted as a lost one. 60 s is a liveness bound (no frame by then:
-/// the FSW is gone), not a timing rule: with 5 % loss on both directions, in
-/// the TCG guest on a loaded host, the repair once took more than 10 s (a
-/// cold CI run, issue 26), as the writer's heartbeats back off.
-void awaitLastFrame(SilPair& p, const syncarm_msg_EpisodeStatus& s) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  auto have = [&] {
-    const std::vector<syncarm_msg_Telemetry>& tm = p.ground().telemetry();
-    return !tm.empty() && tm.back().episode == s.episode && tm.back().episode_tick >= s.tick;
-  };
-  while (!have() && std::chrono::steady_clock::now() < until) {
-    p.ground().pumpTelemetry();
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  if (!have()) std::printf("netem: no telemetry frame of the last tick %u\n", s.tick);
-}
-
 void putTelemetry(Record& r, const std::vector<syncarm_msg_Telemetry>& tm) {
   r.set("tm.frames", std::uint64_t{tm.size()});
   if (tm.empty()) return;
@@ -106,7 +87,6 @@ TEST(NetemRun, Lockstep) {
   if (HasFatalFailure()) return;
   const syncarm_msg_EpisodeStatus s = p.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (s.state == 2) awaitLastFrame(p, s);
   Record r;
   netem::putStatus(r, s);
   r.set("sim_last_tick", std::uint64_t{s.tick});

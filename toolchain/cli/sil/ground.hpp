@@ -100,7 +100,9 @@ class Ground {
   /// Drops acks no command waits for (repeats' answers): a sample left in a
   /// reader keeps the waitset triggered, and every wait would return at once.
   void dropStaleAcks();
-  static constexpr double kLastFrameWaitS = 10.0;
+  // 60 s: with 5 % loss both ways, in the TCG guest on a loaded host, the
+  // repair once took over 10 s (tests/sil/netem, issue 26).
+  static constexpr double kLastFrameWaitS = 60.0;
 
   std::uint32_t m_runId;
   std::uint32_t m_source;
