@@ -17,9 +17,7 @@
 #include "fsw/exec/executive.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
-#include "fsw/gnc/base_trajectory.hpp"
-#include "fsw/gnc/controller.hpp"
-#include "fsw/gnc/joint_rate_integrator.hpp"
+#include "fsw/gnc/closed_loop.hpp"
 
 namespace syncarm::app {
 
@@ -36,7 +34,7 @@ class ControlTask final : public exec::Task {
  public:
   ControlTask(const exec::Port<NavFrame>& nav, const exec::Port<RateCommand>& rates,
               exec::Port<ActuatorFrame>& out, exec::Port<ControlStatus>& status) noexcept
-      : navIn(nav), ratesIn(rates), m_out(out), m_status(status) {}
+      : navIn(nav), ratesIn(rates), m_actuatorOut(out), m_statusOut(status) {}
   /// Init time. kOk, or kBadArgument (no model or events, a 7-joint arm
   /// expected, bad gains or limits).
   [[nodiscard]] gnc::Status configure(const ControlConfig& c);
@@ -48,9 +46,9 @@ class ControlTask final : public exec::Task {
   void step(exec::TaskContext& ctx) noexcept override;
 
   /// Saturation counters of the current episode. Between ticks / after stop.
-  const gnc::SaturationCounters& counters() const noexcept { return m_controller.counters(); }
+  const gnc::SaturationCounters& counters() const noexcept { return m_loop.counters(); }
 
-  exec::Input<NavFrame> navIn;      ///< add to the control group
+  exec::Input<NavFrame> navIn;       ///< add to the control group
   exec::Input<RateCommand> ratesIn;  ///< add to the control group
 
  private:
@@ -59,15 +57,13 @@ class ControlTask final : public exec::Task {
   void hold(exec::TaskContext& ctx, HoldReason why);
   void command(exec::TaskContext& ctx, const NavFrame& n);
 
-  ControlConfig m_c;
-  exec::Port<ActuatorFrame>& m_out;
-  exec::Port<ControlStatus>& m_status;
-  gnc::FeedbackLinearizationController m_controller;
-  gnc::BaseTrajectory m_base;
-  gnc::JointRateIntegrator m_integrator;
-  gnc::RobotState m_x;
+  ControlConfig m_config;
+  exec::Port<ActuatorFrame>& m_actuatorOut;
+  exec::Port<ControlStatus>& m_statusOut;
+  gnc::ControlLoop m_loop;
+  gnc::RobotState m_state;  ///< the robot state of the latched nav frame
   gnc::ControlOutput m_control;
-  ControlStatus m_s;
+  ControlStatus m_status;  ///< what the next status write publishes
   std::uint64_t m_lastSeq = 0;
   std::uint32_t m_lastFreshTick = 0;
   bool m_started = false;    ///< an episode's first frame was seen

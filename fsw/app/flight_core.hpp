@@ -17,7 +17,7 @@
 
 #include "fsw/app/control_task.hpp"
 #include "fsw/app/guidance_task.hpp"
-#include "fsw/app/policy_guidance.hpp"
+#include "fsw/app/table_model_source.hpp"
 #include "fsw/app/table_events.hpp"
 #include "fsw/app/telemetry_task.hpp"
 #include "fsw/exec/event_log.hpp"
@@ -64,7 +64,7 @@ struct FlightCore {
   tables::TableService tables;
   TableModelSource activeImage;
   gnc::DlsGuidance dls;
-  PolicyGuidance policy;
+  gnc::PolicyGuidance policy;
   exec::Port<NavFrame> nav{"nav"};
   exec::Port<RateCommand> rates{"rates"};
   exec::Port<ActuatorFrame> actuators{"actuators"};

@@ -1,9 +1,6 @@
 #include "fsw/app/guidance_task.hpp"
 
 #include "fsw/app/app_events.hpp"
-#include "fsw/gnc/ee_state.hpp"
-#include "fsw/gnc/observation.hpp"
-#include "fsw/gnc/singularity.hpp"
 
 namespace syncarm::app {
 
@@ -13,69 +10,71 @@ gnc::Status GuidanceTask::configure(const GuidanceConfig& c) {
     return gnc::Status::kBadArgument;
   }
   if (const gnc::Status s = m_scorer.configure(c.scoring); s != gnc::Status::kOk) return s;
-  m_c = c;
-  m_data.emplace(*c.model);
-  m_x.q = model::Configuration::zero(*c.model);
-  m_x.u = model::VectorU::Zero(gnc::kDof);
-  m_s.guidance = c.policy ? 1 : 0;
+  m_config = c;
+  m_modelData.emplace(*c.model);
+  m_state.q = model::Configuration::zero(*c.model);
+  m_state.u = model::VectorU::Zero(gnc::kDof);
+  m_status.guidance = c.policy ? 1 : 0;
   return gnc::Status::kOk;
 }
 
 exec::Status GuidanceTask::attach(exec::Executive& ex, std::size_t group) noexcept {
   return exec::firstError({ex.addTask(group, *this), ex.addInput(group, navIn),
-                              ex.addOutput(group, m_rates), ex.addOutput(group, m_status)});
+                           ex.addOutput(group, m_ratesOut), ex.addOutput(group, m_statusOut)});
 }
 
 void GuidanceTask::swapPoint(const NavFrame& n) {
-  if (m_c.tables == nullptr) return;
-  const std::uint32_t before = m_c.tables->activeVersion();
-  m_c.tables->onGuidanceRelease();
-  m_s.imageVersion = m_c.tables->activeVersion();
-  if (m_s.imageVersion != before) m_s.imageSwitchTick = n.tick;
+  if (m_config.tables == nullptr) return;
+  const std::uint32_t before = m_config.tables->activeVersion();
+  m_config.tables->onGuidanceRelease();
+  m_status.imageVersion = m_config.tables->activeVersion();
+  if (m_status.imageVersion != before) m_status.imageSwitchTick = n.tick;
 }
 
 void GuidanceTask::resetEpisode(const NavFrame& n, const gnc::EeErrors& e) {
-  m_c.law->reset();
+  m_config.law->reset();
   m_scorer.reset(e);
-  m_s.episode = n.episode;
-  m_s.guidanceFaults = 0;
-  m_s.inside = 0;
+  m_status.episode = n.episode;
+  m_status.guidanceFaults = 0;
+  m_status.inside = 0;
   m_started = true;
 }
 
-void GuidanceTask::score(const NavFrame& n, const gnc::EeErrors& e) {
-  if (!m_started || n.episode != m_s.episode || n.tick == 0) {
+void GuidanceTask::score(const NavFrame& n, const gnc::Sensing& s) {
+  m_status.sigmaMin = s.sigmaMin;
+  const gnc::EeErrors& e = s.errors;
+  if (!m_started || n.episode != m_status.episode || n.tick == 0) {
     resetEpisode(n, e);
   } else {
-    m_s.inside = m_scorer.step(e, m_s.sigmaMin).inside ? 1 : 0;
+    m_status.inside = m_scorer.step(e, m_status.sigmaMin).inside ? 1 : 0;
   }
   const gnc::SuccessReport& r = m_scorer.report();
-  m_s.rAx = e.rAx;
-  m_s.rTx = e.rTx;
-  m_s.theta = e.theta;
-  m_s.firstEntry = r.firstEntryTime;
-  m_s.longestInside = r.longestInside;
-  m_s.totalInside = r.totalInside;
+  m_status.rAx = e.rAx;
+  m_status.rTx = e.rTx;
+  m_status.theta = e.theta;
+  m_status.firstEntry = r.firstEntryTime;
+  m_status.longestInside = r.longestInside;
+  m_status.totalInside = r.totalInside;
 }
 
-void GuidanceTask::runLaw(exec::TaskContext& ctx, const NavFrame& n,
-                          const gnc::GuidanceInput& in) {
-  RateCommand& out = m_rates.out();
+void GuidanceTask::runLaw(exec::TaskContext& ctx, const NavFrame& n, const gnc::Sensing& s,
+                          const gnc::EeState& desired) {
+  RateCommand& out = m_ratesOut.out();
   out.episode = n.episode;
   out.tick = n.tick;
   out.valid = 0;
   if (ctx.mode() != exec::Mode::kSync) return;  // control holds the arm anyway
+  const double t = static_cast<double>(n.tick) * m_config.scoring.controlPeriod;
   gnc::ArmVector cmd;
-  const gnc::Status st = m_c.law->step(in, cmd);
+  const gnc::Status st = gnc::guide(*m_config.law, s, m_state, desired, t, cmd);
   if (st != gnc::Status::kOk) {
-    cmd.setZero();
-    if (m_c.policy && st == gnc::Status::kNotConfigured) {
+    if (m_config.policy && st == gnc::Status::kNotConfigured) {
       if (ctx.mode() != exec::Mode::kHold) ctx.requestMode(exec::Mode::kHold);
-      m_s.holdRequest = static_cast<std::uint8_t>(HoldReason::kNoPolicy);
+      m_status.holdRequest = static_cast<std::uint8_t>(HoldReason::kNoPolicy);
     } else {
-      ++m_s.guidanceFaults;
-      m_c.events->report(events::kGuidanceFault, exec::Severity::kWarningLo,
-                         static_cast<std::int32_t>(st), static_cast<std::int32_t>(n.tick));
+      ++m_status.guidanceFaults;
+      m_config.events->report(events::kGuidanceFault, exec::Severity::kWarningLo,
+                              static_cast<std::int32_t>(st), static_cast<std::int32_t>(n.tick));
     }
   }
   for (int i = 0; i < gnc::kArmJoints; ++i) out.qmdot[static_cast<std::size_t>(i)] = cmd(i);
@@ -83,27 +82,22 @@ void GuidanceTask::runLaw(exec::TaskContext& ctx, const NavFrame& n,
 }
 
 void GuidanceTask::step(exec::TaskContext& ctx) noexcept {
-  if (ctx.mode() != exec::Mode::kHold) m_s.holdRequest = 0;  // a HOLD it caused has ended
+  if (ctx.mode() != exec::Mode::kHold) m_status.holdRequest = 0;  // a HOLD it caused has ended
   const NavFrame& n = navIn.get();
   swapPoint(n);
-  const bool fresh =
-      n.seq != 0 && n.seq != m_lastSeq && (n.flags & (kNavIdle | kNavStale)) == 0;
+  const bool fresh = n.seq != 0 && n.seq != m_lastSeq && (n.flags & (kNavIdle | kNavStale)) == 0;
   m_lastSeq = n.seq;
   if (!fresh) {  // nothing new to act on: no command (control holds the arm)
-    m_rates.out().valid = 0;
-    m_status.write(m_s);
+    m_ratesOut.out().valid = 0;
+    m_statusOut.write(m_status);
     return;
   }
-  readState(n, m_x);
+  readState(n, m_state);
   const gnc::EeState desired = readDesired(n);
-  const gnc::EeState measured = gnc::measureEe(*m_c.model, *m_data, m_x);
-  const gnc::EeErrors e = gnc::eeErrors(m_x.q.q0, measured, desired);
-  m_s.sigmaMin = gnc::sigmaMin(gnc::armJacobian(m_data->Jee));
-  score(n, e);
-  const gnc::Observation obs = gnc::buildObservation(m_x, measured, desired);
-  const double t = static_cast<double>(n.tick) * m_c.scoring.controlPeriod;
-  runLaw(ctx, n, gnc::GuidanceInput{obs, m_x, desired, measured, t});
-  m_status.write(m_s);
+  const gnc::Sensing s = gnc::sense(*m_config.model, *m_modelData, m_state, desired);
+  score(n, s);
+  runLaw(ctx, n, s, desired);
+  m_statusOut.write(m_status);
 }
 
 }  // namespace syncarm::app

@@ -16,6 +16,7 @@
 #include "fsw/exec/executive.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
+#include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
 #include "fsw/gnc/guidance.hpp"
 #include "fsw/model/robot_data.hpp"
@@ -36,7 +37,7 @@ class GuidanceTask final : public exec::Task {
  public:
   GuidanceTask(const exec::Port<NavFrame>& nav, exec::Port<RateCommand>& rates,
                exec::Port<GuidanceStatus>& status) noexcept
-      : navIn(nav), m_rates(rates), m_status(status) {}
+      : navIn(nav), m_ratesOut(rates), m_statusOut(status) {}
   /// Init time (allocates the model workspace). kOk or kBadArgument.
   [[nodiscard]] gnc::Status configure(const GuidanceConfig& c);
   /// Adds the task, its input and outputs to `group` of `ex`. Configure time.
@@ -54,16 +55,17 @@ class GuidanceTask final : public exec::Task {
  private:
   void swapPoint(const NavFrame& n);
   void resetEpisode(const NavFrame& n, const gnc::EeErrors& e);
-  void score(const NavFrame& n, const gnc::EeErrors& e);
-  void runLaw(exec::TaskContext& ctx, const NavFrame& n, const gnc::GuidanceInput& in);
+  void score(const NavFrame& n, const gnc::Sensing& s);
+  void runLaw(exec::TaskContext& ctx, const NavFrame& n, const gnc::Sensing& s,
+              const gnc::EeState& desired);
 
-  GuidanceConfig m_c;
-  exec::Port<RateCommand>& m_rates;
-  exec::Port<GuidanceStatus>& m_status;
-  std::optional<model::RobotData> m_data;
+  GuidanceConfig m_config;
+  exec::Port<RateCommand>& m_ratesOut;
+  exec::Port<GuidanceStatus>& m_statusOut;
+  std::optional<model::RobotData> m_modelData;  ///< FK / Jacobian workspace
   gnc::EpisodeScorer m_scorer;
-  gnc::RobotState m_x;
-  GuidanceStatus m_s;
+  gnc::RobotState m_state;  ///< the robot state of the latched nav frame
+  GuidanceStatus m_status;  ///< what the next status write publishes
   std::uint64_t m_lastSeq = 0;
   bool m_started = false;
 };

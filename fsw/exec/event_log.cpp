@@ -11,13 +11,13 @@ namespace {
 /// Scoped lock of a pthread mutex (std::lock_guard needs a std mutex type).
 class Lock {
  public:
-  explicit Lock(pthread_mutex_t& m) noexcept : m_m(m) { (void)pthread_mutex_lock(&m_m); }
-  ~Lock() { (void)pthread_mutex_unlock(&m_m); }
+  explicit Lock(pthread_mutex_t& m) noexcept : m_mutex(m) { (void)pthread_mutex_lock(&m_mutex); }
+  ~Lock() { (void)pthread_mutex_unlock(&m_mutex); }
   Lock(const Lock&) = delete;
   Lock& operator=(const Lock&) = delete;
 
  private:
-  pthread_mutex_t& m_m;
+  pthread_mutex_t& m_mutex;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 # syncarm_gnc: control (Eq. 8), guidance support (observation, reward,
-# success, singularity) and the DLS guidance baseline. Pure maths (STYLE §2).
+# success, singularity), the closed-loop step, the DLS baseline and the
+# network as a guidance law. Pure maths (STYLE §2).
 add_library(syncarm_gnc STATIC
   base_trajectory.cpp
   joint_rate_integrator.cpp
@@ -11,6 +12,8 @@ add_library(syncarm_gnc STATIC
   success_monitor.cpp
   episode_scorer.cpp
   singularity.cpp
-  dls_guidance.cpp)
-target_link_libraries(syncarm_gnc PUBLIC syncarm_model syncarm_core Eigen3::Eigen
+  dls_guidance.cpp
+  closed_loop.cpp
+  policy_guidance.cpp)
+target_link_libraries(syncarm_gnc PUBLIC syncarm_model syncarm_nn syncarm_core Eigen3::Eigen
                                   PRIVATE syncarm_warnings)

@@ -9,7 +9,7 @@ Status EpisodeScorer::configure(const ScorerConfig& c) {
   }
   const double stepPeriod = c.controlPeriod * static_cast<double>(c.ticksPerStep);
   if (const Status s = m_monitor.configure(c.thresholds, stepPeriod); s != Status::kOk) return s;
-  m_c = c;
+  m_config = c;
   m_reward = Reward(c.reward);
   m_steps = 0;
   return Status::kOk;
@@ -22,7 +22,7 @@ void EpisodeScorer::reset(const EeErrors& initial) {
 }
 
 double EpisodeScorer::time() const {
-  return static_cast<double>(m_steps * m_c.ticksPerStep) * m_c.controlPeriod;
+  return static_cast<double>(m_steps * m_config.ticksPerStep) * m_config.controlPeriod;
 }
 
 StepScore EpisodeScorer::step(const EeErrors& e, double sigmaMin) {
@@ -30,8 +30,8 @@ StepScore EpisodeScorer::step(const EeErrors& e, double sigmaMin) {
   StepScore s;
   s.reward = m_reward.step(e);
   s.inside = m_monitor.update(time(), e);
-  s.singular = sigmaMin < m_c.singularityThreshold;
-  s.done = s.singular || m_steps >= m_c.stepsPerEpisode;
+  s.singular = sigmaMin < m_config.singularityThreshold;
+  s.done = s.singular || m_steps >= m_config.stepsPerEpisode;
   return s;
 }
 

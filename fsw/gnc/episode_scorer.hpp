@@ -45,10 +45,10 @@ class EpisodeScorer {
   /// Time at the end of the last scored step, s: ticks x period (no drift).
   double time() const;
   const SuccessReport& report() const { return m_monitor.report(); }
-  const ScorerConfig& config() const { return m_c; }
+  const ScorerConfig& config() const { return m_config; }
 
  private:
-  ScorerConfig m_c;
+  ScorerConfig m_config;
   SuccessMonitor m_monitor;
   Reward m_reward;
   std::int64_t m_steps = 0;

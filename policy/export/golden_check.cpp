@@ -20,7 +20,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/mc/policy_guidance.hpp"
+#include "sim/mc/policy_law.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 
 namespace {

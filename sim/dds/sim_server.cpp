@@ -26,7 +26,7 @@ double percentile(std::vector<double> v, double p) {
 
 }  // namespace
 
-SimServer::SimServer(const SimOptions& o) : m_o(o), m_cfg(loadScenarioConfig(o.config)) {
+SimServer::SimServer(const SimOptions& o) : m_options(o), m_cfg(loadScenarioConfig(o.config)) {
   const model::LoadResult lr = model::loadUrdfFile(m_cfg.urdfPath.c_str(), m_robot);
   if (!lr.ok()) throw std::runtime_error(m_cfg.urdfPath + ": " + lr.message.data());
   using io::IoStatus;
@@ -61,7 +61,7 @@ void SimServer::replayRow(const model::RobotModel& model, model::RobotData& data
 SimServer::Command SimServer::pollCommands() {
   Command c;
   (void)m_cmdR.take([&](const syncarm_msg_EpisodeCommand& s) {
-    if (s.run_id != m_o.runId || s.seq == 0) return;
+    if (s.run_id != m_options.runId || s.seq == 0) return;
     if (s.seq == m_lastSeq) {  // a resend: answer with our current state
       status(m_episode > 0 && !c.start ? 1 : 0, 0, nullptr);
       return;
@@ -82,7 +82,7 @@ SimServer::Command SimServer::pollCommands() {
 
 void SimServer::status(std::uint8_t state, std::uint32_t tick, const EpisodeResult* r) {
   syncarm_msg_EpisodeStatus s{};
-  s.run_id = m_o.runId;
+  s.run_id = m_options.runId;
   s.seq = m_lastSeq;
   s.episode = m_episode;
   s.state = state;
@@ -114,7 +114,7 @@ void SimServer::publishTick(std::uint32_t tick, bool last) {
   const PlantState& x = m_plant.state();
   m_desired = desiredEeState(m_sample, x.target);
   syncarm_msg_NavState n{};
-  n.run_id = m_o.runId;
+  n.run_id = m_options.runId;
   n.episode = m_episode;
   n.tick = tick;
   n.flags = last ? 1U : 0U;
@@ -139,7 +139,7 @@ void SimServer::publishTick(std::uint32_t tick, bool last) {
   n.target_q[2] = qt.y();
   n.target_q[3] = qt.z();
   syncarm_msg_JointState j{};
-  j.run_id = m_o.runId;
+  j.run_id = m_options.runId;
   j.episode = m_episode;
   j.tick = tick;
   j.flags = last ? 1U : 0U;
@@ -154,7 +154,7 @@ void SimServer::publishTick(std::uint32_t tick, bool last) {
 void SimServer::takeCommands(std::uint32_t tick, bool anyTick, model::VectorU& tau, bool& gotW,
                              bool& gotT) {
   (void)m_wrenchR.take([&](const syncarm_msg_BaseWrench& w) {
-    if (w.run_id != m_o.runId || w.episode != m_episode || (!anyTick && w.tick != tick)) return;
+    if (w.run_id != m_options.runId || w.episode != m_episode || (!anyTick && w.tick != tick)) return;
     if (!io::allFinite(w.n0, 3) || !io::allFinite(w.f0, 3)) return;
     for (int i = 0; i < 3; ++i) {
       tau(i) = w.n0[i];
@@ -163,7 +163,7 @@ void SimServer::takeCommands(std::uint32_t tick, bool anyTick, model::VectorU& t
     gotW = true;
   });
   (void)m_torqueR.take([&](const syncarm_msg_JointTorques& t) {
-    if (t.run_id != m_o.runId || t.episode != m_episode || (!anyTick && t.tick != tick)) return;
+    if (t.run_id != m_options.runId || t.episode != m_episode || (!anyTick && t.tick != tick)) return;
     if (!io::allFinite(t.tau, 7)) return;
     for (int i = 0; i < 7; ++i) tau(6 + i) = t.tau[i];
     gotT = true;
@@ -175,7 +175,7 @@ bool SimServer::awaitCommands(std::uint32_t tick, model::VectorU& tau) {
   const std::int64_t t0 = exec::monotonicNs();
   std::int64_t lastSend = t0;
   while (!(gotW && gotT)) {
-    if (m_dds.wait(m_o.resendNs) == io::IoStatus::kDdsError) return false;
+    if (m_dds.wait(m_options.resendNs) == io::IoStatus::kDdsError) return false;
     takeCommands(tick, false, tau, gotW, gotT);
     if (pollCommands().shutdown) m_shutdown = true;
     if (m_stop) return false;
@@ -184,8 +184,8 @@ bool SimServer::awaitCommands(std::uint32_t tick, model::VectorU& tau) {
       m_exchangeUs.push_back(static_cast<double>(now - t0) * 1e-3);
       break;
     }
-    if (now - t0 > m_o.abortNs) return false;
-    if (now - lastSend >= m_o.resendNs) {  // the first samples after discovery can be lost
+    if (now - t0 > m_options.abortNs) return false;
+    if (now - lastSend >= m_options.resendNs) {  // the first samples after discovery can be lost
       publishTick(tick, false);
       ++m_resends;
       lastSend = now;

@@ -56,7 +56,7 @@ class SimServer {
   void status(std::uint8_t state, std::uint32_t tick, const EpisodeResult* r);
   void replayRow(const model::RobotModel& model, model::RobotData& data, std::uint32_t tick);
 
-  SimOptions m_o;
+  SimOptions m_options;
   ScenarioConfig m_cfg;
   model::RobotModel m_robot;
   io::DdsDomain m_dds;

@@ -6,15 +6,13 @@
 #include <limits>
 
 #include "fsw/core/assert.hpp"
-#include "fsw/gnc/observation.hpp"
-#include "fsw/gnc/singularity.hpp"
 #include "sim/plant/state_hash.hpp"
 
 namespace syncarm::sim {
 
 EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
-  SYNCARM_ASSERT(m_controller.configure(config.model, config.gains, config.limits) ==
-                 gnc::Status::kOk);
+  SYNCARM_ASSERT(m_loop.configure(config.model, config.gains, config.limits,
+                                  config.controlPeriod) == gnc::Status::kOk);
   SYNCARM_ASSERT(m_scorer.configure(config.scorer()) == gnc::Status::kOk);
   SYNCARM_ASSERT(config.guidanceDeadline >= 1 && config.guidanceDeadline <= config.ticksPerStep);
   m_plant.configure(config.model, config.targetInertia, config.plantSubsteps);
@@ -22,10 +20,10 @@ EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_
 
 void EpisodeRunner::readState() {
   const PlantState& s = m_plant.state();
-  m_x.q = s.q;
-  m_x.u = s.u;
+  m_controllerState.q = s.q;
+  m_controllerState.u = s.u;
   if (m_config.jointPath.measure != nullptr) {
-    for (int i = 0; i < m_config.model.n; ++i) m_config.jointPath.measure(m_x.q.qm(i), m_x.u(6 + i));
+    for (int i = 0; i < m_config.model.n; ++i) m_config.jointPath.measure(m_controllerState.q.qm(i), m_controllerState.u(6 + i));
   }
 }
 
@@ -33,17 +31,17 @@ void EpisodeRunner::readState() {
 // the guidance's observation uses the state as the controller reads it.
 void EpisodeRunner::sense() {
   const PlantState& s = m_plant.state();
-  m_x.q = s.q;
-  m_x.u = s.u;
-  m_measured = gnc::measureEe(m_config.model, m_data, m_x);
+  m_controllerState.q = s.q;
+  m_controllerState.u = s.u;
   m_desired = desiredEeState(m_sample, s.target);
-  m_record.errors = gnc::eeErrors(m_x.q.q0, m_measured, m_desired);
-  m_record.sigmaMin = gnc::sigmaMin(gnc::armJacobian(m_data.Jee));
+  m_sensed = gnc::sense(m_config.model, m_data, m_controllerState, m_desired);
+  m_record.errors = m_sensed.errors;
+  m_record.sigmaMin = m_sensed.sigmaMin;
   if (m_config.jointPath.measure != nullptr) {
     readState();
-    m_measured = gnc::measureEe(m_config.model, m_data, m_x);
+    m_sensed = gnc::sense(m_config.model, m_data, m_controllerState, m_desired);
   }
-  m_record.observation = gnc::buildObservation(m_x, m_measured, m_desired);
+  m_record.observation = m_sensed.observation;
   m_record.t = static_cast<double>(m_tick) * m_config.controlPeriod;
 }
 
@@ -58,11 +56,9 @@ const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
   if (m_config.mismatch) perturbInertias(m_plant.model(), sample.massFactor, sample.inertiaFactor);
   const PlantState x0 = initialState(sample, m_config.model.n);
   m_plant.reset(x0);
-  m_controller.resetCounters();
-  m_baseTrajectory.configure(x0.q.r0, x0.q.q0, x0.u.head<3>());
   m_tick = 0;
-  readState();  // the integrator starts from the joints as the controller reads them
-  m_integrator.reset(m_x.q.qm.head<gnc::kArmJoints>());
+  readState();  // qm* starts from the joints as the controller reads them
+  m_loop.reset(m_controllerState);
   m_previous.setZero();  // nothing was commanded before the first guidance job
   m_hash = kStateHashSeed;
   m_record = StepRecord{};
@@ -71,24 +67,17 @@ const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
   return m_record;
 }
 
-gnc::BaseReference EpisodeRunner::baseReference() const {
-  return m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
-}
+gnc::BaseReference EpisodeRunner::baseReference() const { return m_loop.baseReference(m_tick); }
 
 void EpisodeRunner::controlTick(const gnc::ArmVector& qmdotCmd) {
-  m_integrator.setCommand(qmdotCmd, m_config.limits.jointRateCmd);
   readState();
-  const gnc::BaseReference ref =
-      m_baseTrajectory.at(static_cast<double>(m_tick) * m_config.controlPeriod);
-  const gnc::Status st =
-      m_controller.step(m_x, ref, m_integrator.qmStar(), m_integrator.qmdotStar(), m_control);
+  const gnc::Status st = m_loop.tick(m_controllerState, qmdotCmd, m_tick, m_control);
   SYNCARM_ASSERT(st == gnc::Status::kOk);  // the plant's own state: a failure is a bug
   if (m_config.jointPath.actuate != nullptr) {
     for (int i = 0; i < m_config.model.n; ++i)
       m_control.tau(6 + i) = m_config.jointPath.actuate(m_control.tau(6 + i));
   }
   m_plant.step(m_control.tau, m_config.controlPeriod);
-  m_integrator.advance(m_config.controlPeriod);
   ++m_tick;
   if (m_observer != nullptr) m_observer->onTick(m_tick, m_plant.state());
 }
@@ -128,9 +117,8 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   result.minSigma = m_record.sigmaMin;
   gnc::ArmVector cmd;
   do {
-    const gnc::GuidanceInput in{m_record.observation, m_x, m_desired, m_measured, m_record.t};
     // A failing guidance step holds the arm (zero rate command: HOLD, SPEC §7).
-    if (guidance.step(in, cmd) != gnc::Status::kOk) cmd.setZero();
+    (void)gnc::guide(guidance, m_sensed, m_controllerState, m_desired, m_record.t, cmd);
     const StepRecord& r = step(cmd);
     if (observer != nullptr) observer->onStep(r, m_plant.state());
     result.rewardSum += r.reward;
@@ -141,7 +129,7 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   result.steps = m_record.step;
   result.terminatedSingular = m_record.singular;
   result.success = m_scorer.report();
-  result.saturation = m_controller.counters();
+  result.saturation = m_loop.counters();
   result.hash = m_hash;
   return result;
 }

@@ -16,10 +16,8 @@
 #include <vector>
 
 #include "fsw/exec/rate_group_table.hpp"
-#include "fsw/gnc/controller.hpp"
+#include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
-#include "fsw/gnc/guidance.hpp"
-#include "fsw/gnc/joint_rate_integrator.hpp"
 #include "fsw/gnc/singularity.hpp"
 #include "sim/mc/initial_state.hpp"
 #include "sim/plant/plant.hpp"
@@ -130,10 +128,10 @@ class EpisodeRunner {
 
   const PlantState& plantState() const { return m_plant.state(); }
   const gnc::EeState& desiredEe() const { return m_desired; }
-  const gnc::EeState& measuredEe() const { return m_measured; }
-  const gnc::RobotState& measuredState() const { return m_x; }
+  const gnc::EeState& measuredEe() const { return m_sensed.measured; }
+  const gnc::RobotState& measuredState() const { return m_controllerState; }
   const gnc::SuccessReport& success() const { return m_scorer.report(); }
-  const gnc::FeedbackLinearizationController& controller() const { return m_controller; }
+  const gnc::FeedbackLinearizationController& controller() const { return m_loop.controller(); }
   std::uint64_t hash() const { return m_hash; }
   /// The synchronized base reference q0* at the current time.
   gnc::BaseReference baseReference() const;
@@ -143,21 +141,19 @@ class EpisodeRunner {
  private:
   void controlTick(const gnc::ArmVector& qmdotCmd);
   void sense();
-  /// m_x = the plant's state as the controller reads it (through the joint path).
+  /// m_controllerState = the plant's state as the controller reads it (through the joint path).
   void readState();
   void hashState();
 
   const EpisodeConfig& m_config;
   model::RobotData m_data;
   Plant m_plant;
-  gnc::FeedbackLinearizationController m_controller;
-  gnc::BaseTrajectory m_baseTrajectory;
-  gnc::JointRateIntegrator m_integrator;
+  gnc::ControlLoop m_loop;
   gnc::EpisodeScorer m_scorer;
   gnc::ControlOutput m_control;
   gnc::ArmVector m_previous = gnc::ArmVector::Zero();  ///< command of the last step
-  gnc::RobotState m_x;
-  gnc::EeState m_measured;
+  gnc::RobotState m_controllerState;    ///< the plant's state as the controller reads it
+  gnc::Sensing m_sensed;  ///< of m_controllerState: what the guidance law sees
   gnc::EeState m_desired;
   ScenarioSample m_sample;
   StepRecord m_record;

@@ -4,7 +4,6 @@
 #include <cstring>
 
 #include "fsw/core/assert.hpp"
-#include "fsw/gnc/singularity.hpp"
 #include "sim/plant/state_hash.hpp"
 
 namespace syncarm::sim {
@@ -17,9 +16,9 @@ gnc::EeErrors EpisodeTruth::sense(const PlantState& s, double& sigma) {
   gnc::RobotState x;
   x.q = s.q;
   x.u = s.u;
-  const gnc::EeState measured = gnc::measureEe(m_config.model, m_data, x);
-  sigma = gnc::sigmaMin(gnc::armJacobian(m_data.Jee));
-  return gnc::eeErrors(x.q.q0, measured, desired(s));
+  const gnc::Sensing sensed = gnc::sense(m_config.model, m_data, x, desired(s));
+  sigma = sensed.sigmaMin;
+  return sensed.errors;
 }
 
 void EpisodeTruth::hash(const PlantState& s) {

@@ -1,8 +1,9 @@
 #pragma once
 // The simulator's own scoring of an episode, from the true plant state at the
 // end of every agent step, exactly as the reference runner does it
-// (sim/mc/episode.cpp: sense(), step()): EE errors and sigma_min into the
-// one scorer (gnc::EpisodeScorer), and the FNV-1a hash of the plant state. So the SIL's
+// (sim/mc/episode.cpp: sense(), step()): gnc::sense's EE errors and sigma_min
+// into the one scorer (gnc::EpisodeScorer), and the FNV-1a hash of the plant
+// state. So the SIL's
 // result and hash compare one to one with `EpisodeRunner::run`.
 #include <cstdint>
 #include <optional>

@@ -45,7 +45,7 @@ BatchEnv::BatchEnv(const std::string& config, const std::string& campaign, int n
   }
   m_config = std::make_unique<EpisodeConfig>(makeEpisodeConfig(*m_scenario, robot, m_campaign));
   m_config->plantSubsteps = substeps;
-  m_n = n;
+  m_envCount = n;
   m_threads = threads;
   const auto un = static_cast<std::size_t>(n);
   m_runners.reserve(un);
@@ -90,8 +90,8 @@ void BatchEnv::stopPool() {
 int BatchEnv::maxThreads(int n) { return std::min(cores(), std::max(n, 1)); }
 
 void BatchEnv::runSlice(const Job& job, int slice) {
-  const int begin = slice * m_n / m_threads;
-  const int end = (slice + 1) * m_n / m_threads;
+  const int begin = slice * m_envCount / m_threads;
+  const int end = (slice + 1) * m_envCount / m_threads;
   if (job.kind == Job::Kind::kStep) {
     stepRange(begin, end, job.actions, job.obs, job.reward, job.terminated, job.truncated,
               job.finalObs);
@@ -154,8 +154,8 @@ void BatchEnv::startEpisode(int i, std::uint64_t index, float* obs) {
 
 void BatchEnv::reset(std::uint64_t seed, float* obs) {
   m_seed = seed;
-  for (int i = 0; i < m_n; ++i) startEpisode(i, static_cast<std::uint64_t>(i), obs);
-  m_next = static_cast<std::uint64_t>(m_n);
+  for (int i = 0; i < m_envCount; ++i) startEpisode(i, static_cast<std::uint64_t>(i), obs);
+  m_next = static_cast<std::uint64_t>(m_envCount);
 }
 
 void BatchEnv::stepRange(int begin, int end, const float* actions, float* obs, float* reward,
@@ -195,9 +195,9 @@ void BatchEnv::step(const float* actions, float* obs, float* reward, bool* termi
   job.truncated = truncated;
   job.finalObs = finalObs;
   runJob(job);
-  m_totalSteps += static_cast<std::uint64_t>(m_n);
+  m_totalSteps += static_cast<std::uint64_t>(m_envCount);
   // Auto-reset in env order so episode indices never depend on the threads.
-  for (int i = 0; i < m_n; ++i) {
+  for (int i = 0; i < m_envCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (m_pendingReset[k] == 0) continue;
     const EpisodeRunner& run = *m_runners[k];

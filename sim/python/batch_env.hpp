@@ -74,7 +74,7 @@ class BatchEnv {
   /// Runs on the pool like step().
   void expertActions(float* actions);
 
-  int size() const { return m_n; }
+  int size() const { return m_envCount; }
   int threads() const { return m_threads; }
   /// Summaries of the episodes that ended at the last step (valid where done).
   const std::vector<EpisodeEnd>& ends() const { return m_ends; }
@@ -110,7 +110,7 @@ class BatchEnv {
   void workerLoop(int slice);
   void stopPool();
 
-  int m_n = 0;
+  int m_envCount = 0;
   int m_threads = 1;
   Campaign m_campaign = Campaign::kNominal;
   std::unique_ptr<ScenarioConfig> m_scenario;

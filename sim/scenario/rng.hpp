@@ -32,19 +32,19 @@ class Xoshiro256 {
   /// State filled by four splitmix64 outputs of the seed (never all zero).
   explicit constexpr Xoshiro256(std::uint64_t seed) {
     std::uint64_t x = seed;
-    for (auto& s : m_s) s = splitmix64(x);
+    for (auto& s : m_state) s = splitmix64(x);
   }
 
   /// Next 64 random bits (xoshiro256**).
   constexpr std::uint64_t next() {
-    const std::uint64_t result = rotl(m_s[1] * 5, 7) * 9;
-    const std::uint64_t t = m_s[1] << 17;
-    m_s[2] ^= m_s[0];
-    m_s[3] ^= m_s[1];
-    m_s[1] ^= m_s[2];
-    m_s[0] ^= m_s[3];
-    m_s[2] ^= t;
-    m_s[3] = rotl(m_s[3], 45);
+    const std::uint64_t result = rotl(m_state[1] * 5, 7) * 9;
+    const std::uint64_t t = m_state[1] << 17;
+    m_state[2] ^= m_state[0];
+    m_state[3] ^= m_state[1];
+    m_state[1] ^= m_state[2];
+    m_state[0] ^= m_state[3];
+    m_state[2] ^= t;
+    m_state[3] = rotl(m_state[3], 45);
     return result;
   }
 
@@ -56,7 +56,7 @@ class Xoshiro256 {
 
  private:
   static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t m_s[4]{};
+  std::uint64_t m_state[4]{};
 };
 
 }  // namespace syncarm::sim

@@ -14,7 +14,7 @@
 #include "fsw/model/urdf_loader.hpp"
 #include "fsw/nn/mlp.hpp"
 #include "sim/mc/campaign.hpp"
-#include "sim/mc/policy_guidance.hpp"
+#include "sim/mc/policy_law.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
 #include "toolchain/cli/sil/verdict.hpp"
 #include "tests/support/test_names.hpp"
@@ -233,7 +233,7 @@ sim::EpisodeResult referenceRun(std::uint64_t seed, sim::Campaign c, std::uint32
         fs::temp_directory_path() / ("syncarm-ref-" + std::to_string(getpid()) + ".img");
     image::writeFile(p, policyImage);
     const nn::TrustedKeys keys = trustedKeys();
-    g = std::make_unique<sim::PolicyGuidance>(sim::loadPolicy(p.string(), &keys));
+    g = sim::makePolicyLaw(sim::loadPolicy(p.string(), &keys));
     fs::remove(p);
   } else {
     auto d = std::make_unique<gnc::DlsGuidance>();

@@ -234,7 +234,7 @@ TEST(SilRestart, FswKilledDuringUploadsAndCommitsKeepsTheCommittedPolicyAndBoots
   killDuringUpload(p, rng, c, 2);
   for (int round = 0; round < 4; ++round) killAroundCommit(p, rng, c, c.version + 1);
   expectStandbyWith(p, c);
-  // A fresh episode with it equals the reference (sim::PolicyGuidance on the
+  // A fresh episode with it equals the reference (sim::makePolicyLaw on the
   // same image) to the bit.
   p.start(5, sim::Campaign::kNominal, kSteps);
   const syncarm_msg_EpisodeStatus s = p.finish();

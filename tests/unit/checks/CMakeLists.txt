@@ -26,3 +26,12 @@ add_test(NAME checks_det_math
 add_test(NAME checks_det_math_planted
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_det_math.py)
 set_tests_properties(checks_det_math checks_det_math_planted PROPERTIES LABELS unit)
+
+# The simulator builds on the flight maths, not the flight app (issue 27):
+# toolchain/checks/check_sim_deps.py on the tree and on a planted include.
+add_test(NAME checks_sim_deps
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/toolchain/checks/check_sim_deps.py
+                 ${PROJECT_SOURCE_DIR}/sim)
+add_test(NAME checks_sim_deps_planted
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_sim_deps.py)
+set_tests_properties(checks_sim_deps checks_sim_deps_planted PROPERTIES LABELS unit)

@@ -24,7 +24,7 @@
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
-#include "sim/mc/policy_guidance.hpp"
+#include "sim/mc/policy_law.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/mc/campaign_manifest.hpp"
 #include "toolchain/cli/mc/episode_dispatch.hpp"
@@ -147,7 +147,7 @@ sim::GuidanceFactory policyFactory(const Options& o) {
   }
   const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, &keys);
   return [net](const sim::EpisodeConfig&) {
-    return std::unique_ptr<gnc::GuidanceLaw>(std::make_unique<sim::PolicyGuidance>(net));
+    return sim::makePolicyLaw(net);
   };
 }
 

@@ -31,7 +31,7 @@
 #include "fsw/model/urdf_loader.hpp"
 #include "fsw/nn/key_file.hpp"
 #include "sim/mc/campaign.hpp"
-#include "sim/mc/policy_guidance.hpp"
+#include "sim/mc/policy_law.hpp"
 #include "sim/mc/replay_file.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/sil/ground.hpp"
@@ -118,7 +118,7 @@ sim::EpisodeResult reference(const Options& o, sim::Campaign campaign) {
     nn::TrustedKeys keys;
     keys.keys[0] = image::readPublicKey(o.trust);
     keys.count = 1;
-    g = std::make_unique<sim::PolicyGuidance>(sim::loadPolicy(o.image, &keys));
+    g = sim::makePolicyLaw(sim::loadPolicy(o.image, &keys));
   } else {
     auto d = std::make_unique<gnc::DlsGuidance>();
     gnc::DlsParams p;

@@ -64,7 +64,7 @@ double nowS() {
 
 class Tap {
  public:
-  explicit Tap(const Options& o) : m_o(o) {
+  explicit Tap(const Options& o) : m_options(o) {
     using io::IoStatus;
     using io::QosProfile;
     // The ICD's QoS (docs/icd/dds.md): readers match the writers' profiles.
@@ -82,9 +82,9 @@ class Tap {
 
   /// Serves until SIGINT / SIGTERM.
   void run() {
-    emit(tap::JsonLine().str("type", "hello").num("domain", m_o.domain)
-             .num("run_id", m_o.runId).flag("states", m_o.states)
-             .num("state_every_ticks", m_o.stateEvery).line());
+    emit(tap::JsonLine().str("type", "hello").num("domain", m_options.domain)
+             .num("run_id", m_options.runId).flag("states", m_options.states)
+             .num("state_every_ticks", m_options.stateEvery).line());
     std::fflush(stdout);
     double lastBeat = nowS();
     while (!g_stop.load()) {
@@ -94,7 +94,7 @@ class Tap {
       (void)m_dds.wait(10'000'000);  // a timeout is the normal idle case
       takeTelemetry();
       takeStatus();
-      if (m_o.states) takeStates();
+      if (m_options.states) takeStates();
       if (nowS() - lastBeat >= 1.0) {
         heartbeat();
         lastBeat = nowS();
@@ -106,7 +106,7 @@ class Tap {
  private:
   void takeTelemetry() {
     (void)m_tm.take([&](const syncarm_msg_Telemetry& t) {
-      const tap::Reject r = tap::check(t, m_o.runId);
+      const tap::Reject r = tap::check(t, m_options.runId);
       m_counts.count(kTelemetry, r);
       if (r != tap::Reject::kNone) return;
       emit(tap::telemetryLine(t));
@@ -119,7 +119,7 @@ class Tap {
 
   void takeStatus() {
     (void)m_st.take([&](const syncarm_msg_EpisodeStatus& s) {
-      const tap::Reject r = tap::check(s, m_o.runId);
+      const tap::Reject r = tap::check(s, m_options.runId);
       if (r == tap::Reject::kNone && m_events.staleStatus(s)) {
         ++m_counts.staleStatus;
         return;
@@ -138,17 +138,17 @@ class Tap {
   /// last tick), with the newest joint sample of the same episode.
   void takeStates() {
     (void)m_joint.take([&](const syncarm_msg_JointState& j) {
-      const tap::Reject r = tap::check(j, m_o.runId);
+      const tap::Reject r = tap::check(j, m_options.runId);
       m_counts.count(kJoint, r);
       if (r == tap::Reject::kNone) m_lastJoint = j;
     });
     bool fresh = false;
     (void)m_nav.take([&](const syncarm_msg_NavState& n) {
-      const tap::Reject r = tap::check(n, m_o.runId);
+      const tap::Reject r = tap::check(n, m_options.runId);
       m_counts.count(kNav, r);
       if (r != tap::Reject::kNone) return;
       const bool newBucket = n.episode != m_lastNav.episode ||
-                             n.tick / m_o.stateEvery != m_lastNav.tick / m_o.stateEvery ||
+                             n.tick / m_options.stateEvery != m_lastNav.tick / m_options.stateEvery ||
                              ((n.flags & 1U) != 0 && n.tick != m_lastNav.tick);
       if (!m_haveNav || newBucket) {  // the first sample of a bucket: nearest its tick
         m_pending = n;
@@ -157,7 +157,7 @@ class Tap {
       m_haveNav = true;
       m_lastNav = n;
     });
-    if (fresh && m_lastJoint.episode == m_pending.episode && m_lastJoint.run_id == m_o.runId) {
+    if (fresh && m_lastJoint.episode == m_pending.episode && m_lastJoint.run_id == m_options.runId) {
       emit(tap::stateLine(m_pending, m_lastJoint));
       ++m_counts.states;
     }
@@ -177,7 +177,7 @@ class Tap {
     emit(j.line());
   }
 
-  Options m_o;
+  Options m_options;
   io::DdsDomain m_dds;
   io::Topics m_topics;
   io::Reader<syncarm_msg_Telemetry, 64> m_tm;

@@ -1,5 +1,5 @@
 // The guidance component (fsw/app/guidance_task.*, with the network law of
-// fsw/app/policy_guidance.*) in a FlightCore, against SPEC §6-§9 and the
+// fsw/gnc/policy_guidance.*) in a FlightCore, against SPEC §6-§9 and the
 // flight table's LET rule (fsw/exec/rate_group_table.hpp): it runs at
 // executive ticks 0 mod 30 exactly and its RateCommand (and mode request)
 // becomes visible exactly D ticks later; a committed policy takes over at

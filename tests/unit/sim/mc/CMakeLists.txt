@@ -3,6 +3,6 @@ syncarm_add_gtest(test_sim_mc
   LIBS syncarm_mc
   LABELS "unit;threads")
 syncarm_add_gtest(test_sim_mc_policy
-  SOURCES test_policy_guidance.cpp
+  SOURCES test_policy_law.cpp
   LIBS syncarm_mc syncarm_policy_fixtures
   LABELS unit)

@@ -1,21 +1,21 @@
-#include "sim/mission/lockstep_mission.hpp"
+#include "toolchain/cli/lockstep/lockstep_run.hpp"
 
 #include "fsw/core/assert.hpp"
 #include "sim/mc/initial_state.hpp"
 
-namespace syncarm::sim {
+namespace syncarm::lockstep {
 namespace {
 
 constexpr std::int64_t kJobWaitNs = 5'000'000'000;  // a control job never takes this long
 
 }  // namespace
 
-LockstepMission::LockstepMission(const EpisodeConfig& config, gnc::GuidanceLaw& law)
+LockstepRun::LockstepRun(const sim::EpisodeConfig& config, gnc::GuidanceLaw& law)
     : m_config(config), m_law(law) {}
 
-LockstepMission::~LockstepMission() = default;
+LockstepRun::~LockstepRun() = default;
 
-exec::Status LockstepMission::configure(exec::Threading threading) {
+exec::Status LockstepRun::configure(exec::Threading threading) {
   // The flight table with the config's guidance deadline; overruns logged only.
   m_table = exec::withPolicy(
       exec::flightRateGroups(static_cast<std::uint32_t>(m_config.guidanceDeadline)),
@@ -28,7 +28,7 @@ exec::Status LockstepMission::configure(exec::Threading threading) {
   if (m_control.configure(cc) != gnc::Status::kOk || m_guidance.configure(gc) != gnc::Status::kOk) {
     return exec::Status::kBadConfig;
   }
-  m_truth = std::make_unique<EpisodeTruth>(m_config);
+  m_truth = std::make_unique<sim::EpisodeTruth>(m_config);
   m_tau = model::VectorU::Zero(gnc::kDof);
   exec::ExecConfig cfg;
   cfg.table = m_table;
@@ -38,11 +38,11 @@ exec::Status LockstepMission::configure(exec::Threading threading) {
                               m_guidance.attach(m_exec, exec::kGuidance)});
 }
 
-exec::Status LockstepMission::start(const ScenarioSample& sample) {
+exec::Status LockstepRun::start(const sim::ScenarioSample& sample) {
   m_sample = sample;
   m_plant.configure(m_config.model, m_config.targetInertia, m_config.plantSubsteps);
-  if (m_config.mismatch) perturbInertias(m_plant.model(), sample.massFactor, sample.inertiaFactor);
-  m_plant.reset(initialState(sample, m_config.model.n));
+  if (m_config.mismatch) sim::perturbInertias(m_plant.model(), sample.massFactor, sample.inertiaFactor);
+  m_plant.reset(sim::initialState(sample, m_config.model.n));
   m_truth->reset(sample, m_plant.state());
   m_tick = 0;
   m_steps = 0;
@@ -52,8 +52,8 @@ exec::Status LockstepMission::start(const ScenarioSample& sample) {
   return m_exec.commandMode(exec::Mode::kSync);  // applied at tick 0
 }
 
-void LockstepMission::tick() {
-  const PlantState& s = m_plant.state();
+void LockstepRun::tick() {
+  const sim::PlantState& s = m_plant.state();
   app::NavFrame& f = m_nav.out();
   f.seq = m_tick + 1;
   f.episode = 1;
@@ -67,7 +67,7 @@ void LockstepMission::tick() {
   ++m_tick;
 }
 
-void LockstepMission::runSteps(int steps) {
+void LockstepRun::runSteps(int steps) {
   for (int n = 0; n < steps && !m_done; ++n) {
     for (int j = 0; j < m_config.ticksPerStep; ++j) tick();
     ++m_steps;
@@ -75,10 +75,10 @@ void LockstepMission::runSteps(int steps) {
   }
 }
 
-MissionResult LockstepMission::finish() {
+LockstepResult LockstepRun::finish() {
   (void)m_exec.stop();  // kWrongState only if never started: nothing to stop
-  const EpisodeResult& t = m_truth->result();
-  MissionResult r;
+  const sim::EpisodeResult& t = m_truth->result();
+  LockstepResult r;
   r.steps = t.steps;
   r.ticks = m_exec.ticks();
   r.hash = t.hash;
@@ -90,4 +90,4 @@ MissionResult LockstepMission::finish() {
   return r;
 }
 
-}  // namespace syncarm::sim
+}  // namespace syncarm::lockstep

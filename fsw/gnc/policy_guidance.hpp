@@ -3,16 +3,15 @@
 // B) rounded to float32 into the flight NN engine (fsw/nn, which normalizes,
 // evaluates, clips and scales), the 7 actions (rad/s) back as doubles.
 // The network comes from a ModelSource read at every step: the table
-// service's active slot in flight (it may change at guidance releases), one
-// fixed, verified image on the ground. No model -> kNotConfigured and a zero
-// command: the caller holds (SPEC §9).
+// service's active slot in flight (fsw/app/table_model_source.hpp; it may
+// change at guidance releases), one fixed, verified image on the ground.
+// No model -> kNotConfigured and a zero command: the caller holds (SPEC §9).
 #include <array>
 
 #include "fsw/gnc/guidance.hpp"
 #include "fsw/nn/mlp.hpp"
-#include "fsw/tables/table_service.hpp"
 
-namespace syncarm::app {
+namespace syncarm::gnc {
 
 /// Where the policy law finds its network.
 class ModelSource {
@@ -22,16 +21,6 @@ class ModelSource {
 
  protected:
   ~ModelSource() = default;
-};
-
-/// The table service's active slot (flight).
-class TableModelSource final : public ModelSource {
- public:
-  explicit TableModelSource(const tables::TableService& t) noexcept : m_tables(t) {}
-  const nn::MlpModel* activeModel() const noexcept override { return m_tables.activeModel(); }
-
- private:
-  const tables::TableService& m_tables;
 };
 
 /// One network for the whole run (ground: a verified image, shared by workers).
@@ -44,13 +33,13 @@ class FixedModelSource final : public ModelSource {
   const nn::MlpModel* m_model;
 };
 
-class PolicyGuidance final : public gnc::GuidanceLaw {
+class PolicyGuidance final : public GuidanceLaw {
  public:
   /// `source` must outlive the law.
   explicit PolicyGuidance(const ModelSource& source) noexcept : m_source(source) {}
   /// Statuses: kOk; kNotConfigured (no model); kBadArgument (non-finite
   /// observation or output: the engine's HOLD command). qmdotCmd is zero unless kOk.
-  [[nodiscard]] gnc::Status step(const gnc::GuidanceInput& in, gnc::ArmVector& qmdotCmd) override;
+  [[nodiscard]] Status step(const GuidanceInput& in, ArmVector& qmdotCmd) override;
 
  private:
   const ModelSource& m_source;
@@ -59,4 +48,4 @@ class PolicyGuidance final : public gnc::GuidanceLaw {
   std::array<float, nn::kActionDim> m_action{};
 };
 
-}  // namespace syncarm::app
+}  // namespace syncarm::gnc

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/mc/policy_guidance.hpp"
+#include "sim/mc/policy_law.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
 #include "tests/unit/sim/mc/mc_fixtures.hpp"
 
@@ -26,18 +26,18 @@ std::string writeImage(const std::vector<std::uint8_t>& bytes) {
   return path;
 }
 
-TEST(PolicyGuidance, MatchesTheEngineAndClosesTheLoop) {
+TEST(PolicyLaw, MatchesTheEngineAndClosesTheLoop) {
   const std::string path = writeImage(syncarm::test::signedImage(syncarm::test::defaultSpec(5)));
   const auto net = loadPolicy(path, nullptr);
   const EpisodeConfig ec = test::episodeConfig();
   EpisodeRunner runner(ec);
   const ScenarioSample s = sampleEpisode(test::scenario(), Campaign::kNominal, 1, 0);
   const StepRecord& rec = runner.reset(s);
-  PolicyGuidance g(net);
+  const auto g = makePolicyLaw(net);
   gnc::ArmVector cmd;
   const gnc::GuidanceInput in{rec.observation, runner.measuredState(), runner.desiredEe(),
                               runner.measuredEe(), 0.0};
-  ASSERT_EQ(g.step(in, cmd), gnc::Status::kOk);
+  ASSERT_EQ(g->step(in, cmd), gnc::Status::kOk);
   std::array<float, nn::kObsDim> obs{};
   for (std::size_t i = 0; i < obs.size(); ++i)
     obs[i] = static_cast<float>(rec.observation(static_cast<int>(i)));
@@ -51,8 +51,8 @@ TEST(PolicyGuidance, MatchesTheEngineAndClosesTheLoop) {
   EpisodeConfig shortEc = ec;
   shortEc.stepsPerEpisode = 40;
   EpisodeRunner a(shortEc), b(shortEc);
-  PolicyGuidance ga(net), gb(net);
-  EXPECT_EQ(a.run(s, ga).hash, b.run(s, gb).hash);
+  const auto ga = makePolicyLaw(net), gb = makePolicyLaw(net);
+  EXPECT_EQ(a.run(s, *ga).hash, b.run(s, *gb).hash);
   // The full acceptance check with the trusted test key, and a rejection.
   const nn::TrustedKeys keys = syncarm::test::trustedKeys();
   EXPECT_NE(loadPolicy(path, &keys), nullptr);

@@ -1,10 +1,10 @@
-// syncarm-fsw-mission: one SIL motion-synchronization episode in lockstep
+// syncarm-lockstep: one SIL motion-synchronization episode in lockstep
 // through the executive (control, guidance, plant), with progress and a final
 // table; --check also runs the reference runner (sim/mc, the same timing
 // rule) and compares the trajectory hashes. The policy image is accepted
 // only as flight accepts it: CRC and Ed25519 signature by a trusted key.
 //
-//   syncarm-fsw-mission [--seed S] [--episode I] [--campaign C]
+//   syncarm-lockstep [--seed S] [--episode I] [--campaign C]
 //                       [--threading single|per-group] [--steps N] [--config F] [--check]
 //                       [--guidance dls|policy --image POLICY.img --trust KEY.pub]
 //
@@ -21,8 +21,8 @@
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
-#include "sim/mc/policy_guidance.hpp"
-#include "sim/mission/lockstep_mission.hpp"
+#include "sim/mc/policy_law.hpp"
+#include "toolchain/cli/lockstep/lockstep_run.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 
 namespace {
@@ -85,7 +85,7 @@ bool parse(int argc, char** argv, Options& o) {
 /// the DLS baseline when `net` is null. Null when DLS refuses the model.
 std::unique_ptr<gnc::GuidanceLaw> makeLaw(const std::shared_ptr<const nn::MlpModel>& net,
                                           const sim::EpisodeConfig& ec) {
-  if (net) return std::make_unique<sim::PolicyGuidance>(net);
+  if (net) return sim::makePolicyLaw(net);
   auto g = std::make_unique<gnc::DlsGuidance>();
   gnc::DlsParams p;
   p.rateLimit = ec.limits.jointRateCmd;
@@ -93,8 +93,8 @@ std::unique_ptr<gnc::GuidanceLaw> makeLaw(const std::shared_ptr<const nn::MlpMod
   return g;
 }
 
-/// The final table (markdown) of a mission.
-void printTable(const Options& o, const sim::EpisodeConfig& ec, const sim::MissionResult& r) {
+/// The final table (markdown) of a lockstep run.
+void printTable(const Options& o, const sim::EpisodeConfig& ec, const lockstep::LockstepResult& r) {
   std::printf("| quantity | value |\n| --- | --- |\n");
   std::printf("| campaign / seed / episode | %s / %llu / %d |\n", o.campaign.c_str(),
               static_cast<unsigned long long>(o.seed), o.episode);
@@ -118,14 +118,14 @@ void printTable(const Options& o, const sim::EpisodeConfig& ec, const sim::Missi
 int run(const Options& o) {
   sim::Campaign campaign;
   if (!sim::parseCampaign(o.campaign, campaign)) {
-    std::fprintf(stderr, "syncarm-fsw-mission: unknown campaign '%s'\n", o.campaign.c_str());
+    std::fprintf(stderr, "syncarm-lockstep: unknown campaign '%s'\n", o.campaign.c_str());
     return 2;
   }
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
   model::RobotModel robot;
   const model::LoadResult lr = model::loadUrdfFile(cfg.urdfPath.c_str(), robot);
   if (!lr.ok()) {
-    std::fprintf(stderr, "syncarm-fsw-mission: %s: %s\n", cfg.urdfPath.c_str(), lr.message.data());
+    std::fprintf(stderr, "syncarm-lockstep: %s: %s\n", cfg.urdfPath.c_str(), lr.message.data());
     return 1;
   }
   const sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
@@ -137,21 +137,21 @@ int run(const Options& o) {
   auto law = makeLaw(net, ec);
   auto refLaw = o.check ? makeLaw(net, ec) : nullptr;
   if (!law || (o.check && !refLaw)) {
-    std::fprintf(stderr, "syncarm-fsw-mission: DLS guidance refused the model\n");
+    std::fprintf(stderr, "syncarm-lockstep: DLS guidance refused the model\n");
     return 1;
   }
-  auto mission = std::make_unique<sim::LockstepMission>(ec, *law);
-  if (mission->configure(o.threading) != exec::Status::kOk ||
-      mission->start(sample) != exec::Status::kOk) {
-    std::fprintf(stderr, "syncarm-fsw-mission: executive failed to configure/start\n");
+  auto run = std::make_unique<lockstep::LockstepRun>(ec, *law);
+  if (run->configure(o.threading) != exec::Status::kOk ||
+      run->start(sample) != exec::Status::kOk) {
+    std::fprintf(stderr, "syncarm-lockstep: executive failed to configure/start\n");
     return 1;
   }
   for (int done = 0; done < o.steps; done += 100) {
-    mission->runSteps(std::min(100, o.steps - done));
-    std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s", mission->executive().ticks() * 0.01,
-                 exec::toString(mission->executive().mode()));
+    run->runSteps(std::min(100, o.steps - done));
+    std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s", run->executive().ticks() * 0.01,
+                 exec::toString(run->executive().mode()));
   }
-  const sim::MissionResult r = mission->finish();
+  const lockstep::LockstepResult r = run->finish();
   std::fprintf(stderr, "\n");
   printTable(o, ec, r);
   if (!o.check) return 0;
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, o)) {
     std::fprintf(stderr,
-                 "usage: syncarm-fsw-mission [--seed S] [--episode I] [--campaign C] "
+                 "usage: syncarm-lockstep [--seed S] [--episode I] [--campaign C] "
                  "[--threading single|per-group] [--steps N] [--config F] [--check] "
                  "[--guidance dls|policy --image F --trust KEY.pub]\n");
     return 2;
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   try {
     return run(o);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "syncarm-fsw-mission: %s\n", e.what());
+    std::fprintf(stderr, "syncarm-lockstep: %s\n", e.what());
     return 1;
   }
 }

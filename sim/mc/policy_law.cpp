@@ -1,16 +1,36 @@
-#include "sim/mc/policy_guidance.hpp"
+#include "sim/mc/policy_law.hpp"
 
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <vector>
 
+#include "fsw/gnc/policy_guidance.hpp"
+
 namespace syncarm::sim {
 
-PolicyGuidance::PolicyGuidance(std::shared_ptr<const nn::MlpModel> model)
-    : m_model(std::move(model)),
-      m_source(m_model.get()),
-      m_law(std::make_unique<app::PolicyGuidance>(m_source)) {}
+namespace {
+
+/// The flight law, with the network it runs and the source it reads it from.
+class OwningPolicyLaw final : public gnc::GuidanceLaw {
+ public:
+  explicit OwningPolicyLaw(std::shared_ptr<const nn::MlpModel> model)
+      : m_model(std::move(model)), m_source(m_model.get()), m_law(m_source) {}
+  [[nodiscard]] gnc::Status step(const gnc::GuidanceInput& in, gnc::ArmVector& qmdotCmd) override {
+    return m_law.step(in, qmdotCmd);
+  }
+
+ private:
+  std::shared_ptr<const nn::MlpModel> m_model;
+  gnc::FixedModelSource m_source;
+  gnc::PolicyGuidance m_law;
+};
+
+}  // namespace
+
+std::unique_ptr<gnc::GuidanceLaw> makePolicyLaw(std::shared_ptr<const nn::MlpModel> model) {
+  return std::make_unique<OwningPolicyLaw>(std::move(model));
+}
 
 std::shared_ptr<const nn::MlpModel> loadPolicy(const std::string& path,
                                                const nn::TrustedKeys* keys) {

@@ -1,4 +1,4 @@
-// The full in-process mission (sim/mission: the flight control and guidance
+// The lockstep run (toolchain/cli/lockstep: the flight control and guidance
 // components on the executive, plant in lockstep):
 //   - its trajectory hash, step count and success report equal, bit for bit,
 //     those of sim/mc's EpisodeRunner for the same seed and the same
@@ -21,8 +21,8 @@
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
-#include "sim/mc/policy_guidance.hpp"
-#include "sim/mission/lockstep_mission.hpp"
+#include "sim/mc/policy_law.hpp"
+#include "toolchain/cli/lockstep/lockstep_run.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
 #include "tests/support/test_names.hpp"
@@ -81,9 +81,9 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
          std::to_string(info.param.deadline);
 }
 
-class MissionVsReference : public ::testing::TestWithParam<Case> {};
+class LockstepVsReference : public ::testing::TestWithParam<Case> {};
 
-TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
+TEST_P(LockstepVsReference, FullEpisodeIsBitIdentical) {
   const std::uint32_t d = GetParam().deadline;
   const sim::EpisodeConfig& ec = episodeConfig(d);
   ASSERT_EQ(ec.guidanceDeadline, static_cast<int>(d));
@@ -93,11 +93,11 @@ TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
   const sim::EpisodeResult ref = reference(d, *dlsRef, sample, steps);
 
   auto dls = makeDls();
-  auto mission = std::make_unique<sim::LockstepMission>(ec, *dls);
-  ASSERT_EQ(mission->configure(GetParam().threading), exec::Status::kOk);
-  ASSERT_EQ(mission->start(sample), exec::Status::kOk);
-  mission->runSteps(steps);
-  const sim::MissionResult r = mission->finish();
+  auto run = std::make_unique<lockstep::LockstepRun>(ec, *dls);
+  ASSERT_EQ(run->configure(GetParam().threading), exec::Status::kOk);
+  ASSERT_EQ(run->start(sample), exec::Status::kOk);
+  run->runSteps(steps);
+  const lockstep::LockstepResult r = run->finish();
 
   EXPECT_EQ(r.steps, ref.steps);
   EXPECT_EQ(r.hash, ref.hash);
@@ -118,14 +118,14 @@ TEST_P(MissionVsReference, FullEpisodeIsBitIdentical) {
   EXPECT_LT(r.success.firstEntryTime, 40.0);
   EXPECT_GE(r.success.longestInside, 30.0);
   std::printf(
-      "[ info ] mission D=%u: %d steps, success %d, first entry %.1f s, longest %.1f s, "
+      "[ info ] lockstep D=%u: %d steps, success %d, first entry %.1f s, longest %.1f s, "
       "final r_ax %.2e r_tx %.2e m theta %.2e rad, hash %016llx\n",
       d, r.steps, r.success.success, r.success.firstEntryTime, r.success.longestInside,
       r.success.final.rAx, r.success.final.rTx, r.success.final.theta,
       static_cast<unsigned long long>(r.hash));
 }
 
-INSTANTIATE_TEST_SUITE_P(Schedules, MissionVsReference,
+INSTANTIATE_TEST_SUITE_P(Schedules, LockstepVsReference,
                          ::testing::Values(Case{Threading::kSingle, 1}, Case{Threading::kPerGroup, 1},
                                            Case{Threading::kSingle, 30},
                                            Case{Threading::kPerGroup, 30}),
@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(Schedules, MissionVsReference,
 
 TEST(GuidanceDeadline, MattersToTheBits) {
   // The comparisons above are not vacuous: the same sample and law under
-  // D = 1 and D = 30 give different trajectories, in the runner and the mission.
+  // D = 1 and D = 30 give different trajectories, in the runner and the lockstep run.
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 7, 0);
   auto dls = makeDls();
   const sim::EpisodeResult d1 = reference(1, *dls, sample, 100);
@@ -142,21 +142,21 @@ TEST(GuidanceDeadline, MattersToTheBits) {
   EXPECT_NE(d1.hash, d30.hash);
 }
 
-TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
+TEST(LockstepModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 7, 0);
   auto dls = makeDls();
-  auto mission = std::make_unique<sim::LockstepMission>(episodeConfig(), *dls);
-  ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
-  ASSERT_EQ(mission->start(sample), exec::Status::kOk);
-  const model::VectorJ qm0 = mission->plantState().q.qm;
-  mission->runSteps(40);  // 12 s of SYNC: the arm moves toward the goal
-  const model::VectorJ qmSync = mission->plantState().q.qm;
-  ASSERT_EQ(mission->commandMode(exec::Mode::kHold), exec::Status::kOk);
-  mission->runSteps(30);  // 9 s: the PD (wn 1.6 rad/s, zeta 0.4) settles onto the frozen qm*
-  const model::VectorJ qmHold = mission->plantState().q.qm;
-  mission->runSteps(50);  // 15 s of HOLD
-  const sim::PlantState& s = mission->plantState();
-  const sim::MissionResult r = mission->finish();
+  auto run = std::make_unique<lockstep::LockstepRun>(episodeConfig(), *dls);
+  ASSERT_EQ(run->configure(Threading::kPerGroup), exec::Status::kOk);
+  ASSERT_EQ(run->start(sample), exec::Status::kOk);
+  const model::VectorJ qm0 = run->plantState().q.qm;
+  run->runSteps(40);  // 12 s of SYNC: the arm moves toward the goal
+  const model::VectorJ qmSync = run->plantState().q.qm;
+  ASSERT_EQ(run->commandMode(exec::Mode::kHold), exec::Status::kOk);
+  run->runSteps(30);  // 9 s: the PD (wn 1.6 rad/s, zeta 0.4) settles onto the frozen qm*
+  const model::VectorJ qmHold = run->plantState().q.qm;
+  run->runSteps(50);  // 15 s of HOLD
+  const sim::PlantState& s = run->plantState();
+  const lockstep::LockstepResult r = run->finish();
   EXPECT_EQ(r.finalMode, exec::Mode::kHold);
   const double moved = (qmSync - qm0).norm(), drift = (s.q.qm - qmHold).norm();
   std::printf("[ info ] SYNC moved the arm %.4f rad; 15 s of HOLD moved it %.2e rad\n", moved,
@@ -169,9 +169,9 @@ TEST(MissionModes, HoldFreezesTheArmWhileTheBaseKeepsSynchronizing) {
   EXPECT_NEAR(s.u(2), 0.0, 1e-3);
 }
 
-class MissionPolicy : public ::testing::TestWithParam<std::uint32_t> {};
+class LockstepPolicy : public ::testing::TestWithParam<std::uint32_t> {};
 
-TEST_P(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
+TEST_P(LockstepPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
   // The flight NN engine selected as the guidance law, with a random
   // 32-300-300-300-14 network in a signed image, accepted only with the
   // signer's key (as flight accepts it): the bits, not the skill, are under
@@ -191,44 +191,44 @@ TEST_P(MissionPolicy, NetworkGuidanceIsBitIdenticalAndAllocatesNothing) {
   const auto net = sim::loadPolicy(path, &trusted);
   EXPECT_THROW((void)sim::loadPolicy(path, &other), std::runtime_error);  // signature refused
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 11, 0);
-  sim::PolicyGuidance refLaw(net), law(net);
-  const sim::EpisodeResult ref = reference(d, refLaw, sample, 400);
-  auto mission = std::make_unique<sim::LockstepMission>(episodeConfig(d), law);
-  ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
-  ASSERT_EQ(mission->start(sample), exec::Status::kOk);
+  const auto refLaw = sim::makePolicyLaw(net), law = sim::makePolicyLaw(net);
+  const sim::EpisodeResult ref = reference(d, *refLaw, sample, 400);
+  auto run = std::make_unique<lockstep::LockstepRun>(episodeConfig(d), *law);
+  ASSERT_EQ(run->configure(Threading::kPerGroup), exec::Status::kOk);
+  ASSERT_EQ(run->start(sample), exec::Status::kOk);
   // Every thread has started before the scope opens (a sanitizer runtime
   // allocates at a thread's start): 4 steps cover every group's first release.
-  mission->runSteps(4);
+  run->runSteps(4);
   std::uint64_t allocations = 0;
   {
     AllocationScope scope;
-    mission->runSteps(396);  // 11,880 ticks
+    run->runSteps(396);  // 11,880 ticks
     allocations = scope.count();
   }
-  const sim::MissionResult r = mission->finish();
+  const lockstep::LockstepResult r = run->finish();
   EXPECT_EQ(allocations, 0u);
   EXPECT_EQ(r.steps, ref.steps);
   EXPECT_EQ(r.hash, ref.hash);
 }
 
-INSTANTIATE_TEST_SUITE_P(Deadlines, MissionPolicy, ::testing::Values(1u, 30u),
+INSTANTIATE_TEST_SUITE_P(Deadlines, LockstepPolicy, ::testing::Values(1u, 30u),
                          [](const auto& info) { return syncarm::test::prefixed("D", std::to_string(info.param)); });
 
 TEST(MissionZeroHeap, TenThousandTicksAllocateNothing) {
   ASSERT_TRUE(allocCounterIsLive());
   const sim::ScenarioSample sample = sim::sampleEpisode(scenario(), sim::Campaign::kNominal, 3, 0);
   auto dls = makeDls();
-  auto mission = std::make_unique<sim::LockstepMission>(episodeConfig(), *dls);
-  ASSERT_EQ(mission->configure(Threading::kPerGroup), exec::Status::kOk);
-  ASSERT_EQ(mission->start(sample), exec::Status::kOk);
-  mission->runSteps(4);  // every thread started (see above)
+  auto run = std::make_unique<lockstep::LockstepRun>(episodeConfig(), *dls);
+  ASSERT_EQ(run->configure(Threading::kPerGroup), exec::Status::kOk);
+  ASSERT_EQ(run->start(sample), exec::Status::kOk);
+  run->runSteps(4);  // every thread started (see above)
   std::uint64_t allocations = 0;
   {
     AllocationScope scope;
-    mission->runSteps(334);  // 10,020 ticks
+    run->runSteps(334);  // 10,020 ticks
     allocations = scope.count();
   }
-  const sim::MissionResult r = mission->finish();
+  const lockstep::LockstepResult r = run->finish();
   EXPECT_EQ(allocations, 0u);
   EXPECT_EQ(r.ticks, 10'140u);  // 4 + 334 steps
 }
