@@ -7,6 +7,8 @@
 
 #include "fsw/io/telecommand.hpp"
 #include "tests/support/test_names.hpp"
+#include "toolchain/cli/sil/joint_path.hpp"
+#include "toolchain/cli/sil/loopback_config.hpp"
 
 namespace syncarm::test {
 namespace fs = std::filesystem;

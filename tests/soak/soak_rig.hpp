@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tests/support/sil_slot.hpp"
+#include "toolchain/cli/sil/child.hpp"
 #include "toolchain/cli/sil/ground.hpp"
 
 namespace syncarm::test {

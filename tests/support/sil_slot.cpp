@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "toolchain/cli/sil/ground.hpp"
+#include "toolchain/cli/sil/joint_path.hpp"
 
 namespace syncarm::test {
 namespace {

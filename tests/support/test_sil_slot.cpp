@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "tests/support/sil_slot.hpp"
-#include "toolchain/cli/sil/ground.hpp"
+#include "toolchain/cli/sil/joint_path.hpp"
 
 namespace syncarm::test {
 namespace {

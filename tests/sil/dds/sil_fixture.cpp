@@ -16,6 +16,8 @@
 #include "sim/mc/campaign.hpp"
 #include "sim/mc/policy_guidance.hpp"
 #include "tests/unit/fsw/nn/policy_fixtures.hpp"
+#include "toolchain/cli/sil/loopback_config.hpp"
+#include "toolchain/cli/sil/telemetry_hash.hpp"
 #include "toolchain/cli/sil/verdict.hpp"
 #include "tests/support/test_names.hpp"
 

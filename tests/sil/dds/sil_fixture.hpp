@@ -14,7 +14,9 @@
 #include "sim/mc/episode.hpp"
 #include "tests/support/sil_slot.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
+#include "toolchain/cli/sil/child.hpp"
 #include "toolchain/cli/sil/ground.hpp"
+#include "toolchain/cli/sil/joint_path.hpp"
 
 namespace syncarm::test {
 

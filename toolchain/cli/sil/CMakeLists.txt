@@ -1,6 +1,7 @@
 # syncarm-sil: the SIL launcher and `syncarm upload` (ground side).
 find_package(CLI11 CONFIG REQUIRED)
-add_library(syncarm_ground STATIC ground.cpp report.cpp verdict.cpp result_file.cpp fsw_launch.cpp)
+add_library(syncarm_ground STATIC ground.cpp child.cpp joint_path.cpp loopback_config.cpp
+            telemetry_hash.cpp report.cpp verdict.cpp result_file.cpp fsw_launch.cpp)
 target_compile_definitions(syncarm_ground PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(syncarm_ground PUBLIC syncarm_io syncarm_nn syncarm_mc syncarm_canopen
                       PRIVATE syncarm_warnings)

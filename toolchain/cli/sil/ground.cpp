@@ -1,118 +1,18 @@
 #include "toolchain/cli/sil/ground.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdlib>
 #include <cstring>
-#include <fstream>
+#include <memory>
 #include <stdexcept>
-#include <thread>
+#include <string>
 
-#include "fsw/exec/rt_thread.hpp"
 #include "fsw/io/telecommand.hpp"
 #include "fsw/nn/crc32c.hpp"
+#include "toolchain/cli/sil/steady_seconds.hpp"
 
 namespace syncarm::ground {
-namespace {
-
-void fnvBytes(std::uint64_t& h, const void* p, std::size_t n) {
-  const auto* b = static_cast<const unsigned char*>(p);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= b[i];
-    h *= 0x100000001B3ULL;
-  }
-}
-
-double nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
-// Below Cyclone's port ranges (7400 + 250 d + ...) and the kernel's ephemeral
-// range (32768+), so neither a DDS domain nor an OS-picked port can hold it.
-std::uint32_t canUdpPort(std::uint32_t domain) { return 6000 + 2 * domain; }
-
-std::vector<std::string> fswJointArgs(const JointPath& p, std::uint32_t domain) {
-  if (!p.can) return {"--joint-bus", "dds"};
-  const std::uint32_t port = canUdpPort(domain);
-  if (p.udp)
-    return {"--joint-bus", "can", "--can-transport", "udp", "--can-udp-ports",
-            std::to_string(port) + ":" + std::to_string(port + 1)};
-  return {"--joint-bus", "can", "--can-transport", "socketcan", "--can-if", p.canIf};
-}
-
-std::vector<std::string> bridgeArgs(const JointPath& p, std::uint32_t domain) {
-  if (!p.can) return {};
-  const std::uint32_t port = canUdpPort(domain);
-  std::vector<std::string> a = {"--domain", std::to_string(domain)};
-  if (p.udp) {
-    a.insert(a.end(), {"--can-transport", "udp", "--can-udp-ports",
-                       std::to_string(port + 1) + ":" + std::to_string(port)});
-  } else {
-    a.insert(a.end(), {"--can-transport", "socketcan", "--can-if", p.canIf});
-  }
-  a.insert(a.end(), p.bridgeExtra.begin(), p.bridgeExtra.end());
-  return a;
-}
-
-std::string describe(const JointPath& p) {
-  if (!p.can) return "DDS";
-  return p.udp ? "CAN-over-UDP" : "SocketCAN " + p.canIf;
-}
-
-void waitForLine(const std::string& path, const std::string& text, Child& child,
-                 double timeoutS) {
-  const auto log = [&] {
-    std::ifstream in(path);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  const double end = nowS() + timeoutS;
-  while (nowS() < end) {
-    if (log().find(text) != std::string::npos) return;
-    if (const int rc = child.wait(0.0); rc >= 0)
-      throw std::runtime_error(path + ": exited with status " + std::to_string(rc) + ": " + log());
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  throw std::runtime_error("no '" + text + "' in " + path + " within " + std::to_string(timeoutS) +
-                           " s; it says: " + log());
-}
-
-std::string loopbackConfigXml() {
-  return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><General>"
-         "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
-         "<AllowMulticast>false</AllowMulticast></General><Discovery>"
-         "<ParticipantIndex>auto</ParticipantIndex>"
-         "<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>"
-         "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>\n";
-}
-
-void useLoopbackConfig(const std::string& path) {
-  std::ofstream(path) << loopbackConfigXml();
-  if (setenv("CYCLONEDDS_URI", ("file://" + path).c_str(), 1) != 0) {
-    throw std::runtime_error("setenv CYCLONEDDS_URI failed");
-  }
-}
-
-std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {
-  syncarm_msg_Telemetry c = t;
-  c.run_id = 0;  // runs of one episode on different slots hash alike
-  std::memset(c.exec_mean_us, 0, sizeof(c.exec_mean_us));
-  std::memset(c.exec_max_us, 0, sizeof(c.exec_max_us));
-  // Budget overruns and deadline misses come from wall-clock execution times
-  // (on a shared host), and each one is an event: not part of the hash.
-  std::memset(c.overruns, 0, sizeof(c.overruns));
-  std::memset(c.deadline_misses, 0, sizeof(c.deadline_misses));
-  c.events_stored = 0;
-  c.events_suppressed = 0;
-  fnvBytes(h, &c, sizeof(c));
-  return h;
-}
 
 std::uint32_t defaultSource() {
   static std::uint32_t made = 0;
@@ -290,52 +190,6 @@ void Ground::shutdown() {
     (void)command(static_cast<std::uint8_t>(io::TcKind::kShutdown), 0, nullptr, 0, {}, 2.0);
   } catch (const std::exception&) {
     // already gone: nothing to shut down
-  }
-}
-
-Child::Child(const std::string& exe, const std::vector<std::string>& args,
-             const std::string& logPath) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  m_pid = fork();
-  if (m_pid < 0) throw std::runtime_error("fork failed");
-  if (m_pid == 0) {
-    const int fd = open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-    }
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-}
-
-void Child::kill() {
-  if (m_pid > 0 && !m_reaped) ::kill(m_pid, SIGKILL);
-}
-
-int Child::wait(double timeoutS) {
-  if (m_pid <= 0 || m_reaped) return -1;
-  const double t0 = nowS();
-  for (;;) {  // polls at least once: wait(0) tells whether it has exited
-    int st = 0;
-    if (waitpid(m_pid, &st, WNOHANG) == m_pid) {
-      m_reaped = true;
-      return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    }
-    if (nowS() - t0 >= timeoutS) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-}
-
-Child::~Child() {
-  if (m_pid > 0 && !m_reaped) {
-    if (wait(3.0) < 0) {
-      kill();
-      (void)wait(2.0);
-    }
   }
 }
 

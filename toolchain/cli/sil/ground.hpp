@@ -3,47 +3,20 @@
 // DDS participant that sends telecommands and waits for their
 // acknowledgements (resending until acknowledged), uploads policy images in
 // CRC-checked chunks, starts episodes on the simulator and collects
-// telemetry. Used by `syncarm sil`, `syncarm upload` and the SIL tests.
+// telemetry. Used by `syncarm sil`, `syncarm upload` and the SIL tests; the
+// rest of the SIL's ground side: loopback_config.hpp (the DDS config),
+// joint_path.hpp (the joint path's process arguments), telemetry_hash.hpp,
+// child.hpp (the child processes).
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "fsw/io/dds_endpoint.hpp"
 #include "fsw/io/topics.hpp"
 
 namespace syncarm::ground {
-
-/// Loopback-only Cyclone config (shared/notes/cyclonedds.md), as XML text.
-std::string loopbackConfigXml();
-/// Writes it to `path` and sets CYCLONEDDS_URI for this process and its children.
-void useLoopbackConfig(const std::string& path);
-
-/// How the SIL's joint path runs (SPEC §8, docs/icd/can.md).
-struct JointPath {
-  bool can = true;             ///< through syncarm-bridge over CAN (false: DDS straight to the sim)
-  bool udp = true;             ///< CAN-over-UDP on loopback (false: SocketCAN on `canIf`)
-  std::string canIf = "vcan0";
-  std::vector<std::string> bridgeExtra;  ///< more bridge arguments (fault injection)
-};
-/// syncarm-fsw's joint-bus arguments. CAN-over-UDP ports follow from the
-/// domain (6000 + 2 d for the FSW, + 1 for the bridge): parallel runs never
-/// share one, and they stay clear of DDS's and the kernel's ephemeral ports.
-std::vector<std::string> fswJointArgs(const JointPath& p, std::uint32_t domain);
-/// The FSW's CAN-over-UDP port on `domain` (the bridge's is one above).
-std::uint32_t canUdpPort(std::uint32_t domain);
-/// syncarm-bridge's arguments (empty when the path is DDS: no bridge runs).
-std::vector<std::string> bridgeArgs(const JointPath& p, std::uint32_t domain);
-/// "DDS", "CAN-over-UDP" or "SocketCAN vcan0", for logs.
-std::string describe(const JointPath& p);
-
-/// FNV-1a over the deterministic fields of a telemetry frame, chained into h:
-/// every field but the run id (which run, not what happened) and the
-/// wall-clock-dependent ones (exec_mean_us, exec_max_us, overruns,
-/// deadline_misses, events_stored, events_suppressed), zeroed.
-std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t);
-inline constexpr std::uint64_t kHashSeed = 0xCBF29CE484222325ULL;
 
 /// A ground client's default telecommand source id (docs/icd/dds.md
 /// § Several ground clients): (pid mod 2^24) * 256 + n, n = 1, 2, ... the
@@ -118,30 +91,6 @@ class Ground {
   io::Writer<syncarm_msg_EpisodeCommand> m_epW;
   io::Reader<syncarm_msg_EpisodeStatus, 8> m_epR;
   std::vector<syncarm_msg_Telemetry> m_tm;
-};
-
-class Child;
-/// Waits until the log at `path` contains `text` (`child`'s "up" line).
-/// Throws with the log's text when the child exits first or on timeout.
-void waitForLine(const std::string& path, const std::string& text, Child& child,
-                 double timeoutS = 20.0);
-
-/// One child process (fork + execv), killed and reaped on destruction.
-class Child {
- public:
-  Child(const std::string& exe, const std::vector<std::string>& args, const std::string& logPath);
-  ~Child();
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  int pid() const { return m_pid; }
-  /// Sends SIGKILL now.
-  void kill();
-  /// Waits up to timeoutS for exit (0: just looks); returns the exit status or -1.
-  int wait(double timeoutS);
-
- private:
-  int m_pid = -1;
-  bool m_reaped = false;
 };
 
 }  // namespace syncarm::ground

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "toolchain/cli/sil/ground.hpp"
+#include "toolchain/cli/sil/telemetry_hash.hpp"
 #include "toolchain/cli/sil/verdict.hpp"
 
 namespace syncarm::tools {

@@ -22,7 +22,7 @@
 
 #include "fsw/io/dds_endpoint.hpp"
 #include "fsw/io/topics.hpp"
-#include "toolchain/cli/sil/ground.hpp"
+#include "toolchain/cli/sil/loopback_config.hpp"
 #include "toolchain/cli/tap/json_line.hpp"
 #include "toolchain/cli/tap/tap_events.hpp"
 #include "toolchain/cli/tap/tap_frames.hpp"

@@ -1,0 +1,34 @@
+#include "toolchain/cli/sil/telemetry_hash.hpp"
+
+#include <cstddef>
+#include <cstring>
+
+namespace syncarm::ground {
+namespace {
+
+void fnvBytes(std::uint64_t& h, const void* p, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= b[i];
+    h *= 0x100000001B3ULL;
+  }
+}
+
+}  // namespace
+
+std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {
+  syncarm_msg_Telemetry c = t;
+  c.run_id = 0;  // runs of one episode on different slots hash alike
+  std::memset(c.exec_mean_us, 0, sizeof(c.exec_mean_us));
+  std::memset(c.exec_max_us, 0, sizeof(c.exec_max_us));
+  // Budget overruns and deadline misses come from wall-clock execution times
+  // (on a shared host), and each one is an event: not part of the hash.
+  std::memset(c.overruns, 0, sizeof(c.overruns));
+  std::memset(c.deadline_misses, 0, sizeof(c.deadline_misses));
+  c.events_stored = 0;
+  c.events_suppressed = 0;
+  fnvBytes(h, &c, sizeof(c));
+  return h;
+}
+
+}  // namespace syncarm::ground
