@@ -5,7 +5,6 @@
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
-#include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -13,6 +12,8 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+
+#include "fsw/can/fd_wait.hpp"
 
 namespace syncarm::can {
 
@@ -131,19 +132,11 @@ Status SocketCanPort::receive(CanFrame& out, std::int64_t timeoutUs) noexcept {
     return Status::kWrongState;
   }
   can_frame raw{};
-  ssize_t n = ::read(m_fd, &raw, sizeof raw);
-  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK) && timeoutUs > 0) {
-    pollfd pfd{m_fd, POLLIN, 0};
-    timespec ts{static_cast<time_t>(timeoutUs / 1000000),
-                static_cast<long>(timeoutUs % 1000000) * 1000};
-    const int r = ::ppoll(&pfd, 1, &ts, nullptr);
-    if (r < 0) {
-      return errno == EINTR ? Status::kTimeout : osError();
-    }
-    if (r == 0) {
-      return Status::kTimeout;
-    }
-    n = ::read(m_fd, &raw, sizeof raw);
+  ssize_t n = -1;
+  const Status waited = readWithin(
+      m_fd, timeoutUs, [&] { return ::read(m_fd, &raw, sizeof raw); }, n);
+  if (waited != Status::kOk) {
+    return waited == Status::kOsError ? osError() : waited;
   }
   if (n < 0) {
     if (errno == EAGAIN || errno == EWOULDBLOCK) {

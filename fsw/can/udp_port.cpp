@@ -3,12 +3,13 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <ctime>
+
+#include "fsw/can/fd_wait.hpp"
 
 namespace syncarm::can {
 
@@ -149,19 +150,11 @@ Status UdpCanPort::sendDatagram(std::span<const CanFrame> frames) noexcept {
 Status UdpCanPort::readDatagram(std::int64_t timeoutUs) noexcept {
   // MSG_TRUNC: recv returns the datagram's real length, so one larger than
   // the buffer (impossible over IPv4) is refused, not cut.
-  ssize_t n = ::recv(m_fd, m_buf.data(), m_buf.size(), MSG_TRUNC);
-  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK) && timeoutUs > 0) {
-    pollfd pfd{m_fd, POLLIN, 0};
-    timespec ts{static_cast<time_t>(timeoutUs / 1000000),
-                static_cast<long>(timeoutUs % 1000000) * 1000};
-    const int r = ::ppoll(&pfd, 1, &ts, nullptr);
-    if (r < 0) {
-      return errno == EINTR ? Status::kTimeout : osError();
-    }
-    if (r == 0) {
-      return Status::kTimeout;
-    }
-    n = ::recv(m_fd, m_buf.data(), m_buf.size(), MSG_TRUNC);
+  ssize_t n = -1;
+  const Status waited = readWithin(
+      m_fd, timeoutUs, [&] { return ::recv(m_fd, m_buf.data(), m_buf.size(), MSG_TRUNC); }, n);
+  if (waited != Status::kOk) {
+    return waited == Status::kOsError ? osError() : waited;
   }
   if (n < 0) {
     if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ECONNREFUSED) {
