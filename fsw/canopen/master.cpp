@@ -47,15 +47,19 @@ MasterStatus Master::portResult(can::Status s) noexcept {
     case can::Status::kOk:
       return MasterStatus::kOk;
     case can::Status::kBusOff:
-      if (!m_busOff) {
-        m_busOff = true;
-        m_busOffTick = m_tick;
-        ++m_counters.busOff;
-      }
+      latchBusOff();
       return MasterStatus::kBusOff;
     default:
       m_portStatus = s;
       return MasterStatus::kPortError;
+  }
+}
+
+void Master::latchBusOff() noexcept {
+  if (!m_busOff) {
+    m_busOff = true;
+    m_busOffTick = m_tick;
+    ++m_counters.busOff;
   }
 }
 
@@ -142,11 +146,7 @@ MasterStatus Master::pump(std::int64_t timeoutUs, bool late) noexcept {
         break;
       case can::Status::kBusOff:
         ++m_counters.errorFrames;
-        if (!m_busOff) {
-          m_busOff = true;
-          m_busOffTick = m_tick;
-          ++m_counters.busOff;
-        }
+        latchBusOff();
         result = MasterStatus::kBusOff;
         break;
       default:

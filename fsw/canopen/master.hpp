@@ -154,6 +154,9 @@ class Master {
   MasterStatus send(const CanFrame& f) noexcept;
   MasterStatus flush() noexcept;
   MasterStatus portResult(can::Status s) noexcept;
+  /// Bus-off seen (a refused send or an error frame): the first sight since
+  /// the last restart sets busOff(), busOffTick() and counts one bus-off.
+  void latchBusOff() noexcept;
   MasterStatus pump(std::int64_t timeoutUs, bool late) noexcept;
   [[nodiscard]] bool allExpectedAnswered() const noexcept;
   void handle(const CanFrame& f, bool late) noexcept;
