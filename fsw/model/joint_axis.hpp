@@ -13,8 +13,11 @@
 // the element: every sum keeps its remaining terms (at most two, so their
 // order cannot matter) and no product by 1 rounds, so the results are the
 // same doubles (only the sign of an exact zero result may differ). No FMA
-// contraction is involved: fsw/model is built for baseline x86-64 (no -mfma,
-// no -march), which has no FMA instruction to contract into.
+// contraction is involved: the top-level CMakeLists.txt compiles every
+// target with -ffp-contract=off (add_compile_options), so a*b + c stays two
+// roundings on every ISA, aarch64 and a SYNCARM_ARCH with FMA included (that
+// one also gets -fno-tree-slp-vectorize: GCC 12's SLP vectorizer fuses even
+// under -ffp-contract=off; tests/cross/check_no_fma.sh scans the objects).
 // tests/unit/fsw/model/test_joint_axis.cpp checks the two kinds equal to the
 // bit on random states; tests/bench/model times both (docs/model.md).
 
