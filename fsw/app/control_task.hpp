@@ -27,7 +27,7 @@ struct ControlConfig {
   const model::RobotModel* model = nullptr;  ///< the controller's model (outlives the task)
   gnc::ControllerGains gains;
   gnc::ActuatorLimits limits;
-  double controlPeriod = 0.01;   ///< s
+  double controlPeriod = exec::kMinorFrameS;  ///< s
   std::uint32_t staleLimit = 3;  ///< ticks without fresh nav before HOLD
   exec::EventSink* events = nullptr;
 };

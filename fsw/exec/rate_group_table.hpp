@@ -98,6 +98,23 @@ constexpr std::array<RateGroupSpec, N> withPolicy(std::array<RateGroupSpec, N> t
 /// Ticks per agent step: the guidance group's divisor.
 inline constexpr std::uint32_t kGuidancePeriodTicks = kFlightRateGroups[kGuidance].divisor;
 
+/// Length of `ticks` minor frames of `frameS` s each, s: frameS x ticks. The
+/// one formula of a period: a group's, and the agent step (the guidance
+/// period) of a config that carries the control period and the ticks per step
+/// (gnc::ScorerConfig, sim::EpisodeConfig). toolchain/checks/check_periods.py
+/// (ctest checks_periods) fails on the product written anywhere else. Any thread.
+constexpr double periodS(std::int64_t ticks, double frameS = kMinorFrameS) noexcept {
+  return frameS * static_cast<double>(ticks);
+}
+
+/// Period of group `g`, s. Any thread.
+constexpr double periodS(const RateGroupSpec& g) noexcept {
+  return periodS(g.divisor);
+}
+
+/// The agent step of the flight table, s (0.3): its guidance period.
+inline constexpr double kAgentStepS = periodS(kFlightRateGroups[kGuidance]);
+
 /// Highest priority in a table; the tick driver runs one above it. Configure time.
 constexpr int maxPriority(std::span<const RateGroupSpec> table) noexcept {
   int p = 0;

@@ -7,7 +7,7 @@ Status EpisodeScorer::configure(const ScorerConfig& c) {
       !(c.singularityThreshold >= 0.0)) {
     return Status::kBadArgument;
   }
-  const double stepPeriod = c.controlPeriod * static_cast<double>(c.ticksPerStep);
+  const double stepPeriod = exec::periodS(c.ticksPerStep, c.controlPeriod);
   if (const Status s = m_monitor.configure(c.thresholds, stepPeriod); s != Status::kOk) return s;
   m_c = c;
   m_reward = Reward(c.reward);

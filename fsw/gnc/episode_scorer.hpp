@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/reward.hpp"
 #include "fsw/gnc/success_monitor.hpp"
 
@@ -17,8 +18,9 @@ namespace syncarm::gnc {
 struct ScorerConfig {
   SuccessThresholds thresholds;
   RewardParams reward;
-  double controlPeriod = 0.01;        ///< s, one tick
-  std::int64_t ticksPerStep = 30;     ///< ticks per agent step (the guidance period)
+  double controlPeriod = exec::kMinorFrameS;  ///< s, one tick
+  /// Ticks per agent step (the guidance period).
+  std::int64_t ticksPerStep = exec::kGuidancePeriodTicks;
   std::int64_t stepsPerEpisode = 1400;
   double singularityThreshold = 1e-2;  ///< on sigma_min (fsw/gnc/singularity.hpp)
 };

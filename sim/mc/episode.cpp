@@ -194,7 +194,7 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.ticksPerStep = static_cast<int>(guidance.divisor);
   c.guidanceDeadline = static_cast<int>(exec::deadlineTicks(guidance));
   c.stepsPerEpisode =
-      static_cast<int>(std::lround(p.episodeS / (c.controlPeriod * c.ticksPerStep)));
+      static_cast<int>(std::lround(p.episodeS / exec::periodS(c.ticksPerStep, c.controlPeriod)));
   c.mismatch = p.massInertiaError > 0.0;
   c.singularityThreshold = cfg.singularityThreshold;
   c.navStaleLimit = cfg.navStaleLimitTicks;

@@ -227,7 +227,9 @@ void BatchEnv::expertRange(int begin, int end, float* actions) {
   for (int i = begin; i < end; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const EpisodeRunner& run = *m_runners[k];
-    const double t = static_cast<double>(m_length[k]) * m_config->controlPeriod * m_config->ticksPerStep;
+    // The time of the step's first tick, as the runner's (tick x control period).
+    const double t =
+        static_cast<double>(m_length[k] * m_config->ticksPerStep) * m_config->controlPeriod;
     const gnc::GuidanceInput in{m_lastObs[k], run.measuredState(), run.desiredEe(), run.measuredEe(), t};
     gnc::ArmVector cmd;
     if (m_experts[k]->step(in, cmd) != gnc::Status::kOk) cmd.setZero();

@@ -20,6 +20,7 @@
 
 #include <stdexcept>
 
+#include "fsw/exec/rate_group_table.hpp"
 #include "sim/python/batch_env.hpp"
 
 namespace py = pybind11;
@@ -121,7 +122,9 @@ class PyBatchEnv {
   std::uint64_t totalSteps() const { return m_env.totalSteps(); }
   double jointRateLimit() const { return m_env.config().limits.jointRateCmd; }
   int stepsPerEpisode() const { return m_env.config().stepsPerEpisode; }
-  double agentStep() const { return m_env.config().controlPeriod * m_env.config().ticksPerStep; }
+  double agentStep() const {
+    return syncarm::exec::periodS(m_env.config().ticksPerStep, m_env.config().controlPeriod);
+  }
   int guidanceDeadline() const { return m_env.config().guidanceDeadline; }
 
  private:
@@ -187,4 +190,8 @@ PYBIND11_MODULE(syncarm_env, m) {
         "The most threads a batch of n envs may use: min(std::thread::hardware_concurrency(), n).");
   m.attr("OBS_DIM") = BatchEnv::kObs;
   m.attr("ACT_DIM") = BatchEnv::kAct;
+  // The flight table's timing (fsw/exec/rate_group_table.hpp), for ground tools without an env.
+  m.attr("CONTROL_PERIOD_S") = syncarm::exec::kMinorFrameS;
+  m.attr("TICKS_PER_STEP") = syncarm::exec::kGuidancePeriodTicks;
+  m.attr("AGENT_STEP_S") = syncarm::exec::kAgentStepS;
 }

@@ -13,7 +13,8 @@ inline constexpr double kHoldWindows[] = {10.0, 30.0, 60.0, 90.0};
 inline constexpr std::size_t kHoldWindowCount = std::size(kHoldWindows);
 
 inline int holdSteps(const sim::EpisodeConfig& ec, double hold) {
-  return static_cast<int>(std::ceil(hold / (ec.controlPeriod * ec.ticksPerStep) - 1e-9));
+  return static_cast<int>(
+      std::ceil(hold / exec::periodS(ec.ticksPerStep, ec.controlPeriod) - 1e-9));
 }
 
 }  // namespace syncarm::tools

@@ -148,7 +148,8 @@ int run(const Options& o) {
   }
   for (int done = 0; done < o.steps; done += 100) {
     mission->runSteps(std::min(100, o.steps - done));
-    std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s", mission->executive().ticks() * 0.01,
+    std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s",
+                 mission->executive().ticks() * exec::kMinorFrameS,
                  exec::toString(mission->executive().mode()));
   }
   const sim::MissionResult r = mission->finish();

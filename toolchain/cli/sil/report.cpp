@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "fsw/exec/rate_group_table.hpp"
 #include "toolchain/cli/sil/ground.hpp"
 #include "toolchain/cli/sil/verdict.hpp"
 
@@ -14,12 +15,13 @@ void progressBar(const syncarm_msg_EpisodeStatus& s, double wallS) {
   static double lastDraw = -1.0;
   if (s.state == 1 && wallS - lastDraw < 0.2) return;  // redraw 5 times a second at most
   lastDraw = wallS;
-  const double total = s.total_steps > 0 ? s.total_steps * 30.0 : 1.0;
+  const double total =  // ticks
+      s.total_steps > 0 ? s.total_steps * static_cast<double>(exec::kGuidancePeriodTicks) : 1.0;
   const double frac = std::min(1.0, s.tick / total);
   const int width = 40, fill = static_cast<int>(frac * width);
   std::fprintf(stderr, "\r[%.*s%*s] %6.1f / %.0f s simulated, %.1f s wall", fill,
-               "========================================", width - fill, "", s.tick * 0.01,
-               total * 0.01, wallS);
+               "========================================", width - fill, "",
+               s.tick * exec::kMinorFrameS, total * exec::kMinorFrameS, wallS);
   std::fflush(stderr);
 }
 
@@ -40,11 +42,11 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
   for (const syncarm_msg_Telemetry& t : tm) {
     h = ground::hashTelemetry(h, t);
     f << t.seq << ',' << t.exec_tick << ',' << t.episode << ',' << t.episode_tick << ','
-      << t.episode_tick * 0.01 << ',' << int(t.mode) << ',' << int(t.hold_reason) << ','
-      << int(t.guidance) << ',' << t.image_version << ',' << t.image_switch_tick << ',' << t.nav_age
-      << ',' << t.r_ax << ',' << t.r_tx << ',' << t.theta * 180.0 / M_PI << ',' << t.sigma_min
-      << ',' << int(t.inside) << ',' << t.first_entry << ',' << t.longest_inside << ','
-      << t.total_inside << ',' << t.sat_base_torque << ',' << t.sat_base_force << ','
+      << t.episode_tick * exec::kMinorFrameS << ',' << int(t.mode) << ',' << int(t.hold_reason)
+      << ',' << int(t.guidance) << ',' << t.image_version << ',' << t.image_switch_tick << ','
+      << t.nav_age << ',' << t.r_ax << ',' << t.r_tx << ',' << t.theta * 180.0 / M_PI << ','
+      << t.sigma_min << ',' << int(t.inside) << ',' << t.first_entry << ',' << t.longest_inside
+      << ',' << t.total_inside << ',' << t.sat_base_torque << ',' << t.sat_base_force << ','
       << t.sat_joint_torque << ',' << t.sat_components << ',' << t.nav_stale << ','
       << t.nav_rejected << ',' << t.tc_accepted << ',' << t.tc_rejected << ',' << t.guidance_faults
       << ',' << t.exec_mean_us[0] << ',' << t.exec_max_us[0] << ',' << t.exec_mean_us[1] << ','
@@ -80,7 +82,7 @@ void printAgreement(std::FILE* f, const syncarm_msg_EpisodeStatus& r, const sim:
 /// The SIL-only rows: telemetry hash and count, wall time and the lockstep exchange figures.
 void printRunFigures(std::FILE* f, const syncarm_msg_EpisodeStatus& r, std::uint64_t tmHash,
                      std::size_t frames) {
-  const double sim_s = r.steps * 0.3;
+  const double sim_s = r.steps * exec::kAgentStepS;
   std::fprintf(f, "%-28s %22s\n", "telemetry hash", hex(tmHash).c_str());
   std::fprintf(f, "%-28s %22zu\n", "telemetry frames", frames);
   std::fprintf(f, "%-28s %22s\n", "wall time (s)", num(r.wall_s, "%.2f").c_str());

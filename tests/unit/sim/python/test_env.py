@@ -54,6 +54,9 @@ obs0 = obs.copy()
 o, r, te, tr, info = env.step(np.zeros((n, 7), np.float32))
 assert np.all(np.abs(r) < 1e-6) and not te.any() and not tr.any()
 assert env.guidance_deadline == 1 and abs(env.agent_step - 0.3) < 1e-12
+# The module's flight timing is the env's (the ground tools read it there).
+assert se.AGENT_STEP_S == env.agent_step and se.TICKS_PER_STEP == 30 and se.CONTROL_PERIOD_S == 0.01
+assert se.OBS_DIM == 32 and se.ACT_DIM == 7
 o1, *_ = env.step(np.full((n, 7), 0.5, np.float32))
 assert np.all(np.abs(o1[:, 7:14]) > 1e-4), o1[:, 7:14]  # the command acted within its step
 
