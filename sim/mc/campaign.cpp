@@ -4,6 +4,7 @@
 #include <mutex>
 #include <thread>
 
+#include "fsw/core/fnv1a.hpp"
 #include "sim/scenario/rng.hpp"
 
 namespace syncarm::sim {
@@ -120,13 +121,8 @@ CampaignResult runCampaign(const ScenarioConfig& cfg, const EpisodeConfig& ec,
 }
 
 std::uint64_t campaignHash(std::span<const std::uint64_t> episodeHashes) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (const std::uint64_t e : episodeHashes) {
-    for (int b = 0; b < 8; ++b) {
-      h ^= (e >> (8 * b)) & 0xFFU;
-      h *= 0x100000001B3ULL;
-    }
-  }
+  std::uint64_t h = core::kFnvBasis;
+  for (const std::uint64_t e : episodeHashes) h = core::fnv1aLe(h, e, 8);
   return h;
 }
 

@@ -3,26 +3,20 @@
 // mission, DDS SIL): FNV-1a over the bytes of the plant state's doubles, in a
 // fixed order. One definition, so the layers cannot drift apart.
 
+#include <cstddef>
 #include <cstdint>
-#include <cstring>
 
+#include "fsw/core/fnv1a.hpp"
 #include "sim/plant/plant.hpp"
 
 namespace syncarm::sim {
 
 /// FNV-1a offset basis: the hash of an episode before its first step.
-inline constexpr std::uint64_t kStateHashSeed = 0xCBF29CE484222325ULL;
+inline constexpr std::uint64_t kStateHashSeed = core::kFnvBasis;
 
-/// Folds n doubles' bytes into h (FNV-1a, prime 0x100000001B3).
+/// Folds n doubles' bytes, in memory order, into h (FNV-1a, fsw/core/fnv1a.hpp).
 inline void hashDoubles(std::uint64_t& h, const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    unsigned char b[sizeof(double)];
-    std::memcpy(b, &v[i], sizeof(double));
-    for (unsigned char c : b) {
-      h ^= c;
-      h *= 0x100000001B3ULL;
-    }
-  }
+  h = core::fnv1a(h, v, static_cast<std::size_t>(n) * sizeof(double));
 }
 
 /// Folds a plant state into h: r0, q0 (x y z w), qm, u, target q (x y z w), target w.

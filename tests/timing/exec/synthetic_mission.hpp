@@ -14,6 +14,7 @@
 #include <cstring>
 #include <random>
 
+#include "fsw/core/fnv1a.hpp"
 #include "fsw/exec/event_sink.hpp"
 #include "fsw/exec/executive.hpp"
 #include "fsw/exec/port.hpp"
@@ -130,13 +131,9 @@ class DelayInjector {
   double m_max = 0.0;
 };
 
-/// FNV-1a 64 over bytes.
-inline std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
-inline constexpr std::uint64_t kFnvBasis = 14695981039346656037ull;
+/// FNV-1a 64 over bytes (fsw/core/fnv1a.hpp).
+using core::fnv1a;
+using core::kFnvBasis;
 
 /// The mission's ports, inputs and tasks. Allocate before start().
 struct SyntheticMission {

@@ -21,11 +21,7 @@ namespace syncarm::ground {
 namespace {
 
 void fnvBytes(std::uint64_t& h, const void* p, std::size_t n) {
-  const auto* b = static_cast<const unsigned char*>(p);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= b[i];
-    h *= 0x100000001B3ULL;
-  }
+  h = core::fnv1a(h, p, n);
 }
 
 double nowS() {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fsw/core/fnv1a.hpp"
 #include "fsw/io/dds_endpoint.hpp"
 #include "fsw/io/topics.hpp"
 
@@ -43,7 +44,7 @@ std::string describe(const JointPath& p);
 /// wall-clock-dependent ones (exec_mean_us, exec_max_us, overruns,
 /// deadline_misses, events_stored, events_suppressed), zeroed.
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t);
-inline constexpr std::uint64_t kHashSeed = 0xCBF29CE484222325ULL;
+inline constexpr std::uint64_t kHashSeed = core::kFnvBasis;
 
 /// A ground client's default telecommand source id (docs/icd/dds.md
 /// § Several ground clients): (pid mod 2^24) * 256 + n, n = 1, 2, ... the

@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "fsw/core/det_math.hpp"
+#include "fsw/core/fnv1a.hpp"
 #include "tests/unit/fsw/core/det_math_cases.hpp"
 
 namespace syncarm::det::test {
@@ -23,17 +24,11 @@ constexpr int kArgs = 100'000;
 /// FNV-1a 64 over the 8 bytes of each double's bits, least significant first.
 class Fnv1a {
  public:
-  void add(double v) {
-    const std::uint64_t b = std::bit_cast<std::uint64_t>(v);
-    for (int i = 0; i < 8; ++i) {
-      m_h ^= (b >> (8 * i)) & 0xFF;
-      m_h *= 0x100000001B3ULL;
-    }
-  }
+  void add(double v) { m_h = core::fnv1aLe(m_h, std::bit_cast<std::uint64_t>(v), 8); }
   std::uint64_t value() const { return m_h; }
 
  private:
-  std::uint64_t m_h = 0xCBF29CE484222325ULL;
+  std::uint64_t m_h = core::kFnvBasis;
 };
 
 template <class Gen, class F>

@@ -76,10 +76,7 @@ std::uint64_t fnv1a(std::uint64_t h, const float* v, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t u = 0;
     std::memcpy(&u, &v[i], sizeof u);
-    for (int b = 0; b < 4; ++b) {
-      h ^= (u >> (8 * b)) & 0xffu;
-      h *= 0x100000001b3ull;
-    }
+    h = core::fnv1aLe(h, u, 4);
   }
   return h;
 }

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "fsw/core/fnv1a.hpp"
 #include "fsw/nn/mlp.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 
@@ -44,8 +45,9 @@ std::array<float, nn::kObsDim> caseObservation(const Case& c, int n);
 /// Signs, verifies and packs (nullptr if the image is refused).
 std::unique_ptr<nn::MlpModel> loadSpec(const image::PolicySpec& spec);
 
-/// FNV-1a (64-bit) over the bytes of `n` floats, continuing from `h`.
-inline constexpr std::uint64_t kFnvBasis = 0xcbf29ce484222325ull;
+/// FNV-1a (64-bit, fsw/core/fnv1a.hpp) over the bits of `n` floats, each
+/// least significant byte first, continuing from `h`.
+using core::kFnvBasis;
 std::uint64_t fnv1a(std::uint64_t h, const float* v, std::size_t n);
 
 }  // namespace syncarm::test::bits
