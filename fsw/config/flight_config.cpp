@@ -13,6 +13,7 @@
 #include <numbers>
 #include <system_error>
 
+#include "fsw/core/units.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 
 namespace syncarm::config {
@@ -21,7 +22,7 @@ namespace {
 using S = FlightConfigStatus;
 
 /// deg -> rad, the same product the simulator's loaders always used.
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = core::kRadPerDeg;
 
 enum class Kind : std::uint8_t { kReal, kDegrees, kTicks, kPath };
 

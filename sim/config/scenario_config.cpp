@@ -7,11 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "fsw/config/flight_config.hpp"
+#include "fsw/core/units.hpp"
 
 namespace syncarm::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = core::kRadPerDeg;
 using nlohmann::json;
 
 /// The value at `key` of `j` as a finite number, or ConfigError naming `where.key`.

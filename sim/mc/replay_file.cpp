@@ -4,13 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <stdexcept>
+
+#include "fsw/core/units.hpp"
 
 namespace syncarm::sim {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 void putVector(std::FILE* f, const Eigen::Vector3d& v) {
   std::fprintf(f, ",%.9g,%.9g,%.9g", v.x(), v.y(), v.z());
@@ -48,7 +47,7 @@ void writeReplayRow(std::FILE* f, std::uint64_t episode, const ReplayRow& row) {
   putQuaternion(f, row.qIG);
   putVector(f, row.ee);
   putQuaternion(f, row.qIEE);
-  std::fprintf(f, ",%.9g,%.9g,%.9g", row.rAx, row.rTx, row.theta * kDeg);
+  std::fprintf(f, ",%.9g,%.9g,%.9g", row.rAx, row.rTx, row.theta * core::kDegPerRad);
   if (row.saturationKnown) {
     std::fprintf(f, ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 "\n", row.saturation.baseTorqueTicks,
                  row.saturation.baseForceTicks, row.saturation.jointTorqueTicks);

@@ -7,15 +7,15 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <stdexcept>
 
+#include "fsw/core/units.hpp"
 #include "sim/mc/replay_file.hpp"
 
 namespace syncarm::tools {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+using core::kDegPerRad;
 
 struct File {
   explicit File(const std::string& path) : f(std::fopen(path.c_str(), "w")) {
@@ -48,13 +48,13 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
                  ",%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.9g,"
                  "%.9g,%" PRIu64 ",%" PRIu64 ",%" PRIu64,
                  rec.index, e.sample.seed, e.sample.graspPointT.x(), e.sample.graspPointT.y(),
-                 e.sample.spinRate * kDeg, e.sample.spinError * kDeg, s.success ? 1 : 0,
+                 e.sample.spinRate * kDegPerRad, e.sample.spinError * kDegPerRad, s.success ? 1 : 0,
                  s.firstEntryTime, s.longestInside, s.totalInside, s.final.rAx, s.final.rTx,
-                 s.final.theta * kDeg, e.terminatedSingular ? 1 : 0, e.steps, e.rewardSum,
+                 s.final.theta * kDegPerRad, e.terminatedSingular ? 1 : 0, e.steps, e.rewardSum,
                  e.minSigma, e.saturation.baseTorqueTicks, e.saturation.baseForceTicks,
                  e.saturation.jointTorqueTicks);
     for (double v : rec.tightPosition) std::fprintf(out.f, ",%.9g", v);
-    for (double v : rec.tightAngle) std::fprintf(out.f, ",%.9g", v * kDeg);
+    for (double v : rec.tightAngle) std::fprintf(out.f, ",%.9g", v * kDegPerRad);
     std::fprintf(out.f, ",%016" PRIx64 "\n", e.hash);
   }
 }
@@ -67,12 +67,14 @@ void writeSeries(const std::string& path, std::span<const EpisodeRecord> records
   std::fprintf(out.f, ",base_att_err_deg,reward,sigma_min\n");
   for (const EpisodeRecord& rec : records) {
     for (const sim::SeriesRow& row : rec.series) {
-      std::fprintf(out.f, "%" PRIu64 ",%.2f,%.9g,%.9g,%.9g,%.9g", rec.index, row.t, row.errors.rAx, row.errors.rTx,
-                   row.errors.rNorm, row.errors.theta * kDeg);
-      for (int j = 0; j < gnc::kArmJoints; ++j) std::fprintf(out.f, ",%.9g", row.qm(j) * kDeg);
-      for (int j = 0; j < gnc::kArmJoints; ++j) std::fprintf(out.f, ",%.9g", row.command(j) * kDeg);
-      std::fprintf(out.f, ",%.9g,%.9g,%.9g\n", row.baseAttitudeError.norm() * kDeg, row.reward,
-                   row.sigmaMin);
+      std::fprintf(out.f, "%" PRIu64 ",%.2f,%.9g,%.9g,%.9g,%.9g", rec.index, row.t, row.errors.rAx,
+                   row.errors.rTx, row.errors.rNorm, row.errors.theta * kDegPerRad);
+      for (int j = 0; j < gnc::kArmJoints; ++j)
+        std::fprintf(out.f, ",%.9g", row.qm(j) * kDegPerRad);
+      for (int j = 0; j < gnc::kArmJoints; ++j)
+        std::fprintf(out.f, ",%.9g", row.command(j) * kDegPerRad);
+      std::fprintf(out.f, ",%.9g,%.9g,%.9g\n", row.baseAttitudeError.norm() * kDegPerRad,
+                   row.reward, row.sigmaMin);
     }
   }
 }
@@ -128,7 +130,7 @@ Stats computeStats(std::span<const EpisodeRecord> records) {
     double pos = 0.0, ang = 0.0;
     for (const EpisodeRecord& rec : records) {
       pos = std::max(pos, rec.tightPosition[w]);
-      ang = std::max(ang, rec.tightAngle[w] * kDeg);
+      ang = std::max(ang, rec.tightAngle[w] * kDegPerRad);
     }
     s.tight[std::to_string(static_cast<int>(kHoldWindows[w])) + "s"] = {{"position_m", pos},
                                                                         {"theta_deg", ang}};
@@ -142,7 +144,7 @@ void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run
               ", %d rank(s) x %d jobs\n",
               run.guidance.c_str(), run.campaign.c_str(), s.n, run.seed, run.ranks, run.jobs);
   std::printf("  success (r_ax, r_tx < %.3g m, theta < %.3g deg, held %.3g s): %.1f %% (%d/%.0f)\n",
-              ec.thresholds.position, ec.thresholds.angle * kDeg, ec.thresholds.hold,
+              ec.thresholds.position, ec.thresholds.angle * kDegPerRad, ec.thresholds.hold,
               100.0 * s.successes / s.n, s.successes, s.n);
   std::printf("  first entry: mean %.1f s, max %.1f s (%d entered)\n",
               s.entered > 0 ? s.firstSum / s.entered : -1.0, s.firstMax, s.entered);
@@ -170,7 +172,7 @@ void writeSummary(const std::string& path, std::span<const EpisodeRecord> record
                             {"episodes", records.size()},
                             {"thresholds",
                              {{"position_m", ec.thresholds.position},
-                              {"theta_deg", ec.thresholds.angle * kDeg},
+                              {"theta_deg", ec.thresholds.angle * kDegPerRad},
                               {"hold_s", ec.thresholds.hold}}},
                             {"success_rate", s.successes / s.n},
                             {"entered", s.entered},

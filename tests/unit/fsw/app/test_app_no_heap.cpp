@@ -38,7 +38,7 @@ class SteadyState {
  public:
   explicit SteadyState(CoreRig& rig)
       : m_rig(rig), m_handler(kRunId, rig.core.exec, rig.core.tables, rig.core.log) {
-    m_x = gnc::test::nominalState(1.0 * gnc::test::kDeg);
+    m_x = gnc::test::nominalState(1.0 * gnc::test::kRadPerDeg);
   }
   /// 100 ticks of episode 1 in STANDBY: before the allocation scope.
   void warmUp() { ticks(1, 0, 100); }

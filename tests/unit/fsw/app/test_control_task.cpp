@@ -48,7 +48,7 @@ class ControlTest : public ::testing::Test {
   void start(RigConfig c = {}) {
     m_rig = std::make_unique<CoreRig>();
     ASSERT_TRUE(m_rig->start(c));
-    m_x = gnc::test::nominalState(2.0 * gnc::test::kDeg);  // spinning: q0*(t) moves with t
+    m_x = gnc::test::nominalState(2.0 * gnc::test::kRadPerDeg);  // spinning: q0*(t) moves with t
   }
   /// Fresh ticks [from, to) of `episode` at the state m_x.
   void run(std::uint32_t episode, std::uint32_t from, std::uint32_t to) {

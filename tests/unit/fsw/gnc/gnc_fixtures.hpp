@@ -5,12 +5,13 @@
 
 #include <numbers>
 
+#include "fsw/core/units.hpp"
 #include "fsw/gnc/controller.hpp"
 #include "fsw/model/urdf_loader.hpp"
 
 namespace syncarm::gnc::test {
 
-inline constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kRadPerDeg;
 
 /// The SPEC §3 servicer (tests run from the repository root).
 inline model::RobotModel loadServicer() {
@@ -26,7 +27,7 @@ inline RobotState nominalState(double w = 0.0) {
   x.q.r0 = Eigen::Vector3d(0.0, 0.0, -5.0);
   x.q.q0 = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()));
   x.q.qm = model::VectorJ::Zero(kArmJoints);
-  x.q.qm << 0.0, 285.0 * kDeg, 0.0, 210.0 * kDeg, 0.0, 75.0 * kDeg, 0.0;
+  x.q.qm << 0.0, 285.0 * kRadPerDeg, 0.0, 210.0 * kRadPerDeg, 0.0, 75.0 * kRadPerDeg, 0.0;
   x.u = model::VectorU::Zero(kDof);
   x.u(0) = w;
   return x;

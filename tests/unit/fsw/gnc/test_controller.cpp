@@ -10,7 +10,7 @@
 namespace syncarm::gnc {
 namespace {
 
-using test::kDeg;
+using test::kRadPerDeg;
 
 TEST(AttitudeError, SmallRotationAboutBodyXIsTwiceTheVectorPart) {
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
@@ -44,7 +44,7 @@ TEST(JointRateIntegrator, IntegratesTheHeldCommandAtTheControlRate) {
   ArmVector q0 = ArmVector::LinSpaced(0.1, 0.7);
   integ.reset(q0);
   EXPECT_EQ(integ.qmdotStar(), ArmVector::Zero());
-  const ArmVector cmd = ArmVector::Constant(3.0 * kDeg);
+  const ArmVector cmd = ArmVector::Constant(3.0 * kRadPerDeg);
   integ.setCommand(cmd, 1e9);
   for (int k = 0; k < 30; ++k) integ.advance(0.01);
   EXPECT_TRUE(integ.qmStar().isApprox(q0 + 0.3 * cmd, 1e-14));
@@ -91,8 +91,8 @@ TEST_F(ControllerTest, TorqueIsHTimesThePdAccelerationPlusCu) {
   ref.q0 =
       x.q.q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.002, Eigen::Vector3d(0, 1, 1).normalized()));
   ref.w0 = Eigen::Vector3d(0.03, 0, 0);
-  const ArmVector qmStar = x.q.qm.head<7>() + ArmVector::Constant(0.3 * kDeg);
-  const ArmVector qmdotStar = ArmVector::Constant(1.0 * kDeg);
+  const ArmVector qmStar = x.q.qm.head<7>() + ArmVector::Constant(0.3 * kRadPerDeg);
+  const ArmVector qmdotStar = ArmVector::Constant(1.0 * kRadPerDeg);
   ControlOutput out;
   ASSERT_EQ(ctrl.step(x, ref, qmStar, qmdotStar, out), Status::kOk);
   // Independent evaluation: CRBA's H times the hand-built PD vector, plus C u.

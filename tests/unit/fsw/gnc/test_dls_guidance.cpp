@@ -10,7 +10,7 @@
 namespace syncarm::gnc {
 namespace {
 
-using test::kDeg;
+using test::kRadPerDeg;
 
 class DlsTest : public ::testing::Test {
  protected:
@@ -37,12 +37,13 @@ TEST_F(DlsTest, ConvergesKinematicallyToA6DPoseGoal) {
   const EeState start = measureEe(model, data, x);
   EeState goal = start;
   goal.p += x.q.q0 * Eigen::Vector3d(1.5, 0.3, -0.2);  // 1.5 m further along X_B
-  goal.R = start.R * Eigen::AngleAxisd(60 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-           Eigen::AngleAxisd(8 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  goal.R = start.R *
+           Eigen::AngleAxisd(60 * kRadPerDeg, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+           Eigen::AngleAxisd(8 * kRadPerDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
   // Ideal joint-rate tracking: qm integrates the command over each 0.3 s step.
   for (int k = 0; k < 1400; ++k) {
     const ArmVector cmd = command(g, x, goal);
-    ASSERT_LE(cmd.cwiseAbs().maxCoeff(), 3.0 * kDeg + 1e-15);
+    ASSERT_LE(cmd.cwiseAbs().maxCoeff(), 3.0 * kRadPerDeg + 1e-15);
     x.q.qm += 0.3 * cmd;
   }
   const EeErrors e = eeErrors(x.q.q0, measureEe(model, data, x), goal);
@@ -61,7 +62,7 @@ TEST_F(DlsTest, NullSpaceTermDoesNotMoveTheEndEffector) {
   ASSERT_EQ(b.configure(model, noNull), Status::kOk);
   RobotState x = test::nominalState();
   // Off Eq. 15's symmetric tent, where the manipulability gradient has a self-motion part.
-  x.q.qm.head<7>() += ArmVector(10, -8, 12, 6, -9, 7, 5) * kDeg;
+  x.q.qm.head<7>() += ArmVector(10, -8, 12, 6, -9, 7, 5) * kRadPerDeg;
   model::RobotData data(model);
   EeState goal = measureEe(model, data, x);
   goal.p += Eigen::Vector3d(0.01, 0.0, 0.02);
@@ -79,7 +80,7 @@ TEST_F(DlsTest, ScalesTheWholeCommandToTheRateLimit) {
   EeState goal = measureEe(model, data, x);
   goal.p += Eigen::Vector3d(0.0, 0.0, 2.0);
   const ArmVector cmd = command(g, x, goal);
-  EXPECT_NEAR(cmd.cwiseAbs().maxCoeff(), 3.0 * kDeg, 1e-15);
+  EXPECT_NEAR(cmd.cwiseAbs().maxCoeff(), 3.0 * kRadPerDeg, 1e-15);
   DlsGuidance unconfigured;
   ArmVector out;
   const Observation o = Observation::Zero();

@@ -14,7 +14,7 @@
 namespace syncarm::gnc {
 namespace {
 
-using test::kDeg;
+using test::kRadPerDeg;
 
 /// Base q_IB of SPEC §4 (X_B = z_I, Y_B = y_I, Z_B = -x_I).
 Eigen::Quaterniond baseAttitude() {
@@ -32,7 +32,7 @@ TEST(Observation, HandComputedCase) {
   ee.w = Eigen::Vector3d(0.0, 0.0, 0.02);
   EeState des;
   des.p = ee.p + Eigen::Vector3d(1, 2, 3);
-  des.R = Eigen::AngleAxisd(30 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  des.R = Eigen::AngleAxisd(30 * kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   des.v = Eigen::Vector3d(0.1, 0.2, 0.3);
   des.w = Eigen::Vector3d(0.0, 0.0, 0.05);
   const Observation o = buildObservation(x, ee, des);
@@ -44,7 +44,7 @@ TEST(Observation, HandComputedCase) {
   EXPECT_NEAR(o(kObsR + 0), 3.0, 1e-15);
   EXPECT_NEAR(o(kObsR + 1), 2.0, 1e-15);
   EXPECT_NEAR(o(kObsR + 2), -1.0, 1e-15);
-  const double c = std::cos(30 * kDeg), s = std::sin(30 * kDeg);
+  const double c = std::cos(30 * kRadPerDeg), s = std::sin(30 * kRadPerDeg);
   const double dcm[9] = {c, -s, 0, s, c, 0, 0, 0, 1};  // R_EE = I: DCM~ = R*, row-major
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(o(kObsDcm + i), dcm[i], 1e-15);
   EXPECT_NEAR(o(kObsV + 0), 0.3, 1e-15);
@@ -58,7 +58,7 @@ TEST(Observation, HandComputedCase) {
   EXPECT_NEAR(e.rAx, 3.0, 1e-15);
   EXPECT_NEAR(e.rTx, std::sqrt(5.0), 1e-15);
   EXPECT_NEAR(e.rNorm, std::sqrt(14.0), 1e-15);
-  EXPECT_NEAR(e.theta, 30 * kDeg, 1e-15);
+  EXPECT_NEAR(e.theta, 30 * kRadPerDeg, 1e-15);
 }
 
 TEST(RotationAngle, AccurateNearZeroAndPi) {
@@ -94,18 +94,18 @@ TEST(Reward, Equations11To13HandComputed) {
 TEST(SuccessMonitor, FirstEntryLongestRunAndFinalErrors) {
   SuccessThresholds th;
   th.position = 0.05;
-  th.angle = 5 * kDeg;
+  th.angle = 5 * kRadPerDeg;
   th.hold = 0.9;  // 3 samples of 0.3 s
   SuccessMonitor m;
   ASSERT_EQ(m.configure(th, 0.3), Status::kOk);
   EeErrors in;
   in.rAx = 0.01;
   in.rTx = 0.049;
-  in.theta = 4.9 * kDeg;
+  in.theta = 4.9 * kRadPerDeg;
   EeErrors outPos = in;
   outPos.rTx = 0.05;  // on the threshold: outside (strict)
   EeErrors outAng = in;
-  outAng.theta = 5.1 * kDeg;
+  outAng.theta = 5.1 * kRadPerDeg;
   const EeErrors seq[] = {outPos, in, in, outAng, in, in, outPos, in};
   for (int i = 0; i < 8; ++i) m.update(0.3 * (i + 1), seq[i]);
   const SuccessReport& r = m.report();

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <cstring>
 
-#include "tests/unit/fsw/model/model_fixtures.hpp"
+#include "fsw/core/units.hpp"
 #include "tests/support/test_names.hpp"
+#include "tests/unit/fsw/model/model_fixtures.hpp"
 
 namespace syncarm::model::test {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kRadPerDeg;
 
 TEST(UrdfLoader, ServicerMatchesSpec) {
   const RobotModel m = loadServicer();
@@ -37,10 +38,10 @@ TEST(UrdfLoader, NominalConfigurationIsATentPointingAlongXb) {
   RobotData d(m);
   Configuration q = Configuration::zero(m);
   const double nominal[7] = {0, 285, 0, 210, 0, 75, 0};
-  for (int i = 0; i < 7; ++i) q.qm[i] = nominal[i] * kDeg;
+  for (int i = 0; i < 7; ++i) q.qm[i] = nominal[i] * kRadPerDeg;
   const Transform& ee = forwardKinematics(m, d, q);
   const Eigen::Vector3d approach = ee.R.col(0);
-  EXPECT_LT(std::acos(std::min(1.0, approach.dot(Eigen::Vector3d::UnitX()))), 1.0 * kDeg);
+  EXPECT_LT(std::acos(std::min(1.0, approach.dot(Eigen::Vector3d::UnitX()))), 1.0 * kRadPerDeg);
   const Eigen::Vector3d fromMount = ee.p - Eigen::Vector3d(0.75, 0, 0);
   EXPECT_NEAR(fromMount.norm(), 1.8, 0.05);
   EXPECT_NEAR(fromMount.y(), 0.0, 1e-9);

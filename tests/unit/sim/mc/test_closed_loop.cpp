@@ -5,14 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
+#include "fsw/core/units.hpp"
 #include "tests/unit/sim/mc/mc_fixtures.hpp"
 
 namespace syncarm::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kDegPerRad;
+using core::kRadPerDeg;
 
 /// e(t) of e'' + kd e' + kp e = 0, e(0) = e0, e'(0) = 0 (underdamped).
 double pdResponse(double kp, double kd, double e0, double t) {
@@ -23,7 +24,7 @@ double pdResponse(double kp, double kd, double e0, double t) {
 TEST(ClosedLoop, JointStepFollowsTheContinuousPdWithinOnePercent) {
   const EpisodeConfig ec = test::episodeConfig();
   const ScenarioSample s = sampleEpisode(test::scenario(), Campaign::kNominal, 5, 0);
-  const double step = 2.0 * kDeg;
+  const double step = 2.0 * kRadPerDeg;
   for (int j = 0; j < 7; ++j) {
     Plant plant;
     plant.configure(ec.model, ec.targetInertia);
@@ -86,12 +87,12 @@ TEST(ClosedLoop, BaseStaysSynchronizedWhileTheArmMoves) {
     const EpisodeResult r =
         runner.run(sampleEpisode(test::scenario(), Campaign::kNominal, 1, i), *dls, &sync);
     EXPECT_GT(sync.armTravel, 0.5);  // rad of joint motion: the arm really moved
-    EXPECT_LT(sync.worst, 0.01 * kDeg);
+    EXPECT_LT(sync.worst, 0.01 * kRadPerDeg);
     EXPECT_EQ(r.saturation.baseTorqueTicks, 0U);
     std::printf(
         "episode %d: max base attitude error %.2e deg, position drift %.2e m, arm travel %.2f "
         "rad\n",
-        static_cast<int>(i), sync.worst / kDeg, sync.positionDrift, sync.armTravel);
+        static_cast<int>(i), sync.worst * kDegPerRad, sync.positionDrift, sync.armTravel);
   }
 }
 

@@ -3,8 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
+#include "fsw/core/units.hpp"
 #include "sim/config/scenario_config.hpp"
 #include "sim/scenario/rng.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -12,7 +11,7 @@
 namespace syncarm::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kRadPerDeg;
 
 class ScenarioTest : public ::testing::Test {
  protected:
@@ -29,11 +28,11 @@ TEST_F(ScenarioTest, NominalDrawsStayInTheirRanges) {
   constexpr int kN = 4000;
   for (int i = 0; i < kN; ++i) {
     const ScenarioSample s = draw("nominal", static_cast<std::uint64_t>(i));
-    ASSERT_LE(std::abs(s.spinRate), 3.0 * kDeg);
+    ASSERT_LE(std::abs(s.spinRate), 3.0 * kRadPerDeg);
     ASSERT_EQ(s.spinError, 0.0);
     for (int j = 0; j < 7; ++j) {
       ASSERT_LE(std::abs(s.qm0(j) - cfg.nominalQm[static_cast<std::size_t>(j)]),
-                15.0 * kDeg + 1e-12);
+                15.0 * kRadPerDeg + 1e-12);
     }
     ASSERT_LE(std::abs(s.distance - 5.0), 0.25);
     const double rho = s.graspPointT.head<2>().norm();
@@ -43,10 +42,10 @@ TEST_F(ScenarioTest, NominalDrawsStayInTheirRanges) {
     inner += rho < 0.5 / std::sqrt(2.0) ? 1 : 0;
     // Approach axis x_EE into the face (+z_T), tilted by at most 10 deg.
     const Eigen::Vector3d x = s.eeRotationT.col(0);
-    ASSERT_LE(std::acos(std::min(1.0, x.z())), 10.0 * kDeg + 1e-9);
+    ASSERT_LE(std::acos(std::min(1.0, x.z())), 10.0 * kRadPerDeg + 1e-9);
     ASSERT_TRUE((s.eeRotationT.transpose() * s.eeRotationT).isIdentity(1e-12));
     ASSERT_NEAR(s.eeRotationT.determinant(), 1.0, 1e-12);
-    ASSERT_LE(std::abs(s.roll), 90.0 * kDeg);
+    ASSERT_LE(std::abs(s.roll), 90.0 * kRadPerDeg);
     ASSERT_EQ(s.massFactor[3], 1.0);
   }
   // Uniform by area: half the points inside radius R / sqrt(2) (binomial 5 sigma).
@@ -74,7 +73,7 @@ TEST_F(ScenarioTest, OneSeedOneScenarioAndCampaignsVaryOnlyTheirParameter) {
     const ScenarioSample se = draw("spin-error", i);
     ASSERT_EQ(se.spinRate, a.spinRate);
     ASSERT_EQ(se.qm0, a.qm0);
-    ASSERT_LE(std::abs(se.spinError), 0.5 * kDeg);
+    ASSERT_LE(std::abs(se.spinError), 0.5 * kRadPerDeg);
     const ScenarioSample lt = draw("large-target", i);
     ASSERT_LE(lt.graspPointT.head<2>().norm(), 1.5);
     ASSERT_NEAR(lt.graspPointT.head<2>().norm(), 3.0 * a.graspPointT.head<2>().norm(), 1e-12);
