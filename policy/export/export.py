@@ -12,8 +12,9 @@ tests/unit/policy). The observation normalization is folded in as the
 image's offsets and scales: x = (obs - offset) * scale, exactly the
 normalizer the actor was trained with.
 
-golden.bin layout (little-endian): u32 count, u32 obs_dim (32), u32 mean_dim
-(7), then count*32 float32 observations (raw SI), then count*7 float32 means.
+golden.bin layout (little-endian): u32 count, u32 obs_dim, u32 mean_dim, then
+count*obs_dim float32 observations (raw SI), then count*mean_dim float32 means;
+the sizes are the env module's (syncarm_env.OBS_DIM, ACT_DIM, from --build-dir).
 """
 
 import argparse
@@ -30,7 +31,7 @@ import envs  # noqa: E402,F401  (threads, malloc)
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
-from nets import ACT_DIM, OBS_DIM, Actor, ObsNorm, linear_layers  # noqa: E402
+from nets import Actor, ObsNorm, linear_layers  # noqa: E402
 
 torch.set_num_threads(1)
 ACTION_SCALE = 0.05235987755982988  # rad/s: 3 deg/s (SPEC §3), per unit of clipped mean
@@ -46,12 +47,13 @@ def find_tool(build_dir, name):
     return found[0]
 
 
-def load(checkpoint):
+def load(checkpoint, se):
+    """The actor and normalizer of a checkpoint, sized by the env module se."""
     ck = torch.load(checkpoint)
-    actor = Actor()
+    actor = Actor(se.OBS_DIM, se.ACT_DIM)
     actor.load_state_dict(ck["actor"])
     actor.eval()
-    norm = ObsNorm()
+    norm = ObsNorm(se.OBS_DIM)
     norm.load_state_dict(ck["norm"])
     if not norm.frozen:
         norm.freeze()
@@ -62,7 +64,7 @@ def golden(actor, norm, count, seed):
     """Random observations spread like the training data: N(0, 1) in the
     normalized space (plus 10 % at 3 sigma), mapped back to raw SI."""
     g = np.random.default_rng(seed)
-    z = g.standard_normal((count, OBS_DIM)).astype(np.float32)
+    z = g.standard_normal((count, actor.obs_dim)).astype(np.float32)
     z[: count // 10] *= 3.0
     obs = (z / norm.scale.numpy() + norm.offset.numpy()).astype(np.float32)
     with torch.no_grad():
@@ -82,7 +84,7 @@ def main(argv=None):
     p.add_argument("--golden-seed", type=int, default=12345)
     a = p.parse_args(argv)
 
-    actor, norm, _ = load(a.checkpoint)
+    actor, norm, _ = load(a.checkpoint, envs.import_env(a.build_dir))
     base = a.out[:-4] if a.out.endswith(".img") else a.out
     name = os.path.basename(base)
     model_id = (a.model_id or name)[:32]
@@ -117,7 +119,7 @@ def main(argv=None):
 
     obs, mean = golden(actor, norm, a.golden_count, a.golden_seed)
     with open(base + ".golden.bin", "wb") as f:
-        f.write(struct.pack("<III", a.golden_count, OBS_DIM, ACT_DIM))
+        f.write(struct.pack("<III", a.golden_count, actor.obs_dim, actor.act_dim))
         f.write(obs.astype("<f4").tobytes())
         f.write(mean.astype("<f4").tobytes())
     print(json.dumps({"image": a.out, "golden": base + ".golden.bin", "model_id": model_id,

@@ -13,6 +13,11 @@ import hashlib
 import json
 import os
 import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "train"))
+import envs  # noqa: E402  (the env module's sizes)
+from nets import HIDDEN  # noqa: E402
 
 PAPER = {"nominal": "100 % (5 cm / 5 deg / 30 s), first entry mean 103 s, max 219 s",
          "spin-error": "94 %", "large-target": "100 % up to 64.5 cm goal radius",
@@ -150,7 +155,14 @@ def training_table(cfg, summ):
     return L
 
 
-def hyperparameter_table(cfg, config_note):
+def network_line(obs_dim, act_dim):
+    """The layer sizes of policy/train/nets.py, with the env module's observation and action sizes."""
+    hidden = "-".join(str(h) for h in HIDDEN)
+    return ("actor %d-%s-%d tanh, identity output (0-%d mean, %d-%d std via softplus + 1e-3), critic %d-%s-1 tanh"
+            % (obs_dim, hidden, 2 * act_dim, act_dim - 1, act_dim, 2 * act_dim - 1, obs_dim, hidden))
+
+
+def hyperparameter_table(cfg, config_note, network):
     """Every argument of the training call, each marked with where its value comes from."""
     L = ["\nEvery hyperparameter (the command line's full argument set, `config.json`)%s:\n" % (
         (" — " + config_note) if config_note else "")]
@@ -164,8 +176,7 @@ def hyperparameter_table(cfg, config_note):
         else:
             src = "ours"
         L.append("| `%s` | %s | %s |" % (k, cfg[k], src))
-    L.append("\nFixed in code (`policy/train/nets.py`): actor 32-300-300-300-14 tanh, identity output "
-             "(0-6 mean, 7-13 std via softplus + 1e-3), critic 32-300-300-300-1 tanh; Adam eps 1e-5; "
+    L.append("\nFixed in code (`policy/train/nets.py`): " + network + "; Adam eps 1e-5; "
              "observation normalizer: Welford statistics over the first data (the expert's iteration with "
              "BC, else `norm_warmup` steps), then frozen, std floor 1e-3; advantages normalized per minibatch; "
              "time-limit truncation bootstrapped with V(final observation); actions clipped to [-1, 1] "
@@ -227,7 +238,8 @@ def main():
     L = image_section(a, name)
     L.append(warm_start_line(cfg))
     L += training_table(cfg, summ)
-    L += hyperparameter_table(cfg, a.config_note)
+    se = envs.import_env(a.build_dir)
+    L += hyperparameter_table(cfg, a.config_note, network_line(se.OBS_DIM, se.ACT_DIM))
     L += learning_section(bc, prog, name)
     L += evaluation_section(a, name)
     L += closing_section(a)

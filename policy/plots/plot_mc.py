@@ -7,6 +7,8 @@ from `syncarm mc` output folders (episodes.csv, series.csv, summary.json).
 The first DIR drives Figures 5, 6, 8 and 11; Figures 9 and 10 overlay every
 DIR (the paper compares nominal and spin-error there). Degrees and
 centimetres only here, at the edge (SPEC §2). Debian's matplotlib + numpy.
+The agent step is summary.json's agent_step_s (the flight table's, written
+by syncarm mc); this script runs without the env module.
 """
 import argparse
 import csv
@@ -19,6 +21,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+HIST_BINS = 30  # about this many bins over the range of a histogram
 
 
 def read_csv(path):
@@ -35,6 +39,8 @@ def load(folder):
     se = read_csv(series_path) if os.path.exists(series_path) else {}
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
+    if "agent_step_s" not in summary:
+        raise ValueError("summary.json has no agent_step_s (a syncarm mc before issue 27: run it again)")
     return ep, se, summary
 
 
@@ -100,14 +106,14 @@ def fig8(ep, out):
     plt.close(fig)
 
 
-def histogram(runs, key, xlabel, title, name, out):
+def histogram(runs, key, xlabel, title, name, out, step):
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     data = [ep[key][ep[key] >= 0] for _, ep in runs]
     lo = min((float(np.min(d)) for d in data if len(d)), default=0.0)
     hi = max((float(np.max(d)) for d in data if len(d)), default=1.0)
-    # Bin edges on the 0.3 s agent-step grid, so no bin catches more sample times than another.
-    width = 0.3 * max(1, int(np.ceil((hi - lo) / 30 / 0.3)))
-    bins = np.arange(np.floor(lo / 0.3) * 0.3 - 0.15, hi + width, width)
+    # Bin edges on the agent-step grid (step s), so no bin catches more sample times than another.
+    width = step * max(1, int(np.ceil((hi - lo) / HIST_BINS / step)))
+    bins = np.arange(np.floor(lo / step) * step - step / 2, hi + width, width)
     for (label, _), d in zip(runs, data):
         ax.hist(d, bins=bins, alpha=0.55, label=f"{label} (mean {np.mean(d):.1f} s)")
     ax.set_xlabel(xlabel)
@@ -194,10 +200,15 @@ def main(argv):
     fig6(se, summary, out)
     fig8(ep, out)
     pairs = [(label, e) for label, e, _, _ in runs]
+    steps = {s["agent_step_s"] for _, _, _, s in runs}
+    if len(steps) != 1:
+        print(f"syncarm plot: the folders' agent steps differ: {sorted(steps)} s", file=sys.stderr)
+        return 1
+    step = steps.pop()
     histogram(pairs, "first_entry_s", "first entry in the thresholds [s]",
-              "First EE entry in threshold", "fig9_first_entry_hist.png", out)
+              "First EE entry in threshold", "fig9_first_entry_hist.png", out, step)
     histogram(pairs, "longest_inside_s", "longest consecutive time in the thresholds [s]",
-              "EE consecutive time in threshold", "fig10_longest_inside_hist.png", out)
+              "EE consecutive time in threshold", "fig10_longest_inside_hist.png", out, step)
     fig11(ep, summary, out)
     print(f"syncarm plot: figures 5, 6, 8, 9, 10, 11 -> {out}")
     if a.table:

@@ -35,8 +35,8 @@ def behaviour_cloning(trainer, ep_writer):
         trainer.log_episodes(batch["ends"], trainer.bc_steps, ep_writer, "bc%d" % k)
         trainer.bc_steps += a.bc_steps * a.n_envs
         succ = [e[5] for e in batch["ends"]]
-        data_o.append(batch["obs"].reshape(-1, 32))
-        data_a.append(batch["expert"].reshape(-1, 7))
+        data_o.append(batch["obs"].reshape(-1, batch["obs"].shape[-1]))
+        data_a.append(batch["expert"].reshape(-1, batch["expert"].shape[-1]))
         if k == 0:
             trainer.norm.update(data_o[0])
             trainer.norm.freeze()

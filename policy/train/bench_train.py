@@ -33,12 +33,13 @@ args = ppo_args.parse(["--out", tempfile.mkdtemp()])
 trainer = ppo.Trainer(args)
 T, n = args.rollout, args.n_envs
 g = np.random.default_rng(0)
-batch = {"obs": g.standard_normal((T + 1, n, 32)).astype(np.float32),
-         "act": g.standard_normal((T, n, 7)).astype(np.float32),
+O, A = trainer.actor.obs_dim, trainer.actor.act_dim
+batch = {"obs": g.standard_normal((T + 1, n, O)).astype(np.float32),
+         "act": g.standard_normal((T, n, A)).astype(np.float32),
          "logp": g.standard_normal((T, n)).astype(np.float32),
          "rew": g.standard_normal((T, n)).astype(np.float32),
          "term": np.zeros((T, n), bool), "trunc": np.zeros((T, n), bool),
-         "final_obs": np.zeros((T, n, 32), np.float32)}
+         "final_obs": np.zeros((T, n, O), np.float32)}
 times = []
 for i in range(4):
     t = time.perf_counter()

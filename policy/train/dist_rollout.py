@@ -234,13 +234,13 @@ class DistRollout:
             # final_obs equals the next observation except where an episode ended (the env resets there).
             done = batch["term"] | batch["trunc"]
             batch["final_obs"] = batch["obs"][1:].copy()
-            batch["final_obs"][done] = self._final_rows(parts, done)
+            batch["final_obs"][done] = self._final_rows(parts, done, batch["obs"].shape[-1])
             batch["norm"] = self._replay_norm(batch["obs"])
         return batch
 
-    def _final_rows(self, parts, done):
+    def _final_rows(self, parts, done, obs_dim):
         """The workers' final observations of ended episodes, in the (step, env) order of done's nonzeros."""
-        rows = np.zeros((self.req["steps"], self.n, 32), np.float32)
+        rows = np.zeros((self.req["steps"], self.n, obs_dim), np.float32)
         for w, p in enumerate(parts):
             lo, hi = env_slice(self.n, self.k, w)
             rows[:, lo:hi][p["term"] | p["trunc"]] = p["final_rows"]
@@ -250,7 +250,7 @@ class DistRollout:
         """The normalizer as the single trainer's worker leaves it: updated per step with all n envs until frozen."""
         from nets import ObsNorm
 
-        norm = ObsNorm()
+        norm = ObsNorm(obs.shape[-1])
         norm.load_state_dict(dict(self.req_norm))
         left = self.req["warmup_left"]
         for t in range(self.req["steps"]):

@@ -5,6 +5,10 @@ the normalized joint-rate command, 7-13 its standard deviation), critic
 32-300-300-300-1 tanh. The last layers are linear (identity), as the flight
 image declares them. The std head goes through softplus (+ a floor) so any
 raw output gives a valid std; the flight engine never reads it (SPEC §6).
+
+The observation and action sizes are the env module's (syncarm_env.OBS_DIM,
+ACT_DIM, from sim/python/module.cpp): callers pass them, nothing here
+writes them again.
 """
 
 import math
@@ -12,8 +16,6 @@ import math
 import torch
 from torch import nn
 
-OBS_DIM = 32
-ACT_DIM = 7
 HIDDEN = (300, 300, 300)
 STD_FLOOR = 1e-3
 
@@ -34,36 +36,40 @@ def linear_layers(seq):
 
 
 class Actor(nn.Module):
-    """pi(a|o): Gaussian with mean = out[0:7], std = softplus(out[7:14]) + floor."""
+    """pi(a|o): Gaussian with mean = out[:act_dim], std = softplus(out[act_dim:]) + floor.
+    obs_dim, act_dim: the env module's OBS_DIM and ACT_DIM."""
 
-    def __init__(self, init_std=0.3):
+    def __init__(self, obs_dim, act_dim, init_std=0.3):
         super().__init__()
-        self.net = mlp((OBS_DIM,) + HIDDEN + (2 * ACT_DIM,))
+        self.obs_dim, self.act_dim = obs_dim, act_dim
+        self.net = mlp((obs_dim,) + HIDDEN + (2 * act_dim,))
         last = linear_layers(self.net)[-1]
         with torch.no_grad():
-            last.weight[:ACT_DIM].mul_(0.01)  # near-zero initial mean (PPO practice)
-            last.bias[:ACT_DIM].zero_()
-            last.weight[ACT_DIM:].mul_(0.01)
-            last.bias[ACT_DIM:].fill_(softplus_inverse(init_std - STD_FLOOR))
+            last.weight[:act_dim].mul_(0.01)  # near-zero initial mean (PPO practice)
+            last.bias[:act_dim].zero_()
+            last.weight[act_dim:].mul_(0.01)
+            last.bias[act_dim:].fill_(softplus_inverse(init_std - STD_FLOOR))
 
     def forward(self, x):
         out = self.net(x)
-        mean = out[..., :ACT_DIM]
-        std = nn.functional.softplus(out[..., ACT_DIM:]) + STD_FLOOR
+        mean = out[..., :self.act_dim]
+        std = nn.functional.softplus(out[..., self.act_dim:]) + STD_FLOOR
         return mean, std
 
     def set_std(self, std):
         """Resets the std head to a constant (after behaviour cloning)."""
         last = linear_layers(self.net)[-1]
         with torch.no_grad():
-            last.weight[ACT_DIM:].zero_()
-            last.bias[ACT_DIM:].fill_(softplus_inverse(std - STD_FLOOR))
+            last.weight[self.act_dim:].zero_()
+            last.bias[self.act_dim:].fill_(softplus_inverse(std - STD_FLOOR))
 
 
 class Critic(nn.Module):
-    def __init__(self):
+    """V(o); obs_dim: the env module's OBS_DIM."""
+
+    def __init__(self, obs_dim):
         super().__init__()
-        self.net = mlp((OBS_DIM,) + HIDDEN + (1,))
+        self.net = mlp((obs_dim,) + HIDDEN + (1,))
 
     def forward(self, x):
         return self.net(x).squeeze(-1)
@@ -78,9 +84,10 @@ class ObsNorm:
     engine applies it (the image stores offset and scale). Statistics are
     gathered (Welford, float64) during a warm-up and then frozen, so the
     policy function never shifts under the optimizer and the export is exact.
+    dim: the env module's OBS_DIM.
     """
 
-    def __init__(self, dim=OBS_DIM, min_std=1e-3):
+    def __init__(self, dim, min_std=1e-3):
         self.count = 0
         self.mean = torch.zeros(dim, dtype=torch.float64)
         self.m2 = torch.zeros(dim, dtype=torch.float64)

@@ -8,6 +8,7 @@ whose mean reward_sum is drawn as a line, the score to reach.
 """
 import argparse
 import csv
+import json
 import os
 
 import matplotlib
@@ -33,8 +34,11 @@ def plot(run, out=None, window=32, baseline=None):
         b = [float(r["reward_sum"]) for r in csv.DictReader(open(baseline))]
         ax.axhline(sum(b) / len(b), color="tab:green", ls="--",
                    label="DLS baseline, mean of %d episodes (flight engine)" % len(b))
-    ax.set_xlabel("environment steps (0.3 s each)")
-    ax.set_ylabel("episode reward (Eq. 11-13, 420 s)")
+    # The agent step is the run's (summary.json, from the env module); older runs lack it.
+    spath = os.path.join(run, "summary.json")
+    step = json.load(open(spath)).get("agent_step_s") if os.path.exists(spath) else None
+    ax.set_xlabel("environment steps" + (" (%g s each)" % step if step else ""))
+    ax.set_ylabel("episode reward (Eq. 11-13, one episode)")
     ax.set_title("Average episode reward throughout training (cf. paper Fig. 4)")
     ax.grid(alpha=0.3)
     if ax.get_legend_handles_labels()[0]:

@@ -81,9 +81,12 @@ class Trainer:
         os.makedirs(args.out, exist_ok=True)
         torch.manual_seed(args.seed)
         self.gen = torch.Generator().manual_seed(args.seed)
-        self.actor = Actor(args.init_std)
-        self.critic = Critic()
-        self.norm = ObsNorm()
+        # The sizes and the agent step are the env module's (sim/python/module.cpp).
+        self.env_module = envs.import_env(args.build_dir)
+        obs_dim, act_dim = self.env_module.OBS_DIM, self.env_module.ACT_DIM
+        self.actor = Actor(obs_dim, act_dim, args.init_std)
+        self.critic = Critic(obs_dim)
+        self.norm = ObsNorm(obs_dim)
         self.opt = torch.optim.Adam([
             {"params": self.actor.parameters(), "lr": args.lr_actor},
             {"params": self.critic.parameters(), "lr": args.lr_critic},
@@ -207,7 +210,7 @@ class Trainer:
             gae = delta + a.gamma * a.gae_lambda * nonterm * gae
             adv[t] = gae
         ret = adv + V[:T]
-        return (X[:T].reshape(T * n, 32), torch.from_numpy(batch["act"]).reshape(T * n, 7),
+        return (X[:T].reshape(T * n, -1), torch.from_numpy(batch["act"]).reshape(T * n, -1),
                 torch.from_numpy(batch["logp"]).reshape(-1), adv.reshape(-1), ret.reshape(-1))
 
     def update(self, batch, critic_only):
@@ -294,6 +297,7 @@ class Trainer:
         tt, wall = self.timer.t, self.wall()
         steps = self.iteration * a_batch(self.args)
         summary = {"ppo_steps": steps, "bc_steps": self.bc_steps, "iterations": self.iteration,
+                   "agent_step_s": self.env_module.AGENT_STEP_S,
                    "episodes": self.episodes, "wall_s": wall, "timers_s": tt, "overlap": self.args.overlap,
                    "update_share": tt["update"] / max(wall, 1e-9),
                    "update_ms_per_minibatch": 1e3 * tt["update"] / max(

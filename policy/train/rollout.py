@@ -35,13 +35,13 @@ def collect(env, actor, norm, steps, obs, noise_seed, warmup_left, rows=None):
     n = env.n
     lo, hi, n_all = rows or (0, n, n)
     gen = torch.Generator().manual_seed(noise_seed)
-    O = np.zeros((steps + 1, n, 32), np.float32)
-    A = np.zeros((steps, n, 7), np.float32)
+    O = np.zeros((steps + 1, n, obs.shape[-1]), np.float32)
+    A = np.zeros((steps, n, actor.act_dim), np.float32)
     LP = np.zeros((steps, n), np.float32)
     R = np.zeros((steps, n), np.float32)
     TE = np.zeros((steps, n), bool)
     TR = np.zeros((steps, n), bool)
-    F = np.zeros((steps, n, 32), np.float32)
+    F = np.zeros((steps, n, obs.shape[-1]), np.float32)
     ends = []
     t_env = t_pol = 0.0
     O[0] = obs
@@ -76,8 +76,8 @@ def expert_rollout(env, actor, norm, steps, obs, use_expert):
     import torch
 
     n = env.n
-    O = np.zeros((steps, n, 32), np.float32)
-    E = np.zeros((steps, n, 7), np.float32)
+    O = np.zeros((steps, n, obs.shape[-1]), np.float32)
+    E = np.zeros((steps, n, actor.act_dim), np.float32)
     ends, t_env, t_pol = [], 0.0, 0.0
     for t in range(steps):
         O[t] = obs
@@ -108,10 +108,11 @@ def _serve(conn, cfg):
     try:
         se = envs.import_env(cfg["build_dir"])
         env = se.BatchEnv(cfg["config"], cfg["campaign"], cfg["n_envs"], cfg["env_threads"], 1)
+        actor, norm = Actor(se.OBS_DIM, se.ACT_DIM), ObsNorm(se.OBS_DIM)
         failed = None
     except (Exception, SystemExit) as e:  # answered to the first request
         failed = "cannot make the env: %r" % e
-    actor, norm, obs = Actor(), ObsNorm(), None
+    obs = None
     while True:
         try:
             msg = conn.recv()

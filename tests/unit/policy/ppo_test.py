@@ -65,11 +65,11 @@ def case_learns(build, tmp):
                ["--n-envs", "16", "--rollout", "128", "--total-steps", "98304", "--norm-warmup", "2048",
                 "--lr-actor", "1e-4", "--lr-critic", "3e-4", "--checkpoint-every", "100"])
     se = envs.import_env(build)
-    norm = ObsNorm()
+    norm = ObsNorm(se.OBS_DIM)
     norm.load_state_dict(ck["norm"])
     torch.manual_seed(seed)  # the trainer's first draw: its untrained actor
-    untrained = Actor(ck["args"]["init_std"])
-    trained = Actor()
+    untrained = Actor(se.OBS_DIM, se.ACT_DIM, ck["args"]["init_std"])
+    trained = Actor(se.OBS_DIM, se.ACT_DIM)
     trained.load_state_dict(ck["actor"])
     rand_s, se_s = partial_return(se, untrained, norm, sample=True)
     rand_m, se_m = partial_return(se, untrained, norm, sample=False)

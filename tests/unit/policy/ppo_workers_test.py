@@ -105,7 +105,6 @@ def worker_pids(pid):
 
 def case_layout(build, tmp):
     import dist_rollout
-    from nets import OBS_DIM
 
     s = train(build, os.path.join(tmp, "s"), [])
     g = train(build, os.path.join(tmp, "g"), ["--workers", "1"])
@@ -115,8 +114,8 @@ def case_layout(build, tmp):
     p = os.path.join(tmp, "p")
     ck = train(build, p, ["--workers", "2", "--checkpoint-every", "1", "--time-limit-s", "1e-6"])
     obs = ck["pending"]["obs"]
-    assert ck["iteration"] == 1 and obs.shape == (201, 2, OBS_DIM), obs.shape
     se = envs.import_env(build)
+    assert ck["iteration"] == 1 and obs.shape == (201, 2, se.OBS_DIM), obs.shape
     reset_seed = SEED * 1_000_003 + 1
     for w in range(2):
         one = se.BatchEnv(envs.SCENARIO, "nominal", 1, 1, 1)

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "fsw/core/units.hpp"
+#include "fsw/exec/rate_group_table.hpp"
 #include "sim/mc/replay_file.hpp"
 
 namespace syncarm::tools {
@@ -174,6 +175,7 @@ void writeSummary(const std::string& path, std::span<const EpisodeRecord> record
                              {{"position_m", ec.thresholds.position},
                               {"theta_deg", ec.thresholds.angle * kDegPerRad},
                               {"hold_s", ec.thresholds.hold}}},
+                            {"agent_step_s", exec::periodS(ec.ticksPerStep, ec.controlPeriod)},
                             {"success_rate", s.successes / s.n},
                             {"entered", s.entered},
                             {"first_entry_mean_s", s.entered > 0 ? s.firstSum / s.entered : -1.0},
