@@ -26,3 +26,12 @@ add_test(NAME checks_det_math
 add_test(NAME checks_det_math_planted
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_det_math.py)
 set_tests_properties(checks_det_math checks_det_math_planted PROPERTIES LABELS unit)
+
+# The agent step has one source (issue 27): toolchain/checks/check_periods.py
+# on the tree, and on a planted duplicate in a copy of it.
+add_test(NAME checks_periods
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/toolchain/checks/check_periods.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME checks_periods_planted
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_periods.py)
+set_tests_properties(checks_periods checks_periods_planted PROPERTIES LABELS unit)
