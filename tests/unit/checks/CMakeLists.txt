@@ -35,3 +35,12 @@ add_test(NAME checks_sim_deps
 add_test(NAME checks_sim_deps_planted
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_sim_deps.py)
 set_tests_properties(checks_sim_deps checks_sim_deps_planted PROPERTIES LABELS unit)
+
+# The agent step has one source (issue 27): toolchain/checks/check_periods.py
+# on the tree, and on a planted duplicate in a copy of it.
+add_test(NAME checks_periods
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/toolchain/checks/check_periods.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME checks_periods_planted
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_periods.py)
+set_tests_properties(checks_periods checks_periods_planted PROPERTIES LABELS unit)

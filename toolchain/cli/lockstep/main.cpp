@@ -148,7 +148,8 @@ int run(const Options& o) {
   }
   for (int done = 0; done < o.steps; done += 100) {
     run->runSteps(std::min(100, o.steps - done));
-    std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s", run->executive().ticks() * 0.01,
+    std::fprintf(stderr, "\r[fsw] t = %6.1f s  mode %s",
+                 run->executive().ticks() * exec::kMinorFrameS,
                  exec::toString(run->executive().mode()));
   }
   const lockstep::LockstepResult r = run->finish();

@@ -1,20 +1,8 @@
 #include "toolchain/cli/sil/telemetry_hash.hpp"
 
-#include <cstddef>
 #include <cstring>
 
 namespace syncarm::ground {
-namespace {
-
-void fnvBytes(std::uint64_t& h, const void* p, std::size_t n) {
-  const auto* b = static_cast<const unsigned char*>(p);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= b[i];
-    h *= 0x100000001B3ULL;
-  }
-}
-
-}  // namespace
 
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {
   syncarm_msg_Telemetry c = t;
@@ -27,8 +15,7 @@ std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t) {
   std::memset(c.deadline_misses, 0, sizeof(c.deadline_misses));
   c.events_stored = 0;
   c.events_suppressed = 0;
-  fnvBytes(h, &c, sizeof(c));
-  return h;
+  return core::fnv1a(h, &c, sizeof(c));
 }
 
 }  // namespace syncarm::ground

@@ -2,6 +2,7 @@
 // The telemetry hash: what a SIL run did, comparable across runs and slots.
 #include <cstdint>
 
+#include "fsw/core/fnv1a.hpp"
 #include "fsw/io/topics.hpp"
 
 namespace syncarm::ground {
@@ -11,6 +12,6 @@ namespace syncarm::ground {
 /// wall-clock-dependent ones (exec_mean_us, exec_max_us, overruns,
 /// deadline_misses, events_stored, events_suppressed), zeroed.
 std::uint64_t hashTelemetry(std::uint64_t h, const syncarm_msg_Telemetry& t);
-inline constexpr std::uint64_t kHashSeed = 0xCBF29CE484222325ULL;
+inline constexpr std::uint64_t kHashSeed = core::kFnvBasis;
 
 }  // namespace syncarm::ground
