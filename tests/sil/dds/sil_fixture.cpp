@@ -178,10 +178,6 @@ std::mt19937_64 restartRng(std::uint64_t salt) {
   return std::mt19937_64(seed + salt);
 }
 
-double nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 std::uint32_t staleTicksBetween(const syncarm_msg_Telemetry& start,
                                 const syncarm_msg_Telemetry& to) {
   EXPECT_EQ(to.episode, start.episode) << "frames of two episodes";

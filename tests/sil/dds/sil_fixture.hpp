@@ -17,6 +17,7 @@
 #include "toolchain/cli/sil/child.hpp"
 #include "toolchain/cli/sil/ground.hpp"
 #include "toolchain/cli/sil/joint_path.hpp"
+#include "toolchain/cli/sil/steady_seconds.hpp"
 
 namespace syncarm::test {
 
@@ -95,7 +96,7 @@ class SilPair {
 std::mt19937_64 restartRng(std::uint64_t salt);
 
 /// Steady-clock seconds (the restart tests' wall figures; never asserted).
-double nowS();
+using ground::nowS;
 
 /// Where a restart test killed a process during a running episode.
 struct KillPoint {

@@ -1,5 +1,5 @@
 #pragma once
-// The clock of the ground side's timeouts (ground.cpp, child.cpp).
+// The clock of the ground side's timeouts (ground.cpp, child.cpp, the tap, the SIL tests).
 #include <chrono>
 
 namespace syncarm::ground {

@@ -23,6 +23,7 @@
 #include "fsw/io/dds_endpoint.hpp"
 #include "fsw/io/topics.hpp"
 #include "toolchain/cli/sil/loopback_config.hpp"
+#include "toolchain/cli/sil/steady_seconds.hpp"
 #include "toolchain/cli/tap/json_line.hpp"
 #include "toolchain/cli/tap/tap_events.hpp"
 #include "toolchain/cli/tap/tap_frames.hpp"
@@ -58,10 +59,6 @@ void emit(const std::string& line) {
     throw std::runtime_error("stdout closed");
 }
 
-double nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 class Tap {
  public:
   explicit Tap(const Options& o) : m_options(o) {
@@ -86,7 +83,7 @@ class Tap {
              .num("run_id", m_options.runId).flag("states", m_options.states)
              .num("state_every_ticks", m_options.stateEvery).line());
     std::fflush(stdout);
-    double lastBeat = nowS();
+    double lastBeat = ground::nowS();
     while (!g_stop.load()) {
       // Telemetry and status wake the waitset; the 100 Hz-of-sim-time
       // streams are polled at most every 10 ms of wall time instead, so a
@@ -95,9 +92,9 @@ class Tap {
       takeTelemetry();
       takeStatus();
       if (m_options.states) takeStates();
-      if (nowS() - lastBeat >= 1.0) {
+      if (ground::nowS() - lastBeat >= 1.0) {
         heartbeat();
-        lastBeat = nowS();
+        lastBeat = ground::nowS();
       }
       std::fflush(stdout);
     }
