@@ -17,12 +17,6 @@ gnc::Status ControlTask::configure(const ControlConfig& c) {
   return m_loop.configure(*c.model, c.gains, c.limits, c.controlPeriod);
 }
 
-exec::Status ControlTask::attach(exec::Executive& ex, std::size_t group) noexcept {
-  return exec::firstError({ex.addTask(group, *this), ex.addInput(group, navIn),
-                           ex.addInput(group, ratesIn), ex.addOutput(group, m_actuatorOut),
-                           ex.addOutput(group, m_statusOut)});
-}
-
 void ControlTask::resetEpisode(const NavFrame& n) {
   m_loop.reset(m_state);
   m_status.episode = n.episode;

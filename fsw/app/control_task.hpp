@@ -38,9 +38,6 @@ class ControlTask final : public exec::Task {
   /// Init time. kOk, or kBadArgument (no model or events, a 7-joint arm
   /// expected, bad gains or limits).
   [[nodiscard]] gnc::Status configure(const ControlConfig& c);
-  /// Adds the task, its inputs and outputs to `group` of `ex`. Configure time.
-  /// Returns kOk or the executive's first refusal.
-  exec::Status attach(exec::Executive& ex, std::size_t group) noexcept;
   const char* name() const noexcept override { return "control"; }
   /// One tick. Control thread.
   void step(exec::TaskContext& ctx) noexcept override;

@@ -40,13 +40,29 @@ int FlightCore::configureGnc(const FlightOptions& o) noexcept {
   return 0;
 }
 
+// Each task with the inputs its group latches at release and the ports it
+// publishes at its deadline; `nav` is written by the I/O thread.
 bool FlightCore::wireExecutive() noexcept {
   const exec::ExecConfig ec{table, exec::Threading::kSingle, false};
-  return exec.configure(ec, clock) == exec::Status::kOk &&
-         exec.addExternalInput(nav) == exec::Status::kOk &&
-         control.attach(exec, exec::kControl) == exec::Status::kOk &&
-         guidance.attach(exec, exec::kGuidance) == exec::Status::kOk &&
-         telemetryTask.attach(exec, exec::kTelemetry) == exec::Status::kOk;
+  if (exec.configure(ec, clock) != exec::Status::kOk) return false;
+  using exec::kControl, exec::kGuidance, exec::kTelemetry;
+  return exec::firstError({
+             exec.addExternalInput(nav),
+             exec.addTask(kControl, control),
+             exec.addInput(kControl, control.navIn),
+             exec.addInput(kControl, control.ratesIn),
+             exec.addOutput(kControl, actuators),
+             exec.addOutput(kControl, controlStatus),
+             exec.addTask(kGuidance, guidance),
+             exec.addInput(kGuidance, guidance.navIn),
+             exec.addOutput(kGuidance, rates),
+             exec.addOutput(kGuidance, guidanceStatus),
+             exec.addTask(kTelemetry, telemetryTask),
+             exec.addInput(kTelemetry, telemetryTask.controlIn),
+             exec.addInput(kTelemetry, telemetryTask.guidanceIn),
+             exec.addInput(kTelemetry, telemetryTask.healthIn),
+             exec.addOutput(kTelemetry, telemetry),
+         }) == exec::Status::kOk;
 }
 
 int FlightCore::configure(const FlightOptions& o) noexcept {

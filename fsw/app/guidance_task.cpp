@@ -18,11 +18,6 @@ gnc::Status GuidanceTask::configure(const GuidanceConfig& c) {
   return gnc::Status::kOk;
 }
 
-exec::Status GuidanceTask::attach(exec::Executive& ex, std::size_t group) noexcept {
-  return exec::firstError({ex.addTask(group, *this), ex.addInput(group, navIn),
-                           ex.addOutput(group, m_ratesOut), ex.addOutput(group, m_statusOut)});
-}
-
 void GuidanceTask::swapPoint(const NavFrame& n) {
   if (m_config.tables == nullptr) return;
   const std::uint32_t before = m_config.tables->activeVersion();

@@ -40,9 +40,6 @@ class GuidanceTask final : public exec::Task {
       : navIn(nav), m_ratesOut(rates), m_statusOut(status) {}
   /// Init time (allocates the model workspace). kOk or kBadArgument.
   [[nodiscard]] gnc::Status configure(const GuidanceConfig& c);
-  /// Adds the task, its input and outputs to `group` of `ex`. Configure time.
-  /// Returns kOk or the executive's first refusal.
-  exec::Status attach(exec::Executive& ex, std::size_t group) noexcept;
   const char* name() const noexcept override { return "guidance"; }
   /// One agent step. Guidance thread.
   void step(exec::TaskContext& ctx) noexcept override;

@@ -47,12 +47,6 @@ HoldReason holdReason(exec::Mode mode, bool commanded, std::uint8_t controlReque
   return control.deadlineMisses > 0 ? HoldReason::kDeadlineMiss : HoldReason::kOverrun;
 }
 
-exec::Status TelemetryTask::attach(exec::Executive& ex, std::size_t group) noexcept {
-  return exec::firstError({ex.addTask(group, *this), ex.addInput(group, controlIn),
-                              ex.addInput(group, guidanceIn), ex.addInput(group, healthIn),
-                              ex.addOutput(group, m_out)});
-}
-
 void TelemetryTask::step(exec::TaskContext& ctx) noexcept {
   (void)ctx;  // the frame carries the executive's own mode from its health port
   fillTelemetry(controlIn.get(), guidanceIn.get(), healthIn.get(), m_out.out());

@@ -34,9 +34,6 @@ class TelemetryTask final : public exec::Task {
                 const exec::Port<exec::ExecTelemetry>& health,
                 exec::Port<syncarm_msg_Telemetry>& out) noexcept
       : controlIn(control), guidanceIn(guidance), healthIn(health), m_out(out) {}
-  /// Adds the task, its inputs and output to `group` of `ex`. Configure time.
-  /// Returns kOk or the executive's first refusal.
-  exec::Status attach(exec::Executive& ex, std::size_t group) noexcept;
   const char* name() const noexcept override { return "telemetry"; }
   void step(exec::TaskContext& ctx) noexcept override;
 

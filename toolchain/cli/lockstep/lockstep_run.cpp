@@ -33,9 +33,28 @@ exec::Status LockstepRun::configure(exec::Threading threading) {
   exec::ExecConfig cfg;
   cfg.table = m_table;
   cfg.threading = threading;
-  return exec::firstError({m_exec.configure(cfg, m_clock), m_exec.addExternalInput(m_nav),
-                              m_control.attach(m_exec, exec::kControl),
-                              m_guidance.attach(m_exec, exec::kGuidance)});
+  if (const exec::Status s = m_exec.configure(cfg, m_clock); s != exec::Status::kOk) return s;
+  return connectRateGroups();
+}
+
+// The run's connections (its instances: lockstep_run.hpp): each task
+// with the inputs its group latches at release and the ports it publishes at
+// its deadline, as syncarm-fsw's core connects them
+// (fsw/app/flight_core.cpp); `nav` is written by tick().
+exec::Status LockstepRun::connectRateGroups() {
+  using exec::kControl, exec::kGuidance;
+  return exec::firstError({
+      m_exec.addExternalInput(m_nav),
+      m_exec.addTask(kControl, m_control),
+      m_exec.addInput(kControl, m_control.navIn),
+      m_exec.addInput(kControl, m_control.ratesIn),
+      m_exec.addOutput(kControl, m_torque),
+      m_exec.addOutput(kControl, m_controlStatus),
+      m_exec.addTask(kGuidance, m_guidance),
+      m_exec.addInput(kGuidance, m_guidance.navIn),
+      m_exec.addOutput(kGuidance, m_rates),
+      m_exec.addOutput(kGuidance, m_guidanceStatus),
+  });
 }
 
 exec::Status LockstepRun::start(const sim::ScenarioSample& sample) {

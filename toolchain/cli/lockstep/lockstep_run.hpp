@@ -67,6 +67,7 @@ class LockstepRun {
   const sim::PlantState& plantState() const { return m_plant.state(); }
 
  private:
+  exec::Status connectRateGroups();
   void tick();
 
   const sim::EpisodeConfig& m_config;
