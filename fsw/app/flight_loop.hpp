@@ -2,53 +2,62 @@
 // The I/O thread of syncarm-fsw: the lockstep driver of the executive.
 // Each pass: wait on the DDS waitset; execute telecommands; take nav and
 // joint samples; then one of
-//   - a new (episode, tick) pair: write the NavFrame, release the next
-//     executive tick, wait for the control job, send its commands;
+//   - a new (episode, tick) pair: release the next executive tick on it,
+//     send the control job's commands;
 //   - the nav of the tick already answered again (our reply was lost): send
 //     the same commands again;
 //   - no fresh tick for staleTimeoutNs during an episode (silence, or only
 //     resends of the tick answered: the sim lacks another reply, e.g. of a
-//     dead CAN bridge): release a tick on stale data (control counts it and
-//     holds after its stale limit).
+//     dead CAN bridge): report a nav timeout (a tick on stale data: control
+//     counts it and holds after its stale limit).
 // An episode's first tick is released on an executive tick of the same
 // phase in the guidance period (episode tick = executive tick mod 30): idle
 // ticks are released before it when needed, so guidance runs at episode
-// ticks 30n whatever came before. Telemetry frames go out at each telemetry
-// release, at a mode change and at an episode's last tick, at most one per
-// tick: on a mode change or a last tick the frame is filled from that tick's
-// jobs, also when a telemetry release falls on it.
+// ticks 30n whatever came before. After every tick it sends the telemetry
+// frame the core has for it, if any (CorePort::telemetry: at most one per
+// tick). The core is reached only through its port (core_port.hpp); the
+// loop owns no frame, flag or hold reason of the core's.
 #include <cstdint>
 
-#include "fsw/app/flight_topology.hpp"
+#include "fsw/app/command_output.hpp"
+#include "fsw/app/core_port.hpp"
+#include "fsw/app/nav_input.hpp"
+#include "fsw/app/telecommand_input.hpp"
+#include "fsw/app/telemetry_task.hpp"
+#include "fsw/io/dds_endpoint.hpp"
 
 namespace syncarm::app {
 
 class FlightLoop {
  public:
-  explicit FlightLoop(FlightTopology& t) noexcept : m_t(t) {}
-  /// Runs until a SHUTDOWN telecommand (0) or a DDS failure (3). Stops the executive.
-  int run() noexcept;
+  /// What the loop drives; every reference outlives the loop (the topology's instances).
+  struct Ports {
+    CorePort& core;
+    io::DdsDomain& dds;  ///< its waitset: nav, joint states (DDS bus), telecommands
+    NavInput& navInput;
+    CommandOutput& commandOutput;
+    TelemetryOutput& telemetryOutput;
+    TelecommandInput& telecommandInput;
+  };
+  explicit FlightLoop(const Ports& p) noexcept : m_p(p) {}
+  /// Runs until a SHUTDOWN telecommand (0) or a DDS failure (3); then stops
+  /// the executive. `staleTimeoutNs`: the silence in an episode that counts
+  /// as one missed tick. I/O thread, after the topology's init.
+  int run(std::int64_t staleTimeoutNs) noexcept;
 
  private:
-  enum class TickKind : std::uint8_t { kFresh, kStale, kIdle };
   void handleTelecommands() noexcept;
   void onPair() noexcept;
   void alignEpisodeStart(std::uint32_t episodeTick) noexcept;
-  void releaseTick(TickKind kind) noexcept;
-  void publishTelemetry(bool lastTick) noexcept;
-  EdgeCounters edge() const noexcept;
+  void afterTick(const TickOutcome& t) noexcept;
 
-  FlightTopology& m_t;
-  std::uint64_t m_execTick = 0;
-  std::uint64_t m_navSeq = 0;
+  Ports m_p;
   bool m_answered = false;  ///< the last processed (episode, tick) is known
   std::uint32_t m_lastEpisode = 0, m_lastTick = 0;
   ActuatorFrame m_lastCommands{};
   bool m_lastWasLast = false;
   bool m_inEpisode = false;  ///< between a first tick and the last-tick flag
   std::int64_t m_lastActivityNs = 0;
-  exec::Mode m_lastMode = exec::Mode::kStandby;
-  bool m_holdCommanded = false;
   bool m_shutdown = false;
 };
 

@@ -1,38 +1,192 @@
+// The connections of syncarm-fsw (instances: flight_topology.hpp): who
+// holds which port, which task, input and output goes in which rate group,
+// and what each edge component is given. Init time only.
 #include "fsw/app/flight_topology.hpp"
 
 #include <cstdio>
+#include <cstring>
 
 namespace syncarm::app {
 
-FlightTopology::FlightTopology() noexcept
-    : navInput(core.log), telecommands(core.exec, core.tables, core.log) {}
+// ---- the core: ports into the components ----------------------------------
 
-bool FlightTopology::prepareDds(const FlightOptions& o) noexcept {
+FlightCore::FlightCore() noexcept
+    : lockstepClock(eventLog),
+      executive(eventLog),
+      tableEvents(eventLog),
+      activeImage(tableService),
+      policyLaw(activeImage),
+      controlTask(nav, rates, actuators, controlStatus),
+      guidanceTask(nav, rates, guidanceStatus),
+      telemetryTask(controlStatus, guidanceStatus, executive.telemetryPort(), telemetry) {}
+
+// ---- the core: rate groups ------------------------------------------------
+
+// Each task with the inputs its group latches at release and the ports it
+// publishes at its deadline; `nav` is written by the I/O thread (CoreLink).
+exec::Status FlightCore::connectRateGroups() noexcept {
+  const exec::ExecConfig ec{rateGroups, exec::Threading::kSingle, false};
+  if (const exec::Status s = executive.configure(ec, lockstepClock); s != exec::Status::kOk) {
+    return s;
+  }
+  exec::Executive& ex = executive;
+  using exec::kControl, exec::kGuidance, exec::kTelemetry;
+  return exec::firstError({
+      ex.addExternalInput(nav),
+      ex.addTask(kControl, controlTask),
+      ex.addInput(kControl, controlTask.navIn),
+      ex.addInput(kControl, controlTask.ratesIn),
+      ex.addOutput(kControl, actuators),
+      ex.addOutput(kControl, controlStatus),
+      ex.addTask(kGuidance, guidanceTask),
+      ex.addInput(kGuidance, guidanceTask.navIn),
+      ex.addOutput(kGuidance, rates),
+      ex.addOutput(kGuidance, guidanceStatus),
+      ex.addTask(kTelemetry, telemetryTask),
+      ex.addInput(kTelemetry, telemetryTask.controlIn),
+      ex.addInput(kTelemetry, telemetryTask.guidanceIn),
+      ex.addInput(kTelemetry, telemetryTask.healthIn),
+      ex.addOutput(kTelemetry, telemetry),
+  });
+}
+
+// ---- the core: configuration (the law, the table service, the event log) --
+
+int FlightCore::configureGnc(const FlightOptions& o) noexcept {
+  gnc::DlsParams d = o.dls;
+  d.rateLimit = o.limits.jointRateCmd;
+  if (o.model == nullptr || dlsLaw.configure(*o.model, d) != gnc::Status::kOk) {
+    std::fprintf(stderr, "syncarm-fsw: DLS guidance: bad model\n");
+    return 2;
+  }
+  const ControlConfig cc{o.model, o.gains, o.limits, exec::kMinorFrameS, o.staleLimit, &eventLog};
+  gnc::ScorerConfig sc;
+  sc.thresholds = o.thresholds;
+  sc.reward.bonusThresholds = o.thresholds;
+  sc.controlPeriod = exec::kMinorFrameS;
+  sc.ticksPerStep = rateGroups[exec::kGuidance].divisor;
+  sc.stepsPerEpisode = 0x7FFFFFFF;  // flight does not end episodes; the simulator does
+  sc.singularityThreshold = o.singularityThreshold;
+  gnc::GuidanceLaw* law = o.lawOverride != nullptr ? o.lawOverride
+                          : o.policy               ? static_cast<gnc::GuidanceLaw*>(&policyLaw)
+                                                   : &dlsLaw;
+  const GuidanceConfig gc{o.model, law, o.policy, &tableService, sc, &eventLog};
+  if (controlTask.configure(cc) != gnc::Status::kOk ||
+      guidanceTask.configure(gc) != gnc::Status::kOk) {
+    std::fprintf(stderr, "syncarm-fsw: GNC components: bad configuration\n");
+    return 2;
+  }
+  return 0;
+}
+
+int FlightCore::configure(const FlightOptions& o) noexcept {
+  options = o;
+  if (o.guidanceDeadline < 1 || o.guidanceDeadline > exec::kGuidancePeriodTicks) {
+    std::fprintf(stderr, "syncarm-fsw: guidance deadline %u outside 1..%u ticks\n",
+                 o.guidanceDeadline, exec::kGuidancePeriodTicks);
+    return 2;
+  }
+  rateGroups =
+      exec::withPolicy(exec::flightRateGroups(o.guidanceDeadline), exec::OverrunPolicy::kLog);
+  const tables::TableService::Config tc{o.keys, o.storePath, &tableEvents};
+  if (tableService.configure(tc) != tables::TableStatus::kOk) {
+    std::fprintf(stderr, "syncarm-fsw: table service: no trusted key or bad store path\n");
+    return 2;
+  }
+  const tables::TableStatus boot = tableService.boot();
+  std::fprintf(stderr, "syncarm-fsw: boot image: %s (active version %u)\n", tables::toString(boot),
+               tableService.activeVersion());
+  if (const int rc = configureGnc(o); rc != 0) return rc;
+  if (connectRateGroups() != exec::Status::kOk) {
+    std::fprintf(stderr, "syncarm-fsw: executive configuration refused\n");
+    return 2;
+  }
+  return 0;
+}
+
+// ---- the edge -------------------------------------------------------------
+
+FlightTopology::FlightTopology() noexcept
+    : navInput(core.eventLog),
+      telecommandInput(core.executive, core.tableService, core.eventLog),
+      coreLink({.rateGroups = core.rateGroups,
+                .clock = core.lockstepClock,
+                .executive = core.executive,
+                .nav = core.nav,
+                .actuators = core.actuators,
+                .controlStatus = core.controlStatus,
+                .guidanceStatus = core.guidanceStatus,
+                .telemetry = core.telemetry,
+                .navInput = navInput,
+                .telecommandInput = telecommandInput}),
+      loop({.core = coreLink,
+            .dds = dds,
+            .navInput = navInput,
+            .commandOutput = commandOutput,
+            .telemetryOutput = telemetryOutput,
+            .telecommandInput = telecommandInput}) {}
+
+// The CAN port (CAN-over-UDP on 127.0.0.1, or SocketCAN), the CANopen master
+// on it and the joint bus over the master. Returns 0 or 3 (message on stderr).
+int FlightTopology::openCanBus(const JointBusOptions& b) noexcept {
+  can::CanPort* port = nullptr;
+  can::Status s;
+  if (b.canUdp) {
+    s = canUdp.open("127.0.0.1", b.canLocalPort, b.canRemotePort);
+    if (s == can::Status::kOk) s = canUdp.setTxBatching(true);  // a tick's frames: 1 datagram
+    port = &canUdp;
+  } else {
+    s = canSocket.open(b.canIf);
+    port = &canSocket;
+  }
+  if (s != can::Status::kOk) {
+    std::fprintf(stderr, "syncarm-fsw: CAN %s open failed: %s (%s)%s\n",
+                 b.canUdp ? "CAN-over-UDP" : b.canIf, can::toString(s),
+                 std::strerror(port->stats().lastErrno),
+                 b.canUdp ? "" : "; without CAN in the kernel use --can-transport udp");
+    return 3;
+  }
+  canMaster.emplace(*port);
+  canJointBus.emplace(*canMaster, b.tpdoWaitUs);
+  jointBus = &*canJointBus;
+  return 0;
+}
+
+// Every DDS entity, in the ICD's order (docs/icd/dds.md), each edge
+// component given the domain, its topics and the joint bus in use.
+bool FlightTopology::connectEdge(const FlightOptions& o) noexcept {
   // Joint states beyond the controller's URDF limits: HOLD (docs/icd/inputs.md).
-  if (o.model != nullptr) ddsBus.setRange(jointRangeOf(*o.model), io::BadSample::kAnswerFaulted);
-  // DDS entities, in the ICD's order (docs/icd/dds.md).
-  return dds.prepare(o.domainId, &core.log) == io::IoStatus::kOk &&
+  if (o.model != nullptr) {
+    ddsJointBus.setRange(jointRangeOf(*o.model), io::BadSample::kAnswerFaulted);
+  }
+  return dds.prepare(o.domainId, &core.eventLog) == io::IoStatus::kOk &&
          topics.create(dds) == io::IoStatus::kOk &&
-         navInput.prepare(dds, topics, o.runId, *bus) == io::IoStatus::kOk &&
-         (o.jointBus != nullptr || ddsBus.prepare(dds, topics, o.runId) == io::IoStatus::kOk) &&
-         commandOutput.prepare(dds, topics, o.runId, *bus) == io::IoStatus::kOk &&
-         telecommands.prepare(dds, topics, o.runId) == io::IoStatus::kOk &&
+         navInput.prepare(dds, topics, o.runId, *jointBus) == io::IoStatus::kOk &&
+         (o.jointBus.can || ddsJointBus.prepare(dds, topics, o.runId) == io::IoStatus::kOk) &&
+         commandOutput.prepare(dds, topics, o.runId, *jointBus) == io::IoStatus::kOk &&
+         telecommandInput.prepare(dds, topics, o.runId) == io::IoStatus::kOk &&
          telemetryOutput.prepare(dds, topics, o.runId) == io::IoStatus::kOk;
 }
 
 int FlightTopology::init(const FlightOptions& o) noexcept {
-  if (o.jointBus != nullptr) bus = o.jointBus;
+  if (o.jointBus.can) {
+    if (const int rc = openCanBus(o.jointBus); rc != 0) return rc;
+  }
   if (const int rc = core.configure(o); rc != 0) return rc;
-  if (!prepareDds(o)) {
+  if (!connectEdge(o)) {
     std::fprintf(stderr, "syncarm-fsw: DDS set-up failed on domain %u (see Cyclone's message)\n",
                  o.domainId);
     return 3;
   }
-  if (core.exec.start() != exec::Status::kOk) {
+  if (core.executive.start() != exec::Status::kOk) {
     std::fprintf(stderr, "syncarm-fsw: executive start failed\n");
     return 2;
   }
   return 0;
+}
+
+int FlightTopology::run() noexcept {
+  return loop.run(core.options.staleTimeoutNs);
 }
 
 }  // namespace syncarm::app

@@ -47,6 +47,18 @@ HoldReason holdReason(exec::Mode mode, bool commanded, std::uint8_t controlReque
   return control.deadlineMisses > 0 ? HoldReason::kDeadlineMiss : HoldReason::kOverrun;
 }
 
+void stampTelemetry(exec::Mode mode, HoldReason why, const EdgeCounters& edge,
+                    syncarm_msg_Telemetry& t) noexcept {
+  t.mode = static_cast<std::uint8_t>(mode);
+  t.hold_reason = static_cast<std::uint8_t>(why);
+  t.nav_rejected = edge.navRejected;
+  t.joint_rejected = edge.jointRejected;
+  t.joint_missing = edge.jointMissing;
+  t.joint_faults = edge.jointFaults;
+  t.tc_accepted = edge.tcAccepted;
+  t.tc_rejected = edge.tcRejected;
+}
+
 void TelemetryTask::step(exec::TaskContext& ctx) noexcept {
   (void)ctx;  // the frame carries the executive's own mode from its health port
   fillTelemetry(controlIn.get(), guidanceIn.get(), healthIn.get(), m_out.out());
@@ -58,19 +70,10 @@ io::IoStatus TelemetryOutput::prepare(io::DdsDomain& d, const io::Topics& t,
   return m_writer.prepare(d, t.telemetry, io::QosProfile::kTelemetry);
 }
 
-void TelemetryOutput::publish(const syncarm_msg_Telemetry& frame, exec::Mode mode, HoldReason why,
-                              const EdgeCounters& edge) noexcept {
+void TelemetryOutput::publish(const syncarm_msg_Telemetry& frame) noexcept {
   m_tm = frame;
   m_tm.run_id = m_runId;
   m_tm.seq = ++m_seq;
-  m_tm.mode = static_cast<std::uint8_t>(mode);
-  m_tm.hold_reason = static_cast<std::uint8_t>(why);
-  m_tm.nav_rejected = edge.navRejected;
-  m_tm.joint_rejected = edge.jointRejected;
-  m_tm.joint_missing = edge.jointMissing;
-  m_tm.joint_faults = edge.jointFaults;
-  m_tm.tc_accepted = edge.tcAccepted;
-  m_tm.tc_rejected = edge.tcRejected;
   (void)m_writer.write(m_tm);  // failure logged; telemetry is best effort
 }
 

@@ -1,13 +1,14 @@
 #pragma once
 // The telemetry component. Its task (telemetry group, 1 Hz of mission time,
 // SPEC §7-§8) latches the control and guidance status and the executive's
-// health and fills one Telemetry frame; TelemetryOutput (I/O thread,
-// lockstep egress) stamps it with what the I/O side owns (run id, seq, the
-// hold reason, edge counters) and publishes it.
+// health and fills one Telemetry frame (fillTelemetry); the core's link to
+// the I/O thread (CoreLink::telemetry, core_link.hpp) picks the frame of a
+// tick and stamps it (stampTelemetry: mode, hold reason, edge counters);
+// TelemetryOutput (I/O thread, lockstep egress) numbers it (run id, seq)
+// and publishes it.
 #include <cstdint>
 
 #include "fsw/app/gnc_ports.hpp"
-#include "fsw/exec/executive.hpp"
 #include "fsw/exec/health.hpp"
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
@@ -28,6 +29,18 @@ void fillTelemetry(const ControlStatus& c, const GuidanceStatus& g, const exec::
 HoldReason holdReason(exec::Mode mode, bool commanded, std::uint8_t controlRequest,
                       std::uint8_t guidanceRequest, const exec::GroupHealth& control) noexcept;
 
+/// The I/O side's counters a frame carries.
+struct EdgeCounters {
+  std::uint32_t navRejected = 0, jointRejected = 0, jointMissing = 0;
+  std::uint8_t jointFaults = 0;
+  std::uint32_t tcAccepted = 0, tcRejected = 0;
+};
+
+/// Stamps a frame with what the I/O side owns: the mode of the moment, the
+/// hold reason and the edge counters (all but run_id and seq).
+void stampTelemetry(exec::Mode mode, HoldReason why, const EdgeCounters& edge,
+                    syncarm_msg_Telemetry& t) noexcept;
+
 class TelemetryTask final : public exec::Task {
  public:
   TelemetryTask(const exec::Port<ControlStatus>& control, const exec::Port<GuidanceStatus>& guidance,
@@ -45,21 +58,13 @@ class TelemetryTask final : public exec::Task {
   exec::Port<syncarm_msg_Telemetry>& m_out;
 };
 
-/// The I/O side's counters a frame carries.
-struct EdgeCounters {
-  std::uint32_t navRejected = 0, jointRejected = 0, jointMissing = 0;
-  std::uint8_t jointFaults = 0;
-  std::uint32_t tcAccepted = 0, tcRejected = 0;
-};
-
 class TelemetryOutput {
  public:
   /// The telemetry writer. Init time. Returns kOk or kDdsError.
   io::IoStatus prepare(io::DdsDomain& d, const io::Topics& t, std::uint32_t runId) noexcept;
-  /// Publishes `frame` with the next seq, `mode`, `why` and `edge`.
-  /// Best effort: a failure is logged by the writer. I/O thread.
-  void publish(const syncarm_msg_Telemetry& frame, exec::Mode mode, HoldReason why,
-               const EdgeCounters& edge) noexcept;
+  /// Publishes `frame` (composed: CoreLink::telemetry) with the run id and
+  /// the next seq. Best effort: a failure is logged by the writer. I/O thread.
+  void publish(const syncarm_msg_Telemetry& frame) noexcept;
 
  private:
   io::Writer<syncarm_msg_Telemetry> m_writer;

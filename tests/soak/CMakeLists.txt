@@ -25,8 +25,7 @@ add_executable(syncarm-fsw-alloccount ${PROJECT_SOURCE_DIR}/fsw/app/fsw_main.cpp
 target_compile_definitions(syncarm-fsw-alloccount PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                           SYNCARM_ALLOC_TRACE=1)
 target_link_libraries(syncarm-fsw-alloccount PRIVATE syncarm_flight_app syncarm_flight_config
-                                                     syncarm_can_joint_bus syncarm_alloc_trace
-                                                     syncarm_warnings)
+                                                     syncarm_alloc_trace syncarm_warnings)
 set_target_properties(syncarm-fsw-alloccount PROPERTIES ENABLE_EXPORTS ON)  # dladdr names our frames
 
 # The zero-heap census (label sil, default run: ~15 s). Not in the sanitizer

@@ -39,8 +39,8 @@ exec::Status LockstepRun::configure(exec::Threading threading) {
 
 // The run's connections (its instances: lockstep_run.hpp): each task
 // with the inputs its group latches at release and the ports it publishes at
-// its deadline, as syncarm-fsw's core connects them
-// (fsw/app/flight_core.cpp); `nav` is written by tick().
+// its deadline, as syncarm-fsw's topology connects them
+// (fsw/app/flight_topology.cpp); `nav` is written by tick().
 exec::Status LockstepRun::connectRateGroups() {
   using exec::kControl, exec::kGuidance;
   return exec::firstError({

@@ -1,10 +1,10 @@
 #pragma once
-// The fsw/app tests' rig: a FlightCore (fsw/app/flight_core.hpp: executive
+// The fsw/app tests' rig: a FlightCore (fsw/app/flight_topology.hpp: executive
 // on the lockstep clock, GNC components, table service, telemetry task)
 // configured as syncarm-fsw configures it, with the SPEC §3 servicer as the
 // controller's model, the trusted test key, a scratch store, the guidance
 // deadline D under test and, for the stub law, FlightOptions::lawOverride.
-// A test plays FlightLoop (the I/O thread): tick(&frame) writes a fresh nav
+// A test plays the I/O thread (CoreLink): tick(&frame) writes a fresh nav
 // frame (new seq), tick(nullptr) releases a tick on stale data, idle() an
 // idle frame (kNavIdle); each then waits for the control job (egress).
 // Large (FlightCore): make_unique it before any allocation scope.
@@ -16,7 +16,7 @@
 #include <memory>
 #include <vector>
 
-#include "fsw/app/flight_core.hpp"
+#include "fsw/app/flight_topology.hpp"
 #include "fsw/nn/crc32c.hpp"
 #include "tests/support/scratch_dir.hpp"
 #include "tests/unit/fsw/app/counting_guidance.hpp"
@@ -83,9 +83,9 @@ class CoreRig {
     o.storePath = dir.imagePath();
     o.lawOverride = c.law == Law::kStub ? &stub : nullptr;
     if (core.configure(o) != 0) return fail("FlightCore::configure");
-    return core.exec.start() == exec::Status::kOk || fail("Executive::start");
+    return core.executive.start() == exec::Status::kOk || fail("Executive::start");
   }
-  ~CoreRig() { (void)core.exec.stop(); }  // kWrongState when never started: nothing to stop
+  ~CoreRig() { (void)core.executive.stop(); }  // kWrongState when never started: nothing to stop
 
   /// One executive tick: `fresh` is the new frame (its seq is set here),
   /// nullptr a tick on stale data. Waits for the control job (egress).
@@ -95,8 +95,8 @@ class CoreRig {
       core.nav.out().seq = ++m_navSeq;
     }
     stub.execTick = m_execTick;
-    const exec::Status s = core.clock.release(m_execTick++);
-    return s != exec::Status::kOk ? s : core.exec.waitForJob(exec::kControl, 1'000'000'000);
+    const exec::Status s = core.lockstepClock.release(m_execTick++);
+    return s != exec::Status::kOk ? s : core.executive.waitForJob(exec::kControl, 1'000'000'000);
   }
   /// The frame of (episode, tick) at state `x` with `flags`, then the tick.
   [[nodiscard]] exec::Status tick(const gnc::RobotState& x, std::uint32_t episode,
@@ -105,7 +105,7 @@ class CoreRig {
     f.flags = flags;
     return tick(&f);
   }
-  /// An idle tick (no episode runs), as FlightLoop releases them.
+  /// An idle tick (no episode runs), as CoreLink releases them.
   [[nodiscard]] exec::Status idle() {
     NavFrame f = core.nav.out();
     f.flags = kNavIdle;
@@ -119,14 +119,14 @@ class CoreRig {
   const GuidanceStatus& guidance() const { return core.guidanceStatus.pending(); }
   /// The next executive tick to be released.
   std::uint64_t execTick() const { return m_execTick; }
-  Mode mode() const { return core.exec.mode(); }
+  Mode mode() const { return core.executive.mode(); }
   /// Asks for mode `m`; in force from the next tick. Always kOk.
-  void command(Mode m) { (void)core.exec.commandMode(m); }
+  void command(Mode m) { (void)core.executive.commandMode(m); }
 
   /// Every stored event with id `id`, oldest first (allocates: not under a scope).
   std::vector<exec::Event> eventsWithId(exec::EventId id) const {
     std::vector<exec::Event> all(exec::kEventLogCapacity), out;
-    all.resize(core.log.peek(all));
+    all.resize(core.eventLog.peek(all));
     for (const exec::Event& e : all) {
       if (e.id == id) out.push_back(e);
     }

@@ -1,7 +1,8 @@
 // No heap in the flight core's steady state (SPEC §7, STYLE §4): after
-// start() and a 100-tick warm-up, a FlightCore driven as FlightLoop drives
-// it — with the telecommand handler on its executive and table service (as
-// TelecommandInput wires it) and the telemetry bookkeeping of each tick —
+// start() and a 100-tick warm-up, a FlightCore driven as the I/O thread
+// drives it — with the telecommand handler on its executive and table service
+// (as the topology connects TelecommandInput) and the telemetry bookkeeping of
+// each tick —
 // allocates nothing over ~600 ticks with the DLS law or the network as
 // guidance: telecommands of every kind (accepted, rejected, resent, pings,
 // a full upload + commit + swap, rollback), stale nav with its HOLD, an
@@ -37,7 +38,8 @@ TEST(AppNoHeap, TheCounterSeesADeliberateAllocation) {
 class SteadyState {
  public:
   explicit SteadyState(CoreRig& rig)
-      : m_rig(rig), m_handler(kRunId, rig.core.exec, rig.core.tables, rig.core.log) {
+      : m_rig(rig),
+        m_handler(kRunId, rig.core.executive, rig.core.tableService, rig.core.eventLog) {
     m_x = gnc::test::nominalState(1.0 * gnc::test::kRadPerDeg);
   }
   /// 100 ticks of episode 1 in STANDBY: before the allocation scope.
@@ -86,20 +88,20 @@ class SteadyState {
       tick(&f);
     }
   }
-  /// One tick and FlightLoop's telemetry bookkeeping after it.
+  /// One tick and the telemetry bookkeeping after it (CoreLink::telemetry's calls).
   void tick(const NavFrame* f) {
     ASSERT_EQ(m_rig.tick(f), Status::kOk);
     FlightCore& c = m_rig.core;
     const HoldReason why =
-        holdReason(c.exec.mode(), false, c.controlStatus.pending().holdRequest,
-                   c.guidanceStatus.pending().holdRequest, c.exec.health(exec::kControl));
-    if (exec::isReleaseTick(c.table[exec::kTelemetry], m_rig.execTick() - 1)) {
-      ASSERT_EQ(c.exec.waitForJob(exec::kTelemetry, 1'000'000'000), Status::kOk);
+        holdReason(c.executive.mode(), false, c.controlStatus.pending().holdRequest,
+                   c.guidanceStatus.pending().holdRequest, c.executive.health(exec::kControl));
+    if (exec::isReleaseTick(c.rateGroups[exec::kTelemetry], m_rig.execTick() - 1)) {
+      ASSERT_EQ(c.executive.waitForJob(exec::kTelemetry, 1'000'000'000), Status::kOk);
       m_tm = c.telemetry.pending();
     }
     fillTelemetry(c.controlStatus.pending(), c.guidanceStatus.pending(),
-                  c.exec.telemetryPort().published(), m_tm);
-    m_tm.hold_reason = static_cast<std::uint8_t>(why);
+                  c.executive.telemetryPort().published(), m_tm);
+    stampTelemetry(c.executive.mode(), why, EdgeCounters{}, m_tm);
   }
 
   CoreRig& m_rig;
@@ -127,7 +129,7 @@ void steadyStateAllocatesNothing(Law law) {
   EXPECT_EQ(allocations, 0u);
   // The segment did what it says (checked after the scope).
   EXPECT_EQ(rig->execTick(), 715u);
-  EXPECT_EQ(rig->core.tables.activeVersion(), 1u);
+  EXPECT_EQ(rig->core.tableService.activeVersion(), 1u);
   EXPECT_EQ(rig->control().episode, 3u);
   EXPECT_EQ(rig->control().navStaleTicks, 5u);
   EXPECT_EQ(rig->mode(), Mode::kSync);

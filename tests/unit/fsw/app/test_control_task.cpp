@@ -206,7 +206,7 @@ TEST_F(ControlTest, AStaleTickWhoseJointBusIsFaultedHoldsWithReasonJointBusAtOnc
   start();
   m_rig->command(Mode::kSync);
   run(1, 0, 10);
-  m_rig->core.nav.out().jointFault = 1;  // FlightLoop marks a stale tick with the bus's state
+  m_rig->core.nav.out().jointFault = 1;  // CoreLink marks a stale tick with the bus's state
   stale();
   EXPECT_EQ(m_rig->control().navAge, 1u);
   EXPECT_EQ(m_rig->control().holdRequest, reason(HoldReason::kJointBus));

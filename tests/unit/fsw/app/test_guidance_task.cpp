@@ -80,7 +80,7 @@ TEST_P(GuidanceLet, TheCommandOfRelease30nIsVisibleFromTick30nPlusDExactly) {
 TEST_P(GuidanceLet, ThePolicyWithNoImageHoldsWithReasonNoPolicyAtTickD) {
   const std::uint32_t d = GetParam();
   start({Law::kPolicy, d});
-  ASSERT_EQ(m_rig->core.tables.activeModel(), nullptr);  // booted with no image
+  ASSERT_EQ(m_rig->core.tableService.activeModel(), nullptr);  // booted with no image
   m_rig->command(Mode::kSync);
   for (std::uint32_t k = 0; k <= d; ++k) {
     ASSERT_EQ(m_rig->tick(m_x, 1, k), Status::kOk);
@@ -156,21 +156,22 @@ TEST_F(GuidanceTest, ACommittedPolicyTakesOverAtAGuidanceReleaseAndNotBefore) {
   start({Law::kPolicy, 1});
   const Bytes a = syncarm::test::signedImage(syncarm::test::smallSpec(5, 2));
   const Bytes b = syncarm::test::signedImage(syncarm::test::smallSpec(6, 3));
-  commitImage(m_rig->core.tables, a);
+  commitImage(m_rig->core.tableService, a);
   m_rig->command(Mode::kSync);
   run(1, 0, 31);  // the swap at release 0 precedes its law step: no HOLD
   ASSERT_EQ(m_rig->mode(), Mode::kSync);
   ASSERT_EQ(m_rig->guidance().imageSwitchTick, 0u);
   const NavFrame f = navFrame(m_x, 1, 30);
   EXPECT_TRUE(commands(m_rig->core.rates.published(), networkCommand(a, m_rig->model, m_x, f)));
-  commitImage(m_rig->core.tables, b);
+  commitImage(m_rig->core.tableService, b);
   for (std::uint32_t k = 31; k < 60; ++k) {
     ASSERT_EQ(m_rig->tick(m_x, 1, k), Status::kOk);
-    ASSERT_EQ(m_rig->core.tables.activeVersion(), 2u) << "swapped before the release, tick " << k;
+    ASSERT_EQ(m_rig->core.tableService.activeVersion(), 2u)
+        << "swapped before the release, tick " << k;
   }
   EXPECT_EQ(m_rig->guidance().imageVersion, 2u);
   ASSERT_EQ(m_rig->tick(m_x, 1, 60), Status::kOk);
-  EXPECT_EQ(m_rig->core.tables.activeVersion(), 3u);
+  EXPECT_EQ(m_rig->core.tableService.activeVersion(), 3u);
   EXPECT_EQ(m_rig->guidance().imageVersion, 3u);
   EXPECT_EQ(m_rig->guidance().imageSwitchTick, 60u);
   EXPECT_EQ(m_rig->guidance().guidance, 1u);

@@ -176,7 +176,7 @@ TEST(TelemetryTask, FramesTheStatusLatchedAtItsRelease) {
   const gnc::RobotState x = gnc::test::nominalState(0.0);
   const std::uint64_t release = 107;  // SPEC §7 telemetry group: every 100 ticks, offset 7
   for (std::uint32_t k = 0; k <= release; ++k) ASSERT_EQ(rig->tick(x, 1, k), exec::Status::kOk);
-  ASSERT_EQ(rig->core.exec.waitForJob(exec::kTelemetry, 1'000'000'000), exec::Status::kOk);
+  ASSERT_EQ(rig->core.executive.waitForJob(exec::kTelemetry, 1'000'000'000), exec::Status::kOk);
   const syncarm_msg_Telemetry& t = rig->core.telemetry.pending();
   EXPECT_EQ(t.exec_tick, release);
   EXPECT_EQ(t.episode, 1u);
@@ -184,7 +184,7 @@ TEST(TelemetryTask, FramesTheStatusLatchedAtItsRelease) {
   EXPECT_EQ(t.image_switch_tick, 0xFFFFFFFFu);
   syncarm_msg_Telemetry want = t;
   fillTelemetry(rig->core.controlStatus.published(), rig->core.guidanceStatus.published(),
-                rig->core.exec.telemetryPort().published(), want);
+                rig->core.executive.telemetryPort().published(), want);
   EXPECT_EQ(std::memcmp(&want, &t, sizeof(t)), 0) << "not what the ports held at the release";
 }
 

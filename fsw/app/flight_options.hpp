@@ -1,0 +1,46 @@
+#pragma once
+// What syncarm-fsw is configured with: the command line (fsw_cli.hpp) and
+// the flight table (fsw/config) as fsw_main.cpp reads them. The topology
+// (flight_topology.hpp) builds and connects its instances from these.
+#include <cstdint>
+
+#include "fsw/exec/rate_group_table.hpp"
+#include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/gnc/gnc_config.hpp"
+#include "fsw/gnc/guidance.hpp"
+#include "fsw/model/robot_model.hpp"
+#include "fsw/nn/policy_image.hpp"
+
+namespace syncarm::app {
+
+/// The joint bus: DDS to the simulator (`can` false), or CANopen over a CAN
+/// port the topology opens at init (docs/icd/can.md).
+struct JointBusOptions {
+  bool can = false;             ///< CAN (true) or DDS
+  bool canUdp = true;           ///< CAN transport: CAN-over-UDP on 127.0.0.1 (true) or SocketCAN
+  const char* canIf = "vcan0";  ///< SocketCAN interface
+  std::uint16_t canLocalPort = 0, canRemotePort = 0;  ///< CAN-over-UDP ports
+  std::int64_t tpdoWaitUs = 2'000'000;  ///< lockstep: the sim steps before the drives answer
+};
+
+/// Everything the flight process is configured with (flight's own table).
+struct FlightOptions {
+  std::uint32_t domainId = 0;
+  std::uint32_t runId = 1;
+  bool policy = false;                       ///< guidance: the network (true) or DLS
+  const model::RobotModel* model = nullptr;  ///< the controller's model (outlives the app)
+  gnc::ControllerGains gains;
+  gnc::ActuatorLimits limits;
+  gnc::SuccessThresholds thresholds;
+  double singularityThreshold = 1e-2;
+  std::uint32_t staleLimit = 3;  ///< ticks without fresh nav before HOLD
+  std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline;  ///< D, ticks (1..30)
+  gnc::DlsParams dls;
+  nn::TrustedKeys keys;
+  const char* storePath = nullptr;            ///< last good image (persisted, loaded at boot)
+  std::int64_t staleTimeoutNs = 250'000'000;  ///< lockstep: silence that counts as one missed tick
+  JointBusOptions jointBus;                   ///< DDS (default) or CAN
+  gnc::GuidanceLaw* lawOverride = nullptr;    ///< unit tests: a stub law instead of DLS / network
+};
+
+}  // namespace syncarm::app
