@@ -60,6 +60,8 @@ class NavInput {
   bool accept(const syncarm_msg_NavState& s) noexcept;
   /// The run whose samples are accepted (prepare sets it; unit tests without DDS).
   void setRunId(std::uint32_t runId) noexcept { m_runId = runId; }
+  /// The joint bus polled and marked (prepare sets it; unit tests without DDS).
+  void setJointBus(io::JointBus& bus) noexcept { m_bus = &bus; }
 
   /// A nav sample and a joint measurement of one (episode, tick) are held.
   bool pairReady() const noexcept;

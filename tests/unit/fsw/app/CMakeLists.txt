@@ -1,11 +1,12 @@
 # fsw/app unit tests: one file per component (control, guidance with the
-# network law, telemetry, nav input's edge check), each driving the real
-# component — through a FlightCore on its lockstep clock where it runs on the
-# executive (core_rig.hpp) — against SPEC §5-§8 written out; every bad value
-# of the nav and joint inputs (test_input_values.cpp). No DDS domain.
+# network law, telemetry, nav input's edge check, the core's link to the I/O
+# thread), each driving the real component — through a FlightCore on its
+# lockstep clock where it runs on the executive (core_rig.hpp) — against
+# SPEC §5-§8 written out; every bad value of the nav and joint inputs
+# (test_input_values.cpp). No DDS domain.
 syncarm_add_gtest(test_fsw_app
   SOURCES test_control_task.cpp test_guidance_task.cpp test_telemetry_task.cpp
-          test_nav_input.cpp test_input_values.cpp
+          test_nav_input.cpp test_input_values.cpp test_core_link.cpp
   LIBS syncarm_flight_app syncarm_policy_fixtures
   LABELS "unit;threads")
 # Its own binary: the allocation counter replaces the process's allocator.
