@@ -1,5 +1,6 @@
 // The flight table loader: POSIX read into a stack buffer, one pass over the
-// lines, every key checked against its row of kKeys.
+// lines, every key checked against its row (flight_keys.hpp) and stored
+// into the FlightConfig field the row names.
 #include "fsw/config/flight_config.hpp"
 
 #include <fcntl.h>
@@ -10,82 +11,90 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <numbers>
 #include <system_error>
-
-#include "fsw/exec/rate_group_table.hpp"
+#include <type_traits>
 
 namespace syncarm::config {
 namespace {
 
 using S = FlightConfigStatus;
+using Path = std::array<char, kMaxPathSize>;
 
-/// deg -> rad, the same product the simulator's loaders always used.
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-enum class Kind : std::uint8_t { kReal, kDegrees, kTicks, kPath };
-
-/// Index of each key in kKeys.
-enum Key : std::uint8_t {
-  kBaseKp,
-  kBaseKd,
-  kArmKp,
-  kArmKd,
-  kBaseTorque,
-  kBaseForce,
-  kJointTorque,
-  kJointRate,
-  kSuccessPosition,
-  kSuccessAngle,
-  kSuccessHold,
-  kSingularity,
-  kNavStale,
-  kGuidanceDeadline,
-  kUrdf,
-  kKeyCount
+/// Where a row's value lives in a FlightConfig: exactly one pointer is set.
+struct Target {
+  double* real = nullptr;          ///< kReal, kDegrees (SI)
+  std::uint32_t* ticks = nullptr;  ///< kTicks
+  Path* path = nullptr;            ///< kPath
 };
 
-/// One key: its name, kind, and the largest value allowed (every value must
-/// be > 0; a tick count >= 1). Units are the file's (degrees where named).
-struct KeySpec {
-  const char* name;
-  Kind kind;
-  double max;
-  bool required;
-};
+Target targetOf(double& f) noexcept {
+  return {&f, nullptr, nullptr};
+}
+Target targetOf(std::uint32_t& f) noexcept {
+  return {nullptr, &f, nullptr};
+}
+Target targetOf(Path& f) noexcept {
+  return {nullptr, nullptr, &f};
+}
 
-constexpr std::array<KeySpec, kKeyCount> kKeys{{
-    {"base_kp", Kind::kReal, 100.0, true},
-    {"base_kd", Kind::kReal, 100.0, true},
-    {"arm_kp", Kind::kReal, 100.0, true},
-    {"arm_kd", Kind::kReal, 100.0, true},
-    {"base_torque_max_Nm", Kind::kReal, 1000.0, true},
-    {"base_force_max_N", Kind::kReal, 1000.0, true},
-    // The drives' RPDO1 torque is int32 µN m (fsw/canopen/canopen_defs.hpp): < 2147 N m.
-    {"joint_torque_max_Nm", Kind::kReal, 2000.0, true},
-    // SPEC §3 caps the command at 3 deg/s (the policy image's action scale too).
-    {"joint_rate_cmd_max_deg_s", Kind::kDegrees, 3.0, true},
-    {"success_position_m", Kind::kReal, 1.0, true},
-    {"success_angle_deg", Kind::kDegrees, 180.0, true},
-    {"success_hold_s", Kind::kReal, 420.0, true},  // one episode (SPEC §4)
-    {"singularity_threshold", Kind::kReal, 1.0, true},
-    {"nav_stale_limit_ticks", Kind::kTicks, 100.0, true},
-    {"guidance_deadline_ticks", Kind::kTicks, static_cast<double>(exec::kGuidancePeriodTicks),
-     false},
-    {"urdf", Kind::kPath, 0.0, true},
-}};
+/// True when a field of type T can hold a value of type `t`.
+template <class T>
+constexpr bool holds(KeyType t) noexcept {
+  if constexpr (std::is_same_v<T, double>) return t == KeyType::kReal || t == KeyType::kDegrees;
+  if constexpr (std::is_same_v<T, std::uint32_t>) return t == KeyType::kTicks;
+  if constexpr (std::is_same_v<T, Path>) return t == KeyType::kPath;
+  return false;
+}
 
+// Each row's field, from the row itself: a function per row returning its Target.
+#define SYNCARM_KEY_TARGET(id, name, type, max, unit, dflt, need, field, meaning) \
+  [](FlightConfig& c) noexcept { return targetOf(c.field); },
+constexpr std::array<Target (*)(FlightConfig&) noexcept, kFlightKeyCount> kTargets{
+    {SYNCARM_FLIGHT_KEYS(SYNCARM_KEY_TARGET)}};
+#undef SYNCARM_KEY_TARGET
+
+// Each row's type fits its field's (a kTicks row fills a uint32, ...).
+#define SYNCARM_KEY_CHECK(id, name, type, max, unit, dflt, need, field, meaning)           \
+  static_assert(holds<std::remove_cvref_t<decltype(FlightConfig{}.field)>>(KeyType::type), \
+                name ": the row's type does not fit its FlightConfig field");
+SYNCARM_FLIGHT_KEYS(SYNCARM_KEY_CHECK)
+#undef SYNCARM_KEY_CHECK
+
+Target targetOf(std::size_t k, FlightConfig& c) noexcept {
+  return kTargets[k](c);
+}
+
+/// A number of row `k` (file units, already checked) into its field.
+void storeNumber(std::size_t k, double x, FlightConfig& c) noexcept {
+  const Target t = targetOf(k, c);
+  if (t.real != nullptr) *t.real = toSi(kFlightKeys[k], x);
+  if (t.ticks != nullptr) *t.ticks = static_cast<std::uint32_t>(x);
+}
+
+/// Every field a row fills set to zero (the output on failure).
 FlightConfig zeroed() noexcept {
   FlightConfig c;
-  c.gains = {0.0, 0.0, 0.0, 0.0};
-  c.limits = {0.0, 0.0, 0.0, 0.0};
-  c.thresholds = {0.0, 0.0, 0.0};
+  for (std::size_t k = 0; k < kFlightKeyCount; ++k) {
+    const Target t = targetOf(k, c);
+    if (t.real != nullptr) *t.real = 0.0;
+    if (t.ticks != nullptr) *t.ticks = 0;
+    if (t.path != nullptr) t.path->fill('\0');
+  }
+  return c;
+}
+
+/// Zeroed, then every optional row's default, as if the file gave it.
+FlightConfig withOptionalDefaults() noexcept {
+  FlightConfig c = zeroed();
+  for (std::size_t k = 0; k < kFlightKeyCount; ++k) {
+    if (kFlightKeys[k].need == Need::kOptional) storeNumber(k, kFlightKeys[k].defaultValue, c);
+  }
   return c;
 }
 
 int findKey(std::string_view name) noexcept {
-  for (std::size_t i = 0; i < kKeys.size(); ++i) {
-    if (name == kKeys[i].name) return static_cast<int>(i);
+  for (std::size_t i = 0; i < kFlightKeys.size(); ++i) {
+    if (name == kFlightKeys[i].name) return static_cast<int>(i);
   }
   return -1;
 }
@@ -110,8 +119,8 @@ std::size_t tokenize(std::string_view line, std::array<std::string_view, 3>& tok
 }
 
 /// A decimal number (std::from_chars: no leading '+', no hex), checked
-/// against the key's rules.
-S parseValue(const KeySpec& k, std::string_view v, double& x) noexcept {
+/// against the row's rules.
+S parseValue(const KeyRow& k, std::string_view v, double& x) noexcept {
   x = 0.0;
   const char* end = v.data() + v.size();
   const std::from_chars_result r = std::from_chars(v.data(), end, x);
@@ -120,63 +129,12 @@ S parseValue(const KeySpec& k, std::string_view v, double& x) noexcept {
   if (!std::isfinite(x)) return S::kNonFinite;
   if (!(x > 0.0)) return S::kWrongSign;
   if (x > k.max) return S::kOutOfRange;
-  if (k.kind == Kind::kTicks && x != std::floor(x)) return S::kNotAnInteger;
+  if (k.type == KeyType::kTicks && x != std::floor(x)) return S::kNotAnInteger;
   return S::kOk;
 }
 
-void store(Key k, double x, FlightConfig& c) noexcept {
-  switch (k) {
-    case kBaseKp:
-      c.gains.baseKp = x;
-      break;
-    case kBaseKd:
-      c.gains.baseKd = x;
-      break;
-    case kArmKp:
-      c.gains.armKp = x;
-      break;
-    case kArmKd:
-      c.gains.armKd = x;
-      break;
-    case kBaseTorque:
-      c.limits.baseTorque = x;
-      break;
-    case kBaseForce:
-      c.limits.baseForce = x;
-      break;
-    case kJointTorque:
-      c.limits.jointTorque = x;
-      break;
-    case kJointRate:
-      c.limits.jointRateCmd = x * kDeg;
-      break;
-    case kSuccessPosition:
-      c.thresholds.position = x;
-      break;
-    case kSuccessAngle:
-      c.thresholds.angle = x * kDeg;
-      break;
-    case kSuccessHold:
-      c.thresholds.hold = x;
-      break;
-    case kSingularity:
-      c.singularityThreshold = x;
-      break;
-    case kNavStale:
-      c.navStaleLimitTicks = static_cast<std::uint32_t>(x);
-      break;
-    case kGuidanceDeadline:
-      c.guidanceDeadlineTicks = static_cast<std::uint32_t>(x);
-      break;
-    case kUrdf:
-    case kKeyCount:
-      break;  // not numbers
-  }
-}
-
 /// `v` as is when absolute (or no base folder), else baseDir/v.
-S storePath(std::string_view baseDir, std::string_view v,
-            std::array<char, kMaxPathSize>& out) noexcept {
+S storePath(std::string_view baseDir, std::string_view v, Path& out) noexcept {
   std::size_t n = 0;
   auto put = [&](std::string_view s) noexcept {
     if (n + s.size() >= out.size()) return false;  // keep room for the NUL
@@ -198,26 +156,27 @@ S storePath(std::string_view baseDir, std::string_view v,
 }
 
 FlightConfigResult parseLine(std::string_view line, std::uint32_t n, std::string_view baseDir,
-                             std::array<bool, kKeyCount>& seen, FlightConfig& c) noexcept {
+                             std::array<bool, kFlightKeyCount>& seen, FlightConfig& c) noexcept {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   if (line.size() > kMaxLineSize) return {S::kLineTooLong, n, nullptr, 0};
   std::array<std::string_view, 3> tok{};
   const std::size_t count = tokenize(line, tok);
   if (count == 0) return {};
-  const int k = findKey(tok[0]);
-  const char* name = k >= 0 ? kKeys[static_cast<std::size_t>(k)].name : nullptr;
+  const int found = findKey(tok[0]);
+  const char* name = found >= 0 ? kFlightKeys[static_cast<std::size_t>(found)].name : nullptr;
   if (count != 2) return {S::kSyntax, n, name, 0};
-  if (k < 0) return {S::kUnknownKey, n, nullptr, 0};
-  const KeySpec& spec = kKeys[static_cast<std::size_t>(k)];
-  if (seen[static_cast<std::size_t>(k)]) return {S::kDuplicateKey, n, name, 0};
-  seen[static_cast<std::size_t>(k)] = true;
+  if (found < 0) return {S::kUnknownKey, n, nullptr, 0};
+  const std::size_t k = static_cast<std::size_t>(found);
+  if (seen[k]) return {S::kDuplicateKey, n, name, 0};
+  seen[k] = true;
   S s = S::kOk;
-  if (spec.kind == Kind::kPath) {
-    s = storePath(baseDir, tok[1], c.urdfPath);
+  const Target t = targetOf(k, c);
+  if (t.path != nullptr) {
+    s = storePath(baseDir, tok[1], *t.path);
   } else {
     double x = 0.0;
-    s = parseValue(spec, tok[1], x);
-    if (s == S::kOk) store(static_cast<Key>(k), x, c);
+    s = parseValue(kFlightKeys[k], tok[1], x);
+    if (s == S::kOk) storeNumber(k, x, c);
   }
   if (s != S::kOk) return {s, n, name, 0};
   return {};
@@ -246,90 +205,86 @@ FlightConfigResult readFile(const char* path, std::array<char, kMaxFileSize + 1>
   return r;
 }
 
-const char* reason(S s) noexcept {
-  switch (s) {
-    case S::kOk:
-      return "ok";
-    case S::kBadArgument:
-      return "no path given";
-    case S::kCannotOpen:
-      return "cannot open";
-    case S::kReadError:
-      return "read failed";
-    case S::kFileTooLarge:
-      return "file too large";
-    case S::kLineTooLong:
-      return "line too long";
-    case S::kSyntax:
-      return "expected `key value`";
-    case S::kUnknownKey:
-      return "unknown key";
-    case S::kDuplicateKey:
-      return "given twice";
-    case S::kMissingKey:
-      return "missing";
-    case S::kNotANumber:
-      return "not a decimal number";
-    case S::kNonFinite:
-      return "not finite";
-    case S::kWrongSign:
-      return "must be > 0";
-    case S::kOutOfRange:
-      return "out of range";
-    case S::kNotAnInteger:
-      return "must be a whole number of ticks";
-    case S::kPathTooLong:
-      return "resolved path too long";
+/// A status's texts: its stable name and what it means.
+struct StatusText {
+  S status;
+  const char* name;    ///< toString
+  const char* reason;  ///< reasonText, and describe's wording
+};
+
+/// One row per status, in enum order (checked below).
+constexpr std::array<StatusText, static_cast<std::size_t>(S::kPathTooLong) + 1> kStatusTexts{{
+    {S::kOk, "ok", "ok"},
+    {S::kBadArgument, "bad-argument", "no path given"},
+    {S::kCannotOpen, "cannot-open", "cannot open"},
+    {S::kReadError, "read-error", "read failed"},
+    {S::kFileTooLarge, "file-too-large", "file too large"},
+    {S::kLineTooLong, "line-too-long", "line too long"},
+    {S::kSyntax, "syntax", "expected `key value`"},
+    {S::kUnknownKey, "unknown-key", "unknown key"},
+    {S::kDuplicateKey, "duplicate-key", "given twice"},
+    {S::kMissingKey, "missing-key", "missing"},
+    {S::kNotANumber, "not-a-number", "not a decimal number"},
+    {S::kNonFinite, "non-finite", "not finite"},
+    {S::kWrongSign, "wrong-sign", "must be > 0"},
+    {S::kOutOfRange, "out-of-range", "out of range"},
+    {S::kNotAnInteger, "not-an-integer", "must be a whole number of ticks"},
+    {S::kPathTooLong, "path-too-long", "resolved path too long"},
+}};
+
+constexpr bool statusTextsInOrder() noexcept {
+  for (std::size_t i = 0; i < kStatusTexts.size(); ++i) {
+    if (static_cast<std::size_t>(kStatusTexts[i].status) != i) return false;
   }
-  return "unknown status";
+  return true;
+}
+static_assert(statusTextsInOrder(), "kStatusTexts: one row per status, in enum order");
+
+/// The row of `s`, nullptr for a value outside the enum.
+const StatusText* textOf(S s) noexcept {
+  const auto i = static_cast<std::size_t>(s);
+  return i < kStatusTexts.size() ? &kStatusTexts[i] : nullptr;
 }
 
 }  // namespace
 
 const char* toString(FlightConfigStatus s) noexcept {
-  switch (s) {
-    case S::kOk:
-      return "ok";
-    case S::kBadArgument:
-      return "bad-argument";
-    case S::kCannotOpen:
-      return "cannot-open";
-    case S::kReadError:
-      return "read-error";
-    case S::kFileTooLarge:
-      return "file-too-large";
-    case S::kLineTooLong:
-      return "line-too-long";
-    case S::kSyntax:
-      return "syntax";
-    case S::kUnknownKey:
-      return "unknown-key";
-    case S::kDuplicateKey:
-      return "duplicate-key";
-    case S::kMissingKey:
-      return "missing-key";
-    case S::kNotANumber:
-      return "not-a-number";
-    case S::kNonFinite:
-      return "non-finite";
-    case S::kWrongSign:
-      return "wrong-sign";
-    case S::kOutOfRange:
-      return "out-of-range";
-    case S::kNotAnInteger:
-      return "not-an-integer";
-    case S::kPathTooLong:
-      return "path-too-long";
+  const StatusText* t = textOf(s);
+  return t != nullptr ? t->name : "unknown";
+}
+
+const char* reasonText(FlightConfigStatus s) noexcept {
+  const StatusText* t = textOf(s);
+  return t != nullptr ? t->reason : "unknown status";
+}
+
+std::size_t rangeText(const KeyRow& r, char* buf, std::size_t size) noexcept {
+  if (buf == nullptr || size == 0) return 0;
+  int n = 0;
+  switch (r.type) {
+    case KeyType::kReal:
+    case KeyType::kDegrees:
+      n = std::snprintf(buf, size, "(0, %g]", r.max);
+      break;
+    case KeyType::kTicks:
+      n = std::snprintf(buf, size, "1..%g", r.max);
+      break;
+    case KeyType::kPath:
+      buf[0] = '\0';
+      break;
   }
-  return "unknown";
+  if (n < 0) {
+    buf[0] = '\0';
+    return 0;
+  }
+  return static_cast<std::size_t>(n) < size ? static_cast<std::size_t>(n) : size - 1;
 }
 
 FlightConfigResult parseFlightConfig(std::string_view text, std::string_view baseDir,
                                      FlightConfig& out) noexcept {
   out = zeroed();
-  FlightConfig c = zeroed();
-  c.guidanceDeadlineTicks = exec::kDefaultGuidanceDeadline;
-  std::array<bool, kKeyCount> seen{};
+  FlightConfig c = withOptionalDefaults();
+  std::array<bool, kFlightKeyCount> seen{};
   std::uint32_t lineNo = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -341,8 +296,10 @@ FlightConfigResult parseFlightConfig(std::string_view text, std::string_view bas
     if (!r.ok()) return r;
     pos = end + 1;
   }
-  for (std::size_t i = 0; i < kKeys.size(); ++i) {
-    if (kKeys[i].required && !seen[i]) return {S::kMissingKey, 0, kKeys[i].name, 0};
+  for (std::size_t i = 0; i < kFlightKeys.size(); ++i) {
+    if (kFlightKeys[i].need == Need::kRequired && !seen[i]) {
+      return {S::kMissingKey, 0, kFlightKeys[i].name, 0};
+    }
   }
   out = c;
   return {};
@@ -378,11 +335,12 @@ std::size_t describe(const FlightConfigResult& r, const char* path, char* buf,
     }
   };
   if (r.key != nullptr) append("%s: ", r.key);
-  append("%s (%s)", reason(r.status), toString(r.status));
+  append("%s (%s)", reasonText(r.status), toString(r.status));
   const int k = r.key != nullptr ? findKey(r.key) : -1;
   if (r.status == S::kOutOfRange && k >= 0) {
-    const KeySpec& spec = kKeys[static_cast<std::size_t>(k)];
-    append(spec.kind == Kind::kTicks ? ", allowed 1..%g" : ", allowed (0, %g]", spec.max);
+    std::array<char, 32> range{};
+    (void)rangeText(kFlightKeys[static_cast<std::size_t>(k)], range.data(), range.size());  // fits
+    append(", allowed %s", range.data());
   }
   if (r.status == S::kFileTooLarge) append(", max %zu bytes", kMaxFileSize);
   if (r.status == S::kLineTooLong) append(", max %zu characters", kMaxLineSize);

@@ -8,7 +8,8 @@
 //
 // Format: plain text, one `key value` per line; `#` starts a comment where a
 // token starts; blank lines are ignored; degrees at this edge (keys ending in
-// _deg, _deg_s), SI inside. Every key is required except
+// _deg, _deg_s), SI inside. The keys, their ranges, units and defaults are
+// the rows of fsw/config/flight_keys.hpp; every key is required except
 // guidance_deadline_ticks (default exec::kDefaultGuidanceDeadline).
 //
 // Flight rules: no heap, no exceptions; the file is read into a stack buffer
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/gnc/gnc_config.hpp"
 
 namespace syncarm::config {
@@ -31,14 +33,19 @@ inline constexpr std::size_t kMaxLineSize = 256;
 /// Largest table file, bytes.
 inline constexpr std::size_t kMaxFileSize = 8192;
 
-/// Everything the flight table holds, SI units.
+/// Everything the flight table holds, SI units, parsed straight into the
+/// GNC parameter structs (each row names its field). Default-constructed:
+/// every row's default, the URDF path empty.
 struct FlightConfig {
-  gnc::ControllerGains gains;                 ///< base/arm Kp (1/s^2), Kd (1/s)
-  gnc::ActuatorLimits limits;                 ///< N m, N, N m, rad/s
-  gnc::SuccessThresholds thresholds;          ///< m, rad, s
-  double singularityThreshold = 0.0;          ///< on sigma_min (fsw/gnc/singularity.hpp)
-  std::uint32_t navStaleLimitTicks = 0;       ///< ticks without fresh nav before HOLD
-  std::uint32_t guidanceDeadlineTicks = 0;    ///< LET deadline D of the guidance group, 1..30
+  gnc::ControllerGains gains;         ///< base/arm Kp (1/s^2), Kd (1/s)
+  gnc::ActuatorLimits limits;         ///< N m, N, N m, rad/s
+  gnc::SuccessThresholds thresholds;  ///< m, rad, s
+  /// On sigma_min (fsw/gnc/singularity.hpp).
+  double singularityThreshold = defaultSi(FlightKey::kSingularityThreshold);
+  /// Ticks without fresh nav before HOLD.
+  std::uint32_t navStaleLimitTicks = defaultTicks(FlightKey::kNavStaleLimit);
+  /// LET deadline D of the guidance group, 1..30.
+  std::uint32_t guidanceDeadlineTicks = defaultTicks(FlightKey::kGuidanceDeadline);
   std::array<char, kMaxPathSize> urdfPath{};  ///< NUL-terminated; relative: to the table's folder
 };
 
@@ -64,6 +71,14 @@ enum class [[nodiscard]] FlightConfigStatus : std::uint8_t{
 
 /// Short stable name of a status, e.g. "unknown-key". Never null.
 const char* toString(FlightConfigStatus s) noexcept;
+
+/// What a status means, for a reader, e.g. "unknown key". Never null.
+const char* reasonText(FlightConfigStatus s) noexcept;
+
+/// The values row `r` allows, e.g. "(0, 100]" or "1..30" ("" for a path),
+/// into `buf` with a terminating NUL; returns the characters written
+/// (truncated to size - 1).
+std::size_t rangeText(const KeyRow& r, char* buf, std::size_t size) noexcept;
 
 /// Outcome of a load: the status, where, and which key.
 struct FlightConfigResult {

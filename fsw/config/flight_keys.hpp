@@ -1,0 +1,173 @@
+#pragma once
+// The rows of the flight table (fsw/config/flight.cfg, STYLE §7e): one row
+// per key — name, type, range, unit, default, the FlightConfig field it
+// fills and what it means. The parser and its error texts
+// (flight_config.cpp), the key table of README.md (checked by
+// tests/unit/fsw/config/test_flight_table_doc.cpp) and the in-code defaults
+// of the parameter structs (gnc::ControllerGains, gnc::ActuatorLimits,
+// gnc::SuccessThresholds, the singularity threshold, the nav stale limit)
+// all come from these rows; no other list of the keys exists.
+//
+// A leaf header: it names FlightConfig's fields only as tokens, expanded in
+// flight_config.cpp, so fsw/gnc may include it for its defaults.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <numbers>
+
+#include "fsw/exec/rate_group_table.hpp"
+
+namespace syncarm::config {
+
+/// deg -> rad: the product every degree key is converted with (x * kDeg),
+/// the same the simulator's loaders always used.
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// SPEC §3: the joint-rate command cap, deg/s. The bound and the default of
+/// joint_rate_cmd_max_deg_s; in rad/s (maxSi), the largest action scale a
+/// policy image may carry (nn::kMaxActionScale).
+inline constexpr double kJointRateCapDegS = 3.0;
+
+/// SPEC §4: one episode, s. The bound of success_hold_s (a longer hold
+/// never succeeds) and the scenario's default episode_s (sim/config).
+inline constexpr double kEpisodeS = 420.0;
+
+/// Agent steps of one episode: kEpisodeS over the guidance period (30
+/// ticks of 10 ms), 1400.
+inline constexpr std::int64_t kEpisodeSteps =
+    static_cast<std::int64_t>(kEpisodeS * 1e9) /
+    (exec::kMinorFrameNs * static_cast<std::int64_t>(exec::kGuidancePeriodTicks));
+
+/// What a key's value is, in the file.
+enum class KeyType : std::uint8_t {
+  kReal,     ///< a decimal number, SI
+  kDegrees,  ///< a decimal number in degrees; stored as x * kDeg (rad)
+  kTicks,    ///< a whole number of control ticks
+  kPath,     ///< a file path, relative to the table's folder or absolute
+};
+
+/// Whether a key must be given.
+enum class Need : std::uint8_t {
+  kRequired,  ///< absent: kMissingKey
+  kOptional,  ///< absent: the row's default
+};
+
+// The rows. Columns: enumerator, key, type, largest value (file units; every
+// value is > 0, a tick count >= 1), unit (file units), default (file units:
+// what an optional key takes when absent, and every in-code default; the
+// shipped table holds it too), need, the FlightConfig field, meaning.
+// clang-format off
+#define SYNCARM_FLIGHT_KEYS(X)                                                                     \
+  X(kBaseKp, "base_kp", kReal, 100.0, "1/s^2", 0.4, kRequired, gains.baseKp,                       \
+    "base Kp, attitude and position (paper Table 1, SPEC §5)")                                     \
+  X(kBaseKd, "base_kd", kReal, 100.0, "1/s", 0.3, kRequired, gains.baseKd,                         \
+    "base Kd (Table 1)")                                                                           \
+  X(kArmKp, "arm_kp", kReal, 100.0, "1/s^2", 2.5, kRequired, gains.armKp, "arm Kp (Table 1)")      \
+  X(kArmKd, "arm_kd", kReal, 100.0, "1/s", 1.25, kRequired, gains.armKd, "arm Kd (Table 1)")       \
+  X(kBaseTorqueMax, "base_torque_max_Nm", kReal, 1000.0, "N m", 20.0, kRequired,                   \
+    limits.baseTorque, "base torque limit, per axis of n0 in B (SPEC §3)")                         \
+  X(kBaseForceMax, "base_force_max_N", kReal, 1000.0, "N", 50.0, kRequired, limits.baseForce,      \
+    "base force limit, per axis of f0 in I (SPEC §3)")                                             \
+  /* The drives' RPDO1 torque is int32 µN m (fsw/canopen/canopen_defs.hpp): < 2147 N m. */         \
+  X(kJointTorqueMax, "joint_torque_max_Nm", kReal, 2000.0, "N m", 100.0, kRequired,                \
+    limits.jointTorque, "joint torque limit, per joint (SPEC §3)")                                 \
+  X(kJointRateCmdMax, "joint_rate_cmd_max_deg_s", kDegrees, kJointRateCapDegS, "deg/s",            \
+    kJointRateCapDegS, kRequired, limits.jointRateCmd,                                             \
+    "joint-rate command limit, per joint; the policy's action scale (SPEC §3)")                    \
+  X(kSuccessPosition, "success_position_m", kReal, 1.0, "m", 0.05, kRequired,                      \
+    thresholds.position, "success: r~_ax and r~_tx each below (SPEC §6)")                          \
+  X(kSuccessAngle, "success_angle_deg", kDegrees, 180.0, "deg", 5.0, kRequired,                    \
+    thresholds.angle, "success: theta~ below (SPEC §6)")                                           \
+  X(kSuccessHold, "success_hold_s", kReal, kEpisodeS, "s", 30.0, kRequired, thresholds.hold,       \
+    "success: both held this long, consecutive (SPEC §6); at most one episode")                    \
+  X(kSingularityThreshold, "singularity_threshold", kReal, 1.0, "mixed", 0.01, kRequired,          \
+    singularityThreshold,                                                                          \
+    "singular arm: sigma_min of J_m below (SPEC §4; fsw/gnc/singularity.hpp)")                     \
+  X(kNavStaleLimit, "nav_stale_limit_ticks", kTicks, 100.0, "ticks", 3.0, kRequired,               \
+    navStaleLimitTicks, "ticks without fresh nav before HOLD (fsw/app/control_task.hpp)")          \
+  X(kGuidanceDeadline, "guidance_deadline_ticks", kTicks,                                          \
+    static_cast<double>(exec::kGuidancePeriodTicks), "ticks",                                      \
+    static_cast<double>(exec::kDefaultGuidanceDeadline), kOptional, guidanceDeadlineTicks,         \
+    "LET deadline D of the guidance rate group (SPEC §7, fsw/exec/rate_group_table.hpp)")          \
+  X(kUrdf, "urdf", kPath, 0.0, "", 0.0, kRequired, urdfPath,                                       \
+    "the controller's model (URDF), relative to the table's folder or absolute")
+// clang-format on
+
+/// Index of each key's row in kFlightKeys.
+enum class FlightKey : std::uint8_t {
+#define SYNCARM_KEY_ENUM(id, name, type, max, unit, dflt, need, field, meaning) id,
+  SYNCARM_FLIGHT_KEYS(SYNCARM_KEY_ENUM)
+#undef SYNCARM_KEY_ENUM
+      kCount
+};
+
+/// Keys of the table.
+inline constexpr std::size_t kFlightKeyCount = static_cast<std::size_t>(FlightKey::kCount);
+
+/// One key of the table. Strings are static.
+struct KeyRow {
+  const char* name;     ///< the key, as written in the file
+  KeyType type;         ///< what its value is
+  double max;           ///< largest value, file units (> 0 always; ticks >= 1)
+  const char* unit;     ///< of the value in the file; "" for a path
+  double defaultValue;  ///< file units; optional keys take it when absent
+  Need need;            ///< required or optional
+  const char* field;    ///< the FlightConfig member it fills, e.g. "gains.baseKp"
+  const char* meaning;  ///< one line for the docs
+};
+
+/// The table's rows, in file order of the shipped table.
+inline constexpr std::array<KeyRow, kFlightKeyCount> kFlightKeys{{
+#define SYNCARM_KEY_ROW(id, name, type, max, unit, dflt, need, field, meaning) \
+  {name, KeyType::type, max, unit, dflt, Need::need, #field, meaning},
+    SYNCARM_FLIGHT_KEYS(SYNCARM_KEY_ROW)
+#undef SYNCARM_KEY_ROW
+}};
+
+/// The row of `k`.
+constexpr const KeyRow& keyRow(FlightKey k) noexcept {
+  return kFlightKeys[static_cast<std::size_t>(k)];
+}
+
+/// A value of row `r` in file units -> SI (degrees -> rad; the rest as is).
+constexpr double toSi(const KeyRow& r, double x) noexcept {
+  return r.type == KeyType::kDegrees ? x * kDeg : x;
+}
+
+/// The default of `k` in SI units: bit for bit what the parser stores for
+/// the file's default.
+constexpr double defaultSi(FlightKey k) noexcept {
+  return toSi(keyRow(k), keyRow(k).defaultValue);
+}
+
+/// The default of the tick count `k`.
+constexpr std::uint32_t defaultTicks(FlightKey k) noexcept {
+  return static_cast<std::uint32_t>(keyRow(k).defaultValue);
+}
+
+/// The largest value of `k` in SI units.
+constexpr double maxSi(FlightKey k) noexcept {
+  return toSi(keyRow(k), keyRow(k).max);
+}
+
+/// The rows are consistent (cFE-style table verification at compile time):
+/// every number key's default is inside its range, a tick count's a whole
+/// number; a path has neither.
+constexpr bool rowsAreValid() noexcept {
+  for (const KeyRow& r : kFlightKeys) {
+    if (r.type == KeyType::kPath) {
+      if (r.max != 0.0 || r.defaultValue != 0.0) return false;
+      continue;
+    }
+    if (!(r.defaultValue > 0.0) || r.defaultValue > r.max) return false;
+    if (r.type == KeyType::kTicks &&
+        (r.defaultValue < 1.0 ||
+         r.defaultValue != static_cast<double>(static_cast<std::uint32_t>(r.defaultValue))))
+      return false;
+  }
+  return true;
+}
+static_assert(rowsAreValid(), "a flight table row's default is outside its range");
+
+}  // namespace syncarm::config
