@@ -13,6 +13,7 @@
 // a state the controller refuses (non-finite) -> no command, event.
 // Idle frames (between episodes) run nothing and count nothing.
 #include "fsw/app/gnc_ports.hpp"
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/exec/event_sink.hpp"
 #include "fsw/exec/executive.hpp"
 #include "fsw/exec/port.hpp"
@@ -28,7 +29,8 @@ struct ControlConfig {
   gnc::ControllerGains gains;
   gnc::ActuatorLimits limits;
   double controlPeriod = 0.01;   ///< s
-  std::uint32_t staleLimit = 3;  ///< ticks without fresh nav before HOLD
+  /// Ticks without fresh nav before HOLD (the flight table's nav_stale_limit_ticks).
+  std::uint32_t staleLimit = config::defaultTicks(config::FlightKey::kNavStaleLimit);
   exec::EventSink* events = nullptr;
 };
 

@@ -20,10 +20,12 @@
 #include "fsw/app/policy_guidance.hpp"
 #include "fsw/app/table_events.hpp"
 #include "fsw/app/telemetry_task.hpp"
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/exec/event_log.hpp"
 #include "fsw/exec/executive.hpp"
 #include "fsw/exec/lockstep_clock.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/gnc/singularity.hpp"
 #include "fsw/io/joint_bus.hpp"
 #include "fsw/tables/table_service.hpp"
 
@@ -38,8 +40,9 @@ struct FlightOptions {
   gnc::ControllerGains gains;
   gnc::ActuatorLimits limits;
   gnc::SuccessThresholds thresholds;
-  double singularityThreshold = 1e-2;
-  std::uint32_t staleLimit = 3;  ///< ticks without fresh nav before HOLD
+  double singularityThreshold = gnc::kDefaultSingularityThreshold;
+  /// Ticks without fresh nav before HOLD.
+  std::uint32_t staleLimit = config::defaultTicks(config::FlightKey::kNavStaleLimit);
   std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline;  ///< D, ticks (1..30)
   gnc::DlsParams dls;
   nn::TrustedKeys keys;

@@ -14,6 +14,7 @@
 
 #include <optional>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/gnc/guidance.hpp"
 #include "fsw/gnc/singularity.hpp"
 
@@ -27,7 +28,8 @@ struct DlsParams {
   double epsilon = 0.05;                   ///< sigma_min below which damping grows
   double kNull = 0.002;                    ///< rad/s per unit of grad log(manipulability)
   double fdStep = 1e-5;                    ///< rad, finite-difference step of the gradient
-  double rateLimit = 0.05235987755982988;  ///< rad/s (3 deg/s)
+  /// rad/s (3 deg/s): the flight table's joint_rate_cmd_max_deg_s default.
+  double rateLimit = config::defaultSi(config::FlightKey::kJointRateCmdMax);
 };
 
 class DlsGuidance final : public GuidanceLaw {

@@ -8,7 +8,9 @@
 
 #include <cstdint>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/gnc/reward.hpp"
+#include "fsw/gnc/singularity.hpp"
 #include "fsw/gnc/success_monitor.hpp"
 
 namespace syncarm::gnc {
@@ -19,8 +21,9 @@ struct ScorerConfig {
   RewardParams reward;
   double controlPeriod = 0.01;        ///< s, one tick
   std::int64_t ticksPerStep = 30;     ///< ticks per agent step (the guidance period)
-  std::int64_t stepsPerEpisode = 1400;
-  double singularityThreshold = 1e-2;  ///< on sigma_min (fsw/gnc/singularity.hpp)
+  /// Agent steps of an episode: one SPEC §4 episode (1400).
+  std::int64_t stepsPerEpisode = config::kEpisodeSteps;
+  double singularityThreshold = kDefaultSingularityThreshold;  ///< on sigma_min
 };
 
 /// The score of one agent step.

@@ -1,9 +1,12 @@
 #pragma once
 // Sizes and parameter types of the GNC component (SPEC §3, §5, §6). All
-// numbers come from the scenario configuration at init; none is a constant
-// here except the interface sizes that SPEC §6 fixes.
+// numbers come from the flight table at init (fsw/config); the parameter
+// structs' defaults are its rows' defaults (fsw/config/flight_keys.hpp), so
+// none is a constant here except the interface sizes that SPEC §6 fixes.
 
 #include <Eigen/Core>
+
+#include "fsw/config/flight_keys.hpp"
 
 namespace syncarm::gnc {
 
@@ -27,26 +30,34 @@ enum class Status {
 };
 
 /// Table 1 gains (paper §3.2): scalar, the same for every base / arm DoF.
+/// Defaults: the flight table's rows (base_kp ...).
 struct ControllerGains {
-  double baseKp = 0.4;  ///< 1/s^2
-  double baseKd = 0.3;  ///< 1/s
-  double armKp = 2.5;   ///< 1/s^2
-  double armKd = 1.25;  ///< 1/s
+  double baseKp = config::defaultSi(config::FlightKey::kBaseKp);  ///< 1/s^2 (0.4)
+  double baseKd = config::defaultSi(config::FlightKey::kBaseKd);  ///< 1/s (0.3)
+  double armKp = config::defaultSi(config::FlightKey::kArmKp);    ///< 1/s^2 (2.5)
+  double armKd = config::defaultSi(config::FlightKey::kArmKd);    ///< 1/s (1.25)
 };
 
 /// Actuator limits (SPEC §3); each component is clamped to +/- the limit.
+/// Defaults: the flight table's rows (base_torque_max_Nm ...).
 struct ActuatorLimits {
-  double baseTorque = 20.0;                   ///< N m, per axis of n0 (B)
-  double baseForce = 50.0;                    ///< N, per axis of f0 (I)
-  double jointTorque = 100.0;                 ///< N m, per joint
-  double jointRateCmd = 0.05235987755982988;  ///< rad/s (3 deg/s), per joint
+  /// N m, per axis of n0 (B).
+  double baseTorque = config::defaultSi(config::FlightKey::kBaseTorqueMax);
+  /// N, per axis of f0 (I).
+  double baseForce = config::defaultSi(config::FlightKey::kBaseForceMax);
+  /// N m, per joint.
+  double jointTorque = config::defaultSi(config::FlightKey::kJointTorqueMax);
+  /// rad/s (3 deg/s), per joint.
+  double jointRateCmd = config::defaultSi(config::FlightKey::kJointRateCmdMax);
 };
 
-/// Success thresholds (SPEC §6, paper §4.1).
+/// Success thresholds (SPEC §6, paper §4.1). Defaults: the flight table's
+/// rows (success_position_m ...).
 struct SuccessThresholds {
-  double position = 0.05;              ///< m, on r~_ax and r~_tx each
-  double angle = 0.08726646259971647;  ///< rad (5 deg), on theta~
-  double hold = 30.0;                  ///< s, consecutive
+  /// m, on r~_ax and r~_tx each.
+  double position = config::defaultSi(config::FlightKey::kSuccessPosition);
+  double angle = config::defaultSi(config::FlightKey::kSuccessAngle);  ///< rad (5 deg), on theta~
+  double hold = config::defaultSi(config::FlightKey::kSuccessHold);    ///< s, consecutive
 };
 
 }  // namespace syncarm::gnc

@@ -5,13 +5,16 @@
 // sigma_min = sqrt(lambda_min(J_m J_m^T)); it is invariant to the frame the
 // rows are expressed in. The arm is singular when sigma_min < threshold.
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/gnc/gnc_config.hpp"
 #include "fsw/model/config.hpp"
 
 namespace syncarm::gnc {
 
-/// Default singularity threshold on sigma_min (mixed units, see above).
-inline constexpr double kDefaultSingularityThreshold = 1e-2;
+/// Default singularity threshold on sigma_min (mixed units, see above): the
+/// flight table's singularity_threshold row (0.01).
+inline constexpr double kDefaultSingularityThreshold =
+    config::defaultSi(config::FlightKey::kSingularityThreshold);
 
 /// The arm block (columns 6..12) of a 6 x 13 EE Jacobian.
 ArmJacobian armJacobian(const model::Jacobian6U& Jee);

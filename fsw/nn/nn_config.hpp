@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "fsw/config/flight_keys.hpp"
+
 namespace syncarm::nn {
 
 /// Observation length the guidance expects (SPEC §6): qm, qmdot, r~, DCM~, v~, w~.
@@ -30,9 +32,11 @@ inline constexpr std::size_t kMaxPackedParams = 294912;
 inline constexpr std::size_t kMaxWidthPadded =
     (kMaxWidth + kPanelWide - 1) / kPanelWide * kPanelWide;
 
-/// Joint-rate command limit (SPEC §3): 3 deg/s in rad/s. An image's action
-/// scale may not exceed it.
-inline constexpr float kMaxActionScale = 3.0f * 3.14159265358979323846f / 180.0f;
+/// Joint-rate command limit (SPEC §3): 3 deg/s in rad/s, the bound of the
+/// flight table's joint_rate_cmd_max_deg_s row. An image's action scale may
+/// not exceed it.
+inline constexpr float kMaxActionScale =
+    static_cast<float>(config::maxSi(config::FlightKey::kJointRateCmdMax));
 
 /// Panel width the engine uses for a layer computing `out` rows.
 constexpr std::size_t panelFor(std::size_t out) noexcept {

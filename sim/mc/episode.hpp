@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/controller.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
@@ -51,8 +52,9 @@ struct EpisodeConfig {
   /// the flight table's guidance row (makeEpisodeConfig copies it).
   int ticksPerStep = static_cast<int>(exec::kGuidancePeriodTicks);
   int guidanceDeadline = static_cast<int>(exec::kDefaultGuidanceDeadline);
-  int stepsPerEpisode = 1400;   ///< agent steps
-  int navStaleLimit = 3;        ///< ticks without fresh nav before HOLD (flight table)
+  int stepsPerEpisode = static_cast<int>(config::kEpisodeSteps);  ///< agent steps
+  /// Ticks without fresh nav before HOLD (flight table).
+  int navStaleLimit = static_cast<int>(config::defaultTicks(config::FlightKey::kNavStaleLimit));
   int plantSubsteps = 1;        ///< RK4 steps per control tick
   double singularityThreshold = gnc::kDefaultSingularityThreshold;
   bool mismatch = false;  ///< perturb the plant's inertias by the sample's factors

@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
@@ -34,7 +35,7 @@ struct Options {
   int episode = 0;
   std::string campaign = "nominal";
   exec::Threading threading = exec::Threading::kPerGroup;
-  int steps = 1400;
+  int steps = static_cast<int>(config::kEpisodeSteps);  ///< one SPEC §4 episode (1400)
   std::string config = SYNCARM_SOURCE_DIR "/sim/models/scenario.json";
   bool check = false;
   std::string guidance = "dls";
