@@ -106,7 +106,7 @@ io::Reader<syncarm_msg_EpisodeCommand> g_cmdR;
 
 int run(const Options& o) {
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
-  const double limit = o.torqueLimit > 0.0 ? o.torqueLimit : cfg.jointTorqueMax;
+  const double limit = o.torqueLimit > 0.0 ? o.torqueLimit : cfg.flight.limits.jointTorque;
   if (g_dds.prepare(o.domain, nullptr) != io::IoStatus::kOk ||
       g_topics.create(g_dds) != io::IoStatus::kOk ||
       g_simBus.prepare(g_dds, g_topics, o.runId) != io::IoStatus::kOk ||

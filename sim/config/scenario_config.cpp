@@ -110,28 +110,15 @@ void refuseFlightKeys(const json& j) {
 
 /// Gains, limits and thresholds from the flight table (fsw/config).
 void readFlightTable(ScenarioConfig& c) {
-  config::FlightConfig f;
-  const config::FlightConfigResult r = config::loadFlightConfig(c.flightConfigPath.c_str(), f);
+  const config::FlightConfigResult r =
+      config::loadFlightConfig(c.flightConfigPath.c_str(), c.flight);
   if (!r.ok()) {
     std::array<char, 768> msg{};
     (void)config::describe(r, c.flightConfigPath.c_str(), msg.data(), msg.size());
     throw ConfigError(std::string("flight table: ") + msg.data());
   }
-  c.baseKp = f.gains.baseKp;
-  c.baseKd = f.gains.baseKd;
-  c.armKp = f.gains.armKp;
-  c.armKd = f.gains.armKd;
-  c.baseTorqueMax = f.limits.baseTorque;
-  c.baseForceMax = f.limits.baseForce;
-  c.jointTorqueMax = f.limits.jointTorque;
-  c.jointRateCmdMax = f.limits.jointRateCmd;
-  c.successPosition = f.thresholds.position;
-  c.successAngle = f.thresholds.angle;
-  c.successHold = f.thresholds.hold;
-  c.singularityThreshold = f.singularityThreshold;
-  c.guidanceDeadlineTicks = static_cast<int>(f.guidanceDeadlineTicks);
-  c.navStaleLimitTicks = static_cast<int>(f.navStaleLimitTicks);
-  c.urdfPath = f.urdfPath.data();  // the controller's model; the plant starts as a copy of it
+  // The controller's model; the plant starts as a copy of it.
+  c.urdfPath = c.flight.urdfPath.data();
 }
 
 }  // namespace

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "fsw/config/flight_config.hpp"
+
 namespace syncarm::sim {
 
 /// Raised for a missing file, bad JSON, a missing key or a value out of range.
@@ -38,7 +40,7 @@ struct TargetGeometry {
 
 /// Per-episode randomization ranges (SPEC §4), SI units.
 struct ScenarioParams {
-  double episodeS = 420.0;
+  double episodeS = config::kEpisodeS;  ///< s (SPEC §4: 420)
   double spinRateMax = 0.0;          ///< rad/s, wT ~ U[-max, max]
   double jointPerturbation = 0.0;    ///< rad, each joint ~ U[-p, p] about nominal
   double distancePerturbation = 0.0; ///< m
@@ -58,18 +60,11 @@ struct ScenarioConfig {
   double distance = 0.0;                                    ///< m, SR CoM to target CoM
   std::array<double, 7> nominalQm{};                        ///< rad (Eq. 15)
   std::string flightConfigPath;  ///< the flight table, resolved against the file's folder
-  /// From the flight table:
-  double jointTorqueMax = 0.0, baseForceMax = 0.0, baseTorqueMax = 0.0;  ///< N m, N, N m
-  double jointRateCmdMax = 0.0;                                          ///< rad/s
-  double baseKp = 0.0, baseKd = 0.0, armKp = 0.0, armKd = 0.0;           ///< Table 1 (flight table)
-  double singularityThreshold = 0.0;  ///< on sigma_min (flight table)
-  int guidanceDeadlineTicks = 1;      ///< LET deadline D of the guidance group (flight table)
-  int navStaleLimitTicks = 3;         ///< ticks without fresh nav before HOLD (flight table)
+  /// The flight table it names, as loaded: gains, limits, success and
+  /// singularity thresholds, nav stale limit, guidance deadline, URDF.
+  config::FlightConfig flight;
   ScenarioParams scenario;  ///< the nominal campaign's values
   std::vector<std::pair<std::string, ScenarioParams>> campaigns;
-  double successPosition = 0.0;  ///< m (flight table)
-  double successAngle = 0.0;     ///< rad (flight table)
-  double successHold = 0.0;      ///< s (flight table)
 
   /// The parameters of a named campaign; throws ConfigError for an unknown name.
   const ScenarioParams& campaign(const std::string& name) const;

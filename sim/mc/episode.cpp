@@ -183,12 +183,12 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.model = model;
   c.targetInertia = cfg.targetInertia;
   c.faceZ = -0.5 * cfg.target.height;
-  c.gains = {cfg.baseKp, cfg.baseKd, cfg.armKp, cfg.armKd};
-  c.limits = {cfg.baseTorqueMax, cfg.baseForceMax, cfg.jointTorqueMax, cfg.jointRateCmdMax};
-  c.thresholds = {cfg.successPosition, cfg.successAngle, cfg.successHold};
+  c.gains = cfg.flight.gains;
+  c.limits = cfg.flight.limits;
+  c.thresholds = cfg.flight.thresholds;
   c.reward.bonusThresholds = c.thresholds;
   const std::array<exec::RateGroupSpec, 4> flight =
-      exec::flightRateGroups(static_cast<std::uint32_t>(cfg.guidanceDeadlineTicks));
+      exec::flightRateGroups(cfg.flight.guidanceDeadlineTicks);
   const exec::RateGroupSpec& guidance = rates.empty() ? flight[exec::kGuidance] : rates[exec::kGuidance];
   c.controlPeriod = exec::kMinorFrameS;
   c.ticksPerStep = static_cast<int>(guidance.divisor);
@@ -196,8 +196,8 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.stepsPerEpisode =
       static_cast<int>(std::lround(p.episodeS / (c.controlPeriod * c.ticksPerStep)));
   c.mismatch = p.massInertiaError > 0.0;
-  c.singularityThreshold = cfg.singularityThreshold;
-  c.navStaleLimit = cfg.navStaleLimitTicks;
+  c.singularityThreshold = cfg.flight.singularityThreshold;
+  c.navStaleLimit = static_cast<int>(cfg.flight.navStaleLimitTicks);
   return c;
 }
 

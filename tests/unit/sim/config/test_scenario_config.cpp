@@ -33,11 +33,11 @@ TEST(ScenarioConfig, SpecNumbersAreLoadedInSiUnits) {
   const ScenarioConfig c = loadScenarioConfig(kScenario);
   EXPECT_NEAR(c.distance, 5.0, 0);
   EXPECT_NEAR(c.nominalQm[1], 285 * M_PI / 180, 1e-15);
-  EXPECT_NEAR(c.jointRateCmdMax, 3 * M_PI / 180, 1e-15);
-  EXPECT_EQ(c.jointTorqueMax, 100.0);
-  EXPECT_EQ(c.baseKp, 0.4);
-  EXPECT_EQ(c.armKd, 1.25);
-  EXPECT_NEAR(c.successAngle, 5 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(c.flight.limits.jointRateCmd, 3 * M_PI / 180, 1e-15);
+  EXPECT_EQ(c.flight.limits.jointTorque, 100.0);
+  EXPECT_EQ(c.flight.gains.baseKp, 0.4);
+  EXPECT_EQ(c.flight.gains.armKd, 1.25);
+  EXPECT_NEAR(c.flight.thresholds.angle, 5 * M_PI / 180, 1e-15);
   EXPECT_NEAR(c.campaign("nominal").goalRadius, 0.5, 0);
   EXPECT_NEAR(c.campaign("large-target").goalRadius, 1.5, 0);
   EXPECT_NEAR(c.campaign("spin-error").spinErrorMax, 0.5 * M_PI / 180, 1e-15);
@@ -74,14 +74,16 @@ TEST(ScenarioConfig, BadFilesNameTheirProblem) {
 TEST(ScenarioConfig, FlightNumbersComeFromTheFlightTableItNames) {
   const ScenarioConfig c = loadScenarioConfig(kScenario);
   EXPECT_EQ(c.flightConfigPath, "fsw/config/flight.cfg");
-  EXPECT_EQ(c.baseKd, 0.3);
-  EXPECT_EQ(c.armKp, 2.5);
-  EXPECT_EQ(c.baseTorqueMax, 20.0);
-  EXPECT_EQ(c.baseForceMax, 50.0);
-  EXPECT_EQ(c.successPosition, 0.05);
-  EXPECT_EQ(c.successHold, 30.0);
-  EXPECT_EQ(c.singularityThreshold, 1e-2);
-  EXPECT_EQ(c.guidanceDeadlineTicks, 1);
+  EXPECT_EQ(c.flight.gains.baseKd, 0.3);
+  EXPECT_EQ(c.flight.gains.armKp, 2.5);
+  EXPECT_EQ(c.flight.limits.baseTorque, 20.0);
+  EXPECT_EQ(c.flight.limits.baseForce, 50.0);
+  EXPECT_EQ(c.flight.thresholds.position, 0.05);
+  EXPECT_EQ(c.flight.thresholds.hold, 30.0);
+  EXPECT_EQ(c.flight.singularityThreshold, 1e-2);
+  EXPECT_EQ(c.flight.guidanceDeadlineTicks, 1u);
+  EXPECT_EQ(c.flight.navStaleLimitTicks, 3u);
+  EXPECT_STREQ(c.flight.urdfPath.data(), c.urdfPath.c_str());
 }
 
 TEST(ScenarioConfig, TheFlightTablesKeysAreRefusedHereAndItsErrorsNamed) {
