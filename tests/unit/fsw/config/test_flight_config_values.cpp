@@ -38,6 +38,19 @@ const Key kKeys[] = {
     {"guidance_deadline_ticks", "1", "30", "31"},
 };
 
+// The list above is this test's own (from the SPEC and README): it must
+// cover every numeric row of the table, in the table's order.
+TEST(FlightConfigValues, TheListCoversEveryNumericRow) {
+  std::size_t numeric = 0;
+  for (const config::KeyRow& r : config::kFlightKeys) {
+    if (r.type == config::KeyType::kPath) continue;
+    ASSERT_LT(numeric, std::size(kKeys)) << r.name << " is not in this test's list";
+    EXPECT_STREQ(kKeys[numeric].name, r.name);
+    ++numeric;
+  }
+  EXPECT_EQ(numeric, std::size(kKeys));
+}
+
 /// The table with key `k` (line k + 1) set to `value`.
 std::string table(std::size_t k, const char* value) {
   std::string s;
