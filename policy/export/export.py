@@ -33,7 +33,6 @@ import torch  # noqa: E402
 from nets import ACT_DIM, OBS_DIM, Actor, ObsNorm, linear_layers  # noqa: E402
 
 torch.set_num_threads(1)
-ACTION_SCALE = 0.05235987755982988  # rad/s: 3 deg/s (SPEC §3), per unit of clipped mean
 
 
 def find_tool(build_dir, name):
@@ -83,6 +82,8 @@ def main(argv=None):
     a = p.parse_args(argv)
 
     actor, norm, _ = load(a.checkpoint)
+    # rad/s per unit of clipped mean: 3 deg/s (SPEC §3), the flight table's row (sim/python/module.cpp).
+    action_scale = envs.import_env(a.build_dir).ACTION_SCALE
     base = a.out[:-4] if a.out.endswith(".img") else a.out
     name = os.path.basename(base)
     model_id = (a.model_id or name)[:32]
@@ -98,7 +99,7 @@ def main(argv=None):
         "format": "syncarm-policy-weights/1",
         "model_id": model_id,
         "image_version": a.image_version,
-        "action_scale_rad_s": ACTION_SCALE,
+        "action_scale_rad_s": action_scale,
         "layers": [{"in": l.in_features, "out": l.out_features,
                     "activation": "identity" if i == len(lin) - 1 else "tanh"} for i, l in enumerate(lin)],
         "obs_offset": [float(x) for x in norm.offset.numpy().astype(np.float32)],

@@ -20,6 +20,7 @@
 
 #include <stdexcept>
 
+#include "fsw/config/flight_keys.hpp"
 #include "sim/python/batch_env.hpp"
 
 namespace py = pybind11;
@@ -187,4 +188,7 @@ PYBIND11_MODULE(syncarm_env, m) {
         "The most threads a batch of n envs may use: min(std::thread::hardware_concurrency(), n).");
   m.attr("OBS_DIM") = BatchEnv::kObs;
   m.attr("ACT_DIM") = BatchEnv::kAct;
+  // rad/s: the joint-rate cap (3 deg/s, the flight table's row), an exported image's action scale.
+  m.attr("ACTION_SCALE") =
+      syncarm::config::maxSi(syncarm::config::FlightKey::kJointRateCmdMax);
 }
