@@ -24,7 +24,8 @@ namespace syncarm::app::test {
 class ReferenceControl {
  public:
   static constexpr double kDt = 0.01;  ///< s, the control period (SPEC §5: 100 Hz)
-  static constexpr double kRateLimit = 3.0 * std::numbers::pi / 180.0;  ///< rad/s (SPEC §3)
+  /// rad/s (SPEC §3): 3 deg/s converted as the flight table converts degrees, 3 (pi / 180).
+  static constexpr double kRateLimit = 3.0 * (std::numbers::pi / 180.0);
 
   explicit ReferenceControl(const model::RobotModel& m) {
     const gnc::ControllerGains table1{0.4, 0.3, 2.5, 1.25};
