@@ -4,10 +4,12 @@
 // (flight_topology.hpp) builds and connects its instances from these.
 #include <cstdint>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/gnc/gnc_config.hpp"
 #include "fsw/gnc/guidance.hpp"
+#include "fsw/gnc/singularity.hpp"
 #include "fsw/model/robot_model.hpp"
 #include "fsw/nn/policy_image.hpp"
 
@@ -32,8 +34,9 @@ struct FlightOptions {
   gnc::ControllerGains gains;
   gnc::ActuatorLimits limits;
   gnc::SuccessThresholds thresholds;
-  double singularityThreshold = 1e-2;
-  std::uint32_t staleLimit = 3;  ///< ticks without fresh nav before HOLD
+  double singularityThreshold = gnc::kDefaultSingularityThreshold;
+  /// Ticks without fresh nav before HOLD.
+  std::uint32_t staleLimit = config::defaultTicks(config::FlightKey::kNavStaleLimit);
   std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline;  ///< D, ticks (1..30)
   gnc::DlsParams dls;
   nn::TrustedKeys keys;

@@ -8,8 +8,10 @@
 
 #include <cstdint>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/reward.hpp"
+#include "fsw/gnc/singularity.hpp"
 #include "fsw/gnc/success_monitor.hpp"
 
 namespace syncarm::gnc {
@@ -21,8 +23,9 @@ struct ScorerConfig {
   double controlPeriod = exec::kMinorFrameS;  ///< s, one tick
   /// Ticks per agent step (the guidance period).
   std::int64_t ticksPerStep = exec::kGuidancePeriodTicks;
-  std::int64_t stepsPerEpisode = 1400;
-  double singularityThreshold = 1e-2;  ///< on sigma_min (fsw/gnc/singularity.hpp)
+  /// Agent steps of an episode: one SPEC §4 episode (1400).
+  std::int64_t stepsPerEpisode = config::kEpisodeSteps;
+  double singularityThreshold = kDefaultSingularityThreshold;  ///< on sigma_min
 };
 
 /// The score of one agent step.

@@ -12,7 +12,6 @@
 namespace syncarm::sim {
 namespace {
 
-constexpr double kDeg = core::kRadPerDeg;
 using nlohmann::json;
 
 /// The value at `key` of `j` as a finite number, or ConfigError naming `where.key`.
@@ -51,14 +50,14 @@ ScenarioParams readScenario(const json& j, const ScenarioParams& base, const std
     if (j.contains(key)) out = nonNegative(j, key, where) * scale;
   };
   opt("episode_s", p.episodeS, 1.0);
-  opt("spin_rate_max_deg_s", p.spinRateMax, kDeg);
-  opt("joint_perturbation_deg", p.jointPerturbation, kDeg);
+  opt("spin_rate_max_deg_s", p.spinRateMax, core::kRadPerDeg);
+  opt("joint_perturbation_deg", p.jointPerturbation, core::kRadPerDeg);
   opt("distance_perturbation_m", p.distancePerturbation, 1.0);
   opt("goal_radius_m", p.goalRadius, 1.0);
   opt("standoff_m", p.standoff, 1.0);
-  opt("approach_tilt_max_deg", p.approachTiltMax, kDeg);
-  opt("roll_max_deg", p.rollMax, kDeg);
-  opt("spin_error_max_deg_s", p.spinErrorMax, kDeg);
+  opt("approach_tilt_max_deg", p.approachTiltMax, core::kRadPerDeg);
+  opt("roll_max_deg", p.rollMax, core::kRadPerDeg);
+  opt("spin_error_max_deg_s", p.spinErrorMax, core::kRadPerDeg);
   opt("mass_inertia_error", p.massInertiaError, 1.0);
   if (j.contains("agent_step_s")) {
     throw ConfigError("scenario config: '" + where +
@@ -111,28 +110,15 @@ void refuseFlightKeys(const json& j) {
 
 /// Gains, limits and thresholds from the flight table (fsw/config).
 void readFlightTable(ScenarioConfig& c) {
-  config::FlightConfig f;
-  const config::FlightConfigResult r = config::loadFlightConfig(c.flightConfigPath.c_str(), f);
+  const config::FlightConfigResult r =
+      config::loadFlightConfig(c.flightConfigPath.c_str(), c.flight);
   if (!r.ok()) {
     std::array<char, 768> msg{};
     (void)config::describe(r, c.flightConfigPath.c_str(), msg.data(), msg.size());
     throw ConfigError(std::string("flight table: ") + msg.data());
   }
-  c.baseKp = f.gains.baseKp;
-  c.baseKd = f.gains.baseKd;
-  c.armKp = f.gains.armKp;
-  c.armKd = f.gains.armKd;
-  c.baseTorqueMax = f.limits.baseTorque;
-  c.baseForceMax = f.limits.baseForce;
-  c.jointTorqueMax = f.limits.jointTorque;
-  c.jointRateCmdMax = f.limits.jointRateCmd;
-  c.successPosition = f.thresholds.position;
-  c.successAngle = f.thresholds.angle;
-  c.successHold = f.thresholds.hold;
-  c.singularityThreshold = f.singularityThreshold;
-  c.guidanceDeadlineTicks = static_cast<int>(f.guidanceDeadlineTicks);
-  c.navStaleLimitTicks = static_cast<int>(f.navStaleLimitTicks);
-  c.urdfPath = f.urdfPath.data();  // the controller's model; the plant starts as a copy of it
+  // The controller's model; the plant starts as a copy of it.
+  c.urdfPath = c.flight.urdfPath.data();
 }
 
 }  // namespace
@@ -204,7 +190,7 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   if (!qm.is_array() || qm.size() != c.nominalQm.size()) throw ConfigError("scenario config: 'servicer.nominal_qm_deg' must be 7 numbers");
   for (std::size_t i = 0; i < c.nominalQm.size(); ++i) {
     if (!qm[i].is_number()) throw ConfigError("scenario config: 'servicer.nominal_qm_deg' must be 7 numbers");
-    c.nominalQm[i] = qm[i].get<double>() * kDeg;
+    c.nominalQm[i] = qm[i].get<double>() * core::kRadPerDeg;
   }
   if (j.contains("control")) {
     throw ConfigError("scenario config: 'control' is not a scenario field: the control period is "

@@ -20,6 +20,7 @@
 
 #include <stdexcept>
 
+#include "fsw/config/flight_keys.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "sim/python/batch_env.hpp"
 
@@ -194,4 +195,7 @@ PYBIND11_MODULE(syncarm_env, m) {
   m.attr("CONTROL_PERIOD_S") = syncarm::exec::kMinorFrameS;
   m.attr("TICKS_PER_STEP") = syncarm::exec::kGuidancePeriodTicks;
   m.attr("AGENT_STEP_S") = syncarm::exec::kAgentStepS;
+  // rad/s: the joint-rate cap (3 deg/s, the flight table's row), an exported image's action scale.
+  m.attr("ACTION_SCALE") =
+      syncarm::config::maxSi(syncarm::config::FlightKey::kJointRateCmdMax);
 }
