@@ -2,7 +2,7 @@
 # guidance) and their port payloads. Used by every flight composition:
 # syncarm-fsw (fsw/app) and the lockstep run (toolchain/cli/lockstep).
 # See README.md.
-add_library(syncarm_gnc_app STATIC gnc_ports.cpp control_task.cpp guidance_task.cpp)
+add_library(syncarm_gnc_app STATIC gnc_ports.cpp control_task.cpp guidance_task.cpp gnc_wiring.cpp)
 target_link_libraries(syncarm_gnc_app PUBLIC syncarm_exec syncarm_gnc syncarm_nn syncarm_tables
                                       PRIVATE syncarm_warnings)
 

@@ -4,12 +4,11 @@
 // (flight_topology.hpp) builds and connects its instances from these.
 #include <cstdint>
 
-#include "fsw/config/flight_keys.hpp"
+#include "fsw/config/flight_config.hpp"
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/gnc/gnc_config.hpp"
 #include "fsw/gnc/guidance.hpp"
-#include "fsw/gnc/singularity.hpp"
 #include "fsw/model/robot_model.hpp"
 #include "fsw/nn/policy_image.hpp"
 
@@ -31,13 +30,9 @@ struct FlightOptions {
   std::uint32_t runId = 1;
   bool policy = false;                       ///< guidance: the network (true) or DLS
   const model::RobotModel* model = nullptr;  ///< the controller's model (outlives the app)
-  gnc::ControllerGains gains;
-  gnc::ActuatorLimits limits;
-  gnc::SuccessThresholds thresholds;
-  double singularityThreshold = gnc::kDefaultSingularityThreshold;
-  /// Ticks without fresh nav before HOLD.
-  std::uint32_t staleLimit = config::defaultTicks(config::FlightKey::kNavStaleLimit);
-  std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline;  ///< D, ticks (1..30)
+  /// The flight table (fsw/config/flight_keys.hpp): gains, limits, success
+  /// thresholds, singularity threshold, nav stale limit, guidance deadline D.
+  config::FlightConfig table;
   gnc::DlsParams dls;
   nn::TrustedKeys keys;
   const char* storePath = nullptr;            ///< last good image (persisted, loaded at boot)

@@ -23,25 +23,18 @@ FlightCore::FlightCore() noexcept
 // ---- the core: rate groups ------------------------------------------------
 
 // Each task with the inputs its group latches at release and the ports it
-// publishes at its deadline; `nav` is written by the I/O thread (CoreLink).
+// publishes at its deadline (the GNC groups: gnc_wiring.cpp, shared with the
+// lockstep run); `nav` is written by the I/O thread (CoreLink).
 exec::Status FlightCore::connectRateGroups() noexcept {
   const exec::ExecConfig ec{rateGroups, exec::Threading::kSingle, false};
   if (const exec::Status s = executive.configure(ec, lockstepClock); s != exec::Status::kOk) {
     return s;
   }
   exec::Executive& ex = executive;
-  using exec::kControl, exec::kGuidance, exec::kTelemetry;
+  using exec::kTelemetry;
   return exec::firstError({
-      ex.addExternalInput(nav),
-      ex.addTask(kControl, controlTask),
-      ex.addInput(kControl, controlTask.navIn),
-      ex.addInput(kControl, controlTask.ratesIn),
-      ex.addOutput(kControl, actuators),
-      ex.addOutput(kControl, controlStatus),
-      ex.addTask(kGuidance, guidanceTask),
-      ex.addInput(kGuidance, guidanceTask.navIn),
-      ex.addOutput(kGuidance, rates),
-      ex.addOutput(kGuidance, guidanceStatus),
+      connectGncGroups(ex, controlTask, guidanceTask,
+                       {nav, rates, actuators, controlStatus, guidanceStatus}),
       ex.addTask(kTelemetry, telemetryTask),
       ex.addInput(kTelemetry, telemetryTask.controlIn),
       ex.addInput(kTelemetry, telemetryTask.guidanceIn),
@@ -54,19 +47,21 @@ exec::Status FlightCore::connectRateGroups() noexcept {
 
 int FlightCore::configureGnc(const FlightOptions& o) noexcept {
   gnc::DlsParams d = o.dls;
-  d.rateLimit = o.limits.jointRateCmd;
+  d.rateLimit = o.table.limits.jointRateCmd;
   if (o.model == nullptr || dlsLaw.configure(*o.model, d) != gnc::Status::kOk) {
     std::fprintf(stderr, "syncarm-fsw: DLS guidance: bad model\n");
     return 2;
   }
-  const ControlConfig cc{o.model, o.gains, o.limits, exec::kMinorFrameS, o.staleLimit, &eventLog};
+  const ControlConfig cc{
+      o.model,  o.table.gains, o.table.limits, exec::kMinorFrameS, o.table.navStaleLimitTicks,
+      &eventLog};
   gnc::ScorerConfig sc;
-  sc.thresholds = o.thresholds;
-  sc.reward.bonusThresholds = o.thresholds;
+  sc.thresholds = o.table.thresholds;
+  sc.reward.bonusThresholds = o.table.thresholds;
   sc.controlPeriod = exec::kMinorFrameS;
   sc.ticksPerStep = rateGroups[exec::kGuidance].divisor;
   sc.stepsPerEpisode = 0x7FFFFFFF;  // flight does not end episodes; the simulator does
-  sc.singularityThreshold = o.singularityThreshold;
+  sc.singularityThreshold = o.table.singularityThreshold;
   gnc::GuidanceLaw* law = o.lawOverride != nullptr ? o.lawOverride
                           : o.policy               ? static_cast<gnc::GuidanceLaw*>(&policyLaw)
                                                    : &dlsLaw;
@@ -81,13 +76,14 @@ int FlightCore::configureGnc(const FlightOptions& o) noexcept {
 
 int FlightCore::configure(const FlightOptions& o) noexcept {
   options = o;
-  if (o.guidanceDeadline < 1 || o.guidanceDeadline > exec::kGuidancePeriodTicks) {
+  if (o.table.guidanceDeadlineTicks < 1 ||
+      o.table.guidanceDeadlineTicks > exec::kGuidancePeriodTicks) {
     std::fprintf(stderr, "syncarm-fsw: guidance deadline %u outside 1..%u ticks\n",
-                 o.guidanceDeadline, exec::kGuidancePeriodTicks);
+                 o.table.guidanceDeadlineTicks, exec::kGuidancePeriodTicks);
     return 2;
   }
-  rateGroups =
-      exec::withPolicy(exec::flightRateGroups(o.guidanceDeadline), exec::OverrunPolicy::kLog);
+  rateGroups = exec::withPolicy(exec::flightRateGroups(o.table.guidanceDeadlineTicks),
+                                exec::OverrunPolicy::kLog);
   const tables::TableService::Config tc{o.keys, o.storePath, &tableEvents};
   if (tableService.configure(tc) != tables::TableStatus::kOk) {
     std::fprintf(stderr, "syncarm-fsw: table service: no trusted key or bad store path\n");

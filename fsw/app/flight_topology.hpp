@@ -30,6 +30,7 @@
 #include "fsw/app/core_link.hpp"
 #include "fsw/app/flight_loop.hpp"
 #include "fsw/app/flight_options.hpp"
+#include "fsw/app/gnc_wiring.hpp"
 #include "fsw/app/guidance_task.hpp"
 #include "fsw/app/nav_input.hpp"
 #include "fsw/app/table_events.hpp"

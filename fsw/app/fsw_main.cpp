@@ -36,12 +36,7 @@ int loadConfig(const char* path, app::FlightOptions& o) {
     return 2;
   }
   o.model = &g_model;
-  o.gains = g_config.gains;
-  o.limits = g_config.limits;
-  o.thresholds = g_config.thresholds;
-  o.singularityThreshold = g_config.singularityThreshold;
-  o.staleLimit = g_config.navStaleLimitTicks;
-  o.guidanceDeadline = g_config.guidanceDeadlineTicks;
+  o.table = g_config;
   return 0;
 }
 
@@ -115,7 +110,7 @@ int main(int argc, char** argv) {
   if (const int rc = g_app.init(o); rc != 0) return rc;
   reportTestKeys(o.keys, g_app.core.eventLog);
   std::fprintf(stderr, "syncarm-fsw: up on domain %u, run %u, guidance %s, D = %u, joint bus %s\n",
-               o.domainId, o.runId, o.policy ? "policy" : "dls", o.guidanceDeadline,
+               o.domainId, o.runId, o.policy ? "policy" : "dls", o.table.guidanceDeadlineTicks,
                !cli.can ? "DDS" : (cli.canUdp ? "CAN-over-UDP" : cli.canIf));
 #if defined(SYNCARM_ALLOC_TRACE)
   // Only the allocation-counting build (syncarm-fsw-alloccount, tests/soak):

@@ -30,14 +30,14 @@ Prints every violation as PATH:LINE: rule: text and exits 1 when there is
 one, 0 when there is none, 2 for a bad argument.
 """
 import io
-import os
 import re
 import sys
 import tokenize
 
+from tree_check import run, source_files, strip_comments_and_strings
+
 CXX_FOLDERS = ("fsw", "sim", "hil", "toolchain", "policy", "tests")
 PY_FOLDERS = ("policy", "toolchain")
-SKIP_DIRS = {"node_modules", "__pycache__", ".git"}
 CXX_SOURCES = (".cpp", ".hpp", ".h", ".cc")
 EXEMPT = {"fsw/exec/rate_group_table.hpp", "fsw/exec/exec_config.hpp"}
 
@@ -66,30 +66,6 @@ PY_TIME_NAME = re.compile(r"(?i)tick|period|(?:^|_)dt(?:$|_)|step_s\b|agent_step
 PY_PERIOD_NAME = re.compile(r"(?i)^control_period(?:_s)?$")
 PY_TICKS_NAME = re.compile(r"(?i)^ticks_per_step$")
 PY_ARITH = {"+", "-", "*", "/", "//", "%"}
-
-
-def strip_comments_and_strings(text):
-    """C++ comments, string and char literals blanked; newlines kept."""
-    out, i, n = [], 0, len(text)
-    while i < n:
-        if text.startswith("//", i):
-            j = text.find("\n", i)
-            i = n if j < 0 else j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            j = n if j < 0 else j + 2
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif text[i] in "\"'" and not (text[i] == "'" and i > 0 and text[i - 1].isalnum()):
-            q, j = text[i], i + 1  # (a ' after a digit is a digit separator: 10'000)
-            while j < n and text[j] != q and text[j] != "\n":
-                j += 2 if text[j] == "\\" else 1
-            out.append(" " * (min(j + 1, n) - i))
-            i = j + 1
-        else:
-            out.append(text[i])
-            i += 1
-    return "".join(out)
 
 
 def cxx_violations(rel, raw):
@@ -189,46 +165,22 @@ def py_violations(rel, raw):
     return hits
 
 
-def _files(root, folders, exts):
-    for folder in folders:
-        for dirpath, dirnames, filenames in os.walk(os.path.join(root, folder)):
-            dirnames[:] = sorted(d for d in dirnames if d not in SKIP_DIRS)
-            for name in sorted(filenames):
-                if name.endswith(exts):
-                    path = os.path.join(dirpath, name)
-                    yield os.path.relpath(path, root).replace(os.sep, "/"), path
-
-
 def violations(root):
     found = []
-    for rel, path in _files(root, CXX_FOLDERS, CXX_SOURCES):
+    for rel, path in source_files(root, CXX_FOLDERS, CXX_SOURCES):
         if rel not in EXEMPT:
             with open(path, encoding="utf-8", errors="replace") as f:
                 found += cxx_violations(rel, f.read())
-    for rel, path in _files(root, PY_FOLDERS, (".py",)):
+    for rel, path in source_files(root, PY_FOLDERS, (".py",)):
         with open(path, encoding="utf-8", errors="replace") as f:
             found += py_violations(rel, f.read())
     return found
 
 
 def main(argv):
-    if len(argv) > 2 or (len(argv) == 2 and not os.path.isdir(argv[1])):
-        print(__doc__, file=sys.stderr)
-        return 2
-    root = argv[1] if len(argv) == 2 else os.path.dirname(os.path.dirname(os.path.dirname(
-        os.path.abspath(__file__))))
-    if not os.path.isdir(os.path.join(root, "fsw")):
-        print(f"{root}: no fsw/ folder", file=sys.stderr)
-        return 2
-    found = violations(root)
-    for v in found:
-        print(v)
-    if found:
-        print(f"{len(found)} period(s) computed or written outside fsw/exec/rate_group_table.hpp",
-              file=sys.stderr)
-        return 1
-    print("the agent step is computed only in fsw/exec/rate_group_table.hpp")
-    return 0
+    return run(argv, __doc__, violations,
+               lambda n: f"{n} period(s) computed or written outside fsw/exec/rate_group_table.hpp",
+               "the agent step is computed only in fsw/exec/rate_group_table.hpp")
 
 
 if __name__ == "__main__":

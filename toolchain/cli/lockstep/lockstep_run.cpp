@@ -39,22 +39,11 @@ exec::Status LockstepRun::configure(exec::Threading threading) {
 
 // The run's connections (its instances: lockstep_run.hpp): each task
 // with the inputs its group latches at release and the ports it publishes at
-// its deadline, as syncarm-fsw's topology connects them
-// (fsw/app/flight_topology.cpp); `nav` is written by tick().
+// its deadline, connected as in syncarm-fsw (fsw/app/gnc_wiring.cpp); `nav`
+// is written by tick().
 exec::Status LockstepRun::connectRateGroups() {
-  using exec::kControl, exec::kGuidance;
-  return exec::firstError({
-      m_exec.addExternalInput(m_nav),
-      m_exec.addTask(kControl, m_control),
-      m_exec.addInput(kControl, m_control.navIn),
-      m_exec.addInput(kControl, m_control.ratesIn),
-      m_exec.addOutput(kControl, m_torque),
-      m_exec.addOutput(kControl, m_controlStatus),
-      m_exec.addTask(kGuidance, m_guidance),
-      m_exec.addInput(kGuidance, m_guidance.navIn),
-      m_exec.addOutput(kGuidance, m_rates),
-      m_exec.addOutput(kGuidance, m_guidanceStatus),
-  });
+  return app::connectGncGroups(m_exec, m_control, m_guidance,
+                               {m_nav, m_rates, m_torque, m_controlStatus, m_guidanceStatus});
 }
 
 exec::Status LockstepRun::start(const sim::ScenarioSample& sample) {

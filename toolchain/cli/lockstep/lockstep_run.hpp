@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "fsw/app/control_task.hpp"
+#include "fsw/app/gnc_wiring.hpp"
 #include "fsw/app/guidance_task.hpp"
 #include "fsw/exec/event_log.hpp"
 #include "fsw/exec/executive.hpp"

@@ -358,7 +358,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 232));
     app.add_option("--trust", o.trust, "public key the FSW trusts")->capture_default_str();
     app.add_option("--config", o.config, "scenario file")->capture_default_str();
-    app.add_option("--steps", o.steps, "agent steps (default: the campaign's 1400)");
+    app.add_option("--steps", o.steps, "agent steps (default: one whole episode of the campaign)");
     app.add_flag("!--no-reference", o.reference, "skip the in-process reference run");
     app.add_flag("--free-run", o.freeRun,
                  "free-running real time (sim ticks every 10 ms, commands held)");

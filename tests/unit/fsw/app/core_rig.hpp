@@ -77,8 +77,8 @@ class CoreRig {
     FlightOptions o;
     o.policy = c.law == Law::kPolicy;
     o.model = &model;
-    o.staleLimit = c.staleLimit;
-    o.guidanceDeadline = c.deadline;
+    o.table.navStaleLimitTicks = c.staleLimit;
+    o.table.guidanceDeadlineTicks = c.deadline;
     o.keys = syncarm::test::trustedKeys();
     o.storePath = dir.imagePath();
     o.lawOverride = c.law == Law::kStub ? &stub : nullptr;
