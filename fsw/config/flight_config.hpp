@@ -10,7 +10,8 @@
 // token starts; blank lines are ignored; degrees at this edge (keys ending in
 // _deg, _deg_s), SI inside. The keys, their ranges, units and defaults are
 // the rows of fsw/config/flight_keys.hpp; every key is required except
-// guidance_deadline_ticks (default exec::kDefaultGuidanceDeadline).
+// guidance_deadline_ticks (default exec::kDefaultGuidanceDeadline) and the
+// clearance monitor's margin and geometry (defaults: gnc::ClearanceGeometry).
 //
 // Flight rules: no heap, no exceptions; the file is read into a stack buffer
 // with POSIX calls; every value is checked and the first problem is returned
@@ -22,6 +23,7 @@
 #include <string_view>
 
 #include "fsw/config/flight_keys.hpp"
+#include "fsw/gnc/clearance_config.hpp"
 #include "fsw/gnc/gnc_config.hpp"
 
 namespace syncarm::config {
@@ -46,6 +48,8 @@ struct FlightConfig {
   std::uint32_t navStaleLimitTicks = defaultTicks(FlightKey::kNavStaleLimit);
   /// LET deadline D of the guidance group, 1..30.
   std::uint32_t guidanceDeadlineTicks = defaultTicks(FlightKey::kGuidanceDeadline);
+  /// The clearance monitor's margin and geometry, m (fsw/gnc/clearance.hpp).
+  gnc::ClearanceGeometry clearance;
   std::array<char, kMaxPathSize> urdfPath{};  ///< NUL-terminated; relative: to the table's folder
 };
 

@@ -87,6 +87,34 @@ enum class Need : std::uint8_t {
     static_cast<double>(exec::kGuidancePeriodTicks), "ticks",                                      \
     static_cast<double>(exec::kDefaultGuidanceDeadline), kOptional, guidanceDeadlineTicks,         \
     "LET deadline D of the guidance rate group (SPEC §7, fsw/exec/rate_group_table.hpp)")          \
+  /* The clearance monitor (fsw/gnc/clearance.hpp): keep-out margin and the geometry it */       \
+  /* assumes (fsw/gnc/README.md, "Clearance monitor"); optional, the shipped table holds them. */ \
+  X(kClearanceKeepOut, "clearance_keep_out_m", kReal, 1.0, "m", 0.03, kOptional,                  \
+    clearance.keepOut, "keep-out margin: clearance below it violates (fsw/gnc/clearance.hpp)")     \
+  X(kLinkRadius, "link_radius_m", kReal, 0.5, "m", 0.06, kOptional, clearance.linkRadius,          \
+    "arm link cylinders' radius, joint i to joint i+1 (SPEC §3)")                                  \
+  X(kToolRadius, "tool_radius_m", kReal, 0.5, "m", 0.08, kOptional, clearance.toolRadius,          \
+    "tool cylinder's radius, on the last link, ending at the EE tip")                              \
+  X(kToolLength, "tool_length_m", kReal, 1.0, "m", 0.10, kOptional, clearance.toolLength,          \
+    "tool cylinder's length along x_EE, ending at the EE tip")                                     \
+  X(kBaseSizeX, "base_size_x_m", kReal, 10.0, "m", 1.5, kOptional, clearance.baseX,                \
+    "servicer base box along X_B, centred on the base CoM (SPEC §3)")                              \
+  X(kBaseSizeY, "base_size_y_m", kReal, 10.0, "m", 1.2, kOptional, clearance.baseY,                \
+    "servicer base box along Y_B (ours: SPEC §3 gives only X)")                                    \
+  X(kBaseSizeZ, "base_size_z_m", kReal, 10.0, "m", 1.2, kOptional, clearance.baseZ,                \
+    "servicer base box along Z_B (ours)")                                                          \
+  X(kTargetRadius, "target_radius_m", kReal, 10.0, "m", 0.5, kOptional, clearance.targetRadius,    \
+    "target body cylinder's radius, axis z_T, centred on the target CoM (SPEC §3)")                \
+  X(kTargetHeight, "target_height_m", kReal, 10.0, "m", 0.8, kOptional, clearance.targetHeight,    \
+    "target body cylinder's height along z_T (faces at +-height/2)")                               \
+  X(kPanelWidth, "panel_width_m", kReal, 10.0, "m", 1.0, kOptional, clearance.panelWidth,          \
+    "each solar panel along x_T, centred on x_T = 0 (SPEC §3)")                                    \
+  X(kPanelInner, "panel_inner_m", kReal, 10.0, "m", 0.5, kOptional, clearance.panelInner,          \
+    "panels' inner edge, at y_T = +-inner (SPEC §3)")                                                         \
+  X(kPanelOuter, "panel_outer_m", kReal, 20.0, "m", 2.0, kOptional, clearance.panelOuter,          \
+    "panels' outer edge, at y_T = +-outer (SPEC §3)")                                                         \
+  X(kPanelThickness, "panel_thickness_m", kReal, 1.0, "m", 0.02, kOptional,                        \
+    clearance.panelThickness, "panels' thickness along z_T, centred on z_T = 0 (ours)")            \
   X(kUrdf, "urdf", kPath, 0.0, "", 0.0, kRequired, urdfPath,                                       \
     "the controller's model (URDF), relative to the table's folder or absolute")
 // clang-format on

@@ -36,6 +36,19 @@ const Key kKeys[] = {
     {"singularity_threshold", "0.01", "1", "1.001"},
     {"nav_stale_limit_ticks", "3", "100", "101"},
     {"guidance_deadline_ticks", "1", "30", "31"},
+    {"clearance_keep_out_m", "0.03", "1", "1.001"},
+    {"link_radius_m", "0.06", "0.5", "0.501"},
+    {"tool_radius_m", "0.08", "0.5", "0.501"},
+    {"tool_length_m", "0.1", "1", "1.001"},
+    {"base_size_x_m", "1.5", "10", "10.001"},
+    {"base_size_y_m", "1.2", "10", "10.001"},
+    {"base_size_z_m", "1.2", "10", "10.001"},
+    {"target_radius_m", "0.5", "10", "10.001"},
+    {"target_height_m", "0.8", "10", "10.001"},
+    {"panel_width_m", "1", "10", "10.001"},
+    {"panel_inner_m", "0.5", "10", "10.001"},
+    {"panel_outer_m", "2", "20", "20.001"},
+    {"panel_thickness_m", "0.02", "1", "1.001"},
 };
 
 // The list above is this test's own (from the SPEC and README): it must
