@@ -14,6 +14,8 @@ add_library(syncarm_gnc STATIC
   singularity.cpp
   dls_guidance.cpp
   closed_loop.cpp
-  policy_guidance.cpp)
+  policy_guidance.cpp
+  distance.cpp
+  clearance.cpp)
 target_link_libraries(syncarm_gnc PUBLIC syncarm_model syncarm_nn syncarm_core Eigen3::Eigen
                                   PRIVATE syncarm_warnings)

@@ -11,3 +11,8 @@ syncarm_add_gtest(test_fsw_gnc_no_allocation
   SOURCES test_no_allocation.cpp
   LIBS syncarm_gnc syncarm_alloc_counter
   LABELS unit)
+# The clearance monitor's primitives and pair table (analytic cases).
+syncarm_add_gtest(test_fsw_gnc_clearance
+  SOURCES test_clearance.cpp
+  LIBS syncarm_gnc
+  LABELS unit)
