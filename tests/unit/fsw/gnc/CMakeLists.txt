@@ -16,3 +16,16 @@ syncarm_add_gtest(test_fsw_gnc_clearance
   SOURCES test_clearance.cpp
   LIBS syncarm_gnc
   LABELS unit)
+# The clearance monitor against FCL (the independent truth, linked into this
+# test only). Without libfcl-dev the test is registered as failing, naming
+# the package (toolchain/bootstrap installs it).
+find_package(fcl QUIET)
+if(fcl_FOUND)
+  syncarm_add_gtest(test_fsw_gnc_clearance_fcl
+    SOURCES test_clearance_fcl.cpp
+    LIBS syncarm_gnc fcl
+    LABELS unit)
+else()
+  syncarm_unrunnable_test(test_fsw_gnc_clearance_fcl
+    "FCL not found: install libfcl-dev (toolchain/bootstrap)" unit)
+endif()

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fsw/gnc/clearance.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/gnc/observation.hpp"
 #include "fsw/gnc/reward.hpp"
@@ -22,6 +23,10 @@ TEST(NoAllocation, ControllerGuidanceObservationRewardMonitor) {
   SuccessMonitor mon;
   ASSERT_EQ(mon.configure(SuccessThresholds{}, 0.3), Status::kOk);
   Reward reward;
+  ClearanceMonitor clearance;
+  ASSERT_EQ(clearance.configure(m.n, ClearanceGeometry{}), Status::kOk);
+  ClearanceResult near;
+  model::Transform oMt;
   model::RobotData data(m);
   BaseTrajectory traj;
   const RobotState x = test::nominalState(0.02);
@@ -47,6 +52,9 @@ TEST(NoAllocation, ControllerGuidanceObservationRewardMonitor) {
   (void)mon.update(0.3, e);
   ASSERT_EQ(dls.step(GuidanceInput{o, x, goal, ee, 0.3}, cmd), Status::kOk);
   sink += cmd(0);
+  oMt.p = ee.p + Eigen::Vector3d(0.5, 0.0, 0.0);  // the target near the EE
+  ASSERT_EQ(clearance.check(m, data, oMt, near), Status::kOk);
+  sink += near.clearance;
   EXPECT_EQ(scope.count(), 0U) << "allocations on the control / guidance path";
   EXPECT_TRUE(std::isfinite(sink));
 }
