@@ -14,6 +14,8 @@ inline constexpr int kMaxBodies = kMaxJoints + 1;
 inline constexpr int kMaxDof = 6 + kMaxJoints;
 /// Longest link or joint name kept (longer names are truncated).
 inline constexpr int kMaxNameLength = 48;
+/// Most URDF <collision> solids per body (its own and its fixed links').
+inline constexpr int kMaxCollisionShapes = 4;
 
 /// Joint-space vector (n entries), storage inline: never allocates.
 using VectorJ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;

@@ -34,6 +34,27 @@ struct JointLimits {
 /// multiplying, with the same results to the bit as kGeneric.
 enum class JointKind : std::uint8_t { kGeneric, kAxisX, kAxisY, kAxisZ };
 
+/// A URDF <collision> geometry kind (mesh is not supported: it is skipped).
+enum class ShapeKind : std::uint8_t { kBox, kCylinder, kSphere };
+
+/// One collision solid of a body, from URDF <collision>: its geometry and
+/// its frame in the body's frame (a cylinder's axis is the frame's z, as in
+/// URDF; every shape is centred on its frame's origin).
+struct CollisionShape {
+  ShapeKind kind = ShapeKind::kSphere;
+  /// m: box: full sides x, y, z; cylinder: (radius, length, 0); sphere: (radius, 0, 0).
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  Transform origin{};  ///< shape frame in the body frame
+  Name name{};         ///< the <collision name> attribute ("" when absent)
+};
+
+/// A body's collision solids, a fixed-capacity list (links on fixed joints
+/// add theirs to the body they are lumped into).
+struct CollisionList {
+  std::array<CollisionShape, kMaxCollisionShapes> shape{};
+  int count = 0;
+};
+
 struct RobotModel {
   /// Number of revolute joints n; generalized size is 6 + n.
   int n = 0;
@@ -58,6 +79,9 @@ struct RobotModel {
   std::array<Name, kMaxBodies> bodyName{};
   std::array<Name, kMaxBodies> jointName{};
   Name eeName{};
+  /// For body i (0: the base): its collision solids (empty when the URDF
+  /// has no <collision> elements; the dynamics never read them).
+  std::array<CollisionList, kMaxBodies> collision{};
 
   /// Generalized size 6 + n.
   int dof() const { return 6 + n; }

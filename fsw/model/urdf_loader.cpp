@@ -13,15 +13,19 @@
 #include <cstring>
 
 #include "fsw/model/rotation.hpp"
+#include "fsw/model/urdf_parse.hpp"
 
 namespace syncarm::model {
 namespace {
+
+using namespace urdf;
 
 constexpr int kMaxLinks = 64;
 
 struct LinkRecord {
   const char* name = nullptr;
   Inertia inertia;  ///< about the link frame's origin, in the link frame
+  CollisionList collision;  ///< in the link frame
   int parentJoint = -1;
   int childJoint = -1;
 };
@@ -43,68 +47,6 @@ struct Tables {
   int jointCount = 0;
 };
 
-LoadResult fail(LoadStatus status, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
-LoadResult fail(LoadStatus status, const char* fmt, ...) {
-  LoadResult r;
-  r.status = status;
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(r.message.data(), r.message.size(), fmt, args);
-  va_end(args);
-  return r;
-}
-
-void copyName(const char* src, Name& dst) {
-  std::snprintf(dst.data(), dst.size(), "%s", src == nullptr ? "" : src);
-}
-
-/// Parses exactly N finite numbers from a whitespace-separated attribute.
-template <int N>
-bool parseNumbers(const char* text, double* out) {
-  if (text == nullptr) return false;
-  const char* p = text;
-  for (int i = 0; i < N; ++i) {
-    char* end = nullptr;
-    out[i] = std::strtod(p, &end);
-    if (end == p || !std::isfinite(out[i])) return false;
-    p = end;
-  }
-  while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
-  return *p == '\0';
-}
-
-/// Reads an optional <origin xyz rpy> child; rpy is URDF's fixed-axis X-Y-Z.
-LoadResult parseOrigin(const tinyxml2::XMLElement* parent, const char* owner, Transform& out) {
-  out = Transform{};
-  const tinyxml2::XMLElement* origin = parent->FirstChildElement("origin");
-  if (origin == nullptr) return {};
-  double xyz[3] = {0, 0, 0};
-  double rpy[3] = {0, 0, 0};
-  const char* t = origin->Attribute("xyz");
-  if (t != nullptr && !parseNumbers<3>(t, xyz)) {
-    return fail(LoadStatus::kBadNumber, "%s: <origin xyz=\"%s\"> is not 3 numbers", owner, t);
-  }
-  t = origin->Attribute("rpy");
-  if (t != nullptr && !parseNumbers<3>(t, rpy)) {
-    return fail(LoadStatus::kBadNumber, "%s: <origin rpy=\"%s\"> is not 3 numbers", owner, t);
-  }
-  out.p = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-  // URDF: R = Rz(yaw) Ry(pitch) Rx(roll), composed as quaternions as Eigen's
-  // AngleAxis products are (fsw/model/rotation.hpp, det::sincos).
-  out.R = (axisAngleQuaternion(Eigen::Vector3d::UnitZ(), rpy[2]) *
-           axisAngleQuaternion(Eigen::Vector3d::UnitY(), rpy[1]) *
-           axisAngleQuaternion(Eigen::Vector3d::UnitX(), rpy[0]))
-              .toRotationMatrix();
-  return {};
-}
-
-double attributeOr(const tinyxml2::XMLElement* e, const char* name, double fallback, bool& ok) {
-  const char* t = e->Attribute(name);
-  if (t == nullptr) return fallback;
-  double v = 0.0;
-  ok = ok && parseNumbers<1>(t, &v);
-  return v;
-}
 
 LoadResult parseInertial(const tinyxml2::XMLElement* link, const char* name, Inertia& out) {
   out = Inertia{};
@@ -141,6 +83,7 @@ LoadResult parseInertial(const tinyxml2::XMLElement* link, const char* name, Ine
   return {};
 }
 
+
 int findLink(const Tables& t, const char* name) {
   for (int i = 0; i < t.linkCount; ++i) {
     if (std::strcmp(t.links[i].name, name) == 0) return i;
@@ -157,6 +100,7 @@ LoadResult parseLinks(const tinyxml2::XMLElement* robot, Tables& t) {
     LinkRecord& link = t.links[t.linkCount++];
     link.name = name;
     LoadResult r = parseInertial(e, name, link.inertia);
+    if (r.ok()) r = parseCollisions(e, name, link.collision);
     if (!r.ok()) return r;
   }
   return {};
@@ -247,6 +191,7 @@ LoadResult buildModel(const Tables& t, RobotModel& model) {
   Transform linkInBody;  // the current link's frame in the current body's frame
   copyName(t.links[root].name, model.bodyName[0]);
   model.inertia[0] = t.links[root].inertia;
+  model.collision[0] = t.links[root].collision;
   const char* lastLink = t.links[root].name;
   for (int j = t.links[root].childJoint; j >= 0; j = t.links[t.joints[j].child].childJoint) {
     const JointRecord& joint = t.joints[j];
@@ -255,6 +200,7 @@ LoadResult buildModel(const Tables& t, RobotModel& model) {
     if (joint.fixed) {
       linkInBody = jointInBody;
       model.inertia[body] += child.inertia.toParent(linkInBody);
+      if (LoadResult r = appendShapes(model.collision[body], child.collision, linkInBody, child.name); !r.ok()) return r;
     } else {
       if (body == kMaxJoints) return fail(LoadStatus::kTooManyJoints, "more than %d revolute joints", kMaxJoints);
       ++body;
@@ -262,6 +208,7 @@ LoadResult buildModel(const Tables& t, RobotModel& model) {
       model.axis[body] = joint.axis;
       model.limits[body] = joint.limits;
       model.inertia[body] = child.inertia;
+      model.collision[body] = child.collision;
       copyName(child.name, model.bodyName[body]);
       copyName(joint.name, model.jointName[body]);
       linkInBody = Transform{};
@@ -283,6 +230,7 @@ LoadResult buildModel(const Tables& t, RobotModel& model) {
   const Eigen::Vector3d c0 = base.h / base.m;
   model.baseInRootLink.p = c0;
   model.jointPlacement[1].p -= c0;
+  for (int k = 0; k < model.collision[0].count; ++k) model.collision[0].shape[static_cast<std::size_t>(k)].origin.p -= c0;
   base.Io += base.m * skew(c0) * skew(c0);
   base.h.setZero();
   specializeJoints(model);  // axis-aligned joints take the specialized passes (same bits)
@@ -332,6 +280,8 @@ const char* toString(LoadStatus status) {
     case LoadStatus::kSeveralRoots: return "several-roots";
     case LoadStatus::kNoJoints: return "no-joints";
     case LoadStatus::kTooManyJoints: return "too-many-joints";
+    case LoadStatus::kBadGeometry: return "bad-geometry";
+    case LoadStatus::kTooManyShapes: return "too-many-shapes";
   }
   return "unknown";
 }

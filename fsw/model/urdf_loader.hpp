@@ -2,7 +2,9 @@
 // Builds a RobotModel from a URDF file at init (tinyxml2). Any serial chain
 // of revolute (or continuous) joints on a floating base, with fixed joints
 // anywhere; links on fixed joints are lumped into the body they hang from and
-// the chain's last link is the EE frame (SPEC §2). Never throws: every defect
+// the chain's last link is the EE frame (SPEC §2). <collision> solids (box,
+// cylinder, sphere; <mesh> is skipped) go into RobotModel::collision, per
+// body, in the body's frame. Never throws: every defect
 // is a status with a message naming the URDF element. Init-time only.
 
 #include <array>
@@ -31,6 +33,8 @@ enum class LoadStatus {
   kSeveralRoots,       ///< more than one link without a parent (disconnected)
   kNoJoints,           ///< no revolute joint at all
   kTooManyJoints,      ///< more revolute joints than kMaxJoints, or too many links
+  kBadGeometry,        ///< a <collision> with no geometry, or a size not positive
+  kTooManyShapes,      ///< more than kMaxCollisionShapes <collision> solids on one body
 };
 
 /// Outcome of a load: a status and a human-readable message.

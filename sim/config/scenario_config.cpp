@@ -83,6 +83,7 @@ TargetGeometry readTarget(const json& j) {
       panel.xExtent = positive(p, "x_extent_m", "target.panels[]");
       panel.yFrom = number(p, "y_from_m", "target.panels[]");
       panel.yTo = number(p, "y_to_m", "target.panels[]");
+      if (p.contains("thickness_m")) panel.thickness = positive(p, "thickness_m", "target.panels[]");
       if (!(panel.yTo > panel.yFrom)) throw ConfigError("scenario config: target panel needs y_to_m > y_from_m");
       g.panels.push_back(panel);
     }

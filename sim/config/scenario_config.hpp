@@ -28,6 +28,10 @@ struct PanelGeometry {
   double xExtent = 0.0;  ///< m, along x_T, centred on x = 0
   double yFrom = 0.0;    ///< m
   double yTo = 0.0;      ///< m
+  /// m, along z_T, centred on z = 0 (collision geometry only; the inertia
+  /// takes the panel as a thin plate). Optional "thickness_m", default the
+  /// flight table's panel_thickness_m (the clearance monitor's belief).
+  double thickness = config::defaultSi(config::FlightKey::kPanelThickness);
 };
 
 /// The target: a solid cylinder about z_T plus thin panels.

@@ -6,6 +6,13 @@ Arm: 7 revolute joints, mount on the +X face 0.75 m from the CoM; joint i at
 x_i from the mount, link i from joint i to joint i+1 (link 7 to the tip),
 solid cylinders of radius 0.06 m with the CoM at mid-length. The EE frame is a
 massless link on a fixed joint at the tip, axes parallel to B at qm = 0.
+
+Collision solids (issue 28; the flight clearance monitor's geometry contract,
+fsw/gnc/README.md, with the flight table's defaults, fsw/config/flight_keys.hpp):
+the base box BASE_SIZE centred on the CoM; link i a cylinder of radius RADIUS
+from joint i to joint i+1 (link 7: to the tip); the tool on link 7, a cylinder
+of radius TOOL_RADIUS and length TOOL_LENGTH along x ending at the tip.
+Inertials are unchanged by them (the dynamics never read <collision>).
 """
 import sys
 
@@ -16,6 +23,16 @@ JOINT_X = [0.00, 0.30, 0.50, 2.50, 2.70, 4.70, 4.85]
 TIP_X = 5.10
 MASSES = [10, 8, 25, 8, 25, 6, 6]
 LIMITS = {"effort": 100.0, "velocity": 0.5}
+BASE_SIZE = (1.5, 1.2, 1.2)
+TOOL_RADIUS = 0.08
+TOOL_LENGTH = 0.10
+# A URDF cylinder's axis is its frame's z: pitch +90 deg turns it onto x.
+ALONG_X = "0 1.5707963267948966 0"
+
+
+def cylinder_along_x(name, x_centre, radius, length):
+    return [f'    <collision name="{name}"><origin xyz="{x_centre:.6g} 0 0" rpy="{ALONG_X}"/>',
+            f'      <geometry><cylinder radius="{radius:.6g}" length="{length:.6g}"/></geometry></collision>']
 
 
 def cylinder_inertia(m, length):
@@ -32,6 +49,8 @@ def main(out):
              '  <link name="base">',
              '    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="750"/>',
              '      <inertia ixx="250" ixy="0" ixz="0" iyy="300" iyz="0" izz="320"/></inertial>',
+             '    <collision name="base"><origin xyz="0 0 0" rpy="0 0 0"/>',
+             '      <geometry><box size="%g %g %g"/></geometry></collision>' % BASE_SIZE,
              '  </link>']
     parent, parent_x = "base", -MOUNT
     for i in range(7):
@@ -46,8 +65,11 @@ def main(out):
                   '  </joint>',
                   f'  <link name="{name}">',
                   f'    <inertial><origin xyz="{length / 2:.6g} 0 0" rpy="0 0 0"/><mass value="{MASSES[i]}"/>',
-                  f'      <inertia ixx="{ixx:.9g}" ixy="0" ixz="0" iyy="{iyy:.9g}" iyz="0" izz="{izz:.9g}"/></inertial>',
-                  '  </link>']
+                  f'      <inertia ixx="{ixx:.9g}" ixy="0" ixz="0" iyy="{iyy:.9g}" iyz="0" izz="{izz:.9g}"/></inertial>']
+        lines += cylinder_along_x(name, length / 2, RADIUS, length)
+        if i == 6:
+            lines += cylinder_along_x("tool", length - TOOL_LENGTH / 2, TOOL_RADIUS, TOOL_LENGTH)
+        lines += ['  </link>']
         parent, parent_x = name, JOINT_X[i]
     lines += ['  <joint name="ee_joint" type="fixed">',
               f'    <parent link="link7"/><child link="ee"/>',

@@ -4,6 +4,8 @@
   <link name="base">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="750"/>
       <inertia ixx="250" ixy="0" ixz="0" iyy="300" iyz="0" izz="320"/></inertial>
+    <collision name="base"><origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="1.5 1.2 1.2"/></geometry></collision>
   </link>
   <joint name="joint1" type="revolute">
     <parent link="base"/><child link="link1"/>
@@ -14,6 +16,8 @@
   <link name="link1">
     <inertial><origin xyz="0.15 0 0" rpy="0 0 0"/><mass value="10"/>
       <inertia ixx="0.018" ixy="0" ixz="0" iyy="0.084" iyz="0" izz="0.084"/></inertial>
+    <collision name="link1"><origin xyz="0.15 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="0.3"/></geometry></collision>
   </link>
   <joint name="joint2" type="revolute">
     <parent link="link1"/><child link="link2"/>
@@ -24,6 +28,8 @@
   <link name="link2">
     <inertial><origin xyz="0.1 0 0" rpy="0 0 0"/><mass value="8"/>
       <inertia ixx="0.0144" ixy="0" ixz="0" iyy="0.0338666667" iyz="0" izz="0.0338666667"/></inertial>
+    <collision name="link2"><origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry></collision>
   </link>
   <joint name="joint3" type="revolute">
     <parent link="link2"/><child link="link3"/>
@@ -34,6 +40,8 @@
   <link name="link3">
     <inertial><origin xyz="1 0 0" rpy="0 0 0"/><mass value="25"/>
       <inertia ixx="0.045" ixy="0" ixz="0" iyy="8.35583333" iyz="0" izz="8.35583333"/></inertial>
+    <collision name="link3"><origin xyz="1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="2"/></geometry></collision>
   </link>
   <joint name="joint4" type="revolute">
     <parent link="link3"/><child link="link4"/>
@@ -44,6 +52,8 @@
   <link name="link4">
     <inertial><origin xyz="0.1 0 0" rpy="0 0 0"/><mass value="8"/>
       <inertia ixx="0.0144" ixy="0" ixz="0" iyy="0.0338666667" iyz="0" izz="0.0338666667"/></inertial>
+    <collision name="link4"><origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="0.2"/></geometry></collision>
   </link>
   <joint name="joint5" type="revolute">
     <parent link="link4"/><child link="link5"/>
@@ -54,6 +64,8 @@
   <link name="link5">
     <inertial><origin xyz="1 0 0" rpy="0 0 0"/><mass value="25"/>
       <inertia ixx="0.045" ixy="0" ixz="0" iyy="8.35583333" iyz="0" izz="8.35583333"/></inertial>
+    <collision name="link5"><origin xyz="1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="2"/></geometry></collision>
   </link>
   <joint name="joint6" type="revolute">
     <parent link="link5"/><child link="link6"/>
@@ -64,6 +76,8 @@
   <link name="link6">
     <inertial><origin xyz="0.075 0 0" rpy="0 0 0"/><mass value="6"/>
       <inertia ixx="0.0108" ixy="0" ixz="0" iyy="0.01665" iyz="0" izz="0.01665"/></inertial>
+    <collision name="link6"><origin xyz="0.075 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="0.15"/></geometry></collision>
   </link>
   <joint name="joint7" type="revolute">
     <parent link="link6"/><child link="link7"/>
@@ -74,6 +88,10 @@
   <link name="link7">
     <inertial><origin xyz="0.125 0 0" rpy="0 0 0"/><mass value="6"/>
       <inertia ixx="0.0108" ixy="0" ixz="0" iyy="0.03665" iyz="0" izz="0.03665"/></inertial>
+    <collision name="link7"><origin xyz="0.125 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.06" length="0.25"/></geometry></collision>
+    <collision name="tool"><origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.08" length="0.1"/></geometry></collision>
   </link>
   <joint name="ee_joint" type="fixed">
     <parent link="link7"/><child link="ee"/>

@@ -50,9 +50,11 @@ sodium.h
 PREFIXES = ("sys/", "linux/", "asm/", "net/", "netinet/", "arpa/", "bits/", "Eigen/", "dds/")
 
 # The exceptions, each named with its reason: the URDF of the controller's model is
-# parsed with Debian's tinyxml2 (SPEC §3), in this one file only.
+# parsed with Debian's tinyxml2 (SPEC §3), in the loader's two sources only
+# (urdf_parse.cpp: its attribute parsers and the <collision> reader, issue 28).
 FILE_EXCEPTIONS = {
     "fsw/model/urdf_loader.cpp": {"tinyxml2.h"},
+    "fsw/model/urdf_parse.cpp": {"tinyxml2.h"},
     # The NN kernel's NEON path: the compiler's own intrinsics (issue 16).
     "fsw/nn/dense_kernel.hpp": {"arm_neon.h"},
 }

@@ -1,5 +1,5 @@
 syncarm_add_gtest(test_fsw_model
-  SOURCES test_urdf_loader.cpp test_kinematics.cpp test_dynamics.cpp test_conservation.cpp
+  SOURCES test_urdf_loader.cpp test_urdf_collision.cpp test_kinematics.cpp test_dynamics.cpp test_conservation.cpp
           test_target_rotation.cpp test_joint_axis.cpp test_rotation.cpp
   LIBS syncarm_model
   LABELS unit)

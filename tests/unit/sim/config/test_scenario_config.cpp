@@ -29,6 +29,45 @@ TEST(ScenarioConfig, TargetInertiaMatchesSpecAndZIsTheMajorAxis) {
   EXPECT_NEAR(c.targetMass, 430.0, 1e-12);
 }
 
+// Issue 28: the world's target (the sim's collision truth reads the scenario
+// file) and flight's belief (the clearance monitor reads the flight table's
+// rows) start equal: the scenario's body and panels are the rows' defaults,
+// and the flight table the scenario names carries those defaults.
+TEST(ScenarioConfig, TargetCollisionGeometryEqualsTheFlightTablesDefaults) {
+  const ScenarioConfig c = loadScenarioConfig(kScenario);
+  using config::FlightKey;
+  using config::defaultSi;
+  const gnc::ClearanceGeometry belief;  // the rows' defaults
+  EXPECT_EQ(c.target.radius, defaultSi(FlightKey::kTargetRadius));
+  EXPECT_EQ(c.target.height, defaultSi(FlightKey::kTargetHeight));
+  ASSERT_EQ(c.target.panels.size(), 2u);
+  int plus = 0, minus = 0;
+  for (const PanelGeometry& p : c.target.panels) {
+    EXPECT_EQ(p.xExtent, defaultSi(FlightKey::kPanelWidth));
+    EXPECT_EQ(p.thickness, defaultSi(FlightKey::kPanelThickness));
+    EXPECT_EQ(p.thickness, 0.02);
+    if (p.yFrom > 0.0) {
+      ++plus;
+      EXPECT_EQ(p.yFrom, defaultSi(FlightKey::kPanelInner));
+      EXPECT_EQ(p.yTo, defaultSi(FlightKey::kPanelOuter));
+    } else {
+      ++minus;
+      EXPECT_EQ(p.yFrom, -defaultSi(FlightKey::kPanelOuter));
+      EXPECT_EQ(p.yTo, -defaultSi(FlightKey::kPanelInner));
+    }
+  }
+  EXPECT_EQ(plus, 1);
+  EXPECT_EQ(minus, 1);
+  // The flight table the scenario names: the same numbers.
+  const gnc::ClearanceGeometry& g = c.flight.clearance;
+  EXPECT_EQ(g.targetRadius, belief.targetRadius);
+  EXPECT_EQ(g.targetHeight, belief.targetHeight);
+  EXPECT_EQ(g.panelWidth, belief.panelWidth);
+  EXPECT_EQ(g.panelInner, belief.panelInner);
+  EXPECT_EQ(g.panelOuter, belief.panelOuter);
+  EXPECT_EQ(g.panelThickness, belief.panelThickness);
+}
+
 TEST(ScenarioConfig, SpecNumbersAreLoadedInSiUnits) {
   const ScenarioConfig c = loadScenarioConfig(kScenario);
   EXPECT_NEAR(c.distance, 5.0, 0);
