@@ -1,5 +1,5 @@
 # Simulator side: configuration, plant, scenario, DDS server, Python binding.
-foreach(component config plant scenario mc dds python)
+foreach(component config plant scenario collision mc dds python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -240,6 +240,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
     if (last) break;
     m_plant.step(tau, run.controlPeriod);
     ++k;
+    truth.tick(m_plant.state(), static_cast<double>(k) * run.controlPeriod);  // collision truth
     if (k % static_cast<std::uint32_t>(run.ticksPerStep) == 0)
       last = truth.endOfStep(m_plant.state());
     if (k % 100 == 0) status(1, k, &truth.result());

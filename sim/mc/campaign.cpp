@@ -24,6 +24,7 @@ class SeriesRecorder final : public EpisodeObserver {
     row.command = r.command;
     row.reward = r.reward;
     row.sigmaMin = r.sigmaMin;
+    row.minClearance = r.minClearance;
     row.baseAttitudeError = gnc::attitudeError(s.q.q0, m_runner.baseReference().q0);
     m_rows.push_back(row);
   }

@@ -25,6 +25,7 @@ struct SeriesRow {
   Eigen::Vector3d baseAttitudeError = Eigen::Vector3d::Zero();  ///< rad, q0 vs q0*
   double reward = 0.0;
   double sigmaMin = 0.0;
+  double minClearance = 1e300;  ///< m, the step's smallest clearance (collision truth)
 };
 
 /// The scenario of episode `index` of a campaign with master seed `seed`.

@@ -16,6 +16,10 @@ EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_
   SYNCARM_ASSERT(m_scorer.configure(config.scorer()) == gnc::Status::kOk);
   SYNCARM_ASSERT(config.guidanceDeadline >= 1 && config.guidanceDeadline <= config.ticksPerStep);
   m_plant.configure(config.model, config.targetInertia, config.plantSubsteps);
+  if (config.collisionTruth) {
+    m_clearance.configure(config.model, config.target, config.clearance, config.screenDistance,
+                         config.collisionTerminates);
+  }
 }
 
 void EpisodeRunner::readState() {
@@ -64,6 +68,10 @@ const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
   m_record = StepRecord{};
   sense();
   m_scorer.reset(m_record.errors);
+  if (m_clearance.configured()) {
+    m_clearance.reset();
+    m_clearance.tick(m_plant.state(), 0.0);
+  }
   return m_record;
 }
 
@@ -79,11 +87,15 @@ void EpisodeRunner::controlTick(const gnc::ArmVector& qmdotCmd) {
   }
   m_plant.step(m_control.tau, m_config.controlPeriod);
   ++m_tick;
+  if (m_clearance.configured()) {
+    m_clearance.tick(m_plant.state(), static_cast<double>(m_tick) * m_config.controlPeriod);
+  }
   if (m_observer != nullptr) m_observer->onTick(m_tick, m_plant.state());
 }
 
 const StepRecord& EpisodeRunner::step(const gnc::ArmVector& qmdotCmd) {
   m_record.command = gnc::clipJointRates(qmdotCmd, m_config.limits.jointRateCmd);
+  m_clearance.beginStep();
   for (int k = 0; k < m_config.ticksPerStep; ++k) {
     controlTick(k < m_config.guidanceDeadline ? m_previous : qmdotCmd);
   }
@@ -94,6 +106,13 @@ const StepRecord& EpisodeRunner::step(const gnc::ArmVector& qmdotCmd) {
   m_record.inside = score.inside;
   m_record.singular = score.singular;
   m_record.done = score.done;
+  if (m_clearance.configured()) {
+    // A contact ends the episode at the end of its step (the SIL's sim
+    // scores at step ends too: EpisodeTruth).
+    m_record.minClearance = m_clearance.stepMin();
+    m_record.collision = m_clearance.summary().contact;
+    m_record.done = m_record.done || m_record.collision;
+  }
   ++m_record.step;
   hashState();
   return m_record;
@@ -129,6 +148,9 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   result.steps = m_record.step;
   result.terminatedSingular = m_record.singular;
   result.success = m_scorer.report();
+  result.terminatedCollision = m_record.collision;
+  if (result.terminatedCollision) result.success.success = false;  // a contact is a failure
+  result.clearance = m_clearance.summary();
   result.saturation = m_loop.counters();
   result.hash = m_hash;
   return result;
@@ -186,6 +208,8 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.mismatch = p.massInertiaError > 0.0;
   c.singularityThreshold = cfg.flight.singularityThreshold;
   c.navStaleLimit = static_cast<int>(cfg.flight.navStaleLimitTicks);
+  c.target = cfg.target;
+  c.clearance = cfg.flight.clearance;
   return c;
 }
 

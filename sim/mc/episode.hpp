@@ -20,6 +20,7 @@
 #include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
 #include "fsw/gnc/singularity.hpp"
+#include "sim/mc/clearance_tracker.hpp"
 #include "sim/mc/initial_state.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -57,6 +58,19 @@ struct EpisodeConfig {
   double singularityThreshold = gnc::kDefaultSingularityThreshold;
   bool mismatch = false;  ///< perturb the plant's inertias by the sample's factors
   JointPathModel jointPath;  ///< what the controller sees of the joints / the drives apply
+  /// Collision truth (issue 28, sim/collision): checked after every control
+  /// tick; a contact ends the episode (terminal state `collision`). The
+  /// world's target solids (the scenario file) and flight's belief (the
+  /// flight table's clearance geometry: the screen's pairs and bounds).
+  bool collisionTruth = true;
+  double screenDistance = kDefaultScreenDistance;  ///< m; <= 0: FCL on every pair
+  /// gnc::PairGroup bits whose contact ends the episode. Default: the target
+  /// and the base. Self pairs are measured and reported but do not end it:
+  /// with the contract's geometry Eq. 15's tent already has links 3 and 5
+  /// overlapping at the J4 fold (README.md); gnc::kGroupAll ends on them too.
+  unsigned collisionTerminates = gnc::kGroupTarget | gnc::kGroupBase;
+  TargetGeometry target;
+  gnc::ClearanceGeometry clearance;
 
   /// What the scorer needs of this config.
   gnc::ScorerConfig scorer() const {
@@ -83,6 +97,8 @@ struct StepRecord {
   bool inside = false;
   bool done = false;
   bool singular = false;
+  bool collision = false;       ///< a contact in this step (collision truth): done
+  double minClearance = 1e300;  ///< m, the smallest clearance over the step's ticks
 };
 
 /// Summary of one episode.
@@ -92,6 +108,10 @@ struct EpisodeResult {
   gnc::SaturationCounters saturation;
   int steps = 0;  ///< agent steps run
   bool terminatedSingular = false;
+  /// Terminal state `collision`: a contact (distance <= 0) ended the episode,
+  /// a failure (success false) at the end of the step it happened in.
+  bool terminatedCollision = false;
+  ClearanceSummary clearance;  ///< the closest approach (collision truth off: +inf, no place)
   double rewardSum = 0.0;
   double minSigma = 1e300;
   std::uint64_t hash = 0;      ///< FNV-1a of the state after every step
@@ -133,6 +153,8 @@ class EpisodeRunner {
   const gnc::EeState& measuredEe() const { return m_sensed.measured; }
   const gnc::RobotState& measuredState() const { return m_controllerState; }
   const gnc::SuccessReport& success() const { return m_scorer.report(); }
+  /// The collision truth's episode summary so far.
+  const ClearanceSummary& clearance() const { return m_clearance.summary(); }
   const gnc::FeedbackLinearizationController& controller() const { return m_loop.controller(); }
   std::uint64_t hash() const { return m_hash; }
   /// The synchronized base reference q0* at the current time.
@@ -161,6 +183,7 @@ class EpisodeRunner {
   StepRecord m_record;
   std::int64_t m_tick = 0;
   std::uint64_t m_hash = 0;
+  ClearanceTracker m_clearance;  ///< configured when config.collisionTruth
   EpisodeObserver* m_observer = nullptr;  ///< set during run(): told of every tick
 };
 

@@ -10,6 +10,14 @@ namespace syncarm::sim {
 
 EpisodeTruth::EpisodeTruth(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
   SYNCARM_ASSERT(m_scorer.configure(config.scorer()) == gnc::Status::kOk);
+  if (config.collisionTruth) {
+    m_clearance.configure(config.model, config.target, config.clearance, config.screenDistance,
+                         config.collisionTerminates);
+  }
+}
+
+void EpisodeTruth::tick(const PlantState& s, double t) {
+  if (m_clearance.configured()) m_clearance.tick(s, t);
 }
 
 gnc::EeErrors EpisodeTruth::sense(const PlantState& s, double& sigma) {
@@ -36,6 +44,13 @@ void EpisodeTruth::reset(const ScenarioSample& sample, const PlantState& s) {
   const gnc::EeErrors e = sense(s, sigma);
   m_scorer.reset(e);
   m_result.minSigma = sigma;
+  m_t = 0.0;
+  if (m_clearance.configured()) {
+    m_clearance.reset();
+    m_clearance.tick(s, 0.0);
+    m_result.clearance = m_clearance.summary();
+  }
+  m_clearance.beginStep();
 }
 
 bool EpisodeTruth::endOfStep(const PlantState& s) {
@@ -50,7 +65,17 @@ bool EpisodeTruth::endOfStep(const PlantState& s) {
   m_result.angErr.push_back(e.theta);
   m_result.terminatedSingular = score.singular;
   m_result.success = m_scorer.report();
-  return score.done;
+  m_t = static_cast<double>(m_result.steps * m_config.ticksPerStep) * m_config.controlPeriod;
+  bool done = score.done;
+  if (m_clearance.configured()) {
+    if (m_clearance.stepTicks() == 0) m_clearance.tick(s, m_t);  // no per-tick calls this step
+    m_result.clearance = m_clearance.summary();
+    m_result.terminatedCollision = m_result.clearance.contact;
+    if (m_result.terminatedCollision) m_result.success.success = false;  // a contact is a failure
+    done = done || m_result.terminatedCollision;
+    m_clearance.beginStep();
+  }
+  return done;
 }
 
 }  // namespace syncarm::sim

@@ -17,8 +17,11 @@ class EpisodeTruth {
   explicit EpisodeTruth(const EpisodeConfig& config);
   /// Start of an episode at the plant state s (t = 0).
   void reset(const ScenarioSample& sample, const PlantState& s);
+  /// After every control tick (t: tick * dt): the collision truth on s.
+  /// A sim that does not call it gets the check at step ends only.
+  void tick(const PlantState& s, double t);
   /// End of the next agent step: scores the state s. Returns true when the
-  /// episode ends here (last step or singular).
+  /// episode ends here (last step, singular, or a contact in the step).
   bool endOfStep(const PlantState& s);
   /// The desired EE state at the target state (ICD NavState ee_*).
   gnc::EeState desired(const PlantState& s) const { return desiredEeState(m_sample, s.target); }
@@ -34,6 +37,8 @@ class EpisodeTruth {
   gnc::EpisodeScorer m_scorer;
   ScenarioSample m_sample;
   EpisodeResult m_result;
+  ClearanceTracker m_clearance;
+  double m_t = 0.0;  ///< s, at the last step end
 };
 
 }  // namespace syncarm::sim

@@ -43,9 +43,10 @@ endif()
 # Imported targets are directory-scoped: find the twins' dependencies here too.
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fcl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
-set(_syncarm_env_libs syncarm_mc syncarm_plant syncarm_scenario syncarm_gnc syncarm_model
+set(_syncarm_env_libs syncarm_mc syncarm_collision syncarm_plant syncarm_scenario syncarm_gnc syncarm_model
                       syncarm_sim_config syncarm_flight_config syncarm_nn syncarm_core)
 foreach(lib IN LISTS _syncarm_env_libs)
   get_target_property(_src ${lib} SOURCES)

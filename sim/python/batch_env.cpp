@@ -45,6 +45,9 @@ BatchEnv::BatchEnv(const std::string& config, const std::string& campaign, int n
   }
   m_config = std::make_unique<EpisodeConfig>(makeEpisodeConfig(*m_scenario, robot, m_campaign));
   m_config->plantSubsteps = substeps;
+  // The training env's steps allocate nothing (BatchEnv.StepAllocatesNothing);
+  // the collision truth's FCL does, so it is off here (sim/collision/README.md).
+  m_config->collisionTruth = false;
   m_envCount = n;
   m_threads = threads;
   const auto un = static_cast<std::size_t>(n);

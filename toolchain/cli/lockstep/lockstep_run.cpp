@@ -73,6 +73,7 @@ void LockstepRun::tick() {
   for (int i = 0; i < gnc::kDof; ++i) m_tau(i) = a.tau[static_cast<std::size_t>(i)];
   m_plant.step(m_tau, m_config.controlPeriod);
   ++m_tick;
+  m_truth->tick(m_plant.state(), static_cast<double>(m_tick) * m_config.controlPeriod);  // collision truth
 }
 
 void LockstepRun::runSteps(int steps) {

@@ -10,8 +10,9 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the frame is written little-endian");
 
-// "SMC2": the payload gained the replay rows (SMC1 frames are refused, not misread).
-constexpr std::uint32_t kMagic = 0x3243'4D53;
+// "SMC3": the payload gained the collision truth (SMC2, SMC1 frames are
+// refused, not misread).
+constexpr std::uint32_t kMagic = 0x3343'4D53;
 constexpr std::size_t kHeader = 8;             // magic, payload length
 constexpr std::size_t kTrailer = 4;            // CRC-32C
 constexpr std::uint32_t kMaxPayload = 64U << 20;
@@ -106,7 +107,7 @@ class Reader {
   bool m_ok = true;
 };
 
-constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 2);
+constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 3);
 // tick; r0, q_IB, qm, q_IT, goal, q_IG, ee, q_IEE, r_ax, r_tx, theta; known flag; 3 counters.
 constexpr std::size_t kReplayRowBytes =
     8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3;
@@ -125,6 +126,15 @@ void payloadFields(Io& io, Record& r) {
   io.field(s.success);
   io.field(s.entered);
   io.field(e.terminatedSingular);
+  io.field(e.terminatedCollision);
+  auto& c = e.clearance;
+  for (auto* v : {&c.minClearance, &c.t, &c.contactT}) io.field(*v);
+  io.field(c.part);
+  io.field(c.body);
+  io.field(c.contact);
+  io.field(c.selfContact);
+  for (auto& v : c.groupMin) io.field(v);
+  io.field(c.fclCalls);
   for (auto* v : {&s.firstEntryTime, &s.longestInside, &s.totalInside, &s.final.rAx, &s.final.rTx,
                   &s.final.rNorm, &s.final.theta, &e.rewardSum, &e.minSigma})
     io.field(*v);
@@ -144,6 +154,7 @@ void payloadFields(Io& io, Record& r) {
     io.field(row.baseAttitudeError);
     io.field(row.reward);
     io.field(row.sigmaMin);
+    io.field(row.minClearance);
   });
   io.rows(r.replay, kReplayRowBytes, [&io](auto& row) {
     io.field(row.tick);

@@ -49,6 +49,9 @@ struct Options {
   std::string image;                    ///< policy image (--guidance policy)
   std::vector<std::string> publicKeys;  ///< trusted keys: full acceptance check
   bool resume = false;                  ///< continue the campaign in --out
+  bool noCollisionTruth = false;        ///< skip the per-tick collision truth (cost measurement)
+  bool selfCollisionTerminates = false; ///< a self contact ends the episode too
+  double screen = sim::kDefaultScreenDistance;  ///< m; <= 0: FCL on every pair
   bool merge = false;                   ///< run nothing: write the files from the journal
   std::string shard;                    ///< "I/T": only episodes i with i % T == I
 };
@@ -252,6 +255,9 @@ int run(const Options& o, const tools::World& world) {
   }
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   ec.plantSubsteps = o.substeps;
+  ec.collisionTruth = !o.noCollisionTruth;
+  ec.screenDistance = o.screen;
+  if (o.selfCollisionTerminates) ec.collisionTerminates = gnc::kGroupAll;
   const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
   const bool lead = world.rank == 0;
   std::vector<tools::EpisodeRecord> all;
@@ -292,6 +298,20 @@ int run(const Options& o, const tools::World& world) {
   return writeOutputs(o, all, cfg, ec, info);
 }
 
+/// The plant's and the collision truth's options (sim/collision/README.md).
+void addPlantOptions(CLI::App& app, Options& o) {
+  app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--no-collision-truth", o.noCollisionTruth,
+               "skip the collision truth (FCL, every tick): no contact termination, clearance columns 1e+300");
+  app.add_flag("--self-collision-terminates", o.selfCollisionTerminates,
+               "a contact between the arm's own links ends the episode too (default: target and base only)");
+  app.add_option("--screen", o.screen,
+                 "collision truth: FCL for pairs the flight monitor bounds below this distance, m (<= 0: every pair)")
+      ->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -319,9 +339,7 @@ int main(int argc, char** argv) {
   app.add_option("--image", o.image, "policy image file (--guidance policy)");
   app.add_option("--public", o.publicKeys,
                  "trusted public key file(s): full image acceptance check");
-  app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  addPlantOptions(app, o);
   app.add_flag("--resume", o.resume,
                "continue the campaign in --out: keep the journal's episodes, run the rest");
   app.add_option("--shard", o.shard,

@@ -1,6 +1,7 @@
 #include "toolchain/cli/mc/mc_output.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "fsw/core/units.hpp"
 #include "fsw/exec/rate_group_table.hpp"
@@ -37,7 +40,10 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
                "episode,seed,grasp_x_m,grasp_y_m,spin_rate_deg_s,spin_error_deg_s,success,"
                "first_entry_s,longest_inside_s,total_inside_s,final_r_ax_m,final_r_tx_m,"
                "final_theta_deg,terminated_singular,steps,reward_sum,min_sigma,"
-               "sat_base_torque_ticks,sat_base_force_ticks,sat_joint_torque_ticks");
+               "sat_base_torque_ticks,sat_base_force_ticks,sat_joint_torque_ticks,"
+               "terminated_collision,min_clearance_m,min_clearance_t_s,min_clearance_part,"
+               "min_clearance_body,min_clearance_target_m,min_clearance_base_m,"
+               "min_clearance_self_m,self_contact");
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_pos_m_hold%g", w);
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_theta_deg_hold%g", w);
   std::fprintf(out.f, ",hash\n");
@@ -54,6 +60,10 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
                  s.final.theta * kDegPerRad, e.terminatedSingular ? 1 : 0, e.steps, e.rewardSum,
                  e.minSigma, e.saturation.baseTorqueTicks, e.saturation.baseForceTicks,
                  e.saturation.jointTorqueTicks);
+    const sim::ClearanceSummary& c = e.clearance;
+    std::fprintf(out.f, ",%d,%.9g,%.2f,%s,%s,%.9g,%.9g,%.9g,%d", e.terminatedCollision ? 1 : 0,
+                 c.minClearance, c.t, c.part.data(), c.body.data(), c.groupMin[0], c.groupMin[1],
+                 c.groupMin[2], c.selfContact ? 1 : 0);
     for (double v : rec.tightPosition) std::fprintf(out.f, ",%.9g", v);
     for (double v : rec.tightAngle) std::fprintf(out.f, ",%.9g", v * kDegPerRad);
     std::fprintf(out.f, ",%016" PRIx64 "\n", e.hash);
@@ -65,7 +75,7 @@ void writeSeries(const std::string& path, std::span<const EpisodeRecord> records
   std::fprintf(out.f, "episode,t_s,r_ax_m,r_tx_m,r_m,theta_deg");
   for (int j = 1; j <= gnc::kArmJoints; ++j) std::fprintf(out.f, ",qm%d_deg", j);
   for (int j = 1; j <= gnc::kArmJoints; ++j) std::fprintf(out.f, ",cmd%d_deg_s", j);
-  std::fprintf(out.f, ",base_att_err_deg,reward,sigma_min\n");
+  std::fprintf(out.f, ",base_att_err_deg,reward,sigma_min,min_clearance_m\n");
   for (const EpisodeRecord& rec : records) {
     for (const sim::SeriesRow& row : rec.series) {
       std::fprintf(out.f, "%" PRIu64 ",%.2f,%.9g,%.9g,%.9g,%.9g", rec.index, row.t, row.errors.rAx,
@@ -74,8 +84,8 @@ void writeSeries(const std::string& path, std::span<const EpisodeRecord> records
         std::fprintf(out.f, ",%.9g", row.qm(j) * kDegPerRad);
       for (int j = 0; j < gnc::kArmJoints; ++j)
         std::fprintf(out.f, ",%.9g", row.command(j) * kDegPerRad);
-      std::fprintf(out.f, ",%.9g,%.9g,%.9g\n", row.baseAttitudeError.norm() * kDegPerRad,
-                   row.reward, row.sigmaMin);
+      std::fprintf(out.f, ",%.9g,%.9g,%.9g,%.9g\n", row.baseAttitudeError.norm() * kDegPerRad,
+                   row.reward, row.sigmaMin, row.minClearance);
     }
   }
 }
@@ -103,11 +113,28 @@ namespace {
 /// Campaign statistics of the §4 summary.
 struct Stats {
   double n = 0.0;
-  int successes = 0, entered = 0, singular = 0;
+  int successes = 0, entered = 0, singular = 0, collisions = 0;
+  std::vector<double> clearances;  ///< per episode, m
+  std::array<std::vector<double>, 3> groupClearances;  ///< per episode: target, base, self (m)
+  int selfContacts = 0;
+  double closest = 0.0;                  ///< m, the campaign's smallest clearance
+  std::string closestPart, closestBody;  ///< where it was
   double firstSum = 0.0, firstMax = 0.0, longestSum = 0.0, steps = 0.0;
   std::uint64_t satTicks = 0;
   nlohmann::json tight = nlohmann::json::object();
 };
+
+/// The q-quantile (nearest rank, 0: the minimum) of v; +inf when empty.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::infinity();
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)));
+  return v[k];
+}
+
+nlohmann::json groupQuantiles(const std::vector<double>& v) {
+  return {{"min", quantile(v, 0.0)}, {"p1", quantile(v, 0.01)}, {"median", quantile(v, 0.5)}};
+}
 
 Stats computeStats(std::span<const EpisodeRecord> records) {
   Stats s;
@@ -116,6 +143,15 @@ Stats computeStats(std::span<const EpisodeRecord> records) {
     const sim::EpisodeResult& e = rec.summary;
     s.successes += e.success.success ? 1 : 0;
     s.singular += e.terminatedSingular ? 1 : 0;
+    s.collisions += e.terminatedCollision ? 1 : 0;
+    if (s.clearances.empty() || e.clearance.minClearance < s.closest) {
+      s.closest = e.clearance.minClearance;
+      s.closestPart = e.clearance.part.data();
+      s.closestBody = e.clearance.body.data();
+    }
+    s.clearances.push_back(e.clearance.minClearance);
+    for (std::size_t g = 0; g < 3; ++g) s.groupClearances[g].push_back(e.clearance.groupMin[g]);
+    s.selfContacts += e.clearance.selfContact ? 1 : 0;
     s.longestSum += e.success.longestInside;
     s.steps += e.steps;
     s.satTicks +=
@@ -153,6 +189,15 @@ void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run
   std::printf(
       "  tightest thresholds still at 100 %% (hold 30 s): position %.3g m, theta %.3g deg\n",
       s.tight["30s"]["position_m"].get<double>(), s.tight["30s"]["theta_deg"].get<double>());
+  std::printf("  collision terminations %d, min clearance: min %.4g m, p1 %.4g m, median %.4g m (closest: %s vs %s)\n",
+              s.collisions, quantile(s.clearances, 0.0), quantile(s.clearances, 0.01),
+              quantile(s.clearances, 0.5), s.closestPart.c_str(), s.closestBody.c_str());
+  std::printf("  min clearance per group (min / p1 / median, m): target %.4g / %.4g / %.4g, base %.4g / %.4g / %.4g, "
+              "self %.4g / %.4g / %.4g; self contacts %d\n",
+              quantile(s.groupClearances[0], 0.0), quantile(s.groupClearances[0], 0.01), quantile(s.groupClearances[0], 0.5),
+              quantile(s.groupClearances[1], 0.0), quantile(s.groupClearances[1], 0.01), quantile(s.groupClearances[1], 0.5),
+              quantile(s.groupClearances[2], 0.0), quantile(s.groupClearances[2], 0.01), quantile(s.groupClearances[2], 0.5),
+              s.selfContacts);
   std::printf("  singular terminations %d, saturated ticks %" PRIu64 ", campaign hash %s\n",
               s.singular, s.satTicks, hash);
   std::printf("  this run: %d episodes in %.1f s (%.3g episodes/s, %.0f agent steps/s), %d from the journal\n",
@@ -182,6 +227,17 @@ void writeSummary(const std::string& path, std::span<const EpisodeRecord> record
                             {"first_entry_max_s", s.entered > 0 ? s.firstMax : -1.0},
                             {"longest_inside_mean_s", s.longestSum / s.n},
                             {"terminated_singular", s.singular},
+                            {"terminated_collision", s.collisions},
+                            {"min_clearance_m",
+                             {{"min", quantile(s.clearances, 0.0)},
+                              {"p1", quantile(s.clearances, 0.01)},
+                              {"median", quantile(s.clearances, 0.5)},
+                              {"closest_part", s.closestPart},
+                              {"closest_body", s.closestBody},
+                              {"target", groupQuantiles(s.groupClearances[0])},
+                              {"base", groupQuantiles(s.groupClearances[1])},
+                              {"self", groupQuantiles(s.groupClearances[2])}}},
+                            {"self_contacts", s.selfContacts},
                             {"saturated_ticks", s.satTicks},
                             {"tightest_thresholds_100pct", s.tight},
                             {"campaign_hash", hash}};

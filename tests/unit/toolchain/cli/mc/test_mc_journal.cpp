@@ -117,8 +117,10 @@ TEST(EpisodeRecord, AnSmc1FrameOrABadReplayFlagIsRefused) {
   std::vector<std::uint8_t> old = b;
   old[3] = '1';  // "SMC1": the frame before the replay rows
   EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
+  old[3] = '2';  // "SMC2": the frame before the collision truth
+  EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
   EXPECT_EQ(b[0], 'S');
-  EXPECT_EQ(b[3], '2');
+  EXPECT_EQ(b[3], '3');
   // The last replay row's saturation flag (before its 3 counters and the CRC)
   // set to 2, the CRC made right again: decode is strict about the flag.
   const std::size_t flag = b.size() - 4 - 3 * 8 - 1;

@@ -1,0 +1,210 @@
+#include "sim/collision/collision_truth.hpp"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "fsw/core/assert.hpp"
+
+namespace syncarm::sim {
+
+struct TruthSolid {
+  std::shared_ptr<fcl::CollisionGeometryd> geom;
+  model::Transform local;  ///< in its body's frame (arm, base) or in T (target)
+  int body = -1;           ///< robot body it rides on; -1: the target
+  // libfcl is built with Eigen's vectorization, this tree without
+  // (EIGEN_DONT_VECTORIZE): FCL reads a Transform3d with aligned loads.
+  alignas(32) fcl::Transform3d pose = fcl::Transform3d::Identity();
+};
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> geometryOf(const model::CollisionShape& s) {
+  switch (s.kind) {
+    case model::ShapeKind::kBox: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+    case model::ShapeKind::kCylinder: return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
+    case model::ShapeKind::kSphere: return std::make_shared<fcl::Sphered>(s.size.x());
+  }
+  return nullptr;
+}
+
+TruthSolid solid(std::shared_ptr<fcl::CollisionGeometryd> g, const model::Transform& local, int body) {
+  TruthSolid s;
+  s.geom = std::move(g);
+  s.local = local;
+  s.body = body;
+  return s;
+}
+
+bool isTool(const model::RobotModel& m, int body, const model::CollisionShape& s) {
+  return body == m.n && std::strcmp(s.name.data(), "tool") == 0;
+}
+
+/// A panel's box: full sides and centre in T.
+TruthSolid panelSolid(const PanelGeometry& p) {
+  model::Transform local;
+  local.p = Eigen::Vector3d(0.0, 0.5 * (p.yFrom + p.yTo), 0.0);
+  return solid(std::make_shared<fcl::Boxd>(p.xExtent, p.yTo - p.yFrom, p.thickness), local, -1);
+}
+
+bool near(double a, double b) { return std::abs(a - b) <= 1e-9; }
+bool nearV(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() <= 1e-9; }
+
+/// A cylinder shape from a to b (its frame's z axis), radius r.
+bool cylinderFromTo(const model::CollisionShape& s, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                    double r) {
+  if (s.kind != model::ShapeKind::kCylinder || !near(s.size.x(), r)) return false;
+  const Eigen::Vector3d z = s.origin.R.col(2) * (0.5 * s.size.y());
+  return nearV(s.origin.p - z, a) && nearV(s.origin.p + z, b);
+}
+
+}  // namespace
+
+CollisionTruth::CollisionTruth() = default;
+CollisionTruth::~CollisionTruth() = default;
+CollisionTruth::CollisionTruth(CollisionTruth&&) noexcept = default;
+CollisionTruth& CollisionTruth::operator=(CollisionTruth&&) noexcept = default;
+
+bool matchesContract(const model::RobotModel& m, const TargetGeometry& t, const gnc::ClearanceGeometry& g) {
+  const model::CollisionList& base = m.collision[0];
+  if (base.count != 1 || base.shape[0].kind != model::ShapeKind::kBox ||
+      !nearV(base.shape[0].size, Eigen::Vector3d(g.baseX, g.baseY, g.baseZ)) ||
+      !nearV(base.shape[0].origin.p, Eigen::Vector3d::Zero()) ||
+      (base.shape[0].origin.R - Eigen::Matrix3d::Identity()).norm() > 1e-9) {
+    return false;
+  }
+  for (int i = 1; i <= m.n; ++i) {
+    const model::CollisionList& l = m.collision[i];
+    if (l.count != (i == m.n ? 2 : 1)) return false;
+    const Eigen::Vector3d end = i < m.n ? m.jointPlacement[i + 1].p : m.eePlacement.p;
+    if (!cylinderFromTo(l.shape[0], Eigen::Vector3d::Zero(), end, g.linkRadius)) return false;
+  }
+  const model::CollisionShape& tool = m.collision[m.n].shape[1];
+  const Eigen::Vector3d tip = m.eePlacement.p, x = m.eePlacement.R.col(0);
+  if (!isTool(m, m.n, tool) || !near(tool.size.y(), g.toolLength) ||
+      !cylinderFromTo(tool, tip - g.toolLength * x, tip, g.toolRadius)) {
+    return false;
+  }
+  if (!near(t.radius, g.targetRadius) || !near(t.height, g.targetHeight) || t.panels.size() != 2) return false;
+  for (const PanelGeometry& p : t.panels) {
+    const double inner = std::min(std::abs(p.yFrom), std::abs(p.yTo));
+    const double outer = std::max(std::abs(p.yFrom), std::abs(p.yTo));
+    if (!near(p.xExtent, g.panelWidth) || !near(p.thickness, g.panelThickness) || !near(inner, g.panelInner) ||
+        !near(outer, g.panelOuter) || p.yFrom * p.yTo <= 0.0) {
+      return false;
+    }
+  }
+  return (t.panels[0].yFrom > 0.0) != (t.panels[1].yFrom > 0.0);
+}
+
+void CollisionTruth::configure(const model::RobotModel& m, const TargetGeometry& target,
+                               const gnc::ClearanceGeometry& belief, double screenDistance) {
+  if (m_monitor.configure(m.n, belief) != gnc::Status::kOk) {
+    throw std::invalid_argument("collision truth: the clearance monitor refuses the geometry");
+  }
+  m_n = m.n;
+  m_screenDistance = screenDistance;
+  m_screen = screenDistance > 0.0 && matchesContract(m, target, belief);
+  m_parts.assign(static_cast<std::size_t>(m.n + 1), {});
+  m_partNames.clear();
+  for (int i = 1; i <= m.n; ++i) m_partNames.emplace_back(m.bodyName[i].data());
+  m_partNames.emplace_back("tool");
+  bool any = false;
+  for (int i = 1; i <= m.n; ++i) {
+    for (int k = 0; k < m.collision[i].count; ++k) {
+      const model::CollisionShape& s = m.collision[i].shape[static_cast<std::size_t>(k)];
+      m_parts[static_cast<std::size_t>(isTool(m, i, s) ? m.n : i - 1)].push_back(solid(geometryOf(s), s.origin, i));
+      any = true;
+    }
+  }
+  if (!any) throw std::invalid_argument("collision truth: the URDF's arm has no <collision> solids");
+  m_base.clear();
+  for (int k = 0; k < m.collision[0].count; ++k) {
+    const model::CollisionShape& s = m.collision[0].shape[static_cast<std::size_t>(k)];
+    m_base.push_back(solid(geometryOf(s), s.origin, 0));
+  }
+  m_body.assign(1, solid(std::make_shared<fcl::Cylinderd>(target.radius, target.height), {}, -1));
+  m_plus.clear();
+  m_minus.clear();
+  for (const PanelGeometry& p : target.panels) (p.yFrom + p.yTo > 0.0 ? m_plus : m_minus).push_back(panelSolid(p));
+}
+
+void CollisionTruth::place(const model::RobotData& d, const model::Transform& oMt) {
+  const auto put = [&](TruthSolid& s) {
+    const model::Transform f = (s.body < 0 ? oMt : d.oMi[static_cast<std::size_t>(s.body)]) * s.local;
+    s.pose.linear() = f.R;
+    s.pose.translation() = f.p;
+  };
+  for (auto& part : m_parts) std::for_each(part.begin(), part.end(), put);
+  for (auto* list : {&m_base, &m_body, &m_plus, &m_minus}) std::for_each(list->begin(), list->end(), put);
+}
+
+double CollisionTruth::fclPair(const gnc::ClearancePair& p, int& calls) const {
+  const std::vector<TruthSolid>* other = nullptr;
+  switch (p.obstacle) {
+    case gnc::Obstacle::kLink: other = &m_parts[p.other]; break;
+    case gnc::Obstacle::kBase: other = &m_base; break;
+    case gnc::Obstacle::kTargetBody: other = &m_body; break;
+    case gnc::Obstacle::kPanelPlus: other = &m_plus; break;
+    case gnc::Obstacle::kPanelMinus: other = &m_minus; break;
+  }
+  fcl::DistanceRequestd req;
+  req.gjk_solver_type = fcl::GST_LIBCCD;
+  req.enable_nearest_points = false;
+  req.distance_tolerance = 1e-9;
+  double best = 1e300;
+  for (const TruthSolid& a : m_parts[p.part]) {
+    for (const TruthSolid& b : *other) {
+      fcl::DistanceResultd res;
+      const double dist = fcl::distance(a.geom.get(), a.pose, b.geom.get(), b.pose, req, res);
+      ++calls;
+      best = std::min(best, dist > 0.0 ? dist : 0.0);  // signed distance off: <= 0 is contact
+    }
+  }
+  return best;
+}
+
+TruthClearance CollisionTruth::check(const model::RobotModel& model, const model::RobotData& data,
+                                     const model::Transform& oMt) {
+  TruthClearance out;
+  gnc::ClearanceResult screen;
+  if (m_screen) {
+    const gnc::Status st = m_monitor.check(model, data, oMt, screen);
+    SYNCARM_ASSERT(st == gnc::Status::kOk);  // the plant's own state: a failure is a bug
+  }
+  place(data, oMt);
+  for (std::size_t k = 0; k < m_monitor.pairCount(); ++k) {
+    const gnc::ClearancePair& p = m_monitor.pairs()[k];
+    // Far: the monitor's certified lower bound is above the screening
+    // distance, so the pair cannot hold a minimum below it; near: FCL.
+    m_pairFcl[k] = !(m_screen && screen.distance[k] > m_screenDistance);
+    const double v = m_pairFcl[k] ? fclPair(p, out.fclCalls) : screen.distance[k];
+    m_pairDistance[k] = v;
+    if (v < out.distance) out.distance = v, out.pair = p, out.pairIndex = k;
+  }
+  out.contact = out.distance <= 0.0;
+  return out;
+}
+
+std::string CollisionTruth::partName(int part) const {
+  return part >= 0 && part <= m_n ? m_partNames[static_cast<std::size_t>(part)] : std::string("?");
+}
+
+std::string CollisionTruth::obstacleName(const gnc::ClearancePair& p) const {
+  switch (p.obstacle) {
+    case gnc::Obstacle::kLink: return partName(p.other);
+    case gnc::Obstacle::kBase: return "base";
+    case gnc::Obstacle::kTargetBody: return "target_body";
+    case gnc::Obstacle::kPanelPlus: return "panel+";
+    case gnc::Obstacle::kPanelMinus: return "panel-";
+  }
+  return "?";
+}
+
+}  // namespace syncarm::sim

@@ -1,0 +1,104 @@
+#pragma once
+// The simulator's collision truth (issue 28 item 2): the minimum distance
+// between the servicer's arm (its links' and the tool's URDF <collision>
+// solids) and the target (body cylinder, panels: the scenario file), the
+// servicer base and the arm's own non-adjacent links, by FCL (sim only,
+// never fsw/). FCL is slow and allocates, so the flight clearance monitor
+// (fsw/gnc/clearance.hpp, a certified lower bound per pair, ~1 us for all)
+// screens: FCL runs only for the pairs the monitor puts within the screening
+// distance; the others are far and keep the monitor's value. See README.md.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fsw/gnc/clearance.hpp"
+#include "fsw/model/robot_data.hpp"
+#include "fsw/model/robot_model.hpp"
+#include "sim/config/scenario_config.hpp"
+
+namespace syncarm::sim {
+
+/// Default screening distance, m: FCL for every pair the monitor bounds below it.
+inline constexpr double kDefaultScreenDistance = 0.25;
+
+/// What one truth check found.
+struct TruthClearance {
+  /// m: the smallest distance over the pairs (0: contact; FCL's when it is
+  /// below the screening distance, else the monitor's lower bound).
+  double distance = 1e300;
+  /// The pair it came from (the monitor's pair table), and its index.
+  gnc::ClearancePair pair{};
+  std::size_t pairIndex = 0;
+  bool contact = false;  ///< distance <= 0
+  int fclCalls = 0;      ///< FCL distance queries this check made
+};
+
+/// One solid for FCL (opaque here; collision_truth.cpp).
+struct TruthSolid;
+
+class CollisionTruth {
+ public:
+  CollisionTruth();
+  ~CollisionTruth();
+  CollisionTruth(CollisionTruth&&) noexcept;
+  CollisionTruth& operator=(CollisionTruth&&) noexcept;
+
+  /// Builds the solids: arm parts from `model.collision` (body i's shapes are
+  /// link i's, the shape named "tool" on the last body the tool's), the base
+  /// from body 0's, the target from `target` (body cylinder, panels: +y_T is
+  /// kPanelPlus); pairs: the monitor's table for `belief` (the flight
+  /// table's geometry). `screenDistance` > 0 screens; <= 0: FCL on every
+  /// pair. The screen is used only when the URDF's and the scenario's
+  /// solids are the monitor's contract (`screened()` tells): otherwise the
+  /// monitor's bound would not be one of these solids. Throws
+  /// std::invalid_argument for an arm without collision solids.
+  void configure(const model::RobotModel& model, const TargetGeometry& target,
+                 const gnc::ClearanceGeometry& belief, double screenDistance = kDefaultScreenDistance);
+
+  /// One check of every pair: `data` after forwardKinematics of the true
+  /// state on `model` (oMi, oMee), oMt the target frame in I.
+  TruthClearance check(const model::RobotModel& model, const model::RobotData& data,
+                       const model::Transform& oMt);
+
+  /// The last check's value per pair (indexed like monitor().pairs()), m:
+  /// FCL's for the near pairs, the monitor's bound for the far ones.
+  double pairDistance(std::size_t k) const { return m_pairDistance[k]; }
+  /// Whether the last check ran FCL on pair k (near, or no screen).
+  bool pairRefined(std::size_t k) const { return m_pairFcl[k]; }
+
+  bool screened() const { return m_screen; }
+  double screenDistance() const { return m_screenDistance; }
+  const gnc::ClearanceMonitor& monitor() const { return m_monitor; }
+  /// "link3", "tool" (arm part p of the pair table).
+  std::string partName(int part) const;
+  /// "target_body", "panel+", "panel-", "base", or the other part's name.
+  std::string obstacleName(const gnc::ClearancePair& p) const;
+
+ private:
+  void place(const model::RobotData& data, const model::Transform& oMt);
+  double fclPair(const gnc::ClearancePair& p, int& calls) const;
+
+  gnc::ClearanceMonitor m_monitor;
+  double m_screenDistance = kDefaultScreenDistance;
+  bool m_screen = false;
+  int m_n = 0;
+  std::vector<std::string> m_partNames;
+  /// Per arm part (0..n-1 links, n the tool): its solids.
+  std::vector<std::vector<TruthSolid>> m_parts;
+  std::vector<TruthSolid> m_base, m_body, m_plus, m_minus;
+  std::array<double, gnc::kMaxClearancePairs> m_pairDistance{};
+  std::array<bool, gnc::kMaxClearancePairs> m_pairFcl{};
+};
+
+/// True when the model's and the target's solids are the monitor's contract
+/// for `g` (fsw/gnc/README.md), to 1e-9 m: one link cylinder per body from
+/// its joint to the next (the last: to the EE tip), the tool on the last
+/// body, the base box on the CoM, the target's body and two panels.
+bool matchesContract(const model::RobotModel& model, const TargetGeometry& target,
+                     const gnc::ClearanceGeometry& g);
+
+}  // namespace syncarm::sim
