@@ -104,13 +104,12 @@ bool matchesContract(const model::RobotModel& m, const TargetGeometry& t, const 
 }
 
 void CollisionTruth::configure(const model::RobotModel& m, const TargetGeometry& target,
-                               const gnc::ClearanceGeometry& belief, double screenDistance) {
+                               const gnc::ClearanceGeometry& belief, bool everyPair) {
   if (m_monitor.configure(m.n, belief) != gnc::Status::kOk) {
     throw std::invalid_argument("collision truth: the clearance monitor refuses the geometry");
   }
   m_n = m.n;
-  m_screenDistance = screenDistance;
-  m_screen = screenDistance > 0.0 && matchesContract(m, target, belief);
+  m_bounded = !everyPair && matchesContract(m, target, belief);
   m_parts.assign(static_cast<std::size_t>(m.n + 1), {});
   m_partNames.clear();
   for (int i = 1; i <= m.n; ++i) m_partNames.emplace_back(m.bodyName[i].data());
@@ -173,23 +172,60 @@ double CollisionTruth::fclPair(const gnc::ClearancePair& p, int& calls) const {
 TruthClearance CollisionTruth::check(const model::RobotModel& model, const model::RobotData& data,
                                      const model::Transform& oMt) {
   TruthClearance out;
-  gnc::ClearanceResult screen;
-  if (m_screen) {
-    const gnc::Status st = m_monitor.check(model, data, oMt, screen);
-    SYNCARM_ASSERT(st == gnc::Status::kOk);  // the plant's own state: a failure is a bug
-  }
   place(data, oMt);
-  for (std::size_t k = 0; k < m_monitor.pairCount(); ++k) {
-    const gnc::ClearancePair& p = m_monitor.pairs()[k];
-    // Far: the monitor's certified lower bound is above the screening
-    // distance, so the pair cannot hold a minimum below it; near: FCL.
-    m_pairFcl[k] = !(m_screen && screen.distance[k] > m_screenDistance);
-    const double v = m_pairFcl[k] ? fclPair(p, out.fclCalls) : screen.distance[k];
-    m_pairDistance[k] = v;
-    if (v < out.distance) out.distance = v, out.pair = p, out.pairIndex = k;
+  const std::size_t n = m_monitor.pairCount();
+  if (!m_bounded) {
+    for (std::size_t k = 0; k < n; ++k) {
+      m_pairFcl[k] = true;
+      m_pairDistance[k] = fclPair(m_monitor.pairs()[k], out.fclCalls);
+      keepSmaller(out, k, m_pairDistance[k]);
+    }
+  } else {
+    for (const gnc::PairGroup g : {gnc::kGroupTarget, gnc::kGroupBase, gnc::kGroupSelf}) searchGroup(model, data, oMt, g, out);
   }
   out.contact = out.distance <= 0.0;
   return out;
+}
+
+void CollisionTruth::keepSmaller(TruthClearance& out, std::size_t k, double v) const {
+  // Ties go to the lower pair index: the order FCL on every pair would give.
+  if (v < out.distance || (v == out.distance && k < out.pairIndex)) {
+    out.distance = v;
+    out.pair = m_monitor.pairs()[k];
+    out.pairIndex = k;
+  }
+}
+
+void CollisionTruth::searchGroup(const model::RobotModel& model, const model::RobotData& data,
+                                 const model::Transform& oMt, gnc::PairGroup group, TruthClearance& out) {
+  // The monitor's value of each pair is a certified lower bound of its
+  // distance. In increasing bound order, FCL each pair until the next bound
+  // is above the best FCL value: no pair left can be nearer. The group's
+  // minimum, its pair and any contact are then FCL's on every pair's.
+  gnc::ClearanceResult bounds;
+  const gnc::Status st = m_monitor.check(model, data, oMt, bounds, group);
+  SYNCARM_ASSERT(st == gnc::Status::kOk);  // the plant's own state: a failure is a bug
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < m_monitor.pairCount(); ++k) {
+    if (gnc::ClearanceMonitor::groupOf(m_monitor.pairs()[k]) != group) continue;
+    m_order[count++] = k;
+    m_pairFcl[k] = false;
+    m_pairDistance[k] = bounds.distance[k];
+  }
+  std::sort(m_order.begin(), m_order.begin() + static_cast<std::ptrdiff_t>(count),
+            [&bounds](std::size_t a, std::size_t b) {
+              return bounds.distance[a] < bounds.distance[b] || (bounds.distance[a] == bounds.distance[b] && a < b);
+            });
+  double best = 1e300;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t k = m_order[i];
+    if (bounds.distance[k] > best) break;  // equal bounds still run: a tie keeps the lower index
+    const double v = fclPair(m_monitor.pairs()[k], out.fclCalls);
+    m_pairFcl[k] = true;
+    m_pairDistance[k] = v;
+    best = std::min(best, v);
+    keepSmaller(out, k, v);
+  }
 }
 
 std::string CollisionTruth::partName(int part) const {

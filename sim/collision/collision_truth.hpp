@@ -3,10 +3,12 @@
 // between the servicer's arm (its links' and the tool's URDF <collision>
 // solids) and the target (body cylinder, panels: the scenario file), the
 // servicer base and the arm's own non-adjacent links, by FCL (sim only,
-// never fsw/). FCL is slow and allocates, so the flight clearance monitor
-// (fsw/gnc/clearance.hpp, a certified lower bound per pair, ~1 us for all)
-// screens: FCL runs only for the pairs the monitor puts within the screening
-// distance; the others are far and keep the monitor's value. See README.md.
+// never fsw/). FCL costs microseconds a pair, so the flight clearance
+// monitor (fsw/gnc/clearance.hpp, a certified lower bound per pair, ~1 us
+// for all) orders an exact branch and bound: per group, FCL runs on the
+// pairs in increasing bound order until the next bound is above the best
+// FCL value. The minimum, its pair and every contact are FCL's on every
+// pair's, at a few FCL calls per group. See README.md.
 
 #include <array>
 #include <cstddef>
@@ -22,13 +24,9 @@
 
 namespace syncarm::sim {
 
-/// Default screening distance, m: FCL for every pair the monitor bounds below it.
-inline constexpr double kDefaultScreenDistance = 0.25;
-
 /// What one truth check found.
 struct TruthClearance {
-  /// m: the smallest distance over the pairs (0: contact; FCL's when it is
-  /// below the screening distance, else the monitor's lower bound).
+  /// m: the smallest distance over the pairs (0: contact), FCL's.
   double distance = 1e300;
   /// The pair it came from (the monitor's pair table), and its index.
   gnc::ClearancePair pair{};
@@ -51,13 +49,13 @@ class CollisionTruth {
   /// link i's, the shape named "tool" on the last body the tool's), the base
   /// from body 0's, the target from `target` (body cylinder, panels: +y_T is
   /// kPanelPlus); pairs: the monitor's table for `belief` (the flight
-  /// table's geometry). `screenDistance` > 0 screens; <= 0: FCL on every
-  /// pair. The screen is used only when the URDF's and the scenario's
-  /// solids are the monitor's contract (`screened()` tells): otherwise the
-  /// monitor's bound would not be one of these solids. Throws
+  /// table's geometry). The branch and bound runs only when the URDF's and
+  /// the scenario's solids are the monitor's contract (`bounded()` tells):
+  /// otherwise the monitor's values would not bound these solids, and FCL
+  /// runs on every pair, as with `everyPair` (the reference). Throws
   /// std::invalid_argument for an arm without collision solids.
   void configure(const model::RobotModel& model, const TargetGeometry& target,
-                 const gnc::ClearanceGeometry& belief, double screenDistance = kDefaultScreenDistance);
+                 const gnc::ClearanceGeometry& belief, bool everyPair = false);
 
   /// One check of every pair: `data` after forwardKinematics of the true
   /// state on `model` (oMi, oMee), oMt the target frame in I.
@@ -65,13 +63,13 @@ class CollisionTruth {
                        const model::Transform& oMt);
 
   /// The last check's value per pair (indexed like monitor().pairs()), m:
-  /// FCL's for the near pairs, the monitor's bound for the far ones.
+  /// FCL's where it ran, else the monitor's lower bound (then above its
+  /// group's minimum).
   double pairDistance(std::size_t k) const { return m_pairDistance[k]; }
-  /// Whether the last check ran FCL on pair k (near, or no screen).
+  /// Whether the last check ran FCL on pair k.
   bool pairRefined(std::size_t k) const { return m_pairFcl[k]; }
 
-  bool screened() const { return m_screen; }
-  double screenDistance() const { return m_screenDistance; }
+  bool bounded() const { return m_bounded; }
   const gnc::ClearanceMonitor& monitor() const { return m_monitor; }
   /// "link3", "tool" (arm part p of the pair table).
   std::string partName(int part) const;
@@ -81,10 +79,12 @@ class CollisionTruth {
  private:
   void place(const model::RobotData& data, const model::Transform& oMt);
   double fclPair(const gnc::ClearancePair& p, int& calls) const;
+  void searchGroup(const model::RobotModel& model, const model::RobotData& data, const model::Transform& oMt,
+                   gnc::PairGroup group, TruthClearance& out);
+  void keepSmaller(TruthClearance& out, std::size_t k, double v) const;
 
   gnc::ClearanceMonitor m_monitor;
-  double m_screenDistance = kDefaultScreenDistance;
-  bool m_screen = false;
+  bool m_bounded = false;
   int m_n = 0;
   std::vector<std::string> m_partNames;
   /// Per arm part (0..n-1 links, n the tool): its solids.
@@ -92,6 +92,7 @@ class CollisionTruth {
   std::vector<TruthSolid> m_base, m_body, m_plus, m_minus;
   std::array<double, gnc::kMaxClearancePairs> m_pairDistance{};
   std::array<bool, gnc::kMaxClearancePairs> m_pairFcl{};
+  std::array<std::size_t, gnc::kMaxClearancePairs> m_order{};  ///< a group's pairs by bound
 };
 
 /// True when the model's and the target's solids are the monitor's contract

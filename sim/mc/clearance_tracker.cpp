@@ -11,9 +11,8 @@ void setName(PlaceName& dst, const std::string& src) { std::snprintf(dst.data(),
 }  // namespace
 
 void ClearanceTracker::configure(const model::RobotModel& model, const TargetGeometry& target,
-                                 const gnc::ClearanceGeometry& belief, double screenDistance,
-                                 unsigned terminate) {
-  m_truth.configure(model, target, belief, screenDistance);
+                                 const gnc::ClearanceGeometry& belief, bool everyPair, unsigned terminate) {
+  m_truth.configure(model, target, belief, everyPair);
   m_terminate = terminate;
   m_model = &model;
   m_data.emplace(model);

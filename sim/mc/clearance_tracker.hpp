@@ -20,7 +20,7 @@ using PlaceName = std::array<char, 16>;
 
 /// The episode's closest approach.
 struct ClearanceSummary {
-  double minClearance = 1e300;  ///< m (FCL's below the screening distance)
+  double minClearance = 1e300;  ///< m, FCL's
   double t = 0.0;               ///< s, when it happened (first tick at the minimum)
   PlaceName part{};             ///< the arm part: a link's URDF name or "tool"
   PlaceName body{};             ///< what it approached: target_body, panel+, panel-, base or a link
@@ -35,10 +35,12 @@ struct ClearanceSummary {
 class ClearanceTracker {
  public:
   /// Builds the truth for the model's solids and the world's target; the
-  /// screen uses `belief`, the flight table's geometry.
+  /// pairs and the bounds that order the search come from `belief`, the
+  /// flight table's geometry (`everyPair`: FCL on every pair instead).
   /// `terminate`: the gnc::PairGroup bits whose contact ends the episode.
+  /// `model` must outlive the tracker (the episode's config holds it).
   void configure(const model::RobotModel& model, const TargetGeometry& target,
-                 const gnc::ClearanceGeometry& belief, double screenDistance,
+                 const gnc::ClearanceGeometry& belief, bool everyPair,
                  unsigned terminate = gnc::kGroupAll);
   bool configured() const { return m_model != nullptr; }
   /// Start of an episode.

@@ -61,14 +61,14 @@ struct EpisodeConfig {
   /// Collision truth (issue 28, sim/collision): checked after every control
   /// tick; a contact ends the episode (terminal state `collision`). The
   /// world's target solids (the scenario file) and flight's belief (the
-  /// flight table's clearance geometry: the screen's pairs and bounds).
+  /// flight table's clearance geometry: the pairs, and the bounds that order
+  /// the exact search).
   bool collisionTruth = true;
-  double screenDistance = kDefaultScreenDistance;  ///< m; <= 0: FCL on every pair
-  /// gnc::PairGroup bits whose contact ends the episode. Default: the target
-  /// and the base. Self pairs are measured and reported but do not end it:
-  /// with the contract's geometry Eq. 15's tent already has links 3 and 5
-  /// overlapping at the J4 fold (README.md); gnc::kGroupAll ends on them too.
-  unsigned collisionTerminates = gnc::kGroupTarget | gnc::kGroupBase;
+  bool fclEveryPair = false;  ///< FCL on every pair, every tick (the reference)
+  /// gnc::PairGroup bits whose contact ends the episode: every group (the
+  /// target, the base, the arm's own non-adjacent links but the allowed
+  /// pairs of the flight table's geometry).
+  unsigned collisionTerminates = gnc::kGroupAll;
   TargetGeometry target;
   gnc::ClearanceGeometry clearance;
 

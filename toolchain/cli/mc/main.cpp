@@ -50,8 +50,7 @@ struct Options {
   std::vector<std::string> publicKeys;  ///< trusted keys: full acceptance check
   bool resume = false;                  ///< continue the campaign in --out
   bool noCollisionTruth = false;        ///< skip the per-tick collision truth (cost measurement)
-  bool selfCollisionTerminates = false; ///< a self contact ends the episode too
-  double screen = sim::kDefaultScreenDistance;  ///< m; <= 0: FCL on every pair
+  bool fclEveryPair = false;  ///< collision truth: FCL on every pair (the reference)
   bool merge = false;                   ///< run nothing: write the files from the journal
   std::string shard;                    ///< "I/T": only episodes i with i % T == I
 };
@@ -256,8 +255,7 @@ int run(const Options& o, const tools::World& world) {
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   ec.plantSubsteps = o.substeps;
   ec.collisionTruth = !o.noCollisionTruth;
-  ec.screenDistance = o.screen;
-  if (o.selfCollisionTerminates) ec.collisionTerminates = gnc::kGroupAll;
+  ec.fclEveryPair = o.fclEveryPair;
   const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
   const bool lead = world.rank == 0;
   std::vector<tools::EpisodeRecord> all;
@@ -305,11 +303,8 @@ void addPlantOptions(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_flag("--no-collision-truth", o.noCollisionTruth,
                "skip the collision truth (FCL, every tick): no contact termination, clearance columns 1e+300");
-  app.add_flag("--self-collision-terminates", o.selfCollisionTerminates,
-               "a contact between the arm's own links ends the episode too (default: target and base only)");
-  app.add_option("--screen", o.screen,
-                 "collision truth: FCL for pairs the flight monitor bounds below this distance, m (<= 0: every pair)")
-      ->capture_default_str();
+  app.add_flag("--fcl-every-pair", o.fclEveryPair,
+               "collision truth: FCL on every pair, every tick (the reference of the branch and bound)");
 }
 
 }  // namespace

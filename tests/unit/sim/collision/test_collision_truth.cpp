@@ -1,8 +1,9 @@
 // The collision truth (sim/collision, sim/mc/clearance_tracker) against
 // hand-computed cases: Eq. 15's tent with the target's face a known distance
 // beyond the tool, a panel on a link (touching: ~0; overlapping: contact);
-// the screen (the flight monitor) never changes the reported minimum against
-// FCL on every pair over a short episode; a contact ends the episode as
+// the branch and bound (ordered by the flight monitor's bounds) gives FCL on
+// every pair's minimum, place and per-step minima, to the bit, over short
+// episodes; the contract's allowed self pair is not a contact; a contact ends the episode as
 // `collision` in EpisodeRunner and in EpisodeTruth (the SIL's sim) alike;
 // the collision truth leaves the state hash unchanged.
 #include <gtest/gtest.h>
@@ -53,24 +54,34 @@ struct Tent {
   }
 };
 
-TEST(CollisionTruth, ShippedGeometryIsTheMonitorsContractSoItIsScreened) {
+TEST(CollisionTruth, ShippedGeometryIsTheMonitorsContractSoTheSearchIsBounded) {
   Tent t;
-  EXPECT_TRUE(t.truth.screened());
-  EXPECT_EQ(t.truth.monitor().pairCount(), 51u);
+  EXPECT_TRUE(t.truth.bounded());
+  EXPECT_EQ(t.truth.monitor().pairCount(), 50u);
   EXPECT_EQ(t.truth.partName(2), "link3");
   EXPECT_EQ(t.truth.partName(7), "tool");
   // Eq. 15's tent folds link 5 back over link 3 at 30 deg around the 0.2 m
-  // link 4: with 0.06 m radii they overlap at the elbow (FCL: 0; the monitor,
-  // a lower bound, agrees: <= 0).
+  // link 4, so their 0.06 m cylinders overlap at the elbow: the contract's
+  // allowed pair (fsw/gnc/README.md), not in the table. Every self pair
+  // left is clear, by FCL.
   model::Transform far;
   far.p = Eigen::Vector3d(0, 0, 100);
-  (void)t.truth.check(t.ec.model, t.data, far);
-  const std::size_t k = pairIndex(t.truth, 2, gnc::Obstacle::kLink);
-  gnc::ClearanceResult mon;
-  ASSERT_EQ(t.truth.monitor().check(t.ec.model, t.data, far, mon), gnc::Status::kOk);
-  std::printf("tent: link3-link5 FCL %.6f m, monitor %.6f m\n", t.truth.pairDistance(k), mon.distance[k]);
-  EXPECT_EQ(t.truth.pairDistance(k), 0.0);
-  EXPECT_LE(mon.distance[k], 0.0);
+  const TruthClearance c = t.truth.check(t.ec.model, t.data, far);
+  EXPECT_FALSE(c.contact);
+  for (std::size_t k = 0; k < t.truth.monitor().pairCount(); ++k) {
+    const gnc::ClearancePair& p = t.truth.monitor().pairs()[k];
+    EXPECT_FALSE(p.obstacle == gnc::Obstacle::kLink && p.part == 2 && p.other == 4);
+    EXPECT_GT(t.truth.pairDistance(k), 0.0) << k;
+  }
+  // With the pair put back (no allowed pairs), FCL finds the overlap.
+  gnc::ClearanceGeometry all = t.ec.clearance;
+  all.allowedSelfCount = 0;
+  CollisionTruth every;
+  every.configure(t.ec.model, t.ec.target, all);
+  const TruthClearance e = every.check(t.ec.model, t.data, far);
+  EXPECT_TRUE(e.contact);
+  EXPECT_EQ(e.pair.part, 2);
+  EXPECT_EQ(e.pair.other, 4);
 }
 
 TEST(CollisionTruth, TentWithTheTargetFaceAtAKnownDistanceBeyondTheTool) {
@@ -88,8 +99,9 @@ TEST(CollisionTruth, TentWithTheTargetFaceAtAKnownDistanceBeyondTheTool) {
     oMt.p = tip + (d + 0.5 * t.ec.target.height) * x;
     const TruthClearance c = t.truth.check(t.ec.model, t.data, oMt);
     EXPECT_NEAR(t.truth.pairDistance(toolBody), d, 1e-5) << d;
-    EXPECT_EQ(t.truth.pairRefined(toolBody), d <= kDefaultScreenDistance) << d;  // near: FCL's
-    // Every target pair is at least d away (the tool and link 7 end at the tip).
+    EXPECT_TRUE(t.truth.pairRefined(toolBody)) << d;  // the group's nearest: FCL's
+    // Every target pair is at least d away (the tool and link 7 end at the
+    // tip); a pair FCL did not run on keeps a bound above the group's minimum.
     double targetMin = 1e300;
     for (std::size_t k = 0; k < t.truth.monitor().pairCount(); ++k) {
       if (gnc::ClearanceMonitor::groupOf(t.truth.monitor().pairs()[k]) == gnc::kGroupTarget)
@@ -173,34 +185,35 @@ TEST(CollisionTruth, ContactEndsTheEpisodeAsCollisionInTheRunnerAndTheSimTruth) 
   EXPECT_EQ(s.hash, r.hash);
 }
 
-TEST(CollisionTruth, SelfContactEndsTheEpisodeOnlyWhenSelfPairsTerminate) {
+TEST(CollisionTruth, ASelfContactEndsTheEpisodeAndAnAllowedPairDoesNot) {
   EpisodeConfig ec = episodeConfig();
   ec.stepsPerEpisode = 5;
-  EpisodeConfig all = ec;
-  all.collisionTerminates = gnc::kGroupAll;
+  EpisodeConfig strict = ec;
+  strict.clearance.allowedSelfCount = 0;  // links 3 and 5 in the table
   // Episode 1 of seed 7 starts with links 3 and 5 overlapping at the J4 fold.
   const ScenarioSample sample = sampleEpisode(scenario(), Campaign::kNominal, 7, 1);
-  auto g1 = makeDls(ec), g2 = makeDls(all);
-  EpisodeRunner r1(ec), r2(all);
+  auto g1 = makeDls(ec), g2 = makeDls(strict);
+  EpisodeRunner r1(ec), r2(strict);
   const EpisodeResult a = r1.run(sample, *g1), b = r2.run(sample, *g2);
-  EXPECT_TRUE(a.clearance.selfContact);
   EXPECT_FALSE(a.clearance.contact);
   EXPECT_FALSE(a.terminatedCollision);
   EXPECT_EQ(a.steps, 5);
-  EXPECT_EQ(a.clearance.groupMin[2], 0.0);
-  EXPECT_STREQ(a.clearance.part.data(), "link3");
-  EXPECT_STREQ(a.clearance.body.data(), "link5");
+  EXPECT_GT(a.clearance.groupMin[2], 0.0);
   EXPECT_TRUE(b.terminatedCollision);
+  EXPECT_TRUE(b.clearance.selfContact);
   EXPECT_EQ(b.steps, 1);
   EXPECT_EQ(b.clearance.contactT, 0.0);
+  EXPECT_EQ(b.clearance.groupMin[2], 0.0);
+  EXPECT_STREQ(b.clearance.part.data(), "link3");
+  EXPECT_STREQ(b.clearance.body.data(), "link5");
 }
 
-TEST(CollisionTruth, ScreenNeverChangesTheMinimumAgainstFclOnEveryPair) {
-  EpisodeConfig screened = episodeConfig();
-  screened.stepsPerEpisode = 20;  // 600 ticks
-  EpisodeConfig every = screened;
-  every.screenDistance = 0.0;  // FCL on all 51 pairs, every tick
-  EpisodeConfig off = screened;
+TEST(CollisionTruth, BranchAndBoundEqualsFclOnEveryPairToTheBit) {
+  EpisodeConfig bounded = episodeConfig();
+  bounded.stepsPerEpisode = 20;  // 600 ticks
+  EpisodeConfig every = bounded;
+  every.fclEveryPair = true;  // FCL on all 50 pairs, every tick
+  EpisodeConfig off = bounded;
   off.collisionTruth = false;
   for (std::uint64_t i = 0; i < 2; ++i) {
     const ScenarioSample sample = sampleEpisode(scenario(), Campaign::kNominal, 7, i);
@@ -208,25 +221,17 @@ TEST(CollisionTruth, ScreenNeverChangesTheMinimumAgainstFclOnEveryPair) {
       std::vector<double> min;
       void onStep(const StepRecord& r, const PlantState&) override { min.push_back(r.minClearance); }
     } a, b;
-    auto g1 = makeDls(screened), g2 = makeDls(every), g3 = makeDls(off);
-    EpisodeRunner r1(screened), r2(every), r3(off);
+    auto g1 = makeDls(bounded), g2 = makeDls(every), g3 = makeDls(off);
+    EpisodeRunner r1(bounded), r2(every), r3(off);
     const EpisodeResult x = r1.run(sample, *g1, &a), y = r2.run(sample, *g2, &b), z = r3.run(sample, *g3);
-    ASSERT_LT(y.clearance.minClearance, kDefaultScreenDistance);
     EXPECT_EQ(x.clearance.minClearance, y.clearance.minClearance) << i;
     EXPECT_EQ(x.clearance.t, y.clearance.t) << i;
     EXPECT_STREQ(x.clearance.part.data(), y.clearance.part.data());
     EXPECT_STREQ(x.clearance.body.data(), y.clearance.body.data());
-    for (std::size_t g = 0; g < 3; ++g) {
-      if (y.clearance.groupMin[g] < kDefaultScreenDistance) EXPECT_EQ(x.clearance.groupMin[g], y.clearance.groupMin[g]) << g;
-      else EXPECT_LE(x.clearance.groupMin[g], y.clearance.groupMin[g]) << g;
-    }
-    ASSERT_EQ(a.min.size(), b.min.size());
-    for (std::size_t k = 0; k < a.min.size(); ++k) {
-      if (b.min[k] < kDefaultScreenDistance) EXPECT_EQ(a.min[k], b.min[k]) << k;
-      else EXPECT_LE(a.min[k], b.min[k]) << k;  // far: the monitor's lower bound
-    }
-    EXPECT_LT(x.clearance.fclCalls * 3, y.clearance.fclCalls) << "the screen saves FCL calls";
-    std::printf("episode %llu: min %.6f m (%s vs %s), FCL calls screened %llu, every pair %llu\n",
+    EXPECT_EQ(x.clearance.groupMin, y.clearance.groupMin);
+    EXPECT_EQ(a.min, b.min);  // every step's minimum
+    EXPECT_LT(x.clearance.fclCalls * 5, y.clearance.fclCalls) << "the bounds save FCL calls";
+    std::printf("episode %llu: min %.6f m (%s vs %s), FCL calls bounded %llu, every pair %llu\n",
                 static_cast<unsigned long long>(i), x.clearance.minClearance, x.clearance.part.data(),
                 x.clearance.body.data(), static_cast<unsigned long long>(x.clearance.fclCalls),
                 static_cast<unsigned long long>(y.clearance.fclCalls));
