@@ -47,6 +47,11 @@ elseif(SYNCARM_SANITIZE AND NOT SYNCARM_SANITIZE STREQUAL "OFF")
   message(FATAL_ERROR "SYNCARM_SANITIZE='${SYNCARM_SANITIZE}': use address, thread or nothing")
 endif()
 
+# Debug sections compressed at link time: the trees' binaries take a quarter
+# of the disk (CI holds four trees at once), gdb and the sanitizers' symbolizer
+# read them as they are, and the compiler cache's keys stay the same.
+add_link_options(-Wl,--compress-debug-sections=zlib)
+
 include(CTest)
 
 add_subdirectory(fsw)
