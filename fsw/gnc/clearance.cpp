@@ -140,6 +140,17 @@ Status ClearanceMonitor::configure(int nLinks, const ClearanceGeometry& g) {
   }
   if (!std::isfinite(g.keepOut) || g.keepOut < 0.0 || !(g.panelOuter > g.panelInner))
     return Status::kBadArgument;
+  if (g.allowedSelfCount > kMaxAllowedSelfPairs) return Status::kBadArgument;
+  for (std::size_t a = 0; a < g.allowedSelfCount; ++a) {
+    const LinkPair& lp = g.allowedSelf[a];
+    if (lp.a < 1 || lp.b < lp.a + 2) return Status::kBadArgument;  // beyond n: no such pair
+  }
+  const auto allowed = [&g](int i, int j) {  // parts i < j, 0-based links
+    for (std::size_t a = 0; a < g.allowedSelfCount; ++a) {
+      if (g.allowedSelf[a].a == i + 1 && g.allowedSelf[a].b == j + 1) return true;
+    }
+    return false;
+  };
   m_geometry = g;
   std::size_t k = 0;
   const auto part = [](int i) { return static_cast<std::uint8_t>(i); };
@@ -152,10 +163,12 @@ Status ClearanceMonitor::configure(int nLinks, const ClearanceGeometry& g) {
   }
   // The base: every part but link 1 (it is mounted on the base).
   for (int i = nLinks; i >= 1; --i) m_pairs[k++] = {part(i), Obstacle::kBase, 0};
-  // Self: links i < j with j >= i + 2 (adjacent links share a joint); the
-  // tool (on link n) against links 1..n-2.
+  // Self: links i < j with j >= i + 2 (adjacent links share a joint) but the
+  // allowed pairs; the tool (on link n) against links 1..n-2.
   for (int i = 0; i < nLinks; ++i) {
-    for (int j = i + 2; j < nLinks; ++j) m_pairs[k++] = {part(i), Obstacle::kLink, part(j)};
+    for (int j = i + 2; j < nLinks; ++j) {
+      if (!allowed(i, j)) m_pairs[k++] = {part(i), Obstacle::kLink, part(j)};
+    }
   }
   for (int j = 0; j + 2 < nLinks; ++j) m_pairs[k++] = {part(nLinks), Obstacle::kLink, part(j)};
   m_pairCount = k;

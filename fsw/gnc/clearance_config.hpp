@@ -5,6 +5,7 @@
 // (fsw/config/flight_keys.hpp, clearance_keep_out_m ...). The geometry
 // contract is written once in fsw/gnc/README.md ("Clearance monitor").
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -12,6 +13,15 @@
 #include "fsw/model/config.hpp"
 
 namespace syncarm::gnc {
+
+/// Two arm links, 1-based.
+struct LinkPair {
+  std::uint8_t a = 0;
+  std::uint8_t b = 0;
+};
+
+/// Most self pairs the contract may allow.
+inline constexpr std::size_t kMaxAllowedSelfPairs = 4;
 
 /// The monitor's geometry and margin, SI (m). Every shape is a solid:
 /// cylinders (arm links, tool, target body) and boxes (base, panels).
@@ -37,6 +47,13 @@ struct ClearanceGeometry {
   double panelInner = config::defaultSi(config::FlightKey::kPanelInner);
   double panelOuter = config::defaultSi(config::FlightKey::kPanelOuter);
   double panelThickness = config::defaultSi(config::FlightKey::kPanelThickness);
+  /// Self pairs left out because their solids meet by construction (MoveIt's
+  /// "disabled collisions"). The SPEC arm's elbow: link 5 starts 0.2 m from
+  /// link 3's end, so the two 0.06 m cylinders overlap whenever joint 4
+  /// folds link 4 back within 37 deg of link 3 (0.2 sin 37 = 0.12 m), Eq.
+  /// 15's tent (30 deg) included. A property of the arm, not of a mission.
+  std::array<LinkPair, kMaxAllowedSelfPairs> allowedSelf{{{3, 5}}};
+  std::size_t allowedSelfCount = 1;
 };
 
 /// Most arm links the monitor takes (the model's capacity).

@@ -1,4 +1,4 @@
-// The clearance monitor's cost (issue 28 item 3): one full check, all 51
+// The clearance monitor's cost (issue 28 item 3): one full check, all 50
 // pairs of the servicer (arm links and tool against the target body and
 // panels, the base box and each other), after forward kinematics. Each check
 // is timed on its own with steady_clock (10 000 checks; the clock's own cost,

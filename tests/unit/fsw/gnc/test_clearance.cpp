@@ -145,7 +145,7 @@ class ClearanceMonitorTest : public ::testing::Test {
 };
 
 TEST_F(ClearanceMonitorTest, PairTableSkipsAdjacentLinksAndLinkOneOnTheBase) {
-  ASSERT_EQ(m_monitor.pairCount(), 51u);  // 8 x 3 target, 7 base, 15 + 5 self
+  ASSERT_EQ(m_monitor.pairCount(), 50u);  // 8 x 3 target, 7 base, 14 + 5 self
   int target = 0, base = 0, self = 0;
   for (std::size_t k = 0; k < m_monitor.pairCount(); ++k) {
     const gnc::ClearancePair& p = m_monitor.pairs()[k];
@@ -161,12 +161,41 @@ TEST_F(ClearanceMonitorTest, PairTableSkipsAdjacentLinksAndLinkOneOnTheBase) {
           EXPECT_LE(p.other, 4) << "the tool is on link 7, next to link 6";
         } else {
           EXPECT_GE(p.other, p.part + 2) << "adjacent links share a joint";
+          EXPECT_FALSE(p.part == 2 && p.other == 4) << "links 3 and 5: the allowed elbow pair";
         }
     }
   }
   EXPECT_EQ(target, 24);
   EXPECT_EQ(base, 7);
-  EXPECT_EQ(self, 20);
+  EXPECT_EQ(self, 19);
+}
+
+TEST_F(ClearanceMonitorTest, TheElbowPairOverlapsInTheTentAndIsLeftOutOfTheTable) {
+  // Eq. 15's tent folds link 4 back 30 deg from link 3: link 5 starts
+  // 0.2 sin 30 = 0.10 m from link 3's axis, less than the two radii (0.12 m),
+  // so the pair (3, 5) is in contact by construction. With it in the table
+  // (no allowed pairs) the self group reads contact; without it, it is clear.
+  const double deg = M_PI / 180.0;
+  model::Configuration tent = model::Configuration::zero(m_model);
+  const double qm[] = {0, 285, 0, 210, 0, 75, 0};
+  for (int i = 0; i < 7; ++i) tent.qm[i] = qm[i] * deg;
+  model::forwardKinematics(m_model, m_data, tent);
+  gnc::ClearanceGeometry all;
+  all.allowedSelfCount = 0;
+  gnc::ClearanceMonitor every;
+  ASSERT_EQ(every.configure(m_model.n, all), Status::kOk);
+  EXPECT_EQ(every.pairCount(), 51u);
+  gnc::ClearanceResult r;
+  ASSERT_EQ(every.check(m_model, m_data, facing(1.0, 0.0), r, gnc::kGroupSelf), Status::kOk);
+  EXPECT_LE(r.clearance, 0.0);
+  EXPECT_EQ(every.pairs()[r.pairIndex].part, 2);
+  EXPECT_EQ(every.pairs()[r.pairIndex].other, 4);
+  ASSERT_EQ(m_monitor.check(m_model, m_data, facing(1.0, 0.0), r, gnc::kGroupSelf), Status::kOk);
+  EXPECT_GT(r.clearance, 0.0);
+  // An allowed pair of adjacent links is a configuration error.
+  gnc::ClearanceGeometry bad;
+  bad.allowedSelf[0] = {3, 4};
+  EXPECT_EQ(every.configure(m_model.n, bad), Status::kBadArgument);
 }
 
 TEST_F(ClearanceMonitorTest, ToolFaceOnAndTiltedAgainstTheTargetFaceIsExact) {
