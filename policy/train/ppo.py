@@ -178,10 +178,10 @@ class Trainer:
 
     def log_episodes(self, ends, steps_before, writer, phase):
         n = self.args.n_envs
-        for t, i, index, ret, length, success, first, longest in ends:
+        for t, i, index, ret, length, success, first, longest, collision, clearance in ends:
             self.episodes += 1
             writer.writerow([phase, self.episodes, steps_before + (t + 1) * n, index, ret, length,
-                             int(success), first, longest])
+                             int(success), first, longest, int(collision), clearance])
             if phase == "ppo":
                 self.recent = (self.recent + [(ret, int(success))])[-64:]
 

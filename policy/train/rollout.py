@@ -17,7 +17,8 @@ import time
 import numpy as np
 
 EPISODE_KEYS = ("episode_index", "episode_return", "episode_length", "episode_success",
-                "episode_first_entry", "episode_longest_inside")
+                "episode_first_entry", "episode_longest_inside", "episode_collision",
+                "episode_min_clearance")
 
 
 def collect(env, actor, norm, steps, obs, noise_seed, warmup_left, rows=None):

@@ -13,7 +13,7 @@ import numpy as np
 import torch
 
 EPISODE_COLUMNS = ["phase", "episode", "env_steps", "scenario_index", "return", "length",
-                   "success", "first_entry_s", "longest_inside_s"]
+                   "success", "first_entry_s", "longest_inside_s", "collision", "min_clearance_m"]
 PROGRESS_COLUMNS = ["iteration", "ppo_steps", "total_env_steps", "episodes", "mean_return_64",
                     "success_rate_64", "pg_loss", "vf_loss", "entropy", "approx_kl", "clipfrac",
                     "std_mean", "wall_s", "env_s", "policy_s", "update_s", "bc_s", "wait_s"]

@@ -104,12 +104,12 @@ bool matchesContract(const model::RobotModel& m, const TargetGeometry& t, const 
 }
 
 void CollisionTruth::configure(const model::RobotModel& m, const TargetGeometry& target,
-                               const gnc::ClearanceGeometry& belief, bool everyPair) {
+                               const gnc::ClearanceGeometry& belief, TruthSearch search) {
   if (m_monitor.configure(m.n, belief) != gnc::Status::kOk) {
     throw std::invalid_argument("collision truth: the clearance monitor refuses the geometry");
   }
   m_n = m.n;
-  m_bounded = !everyPair && matchesContract(m, target, belief);
+  m_search = matchesContract(m, target, belief) ? search : TruthSearch::kEveryPair;
   m_parts.assign(static_cast<std::size_t>(m.n + 1), {});
   m_partNames.clear();
   for (int i = 1; i <= m.n; ++i) m_partNames.emplace_back(m.bodyName[i].data());
@@ -174,7 +174,7 @@ TruthClearance CollisionTruth::check(const model::RobotModel& model, const model
   TruthClearance out;
   place(data, oMt);
   const std::size_t n = m_monitor.pairCount();
-  if (!m_bounded) {
+  if (m_search == TruthSearch::kEveryPair) {
     for (std::size_t k = 0; k < n; ++k) {
       m_pairFcl[k] = true;
       m_pairDistance[k] = fclPair(m_monitor.pairs()[k], out.fclCalls);
@@ -211,6 +211,10 @@ void CollisionTruth::searchGroup(const model::RobotModel& model, const model::Ro
     m_order[count++] = k;
     m_pairFcl[k] = false;
     m_pairDistance[k] = bounds.distance[k];
+  }
+  if (m_search == TruthSearch::kMonitor) {
+    for (std::size_t i = 0; i < count; ++i) keepSmaller(out, m_order[i], bounds.distance[m_order[i]]);
+    return;
   }
   std::sort(m_order.begin(), m_order.begin() + static_cast<std::ptrdiff_t>(count),
             [&bounds](std::size_t a, std::size_t b) {

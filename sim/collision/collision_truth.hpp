@@ -24,9 +24,20 @@
 
 namespace syncarm::sim {
 
+/// How a check finds the minimum.
+enum class TruthSearch : std::uint8_t {
+  kBranchAndBound,  ///< exact: FCL in the monitor's bound order (default)
+  kEveryPair,       ///< exact: FCL on every pair (the reference)
+  /// the flight monitor's certified lower bounds only, no FCL: never more
+  /// than the truth, contact when a bound is <= 0 (conservative), exact for
+  /// the tool over the target's face; allocates nothing (the training env)
+  kMonitor,
+};
+
 /// What one truth check found.
 struct TruthClearance {
-  /// m: the smallest distance over the pairs (0: contact), FCL's.
+  /// m: the smallest distance over the pairs (<= 0: contact), FCL's (but
+  /// kMonitor: the monitor's bound).
   double distance = 1e300;
   /// The pair it came from (the monitor's pair table), and its index.
   gnc::ClearancePair pair{};
@@ -49,13 +60,13 @@ class CollisionTruth {
   /// link i's, the shape named "tool" on the last body the tool's), the base
   /// from body 0's, the target from `target` (body cylinder, panels: +y_T is
   /// kPanelPlus); pairs: the monitor's table for `belief` (the flight
-  /// table's geometry). The branch and bound runs only when the URDF's and
-  /// the scenario's solids are the monitor's contract (`bounded()` tells):
-  /// otherwise the monitor's values would not bound these solids, and FCL
-  /// runs on every pair, as with `everyPair` (the reference). Throws
+  /// table's geometry). The monitor's bounds are used (kBranchAndBound,
+  /// kMonitor) only when the URDF's and the scenario's solids are the
+  /// monitor's contract (`bounded()` tells): otherwise they would not bound
+  /// these solids, and FCL runs on every pair, as with kEveryPair. Throws
   /// std::invalid_argument for an arm without collision solids.
   void configure(const model::RobotModel& model, const TargetGeometry& target,
-                 const gnc::ClearanceGeometry& belief, bool everyPair = false);
+                 const gnc::ClearanceGeometry& belief, TruthSearch search = TruthSearch::kBranchAndBound);
 
   /// One check of every pair: `data` after forwardKinematics of the true
   /// state on `model` (oMi, oMee), oMt the target frame in I.
@@ -69,7 +80,8 @@ class CollisionTruth {
   /// Whether the last check ran FCL on pair k.
   bool pairRefined(std::size_t k) const { return m_pairFcl[k]; }
 
-  bool bounded() const { return m_bounded; }
+  bool bounded() const { return m_search != TruthSearch::kEveryPair; }
+  TruthSearch search() const { return m_search; }
   const gnc::ClearanceMonitor& monitor() const { return m_monitor; }
   /// "link3", "tool" (arm part p of the pair table).
   std::string partName(int part) const;
@@ -84,7 +96,7 @@ class CollisionTruth {
   void keepSmaller(TruthClearance& out, std::size_t k, double v) const;
 
   gnc::ClearanceMonitor m_monitor;
-  bool m_bounded = false;
+  TruthSearch m_search = TruthSearch::kEveryPair;
   int m_n = 0;
   std::vector<std::string> m_partNames;
   /// Per arm part (0..n-1 links, n the tool): its solids.

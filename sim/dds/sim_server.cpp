@@ -52,9 +52,10 @@ SimServer::SimServer(const SimOptions& o) : m_options(o), m_cfg(loadScenarioConf
 // The runner's episode index is the launcher's (episode 0 of --seed); the sim
 // numbers the episodes it ran from 0 (docs/icd/replay.md).
 void SimServer::replayRow(const model::RobotModel& model, model::RobotData& data,
-                          std::uint32_t tick) {
+                          const EpisodeTruth& truth, std::uint32_t tick) {
   if (!m_replay || tick % kReplayTicks != 0) return;
-  const ReplayRow row = makeReplayRow(model, data, m_sample, m_plant.state(), tick);
+  ReplayRow row = makeReplayRow(model, data, m_sample, m_plant.state(), tick);
+  putClearance(truth.clearanceTracker(), row);
   writeReplayRow(m_replay.get(), m_episode - 1, row);
 }
 
@@ -92,6 +93,8 @@ void SimServer::status(std::uint8_t state, std::uint32_t tick, const EpisodeResu
     s.success = r->success.success;
     s.entered = r->success.entered;
     s.singular = r->terminatedSingular;
+    s.collision = r->terminatedCollision;
+    s.min_clearance = r->clearance.minClearance;
     s.steps = static_cast<std::uint32_t>(r->steps);
     s.hash = r->hash;
     s.first_entry = r->success.firstEntryTime;
@@ -221,7 +224,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
   status(1, 0, &truth.result());
   while (true) {
     publishTick(k, last);
-    replayRow(run.model, replayData, k);
+    replayRow(run.model, replayData, truth, k);
     if (lockstep) {
       if (!awaitCommands(k, tau)) {
         m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

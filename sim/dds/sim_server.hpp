@@ -24,6 +24,7 @@
 #include "fsw/io/topics.hpp"
 #include "sim/config/scenario_config.hpp"
 #include "sim/mc/episode.hpp"
+#include "sim/mc/episode_truth.hpp"
 
 namespace syncarm::sim {
 
@@ -54,7 +55,8 @@ class SimServer {
   bool awaitCommands(std::uint32_t tick, model::VectorU& tau);
   void takeCommands(std::uint32_t tick, bool anyTick, model::VectorU& tau, bool& gotW, bool& gotT);
   void status(std::uint8_t state, std::uint32_t tick, const EpisodeResult* r);
-  void replayRow(const model::RobotModel& model, model::RobotData& data, std::uint32_t tick);
+  void replayRow(const model::RobotModel& model, model::RobotData& data, const EpisodeTruth& truth,
+                 std::uint32_t tick);
 
   SimOptions m_options;
   ScenarioConfig m_cfg;

@@ -11,8 +11,8 @@ void setName(PlaceName& dst, const std::string& src) { std::snprintf(dst.data(),
 }  // namespace
 
 void ClearanceTracker::configure(const model::RobotModel& model, const TargetGeometry& target,
-                                 const gnc::ClearanceGeometry& belief, bool everyPair, unsigned terminate) {
-  m_truth.configure(model, target, belief, everyPair);
+                                 const gnc::ClearanceGeometry& belief, TruthSearch search, unsigned terminate) {
+  m_truth.configure(model, target, belief, search);
   m_terminate = terminate;
   m_model = &model;
   m_data.emplace(model);
@@ -21,6 +21,7 @@ void ClearanceTracker::configure(const model::RobotModel& model, const TargetGeo
 
 void ClearanceTracker::reset() {
   m_summary = ClearanceSummary{};
+  m_last = TruthClearance{};
   beginStep();
 }
 
@@ -30,6 +31,7 @@ void ClearanceTracker::tick(const PlantState& s, double t) {
   oMt.R = s.target.q.toRotationMatrix();
   oMt.p.setZero();  // I's origin is the target's CoM (SPEC §2)
   const TruthClearance c = m_truth.check(*m_model, *m_data, oMt);
+  m_last = c;
   m_summary.fclCalls += static_cast<std::uint64_t>(c.fclCalls);
   ++m_stepTicks;
   if (c.distance < m_stepMin) m_stepMin = c.distance;
@@ -51,6 +53,14 @@ void ClearanceTracker::tick(const PlantState& s, double t) {
     setName(m_summary.part, m_truth.partName(c.pair.part));
     setName(m_summary.body, m_truth.obstacleName(c.pair));
   }
+}
+
+void ClearanceTracker::lastPlace(PlaceName& part, PlaceName& body) const {
+  part = PlaceName{};
+  body = PlaceName{};
+  if (m_last.distance >= 1e300) return;  // no check yet
+  setName(part, m_truth.partName(m_last.pair.part));
+  setName(body, m_truth.obstacleName(m_last.pair));
 }
 
 }  // namespace syncarm::sim

@@ -36,11 +36,11 @@ class ClearanceTracker {
  public:
   /// Builds the truth for the model's solids and the world's target; the
   /// pairs and the bounds that order the search come from `belief`, the
-  /// flight table's geometry (`everyPair`: FCL on every pair instead).
+  /// flight table's geometry; `search`: how (sim/collision/README.md).
   /// `terminate`: the gnc::PairGroup bits whose contact ends the episode.
   /// `model` must outlive the tracker (the episode's config holds it).
   void configure(const model::RobotModel& model, const TargetGeometry& target,
-                 const gnc::ClearanceGeometry& belief, bool everyPair,
+                 const gnc::ClearanceGeometry& belief, TruthSearch search,
                  unsigned terminate = gnc::kGroupAll);
   bool configured() const { return m_model != nullptr; }
   /// Start of an episode.
@@ -50,6 +50,11 @@ class ClearanceTracker {
   /// The plant state s at time t (s): one truth check.
   void tick(const PlantState& s, double t);
   double stepMin() const { return m_stepMin; }
+  /// The last tick's check: its smallest distance (m; 1e300 before any).
+  double lastDistance() const { return m_last.distance; }
+  /// Where the last tick's smallest distance was: the arm part and what it
+  /// approached (summary().part / body's names).
+  void lastPlace(PlaceName& part, PlaceName& body) const;
   int stepTicks() const { return m_stepTicks; }
   const ClearanceSummary& summary() const { return m_summary; }
   CollisionTruth& truth() { return m_truth; }
@@ -59,6 +64,7 @@ class ClearanceTracker {
   std::optional<model::RobotData> m_data;
   CollisionTruth m_truth;
   ClearanceSummary m_summary;
+  TruthClearance m_last;
   double m_stepMin = 1e300;
   int m_stepTicks = 0;
   unsigned m_terminate = gnc::kGroupAll;

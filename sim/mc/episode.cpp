@@ -17,7 +17,7 @@ EpisodeRunner::EpisodeRunner(const EpisodeConfig& config) : m_config(config), m_
   SYNCARM_ASSERT(config.guidanceDeadline >= 1 && config.guidanceDeadline <= config.ticksPerStep);
   m_plant.configure(config.model, config.targetInertia, config.plantSubsteps);
   if (config.collisionTruth) {
-    m_clearance.configure(config.model, config.target, config.clearance, config.fclEveryPair,
+    m_clearance.configure(config.model, config.target, config.clearance, config.truthSearch,
                          config.collisionTerminates);
   }
 }

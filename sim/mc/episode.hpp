@@ -64,7 +64,7 @@ struct EpisodeConfig {
   /// flight table's clearance geometry: the pairs, and the bounds that order
   /// the exact search).
   bool collisionTruth = true;
-  bool fclEveryPair = false;  ///< FCL on every pair, every tick (the reference)
+  TruthSearch truthSearch = TruthSearch::kBranchAndBound;
   /// gnc::PairGroup bits whose contact ends the episode: every group (the
   /// target, the base, the arm's own non-adjacent links but the allowed
   /// pairs of the flight table's geometry).
@@ -155,6 +155,8 @@ class EpisodeRunner {
   const gnc::SuccessReport& success() const { return m_scorer.report(); }
   /// The collision truth's episode summary so far.
   const ClearanceSummary& clearance() const { return m_clearance.summary(); }
+  /// The collision truth itself (its last tick's check: the replay rows).
+  const ClearanceTracker& clearanceTracker() const { return m_clearance; }
   const gnc::FeedbackLinearizationController& controller() const { return m_loop.controller(); }
   std::uint64_t hash() const { return m_hash; }
   /// The synchronized base reference q0* at the current time.

@@ -11,7 +11,7 @@ namespace syncarm::sim {
 EpisodeTruth::EpisodeTruth(const EpisodeConfig& config) : m_config(config), m_data(config.model) {
   SYNCARM_ASSERT(m_scorer.configure(config.scorer()) == gnc::Status::kOk);
   if (config.collisionTruth) {
-    m_clearance.configure(config.model, config.target, config.clearance, config.fclEveryPair,
+    m_clearance.configure(config.model, config.target, config.clearance, config.truthSearch,
                          config.collisionTerminates);
   }
 }

@@ -27,6 +27,8 @@ class EpisodeTruth {
   gnc::EeState desired(const PlantState& s) const { return desiredEeState(m_sample, s.target); }
   /// Result so far (saturation counters: not known to the sim, left zero).
   const EpisodeResult& result() const { return m_result; }
+  /// The collision truth (its last tick's check: the replay rows).
+  const ClearanceTracker& clearanceTracker() const { return m_clearance; }
 
  private:
   gnc::EeErrors sense(const PlantState& s, double& sigma);

@@ -32,7 +32,8 @@ void writeReplayHeader(std::FILE* f) {
   std::fprintf(f,
                ",q_IT_w,q_IT_x,q_IT_y,q_IT_z,goal_x_m,goal_y_m,goal_z_m,q_IG_w,q_IG_x,q_IG_y,"
                "q_IG_z,ee_x_m,ee_y_m,ee_z_m,q_IEE_w,q_IEE_x,q_IEE_y,q_IEE_z,r_ax_m,r_tx_m,"
-               "theta_deg,sat_base_torque_ticks,sat_base_force_ticks,sat_joint_torque_ticks\n");
+               "theta_deg,sat_base_torque_ticks,sat_base_force_ticks,sat_joint_torque_ticks,"
+               "clearance_m,clearance_part,clearance_body\n");
 }
 
 void writeReplayRow(std::FILE* f, std::uint64_t episode, const ReplayRow& row) {
@@ -49,11 +50,12 @@ void writeReplayRow(std::FILE* f, std::uint64_t episode, const ReplayRow& row) {
   putQuaternion(f, row.qIEE);
   std::fprintf(f, ",%.9g,%.9g,%.9g", row.rAx, row.rTx, row.theta * core::kDegPerRad);
   if (row.saturationKnown) {
-    std::fprintf(f, ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 "\n", row.saturation.baseTorqueTicks,
+    std::fprintf(f, ",%" PRIu64 ",%" PRIu64 ",%" PRIu64, row.saturation.baseTorqueTicks,
                  row.saturation.baseForceTicks, row.saturation.jointTorqueTicks);
   } else {
-    std::fprintf(f, ",,,\n");
+    std::fprintf(f, ",,,");
   }
+  std::fprintf(f, ",%.9g,%s,%s\n", row.clearance, row.clearancePart.data(), row.clearanceBody.data());
 }
 
 void writeReplayJson(const std::string& path, const ScenarioConfig& cfg,

@@ -26,6 +26,12 @@ ReplayRow makeReplayRow(const model::RobotModel& model, model::RobotData& data,
   return row;
 }
 
+void putClearance(const ClearanceTracker& tracker, ReplayRow& row) {
+  if (!tracker.configured()) return;
+  row.clearance = tracker.lastDistance();
+  tracker.lastPlace(row.clearancePart, row.clearanceBody);
+}
+
 ReplayRecorder::ReplayRecorder(const EpisodeRunner& runner, std::vector<ReplayRow>& rows)
     : m_runner(runner), m_data(runner.config().model), m_rows(rows) {}
 
@@ -34,6 +40,7 @@ void ReplayRecorder::onTick(std::int64_t tick, const PlantState& s) {
   ReplayRow row = makeReplayRow(m_runner.config().model, m_data, m_runner.sample(), s, tick);
   row.saturationKnown = true;
   row.saturation = m_runner.controller().counters();
+  putClearance(m_runner.clearanceTracker(), row);
   m_rows.push_back(row);
 }
 

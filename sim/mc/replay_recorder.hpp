@@ -30,7 +30,15 @@ struct ReplayRow {
   double rAx = 0.0, rTx = 0.0, theta = 0.0;                    ///< m, m, rad
   bool saturationKnown = false;  ///< false in the SIL's sim: the FSW's controller clamps
   gnc::SaturationCounters saturation;  ///< cumulative since the episode start
+  /// The collision truth at this tick (sim/collision): the smallest distance
+  /// over the pairs, m (1e300: truth off), and its place.
+  double clearance = 1e300;
+  PlaceName clearancePart{}, clearanceBody{};
 };
+
+/// The row's clearance from the tracker's check of the same tick (a no-op
+/// when the tracker is not configured).
+void putClearance(const ClearanceTracker& tracker, ReplayRow& row);
 
 /// The row of plant state `s` at `tick`: goal from the sample's capture
 /// pose, EE by FK of the true state on `model` (the controller's, as sense()).

@@ -45,9 +45,10 @@ BatchEnv::BatchEnv(const std::string& config, const std::string& campaign, int n
   }
   m_config = std::make_unique<EpisodeConfig>(makeEpisodeConfig(*m_scenario, robot, m_campaign));
   m_config->plantSubsteps = substeps;
-  // The training env's steps allocate nothing (BatchEnv.StepAllocatesNothing);
-  // the collision truth's FCL does, so it is off here (sim/collision/README.md).
-  m_config->collisionTruth = false;
+  // The training env's steps allocate nothing (BatchEnv.StepAllocatesNothing)
+  // and FCL does: its clearance is the flight monitor's lower bound, a
+  // contact where a bound is <= 0 (sim/collision/README.md, kMonitor).
+  m_config->truthSearch = TruthSearch::kMonitor;
   m_envCount = n;
   m_threads = threads;
   const auto un = static_cast<std::size_t>(n);
@@ -65,6 +66,7 @@ BatchEnv::BatchEnv(const std::string& config, const std::string& campaign, int n
   m_ends.resize(un);
   m_errors.resize(un);
   m_inside.assign(un, 0);
+  m_clearance.assign(un, 1e300);
   m_pendingReset.assign(un, 0);
   m_index.assign(un, 0);
   m_return.assign(un, 0.0);
@@ -177,8 +179,9 @@ void BatchEnv::stepRange(int begin, int end, const float* actions, float* obs, f
     std::copy_n(obs + static_cast<std::ptrdiff_t>(i) * kObs, kObs,
                 finalObs + static_cast<std::ptrdiff_t>(i) * kObs);
     reward[i] = static_cast<float>(r.reward);
-    terminated[i] = r.singular;
-    truncated[i] = r.done && !r.singular;
+    terminated[i] = r.singular || r.collision;
+    truncated[i] = r.done && !terminated[i];
+    m_clearance[k] = r.minClearance;
     m_errors[k] = r.errors;
     m_inside[k] = r.inside ? 1 : 0;
     m_return[k] += r.reward;
@@ -208,7 +211,9 @@ void BatchEnv::step(const float* actions, float* obs, float* reward, bool* termi
     EpisodeEnd& e = m_ends[k];
     e.rewardSum = m_return[k];
     e.length = m_length[k];
-    e.singular = terminated[i];
+    e.collision = run.clearance().contact;  // a contact ends the episode at once
+    e.singular = terminated[i] && !e.collision;
+    e.minClearance = run.clearance().minClearance;
     e.success = rep.success;
     e.firstEntryTime = rep.firstEntryTime;
     e.longestInside = rep.longestInside;

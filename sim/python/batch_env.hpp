@@ -3,8 +3,9 @@
 // EpisodeRunner of sim/mc (the reference closed loop the flight software and
 // the SIL reproduce), stepped with normalized actions a in [-1, 1]^7:
 //   qmdot* = clip(a, -1, 1) * jointRateCmd   (SPEC §6, as the flight engine)
-// Episodes auto-reset: when episode k of env i ends (1400 steps, or a
-// singular arm), its summary is stored, the final observation saved, and the
+// Episodes auto-reset: when episode k of env i ends (1400 steps, a singular
+// arm, or a contact: the flight clearance monitor's bound <= 0 for any pair,
+// sim/collision/README.md), its summary is stored, the final observation saved, and the
 // env restarts with scenario episodeSeed(seed, next) where `next` counts
 // episodes across the batch in env order — so a run depends only on the seed
 // and N, never on threads or timing.
@@ -30,6 +31,8 @@ struct EpisodeEnd {
   double rewardSum = 0.0;
   int length = 0;                ///< agent steps
   bool singular = false;         ///< terminated on a singular arm
+  bool collision = false;        ///< terminated on a contact (the monitor's bound <= 0)
+  double minClearance = 1e300;   ///< m, the episode's smallest clearance (monitor's bound)
   bool success = false;          ///< SPEC §6 success
   double firstEntryTime = -1.0;  ///< s, -1 when never inside
   double longestInside = 0.0;    ///< s
@@ -63,7 +66,7 @@ class BatchEnv {
   void reset(std::uint64_t seed, float* obs);
   /// One agent step of every env. actions: n x 7 (normalized); writes obs
   /// (n x 32; the next episode's first observation where an episode ended),
-  /// reward, terminated (singular), truncated (time limit), finalObs (n x 32:
+  /// reward, terminated (singular or contact), truncated (time limit), finalObs (n x 32:
   /// the last observation of the episode that ended, else a copy of obs).
   void step(const float* actions, float* obs, float* reward, bool* terminated, bool* truncated,
             float* finalObs);
@@ -81,6 +84,9 @@ class BatchEnv {
   /// Errors of the last step per env: r~_ax, r~_tx (m), theta~ (rad), inside.
   const std::vector<gnc::EeErrors>& errors() const { return m_errors; }
   const std::vector<std::uint8_t>& inside() const { return m_inside; }
+  /// Per env, m: the last step's smallest clearance over its ticks (the
+  /// monitor's certified lower bound, every pair group).
+  const std::vector<double>& clearance() const { return m_clearance; }
   /// Episode index each env is running now.
   const std::vector<std::uint64_t>& episodeIndex() const { return m_index; }
   /// Total agent steps stepped since construction (all envs).
@@ -121,6 +127,7 @@ class BatchEnv {
   std::vector<EpisodeEnd> m_ends;
   std::vector<gnc::EeErrors> m_errors;
   std::vector<std::uint8_t> m_inside;
+  std::vector<double> m_clearance;
   std::vector<std::uint8_t> m_pendingReset;
   std::vector<std::uint64_t> m_index;
   std::vector<double> m_return;

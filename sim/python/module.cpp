@@ -47,7 +47,8 @@ class PyBatchEnv {
       : m_env(config, campaign, n, threads, substeps),
         m_obs({n, BatchEnv::kObs}), m_final({n, BatchEnv::kObs}), m_reward(n),
         m_term(n), m_trunc(n), m_epReturn(n), m_epLength(n), m_epSuccess(n),
-        m_epFirst(n), m_epLongest(n), m_epIndex(n), m_inside(n), m_err({n, 3}) {}
+        m_epFirst(n), m_epLongest(n), m_epIndex(n), m_epCollision(n), m_epClearance(n), m_inside(n),
+        m_err({n, 3}), m_clearance(n) {}
 
   py::tuple reset(std::uint64_t seed) {
     {
@@ -57,6 +58,7 @@ class PyBatchEnv {
     fillErrors();
     py::dict info;
     info["errors"] = m_err;
+    info["clearance"] = m_clearance;
     info["episode_index"] = indices();
     return py::make_tuple(m_obs, info);
   }
@@ -94,6 +96,8 @@ class PyBatchEnv {
       m_epFirst.mutable_at(i) = e.firstEntryTime;
       m_epLongest.mutable_at(i) = e.longestInside;
       m_epIndex.mutable_at(i) = static_cast<std::int64_t>(e.episodeIndex);
+      m_epCollision.mutable_at(i) = e.collision;
+      m_epClearance.mutable_at(i) = e.minClearance;
     }
     fillErrors();
     py::dict d;
@@ -104,7 +108,10 @@ class PyBatchEnv {
     d["episode_first_entry"] = m_epFirst;
     d["episode_longest_inside"] = m_epLongest;
     d["episode_index"] = m_epIndex;
+    d["episode_collision"] = m_epCollision;
+    d["episode_min_clearance"] = m_epClearance;
     d["inside"] = m_inside;
+    d["clearance"] = m_clearance;
     d["errors"] = m_err;
     return d;
   }
@@ -143,6 +150,7 @@ class PyBatchEnv {
       m_err.mutable_at(i, 1) = e.rTx;
       m_err.mutable_at(i, 2) = e.theta;
       m_inside.mutable_at(i) = m_env.inside()[static_cast<std::size_t>(i)] != 0;
+      m_clearance.mutable_at(i) = m_env.clearance()[static_cast<std::size_t>(i)];
     }
   }
 
@@ -154,8 +162,10 @@ class PyBatchEnv {
   B8 m_epSuccess;
   F64 m_epFirst, m_epLongest;
   py::array_t<std::int64_t> m_epIndex;
+  B8 m_epCollision;
+  F64 m_epClearance;
   B8 m_inside;
-  F64 m_err;
+  F64 m_err, m_clearance;
 };
 
 }  // namespace

@@ -11,7 +11,9 @@ render: screenshots of a 420 s episode's page at the first entry and at the end;
 end: ?t=end three times; the displayed r~_ax, r~_tx, theta~, t and saturation counters
   equal the last row of replay.csv (same text) and of series.csv (to 1e-9 relative); the
   page's FK of the EE matches the flight model's (replay ee_*) to < 1e-6 m; the run's
-  figures (`syncarm plot` into RUN/plots) are all on the page. Prints the
+  figures (`syncarm plot` into RUN/plots) are all on the page; the clearance readout is
+  replay.csv's last clearance_m text and place, no contact shown for a positive one, and
+  the page's minimum over the rows is not below episodes.csv's (every tick's). Prints the
   load time (median of 3, performance.now() at the first frame) and the HTML size:
   figures, not assertions (no test asserts on wall time).
 sil: a 100-step (30 s) SIL episode's folder: at ?t=end the errors are replay.csv's last
@@ -90,14 +92,15 @@ def close(a, b, rel=1e-9):
 
 
 def case_end(a, out, html, figures):
-    rep, ser, _ = br.last_rows(out)
+    rep, ser, ep = br.last_rows(out)
     ids = ["t", "r_ax", "r_tx", "theta", "mode", "sat_base_torque", "sat_base_force",
-           "sat_joint_torque", "fk_err", "fk_rot_err", "frames_drawn", "load_ms", "load_phases", "rows"]
+           "sat_joint_torque", "fk_err", "fk_rot_err", "frames_drawn", "load_ms", "load_phases", "rows",
+           "clearance", "clearance_place", "contact", "min_clearance"]
     ok, loads = True, []
     with Browser(a.work, br.WINDOW) as browser:
         for k in range(3):
             browser.load(br.file_url(html, "?t=end"))
-            ok = check_end(browser.dom(), k, ids, rep, ser, figures, loads) and ok
+            ok = check_end(browser.dom(), k, ids, rep, ser, ep, figures, loads) and ok
     size = os.path.getsize(html)
     print(f"load time to the first frame (performance.now(), Chromium {br.WINDOW[0]}x{br.WINDOW[1]}, "
           f"SwiftShader; load 1 cold, 2 and 3 warm): median {statistics.median(loads):.0f} ms "
@@ -106,7 +109,7 @@ def case_end(a, out, html, figures):
     return ok
 
 
-def check_end(dom, k, ids, rep, ser, figures, loads):
+def check_end(dom, k, ids, rep, ser, ep, figures, loads):
     """Load k's displayed state against the run's last rows; prints what differs."""
     v = br.dom_values(dom, ids)
     loads.append(float(v["load_ms"]))
@@ -127,6 +130,13 @@ def check_end(dom, k, ids, rep, ser, figures, loads):
                (f"max FK - q_IEE angle {v['fk_rot_err']} < 1e-6 rad", float(v["fk_rot_err"]) < 1e-6),
                (f"frames drawn {v['frames_drawn']} >= 1", int(v["frames_drawn"]) >= 1),
                (f"figures shown {shown} == RUN/plots {figures}", shown == [f"plots/{f}" for f in figures])]
+    place = f"{rep['clearance_part']} → {rep['clearance_body']}"
+    shown_min = v["min_clearance"].split(" ")[0]
+    checks += [(f"#clearance == replay.csv text {rep['clearance_m']}", v["clearance"] == rep["clearance_m"]),
+               (f"#clearance_place == {place}", v["clearance_place"] == place),
+               ("#contact empty for a positive clearance", (v["contact"] == "") == (float(rep["clearance_m"]) > 0)),
+               (f"#min_clearance {shown_min} >= episodes.csv {ep['min_clearance_m']}",
+                float(shown_min) >= float(ep["min_clearance_m"]))]
     for what, good in checks:
         if not good:
             print(f"FAIL (load {k + 1}): {what}")

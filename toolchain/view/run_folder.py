@@ -16,6 +16,8 @@ KINEMATIC = (["t_s", "r0_x_m", "r0_y_m", "r0_z_m", "q_IB_w", "q_IB_x", "q_IB_y",
                 "q_IG_w", "q_IG_x", "q_IG_y", "q_IG_z", "ee_x_m", "ee_y_m", "ee_z_m",
                 "q_IEE_w", "q_IEE_x", "q_IEE_y", "q_IEE_z", "r_ax_m", "r_tx_m", "theta_deg",
                 "sat_base_torque_ticks", "sat_base_force_ticks", "sat_joint_torque_ticks"])
+# The collision truth's columns (issue 28), where the run has them (older runs do not).
+CLEARANCE = ["clearance_m"]
 MODE_NAMES = {0: "STANDBY", 1: "SYNC", 2: "HOLD"}  # fsw/exec/status.hpp Mode
 # replay.csv column -> telemetry.csv column of the same counter.
 SATURATION = {"sat_base_torque_ticks": "sat_base_torque", "sat_base_force_ticks": "sat_base_force",
@@ -55,10 +57,12 @@ def _episode_rows(run, episode):
 
 
 def _csv_text(rows, path):
-    """The KINEMATIC columns of these rows as CSV text (header first), every number checked."""
-    lines = [",".join(KINEMATIC)]
+    """The KINEMATIC (and, where present, CLEARANCE) columns of these rows as CSV text
+    (header first), every number checked."""
+    cols = KINEMATIC + [c for c in CLEARANCE if c in rows[0]]
+    lines = [",".join(cols)]
     for n, r in enumerate(rows):
-        values = [r[c] for c in KINEMATIC]
+        values = [r[c] for c in cols]
         try:
             [float(v) for v in values]
         except ValueError as e:
@@ -164,4 +168,7 @@ def read_run(run, episode=None):
         "csv": _csv_text(rows, path),
         "mode": modes,
         "mode_source": mode_source,
+        # Per row, where the clearance was: [part, body] (empty lists: no collision truth).
+        "clearance_place": [[r.get("clearance_part", ""), r.get("clearance_body", "")] for r in rows]
+        if "clearance_part" in rows[0] else [],
     }

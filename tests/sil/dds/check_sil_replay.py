@@ -6,8 +6,9 @@ equals the runner's (`syncarm mc`) for the same seed and campaign.
 
 One 6 s episode (20 agent steps, a shortened scenario file for both) over the
 DDS joint path, where the SIL reproduces the runner bit for bit: every row's
-first 37 fields (time, plant state, goal, EE pose, errors) must be the same
-text, and replay.json the same bytes. The 3 saturation fields are empty in the
+fields but the saturation counters (time, plant state, goal, EE pose, errors,
+the collision truth's clearance and its place) must be the same text, and
+replay.json the same bytes. The 3 saturation fields are empty in the
 SIL (the FSW's controller clamps, the sim does not see it; the FSW's counters
 are in telemetry.csv at 1 Hz) and present in the runner's. The DDS domain is
 claimed as the gtest SIL fixtures claim theirs (tests/support/sil_slot.hpp: an
@@ -24,7 +25,7 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
-SAT_FIELDS = 3
+SATURATION = ("sat_base_torque_ticks", "sat_base_force_ticks", "sat_joint_torque_ticks")
 
 
 def fail(msg):
@@ -81,18 +82,23 @@ def main():
         fail("rows: runner %d, SIL %d; want 62 (header + t = 0.0 .. 6.0)" % (len(mc), len(sil)))
     if mc[0] != sil[0]:
         fail("headers differ:\n%s\n%s" % (mc[0], sil[0]))
+    header = mc[0].split(",")
+    sat = [header.index(c) for c in SATURATION]
+    same = [j for j in range(len(header)) if j not in sat]
     for i, (m, s) in enumerate(zip(mc[1:], sil[1:]), start=1):
         mf, sf = m.split(","), s.split(",")
-        if mf[:-SAT_FIELDS] != sf[:-SAT_FIELDS]:
-            diff = [h for h, x, y in zip(mc[0].split(","), mf, sf) if x != y]
+        if len(mf) != len(header) or len(sf) != len(header):
+            fail("row %d: %d / %d fields, want %d" % (i, len(mf), len(sf), len(header)))
+        diff = [header[j] for j in same if mf[j] != sf[j]]
+        if diff:
             fail("row %d differs in %s:\nrunner %s\nSIL    %s" % (i, diff, m, s))
-        if sf[-SAT_FIELDS:] != [""] * SAT_FIELDS or "" in mf[-SAT_FIELDS:]:
+        if [sf[j] for j in sat] != [""] * len(sat) or "" in [mf[j] for j in sat]:
             fail("row %d: saturation fields runner %s, SIL %s (want counts, empty)" %
-                 (i, mf[-SAT_FIELDS:], sf[-SAT_FIELDS:]))
+                 (i, [mf[j] for j in sat], [sf[j] for j in sat]))
     if (work / "mc/replay.json").read_bytes() != (work / "sil/replay.json").read_bytes():
         fail("replay.json differs between the runner and the SIL")
-    print("check_sil_replay: %d rows equal to the runner's (37 of 40 fields; saturation: "
-          "telemetry), replay.json identical" % (len(mc) - 1))
+    print("check_sil_replay: %d rows equal to the runner's (%d of %d fields; saturation: "
+          "telemetry), replay.json identical" % (len(mc) - 1, len(same), len(header)))
 
 
 if __name__ == "__main__":

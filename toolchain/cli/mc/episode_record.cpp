@@ -108,9 +108,10 @@ class Reader {
 };
 
 constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 3);
-// tick; r0, q_IB, qm, q_IT, goal, q_IG, ee, q_IEE, r_ax, r_tx, theta; known flag; 3 counters.
+// tick; r0, q_IB, qm, q_IT, goal, q_IG, ee, q_IEE, r_ax, r_tx, theta; known flag; 3 counters;
+// clearance and its two place names.
 constexpr std::size_t kReplayRowBytes =
-    8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3;
+    8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3 + 8 + 2 * sizeof(sim::PlaceName);
 
 /// The payload's fields in order (docs/icd/mc-journal.md): Io is Writer with
 /// a const record or Reader with a record to fill.
@@ -171,6 +172,9 @@ void payloadFields(Io& io, Record& r) {
     io.field(row.saturation.baseTorqueTicks);
     io.field(row.saturation.baseForceTicks);
     io.field(row.saturation.jointTorqueTicks);
+    io.field(row.clearance);
+    io.field(row.clearancePart);
+    io.field(row.clearanceBody);
   });
 }
 

@@ -255,7 +255,7 @@ int run(const Options& o, const tools::World& world) {
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   ec.plantSubsteps = o.substeps;
   ec.collisionTruth = !o.noCollisionTruth;
-  ec.fclEveryPair = o.fclEveryPair;
+  if (o.fclEveryPair) ec.truthSearch = sim::TruthSearch::kEveryPair;
   const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
   const bool lead = world.rank == 0;
   std::vector<tools::EpisodeRecord> all;

@@ -122,6 +122,9 @@ void printTable(std::FILE* f, const syncarm_msg_EpisodeStatus& r,
   row("reward sum", num(r.reward_sum, "%.6f"), ref ? num(ref->rewardSum, "%.6f") : "");
   row("min sigma", num(r.min_sigma, "%.6f"), ref ? num(ref->minSigma, "%.6f") : "");
   row("singular stop", r.singular ? "yes" : "no", ref && ref->terminatedSingular ? "yes" : "no");
+  row("collision stop", r.collision ? "yes" : "no", ref && ref->terminatedCollision ? "yes" : "no");
+  row("min clearance (cm)", num(r.min_clearance * 100, "%.3f"),
+      ref ? num(ref->clearance.minClearance * 100, "%.3f") : "");
   if (!tm.empty()) {
     const syncarm_msg_Telemetry& t = tm.back();
     row("joint-torque sat. ticks", std::to_string(t.sat_joint_torque),

@@ -65,6 +65,8 @@ std::vector<Difference> compareWithReference(const syncarm_msg_EpisodeStatus& s,
   real("final r~_tx (m)", s.final_r_tx, ref.success.final.rTx);
   real("final theta~ (rad)", s.final_theta, ref.success.final.theta);
   flag("singular stop", s.singular != 0, ref.terminatedSingular);
+  flag("collision stop", s.collision != 0, ref.terminatedCollision);
+  real("min clearance (m)", s.min_clearance, ref.clearance.minClearance);
   return d;
 }
 

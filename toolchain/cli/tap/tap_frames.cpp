@@ -102,12 +102,12 @@ std::string statusLine(const syncarm_msg_EpisodeStatus& s) {
   j.str("type", "status").num("run_id", s.run_id).num("seq", s.seq).num("episode", s.episode);
   j.num("state", s.state).str("state_name", episodeStateName(s.state));
   j.flag("success", s.success != 0).flag("entered", s.entered != 0);
-  j.flag("singular", s.singular != 0).num("tick", s.tick);
+  j.flag("singular", s.singular != 0).flag("collision", s.collision != 0).num("tick", s.tick);
   j.num("t_s", s.tick * exec::kMinorFrameS);
   j.num("steps", s.steps).num("total_steps", s.total_steps);
   j.num("first_entry", s.first_entry).num("longest_inside", s.longest_inside);
   j.num("total_inside", s.total_inside).num("final_r_ax", s.final_r_ax);
-  j.num("final_r_tx", s.final_r_tx).num("final_theta", s.final_theta);
+  j.num("final_r_tx", s.final_r_tx).num("final_theta", s.final_theta).num("min_clearance", s.min_clearance);
   j.num("exchange_median_us", s.exchange_median_us).num("exchange_p99_us", s.exchange_p99_us);
   j.num("wall_s", s.wall_s).num("resends", s.resends);
   return j.line();

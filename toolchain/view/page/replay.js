@@ -6,7 +6,10 @@
 //   t=end|SECONDS  show that time on load, paused; play=1 plays from there;
 //   speed=X        playback speed (0.5 .. 32).
 // State in the DOM for tests (chromium --dump-dom): #t, #r_ax, #r_tx, #theta (the
-// file's own text), #mode, #sat_*, #fk_err (max |FK(qm) - ee| over all rows, m),
+// file's own text), #mode, #sat_*, #clearance (the file's clearance_m text, '—' without
+// collision truth), #clearance_place ("part → body"), #contact ("contact" when the
+// clearance is <= 0, with the red marker in the scene), #min_clearance (the smallest
+// over the rows, its t and place), #fk_err (max |FK(qm) - ee| over all rows, m),
 // #fk_rot_err (rad), #frames_drawn, #load_ms (performance.now() at the first frame),
 // #load_phases (ms since navigation start at: boot script, assets inflated, modules
 // imported, scene built, FK checked),
@@ -42,6 +45,7 @@ class Replay {
       ee[3 * i] = this.col.ee_x_m[i]; ee[3 * i + 1] = this.col.ee_y_m[i]; ee[3 * i + 2] = this.col.ee_z_m[i];
     }
     this.trail = this.scene.addTrail(ee, COLOURS.ee);  // the EE's path in I so far
+    this.hasClearance = this.col.clearance_m !== undefined;
     this.index = 0;
     this.playing = false;
     this.speed = 8;
@@ -72,6 +76,39 @@ class Replay {
     $('fk_rot_err').textContent = rot.toExponential(3);
   }
 
+  // Where to mark a contact of `part`: the link's segment midpoint (its frame
+  // origin to the next frame's), the EE for the tool.
+  contactPoint(fk, part) {
+    if (part === 'tool' || part === this.meta.chain.ee) return fk.ee.p;
+    const names = Object.keys(fk.links), i = names.indexOf(part);
+    if (i < 0) return fk.ee.p;
+    const a = fk.links[part].p, b = i + 1 < names.length ? fk.links[names[i + 1]].p : fk.ee.p;
+    return [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])];
+  }
+
+  showClearance(k, fk) {
+    if (!this.hasClearance) {
+      $('clearance').textContent = '—';
+      $('clearance_place').textContent = '—';
+      return;
+    }
+    const [part, body] = this.meta.clearance_place[k] || ['', ''];
+    const contact = this.col.clearance_m[k] <= 0;
+    $('clearance').textContent = this.text.clearance_m[k];
+    $('clearance_place').textContent = `${part} → ${body}`;
+    $('contact').textContent = contact ? 'contact' : '';
+    $('clearance_row').classList.toggle('contact', contact);
+    this.scene.setContact(contact ? this.contactPoint(fk, part) : null);
+  }
+
+  showMinClearance() {
+    if (!this.hasClearance) { $('min_clearance').textContent = '—'; return; }
+    let m = 0;
+    for (let i = 1; i < this.n; i++) if (this.col.clearance_m[i] < this.col.clearance_m[m]) m = i;
+    const [part, body] = this.meta.clearance_place[m] || ['', ''];
+    $('min_clearance').textContent = `${this.text.clearance_m[m]} at ${this.text.t_s[m]} s (${part} → ${body})`;
+  }
+
   indexAt(t) {
     const ts = this.col.t_s;
     let lo = 0, hi = this.n - 1;
@@ -85,7 +122,8 @@ class Replay {
   show(i) {
     this.index = Math.max(0, Math.min(this.n - 1, i));
     const k = this.index, text = this.text;
-    this.scene.setState(this.state(k));
+    const fk = this.scene.setState(this.state(k));
+    this.showClearance(k, fk);
     this.trail.show(k);
     $('t').textContent = Number(text.t_s[k]).toFixed(1);
     $('r_ax').textContent = text.r_ax_m[k];
@@ -126,6 +164,7 @@ class Replay {
     $('first_entry').textContent = fe === undefined ? '—' : fe < 0 ? 'never' : String(Number(fe.toPrecision(9)));
     $('mode_source').textContent = this.meta.mode_source;
     $('t_end').textContent = this.col.t_s[this.n - 1].toFixed(1);
+    this.showMinClearance();
     const scrub = $('scrub');
     scrub.max = String(this.n - 1);
     scrub.addEventListener('input', () => { this.show(Number(scrub.value)); this.playTime = this.col.t_s[this.index]; });

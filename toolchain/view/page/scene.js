@@ -18,6 +18,7 @@
 //     qIG [w,x,y,z] (the capture frame); places every object; fk.ee is the EE frame.
 //   s.addTrail(points, colour) -> {show(k)}: a polyline through points ([x,y,z] in I, a
 //                     flat Float32Array or array), drawn up to point k by show(k).
+//   s.setContact(p)   a red marker at p ([x,y,z] in I) marks a contact; null hides it.
 //   s.frameView(r0)   points the orbit camera at the servicer and target from the side.
 //   s.render()        draws one frame (s.framesDrawn counts them).
 //   s.renderer, s.scene, s.camera, s.controls: the three.js objects, for more drawing.
@@ -29,6 +30,7 @@ import { chainFk, quatToMat } from 'syncarm/kinematics.js';
 export const COLOURS = {
   background: 0x10141c, base: 0x8a9bb0, link: 0xff8c42, joint: 0x5a6270,
   target: 0xcfd6df, panel: 0x2b59c3, grasp: 0xe63946, ee: 0xffd166, goal: 0x06d6a0,
+  contact: 0xff1744,
 };
 
 function setMatrix(obj, R, p) {
@@ -102,6 +104,10 @@ export class ServicerScene {
     this.eeTriad = fixed(triad(0.5, 0.02, COLOURS.ee));
     this.goalTriad = fixed(triad(0.4, 0.012, COLOURS.goal));
     this.scene.add(this.eeTriad, this.goalTriad);
+    this.contact = new THREE.Mesh(new THREE.SphereGeometry(0.12, 20, 14),
+      new THREE.MeshBasicMaterial({ color: COLOURS.contact, transparent: true, opacity: 0.6 }));
+    this.contact.visible = false;
+    this.scene.add(this.contact);
     const resize = () => {
       const w = container.clientWidth || 640, h = container.clientHeight || 480;
       this.renderer.setSize(w, h, false);
@@ -192,6 +198,11 @@ export class ServicerScene {
     line.frustumCulled = false;
     this.scene.add(line);
     return { line, show: (k) => geom.setDrawRange(0, k + 1) };
+  }
+
+  setContact(p) {
+    this.contact.visible = p !== null;
+    if (p !== null) this.contact.position.set(...p);
   }
 
   frameView(r0) {

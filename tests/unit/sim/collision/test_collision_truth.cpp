@@ -99,15 +99,18 @@ TEST(CollisionTruth, TentWithTheTargetFaceAtAKnownDistanceBeyondTheTool) {
     oMt.p = tip + (d + 0.5 * t.ec.target.height) * x;
     const TruthClearance c = t.truth.check(t.ec.model, t.data, oMt);
     EXPECT_NEAR(t.truth.pairDistance(toolBody), d, 1e-5) << d;
-    EXPECT_TRUE(t.truth.pairRefined(toolBody)) << d;  // the group's nearest: FCL's
     // Every target pair is at least d away (the tool and link 7 end at the
-    // tip); a pair FCL did not run on keeps a bound above the group's minimum.
+    // tip, both flat over the face); the group's nearest is FCL's, and a pair
+    // FCL did not run on keeps a bound above it.
     double targetMin = 1e300;
+    std::size_t nearest = 0;
     for (std::size_t k = 0; k < t.truth.monitor().pairCount(); ++k) {
-      if (gnc::ClearanceMonitor::groupOf(t.truth.monitor().pairs()[k]) == gnc::kGroupTarget)
-        targetMin = std::min(targetMin, t.truth.pairDistance(k));
+      if (gnc::ClearanceMonitor::groupOf(t.truth.monitor().pairs()[k]) == gnc::kGroupTarget &&
+          t.truth.pairDistance(k) < targetMin)
+        targetMin = t.truth.pairDistance(k), nearest = k;
     }
     EXPECT_NEAR(targetMin, d, 1e-5) << d;
+    EXPECT_TRUE(t.truth.pairRefined(nearest)) << d;
     EXPECT_LE(c.distance, t.truth.pairDistance(toolBody));
   }
 }
@@ -212,7 +215,7 @@ TEST(CollisionTruth, BranchAndBoundEqualsFclOnEveryPairToTheBit) {
   EpisodeConfig bounded = episodeConfig();
   bounded.stepsPerEpisode = 20;  // 600 ticks
   EpisodeConfig every = bounded;
-  every.fclEveryPair = true;  // FCL on all 50 pairs, every tick
+  every.truthSearch = TruthSearch::kEveryPair;  // FCL on all 50 pairs, every tick
   EpisodeConfig off = bounded;
   off.collisionTruth = false;
   for (std::uint64_t i = 0; i < 2; ++i) {

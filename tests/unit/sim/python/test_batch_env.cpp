@@ -3,11 +3,16 @@
 //   for obs, reward, terminated, truncated, final obs and the DLS expert over
 //   300 agent steps of 5 envs (uneven slices);
 // - the thread limit min(cores, n) is enforced and named in the message;
-// - step() allocates nothing and creates no thread after construction.
+// - step() allocates nothing and creates no thread after construction;
+// - a contact ends a training episode as terminated (issue 28 item 5), and
+//   the env's clearance is the flight monitor's bound at the true state.
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -124,6 +129,49 @@ TEST(BatchEnv, StepAllocatesNothing) {
   for (int k = 0; k < 20; ++k) env.step(act.data(), obs.data(), rew.data(), te, tr, fin.data());
   env.expertActions(act.data());
   EXPECT_EQ(scope.count(), 0u);  // a std::thread per step would allocate its state
+}
+
+/// The shipped scenario with the target's body `height` m tall, in a file of its own.
+std::string scenarioWithTargetHeight(double height) {
+  nlohmann::json j;
+  std::ifstream(kConfig) >> j;
+  j["target"]["body"]["height_m"] = height;
+  j["flight_config"] = std::filesystem::absolute("fsw/config/flight.cfg").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("syncarm_batch_env_h" + std::to_string(height) + ".json")).string();
+  std::ofstream(path) << j.dump();
+  return path;
+}
+
+TEST(BatchEnv, AContactEndsTheTrainingEpisodeAsTerminated) {
+  constexpr int kN = 2;
+  std::vector<float> obs(kN * BatchEnv::kObs), fin(obs.size()), rew(kN);
+  std::vector<float> act(kN * BatchEnv::kAct, 0.0f);
+  bool te[kN], tr[kN];
+  // A 9.6 m body reaches z_T = -4.8 m: through the arm and the base 5 m away.
+  const std::string tall = scenarioWithTargetHeight(9.6);
+  BatchEnv env(tall, "nominal", kN, 1, 1);
+  env.reset(5, obs.data());
+  env.step(act.data(), obs.data(), rew.data(), te, tr, fin.data());
+  for (int i = 0; i < kN; ++i) {
+    EXPECT_TRUE(te[i]) << i;
+    EXPECT_FALSE(tr[i]) << i;
+    EXPECT_TRUE(env.ends()[static_cast<std::size_t>(i)].collision) << i;
+    EXPECT_FALSE(env.ends()[static_cast<std::size_t>(i)].singular) << i;
+    EXPECT_LE(env.ends()[static_cast<std::size_t>(i)].minClearance, 0.0) << i;
+    EXPECT_EQ(env.ends()[static_cast<std::size_t>(i)].length, 1) << i;
+  }
+  std::filesystem::remove(tall);
+  // The shipped target: clear, the step not terminated; the clearance is a
+  // positive distance below the 5 m separation.
+  BatchEnv ok(kConfig, "nominal", kN, 1, 1);
+  ok.reset(5, obs.data());
+  ok.step(act.data(), obs.data(), rew.data(), te, tr, fin.data());
+  for (int i = 0; i < kN; ++i) {
+    EXPECT_FALSE(te[i]) << i;
+    EXPECT_GT(ok.clearance()[static_cast<std::size_t>(i)], 0.0) << i;
+    EXPECT_LT(ok.clearance()[static_cast<std::size_t>(i)], 5.0) << i;
+  }
 }
 
 }  // namespace

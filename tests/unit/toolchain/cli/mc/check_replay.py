@@ -15,7 +15,11 @@ replay.json against:
       model of tests/unit/toolchain/cli/model/check_model_eval.py (built from
       the URDF, not from fsw/model); the errors equal those recomputed from
       the goal, the EE pose and q_IB (SPEC §6); the goal rotated into T is
-      the grasp point of replay.json less the scenario's stand-off along z_T.
+      the grasp point of replay.json less the scenario's stand-off along z_T;
+  (d) the clearance column is the collision truth every 10th tick: never
+      below episodes.csv's min_clearance_m (the minimum over every tick), the
+      same text as it where that minimum fell on a row's tick, and a place
+      (part, body) on every row.
 The file holds 9 significant digits (%.9g), so each comparison allows what
 that rounding can move it, derived per row below: a unit norm to 5e-9, not
 1e-12 (the rows in memory are checked to 1e-12 by test_mc_journal). Fails,
@@ -90,6 +94,19 @@ def check_episode(k, rows, series_last, episode, info, model, reach, standoff):
     if (str(info["seed"]) != episode["seed"] or int(info["success"]) != int(episode["success"])
             or "%.9g" % info["first_entry_s"] != episode["first_entry_s"]):
         fail("episode %d: replay.json %s disagrees with episodes.csv" % (k, info))
+    ep_min = float(episode["min_clearance_m"])
+    if min(float(r["clearance_m"]) for r in rows) < ep_min:
+        fail("episode %d: a replay clearance is below episodes.csv's minimum %s" % (k, episode["min_clearance_m"]))
+    at_min = [r for r in rows if r["t_s"] == "%.1f" % float(episode["min_clearance_t_s"])]
+    on_grid = abs(float(episode["min_clearance_t_s"]) * 10 - round(float(episode["min_clearance_t_s"]) * 10)) < 1e-6
+    if on_grid and (not at_min or at_min[0]["clearance_m"] != episode["min_clearance_m"]
+                    or at_min[0]["clearance_part"] != episode["min_clearance_part"]
+                    or at_min[0]["clearance_body"] != episode["min_clearance_body"]):
+        fail("episode %d: the row at t %s is not episodes.csv's minimum %s (%s vs %s)" %
+             (k, episode["min_clearance_t_s"], episode["min_clearance_m"], episode["min_clearance_part"],
+              episode["min_clearance_body"]))
+    if any(not r["clearance_part"] or not r["clearance_body"] for r in rows):
+        fail("episode %d: a replay row has no clearance place" % k)
     grasp_goal = np.array(info["grasp_point_T_m"]) - np.array([0.0, 0.0, standoff])
     worst = dict(norm=0.0, ee=0.0, att=0.0, err=0.0, goal=0.0)
     for r in rows:

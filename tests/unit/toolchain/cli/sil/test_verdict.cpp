@@ -30,6 +30,7 @@ struct Pair {
     ref.success.final.rAx = 0.0012;
     ref.success.final.rTx = 0.0034;
     ref.success.final.theta = 0.0101;
+    ref.clearance.minClearance = 0.0837;
     s.hash = ref.hash;
     s.steps = 1400;
     s.success = 1;
@@ -42,6 +43,7 @@ struct Pair {
     s.final_r_ax = 0.0012;
     s.final_r_tx = 0.0034;
     s.final_theta = 0.0101;
+    s.min_clearance = 0.0837;
   }
 };
 
@@ -80,6 +82,8 @@ TEST(SilVerdict, EachFieldOneUlpOffDiffersAndIsNamed) {
       {"final r~_tx (m)", [](auto& s) { s.final_r_tx = nextUp(s.final_r_tx); }},
       {"final theta~ (rad)", [](auto& s) { s.final_theta = nextUp(s.final_theta); }},
       {"singular stop", [](auto& s) { s.singular = 1; }},
+      {"collision stop", [](auto& s) { s.collision = 1; }},
+      {"min clearance (m)", [](auto& s) { s.min_clearance = nextUp(s.min_clearance); }},
   };
   for (const Case& c : cases) {
     Pair p;
