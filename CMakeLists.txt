@@ -11,6 +11,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # address (ASan + UBSan; ON means the same) or thread (TSan); empty: none.
 set(SYNCARM_SANITIZE "" CACHE STRING "Sanitizer build: address, thread or empty")
 option(SYNCARM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# OFF only where FCL cannot be had: the aarch64 cross build (Debian's arm64
+# liboctomap-dev, which libfcl-dev needs, does not co-install with the host's).
+option(SYNCARM_COLLISION_TRUTH "The simulator's collision truth (FCL, sim/collision)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 

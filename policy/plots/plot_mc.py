@@ -30,7 +30,10 @@ def read_csv(path):
         rows = list(csv.DictReader(f))
     if not rows:
         return {}
-    return {k: np.array([float(r[k]) if k != "hash" else 0.0 for r in rows]) for k in rows[0]}
+    # Text columns (the hash, the closest approach's part and body) are kept as text.
+    text = {"hash", "min_clearance_part", "min_clearance_body"}
+    return {k: np.array([r[k] for r in rows]) if k in text else np.array([float(r[k]) for r in rows])
+            for k in rows[0]}
 
 
 def load(folder):

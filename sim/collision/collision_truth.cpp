@@ -42,9 +42,6 @@ TruthSolid solid(std::shared_ptr<fcl::CollisionGeometryd> g, const model::Transf
   return s;
 }
 
-bool isTool(const model::RobotModel& m, int body, const model::CollisionShape& s) {
-  return body == m.n && std::strcmp(s.name.data(), "tool") == 0;
-}
 
 /// A panel's box: full sides and centre in T.
 TruthSolid panelSolid(const PanelGeometry& p) {
@@ -53,55 +50,12 @@ TruthSolid panelSolid(const PanelGeometry& p) {
   return solid(std::make_shared<fcl::Boxd>(p.xExtent, p.yTo - p.yFrom, p.thickness), local, -1);
 }
 
-bool near(double a, double b) { return std::abs(a - b) <= 1e-9; }
-bool nearV(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() <= 1e-9; }
-
-/// A cylinder shape from a to b (its frame's z axis), radius r.
-bool cylinderFromTo(const model::CollisionShape& s, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                    double r) {
-  if (s.kind != model::ShapeKind::kCylinder || !near(s.size.x(), r)) return false;
-  const Eigen::Vector3d z = s.origin.R.col(2) * (0.5 * s.size.y());
-  return nearV(s.origin.p - z, a) && nearV(s.origin.p + z, b);
-}
-
 }  // namespace
 
 CollisionTruth::CollisionTruth() = default;
 CollisionTruth::~CollisionTruth() = default;
 CollisionTruth::CollisionTruth(CollisionTruth&&) noexcept = default;
 CollisionTruth& CollisionTruth::operator=(CollisionTruth&&) noexcept = default;
-
-bool matchesContract(const model::RobotModel& m, const TargetGeometry& t, const gnc::ClearanceGeometry& g) {
-  const model::CollisionList& base = m.collision[0];
-  if (base.count != 1 || base.shape[0].kind != model::ShapeKind::kBox ||
-      !nearV(base.shape[0].size, Eigen::Vector3d(g.baseX, g.baseY, g.baseZ)) ||
-      !nearV(base.shape[0].origin.p, Eigen::Vector3d::Zero()) ||
-      (base.shape[0].origin.R - Eigen::Matrix3d::Identity()).norm() > 1e-9) {
-    return false;
-  }
-  for (int i = 1; i <= m.n; ++i) {
-    const model::CollisionList& l = m.collision[i];
-    if (l.count != (i == m.n ? 2 : 1)) return false;
-    const Eigen::Vector3d end = i < m.n ? m.jointPlacement[i + 1].p : m.eePlacement.p;
-    if (!cylinderFromTo(l.shape[0], Eigen::Vector3d::Zero(), end, g.linkRadius)) return false;
-  }
-  const model::CollisionShape& tool = m.collision[m.n].shape[1];
-  const Eigen::Vector3d tip = m.eePlacement.p, x = m.eePlacement.R.col(0);
-  if (!isTool(m, m.n, tool) || !near(tool.size.y(), g.toolLength) ||
-      !cylinderFromTo(tool, tip - g.toolLength * x, tip, g.toolRadius)) {
-    return false;
-  }
-  if (!near(t.radius, g.targetRadius) || !near(t.height, g.targetHeight) || t.panels.size() != 2) return false;
-  for (const PanelGeometry& p : t.panels) {
-    const double inner = std::min(std::abs(p.yFrom), std::abs(p.yTo));
-    const double outer = std::max(std::abs(p.yFrom), std::abs(p.yTo));
-    if (!near(p.xExtent, g.panelWidth) || !near(p.thickness, g.panelThickness) || !near(inner, g.panelInner) ||
-        !near(outer, g.panelOuter) || p.yFrom * p.yTo <= 0.0) {
-      return false;
-    }
-  }
-  return (t.panels[0].yFrom > 0.0) != (t.panels[1].yFrom > 0.0);
-}
 
 void CollisionTruth::configure(const model::RobotModel& m, const TargetGeometry& target,
                                const gnc::ClearanceGeometry& belief, TruthSearch search) {
@@ -118,7 +72,7 @@ void CollisionTruth::configure(const model::RobotModel& m, const TargetGeometry&
   for (int i = 1; i <= m.n; ++i) {
     for (int k = 0; k < m.collision[i].count; ++k) {
       const model::CollisionShape& s = m.collision[i].shape[static_cast<std::size_t>(k)];
-      m_parts[static_cast<std::size_t>(isTool(m, i, s) ? m.n : i - 1)].push_back(solid(geometryOf(s), s.origin, i));
+      m_parts[static_cast<std::size_t>(isToolShape(m, i, s) ? m.n : i - 1)].push_back(solid(geometryOf(s), s.origin, i));
       any = true;
     }
   }
@@ -154,7 +108,7 @@ double CollisionTruth::fclPair(const gnc::ClearancePair& p, int& calls) const {
     case gnc::Obstacle::kPanelMinus: other = &m_minus; break;
   }
   fcl::DistanceRequestd req;
-  req.gjk_solver_type = fcl::GST_LIBCCD;
+  req.gjk_solver_type = fcl::GST_INDEP;
   req.enable_nearest_points = false;
   req.distance_tolerance = 1e-9;
   double best = 1e300;

@@ -114,4 +114,8 @@ class CollisionTruth {
 bool matchesContract(const model::RobotModel& model, const TargetGeometry& target,
                      const gnc::ClearanceGeometry& g);
 
+/// Whether shape s of body `body` is the tool: the shape named "tool" on the
+/// last body (fsw/model/README.md, <collision>).
+bool isToolShape(const model::RobotModel& model, int body, const model::CollisionShape& s);
+
 }  // namespace syncarm::sim

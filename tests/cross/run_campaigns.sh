@@ -9,7 +9,10 @@ shift 3
 [ "$1" = "--" ] || { echo "run_campaigns: expected --" >&2; exit 2; }
 shift
 mkdir -p "$out"
-common="--campaign nominal --seed 1 --episodes $episodes --series 0 --jobs 2"
+# --no-collision-truth: the truth only reads the plant (its hash is the same
+# either way: tests/unit/sim/collision), the aarch64 build has none, and
+# under emulation it would double the cost.
+common="--campaign nominal --seed 1 --episodes $episodes --series 0 --jobs 2 --no-collision-truth"
 # shellcheck disable=SC2086
 "$@" --guidance dls $common --out "$out/dls" >"$out/dls.log" 2>&1 \
   || { cat "$out/dls.log" >&2; exit 1; }

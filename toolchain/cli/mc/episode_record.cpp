@@ -113,6 +113,28 @@ constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 3
 constexpr std::size_t kReplayRowBytes =
     8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3 + 8 + 2 * sizeof(sim::PlaceName);
 
+/// One replay row's fields, in order (docs/icd/mc-journal.md).
+template <typename Io, typename Row>
+void replayRowFields(Io& io, Row& row) {
+  io.field(row.tick);
+  io.field(row.r0);
+  io.field(row.qIB);
+  io.field(row.qm);
+  io.field(row.qIT);
+  io.field(row.goal);
+  io.field(row.qIG);
+  io.field(row.ee);
+  io.field(row.qIEE);
+  for (auto* v : {&row.rAx, &row.rTx, &row.theta}) io.field(*v);
+  io.field(row.saturationKnown);
+  io.field(row.saturation.baseTorqueTicks);
+  io.field(row.saturation.baseForceTicks);
+  io.field(row.saturation.jointTorqueTicks);
+  io.field(row.clearance);
+  io.field(row.clearancePart);
+  io.field(row.clearanceBody);
+}
+
 /// The payload's fields in order (docs/icd/mc-journal.md): Io is Writer with
 /// a const record or Reader with a record to fill.
 template <typename Io, typename Record>
@@ -157,25 +179,7 @@ void payloadFields(Io& io, Record& r) {
     io.field(row.sigmaMin);
     io.field(row.minClearance);
   });
-  io.rows(r.replay, kReplayRowBytes, [&io](auto& row) {
-    io.field(row.tick);
-    io.field(row.r0);
-    io.field(row.qIB);
-    io.field(row.qm);
-    io.field(row.qIT);
-    io.field(row.goal);
-    io.field(row.qIG);
-    io.field(row.ee);
-    io.field(row.qIEE);
-    for (auto* v : {&row.rAx, &row.rTx, &row.theta}) io.field(*v);
-    io.field(row.saturationKnown);
-    io.field(row.saturation.baseTorqueTicks);
-    io.field(row.saturation.baseForceTicks);
-    io.field(row.saturation.jointTorqueTicks);
-    io.field(row.clearance);
-    io.field(row.clearancePart);
-    io.field(row.clearanceBody);
-  });
+  io.rows(r.replay, kReplayRowBytes, [&io](auto& row) { replayRowFields(io, row); });
 }
 
 std::uint32_t load32(const std::uint8_t* p) {

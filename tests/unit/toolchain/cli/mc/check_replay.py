@@ -79,6 +79,23 @@ def vec(row, *names):
     return np.array([float(row[n]) for n in names])
 
 
+def check_clearance(k, rows, episode):
+    """(d): the rows' clearance against episodes.csv's minimum over every tick."""
+    ep_min = float(episode["min_clearance_m"])
+    if min(float(r["clearance_m"]) for r in rows) < ep_min:
+        fail("episode %d: a replay clearance is below episodes.csv's minimum %s" % (k, episode["min_clearance_m"]))
+    at_min = [r for r in rows if r["t_s"] == "%.1f" % float(episode["min_clearance_t_s"])]
+    on_grid = abs(float(episode["min_clearance_t_s"]) * 10 - round(float(episode["min_clearance_t_s"]) * 10)) < 1e-6
+    if on_grid and (not at_min or at_min[0]["clearance_m"] != episode["min_clearance_m"]
+                    or at_min[0]["clearance_part"] != episode["min_clearance_part"]
+                    or at_min[0]["clearance_body"] != episode["min_clearance_body"]):
+        fail("episode %d: the row at t %s is not episodes.csv's minimum %s (%s vs %s)" %
+             (k, episode["min_clearance_t_s"], episode["min_clearance_m"], episode["min_clearance_part"],
+              episode["min_clearance_body"]))
+    if any(not r["clearance_part"] or not r["clearance_body"] for r in rows):
+        fail("episode %d: a replay row has no clearance place" % k)
+
+
 def check_episode(k, rows, series_last, episode, info, model, reach, standoff):
     steps = int(episode["steps"])
     want_t = ["%d.%d" % (i // 10, i % 10) for i in range(3 * steps + 1)]
@@ -94,19 +111,7 @@ def check_episode(k, rows, series_last, episode, info, model, reach, standoff):
     if (str(info["seed"]) != episode["seed"] or int(info["success"]) != int(episode["success"])
             or "%.9g" % info["first_entry_s"] != episode["first_entry_s"]):
         fail("episode %d: replay.json %s disagrees with episodes.csv" % (k, info))
-    ep_min = float(episode["min_clearance_m"])
-    if min(float(r["clearance_m"]) for r in rows) < ep_min:
-        fail("episode %d: a replay clearance is below episodes.csv's minimum %s" % (k, episode["min_clearance_m"]))
-    at_min = [r for r in rows if r["t_s"] == "%.1f" % float(episode["min_clearance_t_s"])]
-    on_grid = abs(float(episode["min_clearance_t_s"]) * 10 - round(float(episode["min_clearance_t_s"]) * 10)) < 1e-6
-    if on_grid and (not at_min or at_min[0]["clearance_m"] != episode["min_clearance_m"]
-                    or at_min[0]["clearance_part"] != episode["min_clearance_part"]
-                    or at_min[0]["clearance_body"] != episode["min_clearance_body"]):
-        fail("episode %d: the row at t %s is not episodes.csv's minimum %s (%s vs %s)" %
-             (k, episode["min_clearance_t_s"], episode["min_clearance_m"], episode["min_clearance_part"],
-              episode["min_clearance_body"]))
-    if any(not r["clearance_part"] or not r["clearance_body"] for r in rows):
-        fail("episode %d: a replay row has no clearance place" % k)
+    check_clearance(k, rows, episode)
     grasp_goal = np.array(info["grasp_point_T_m"]) - np.array([0.0, 0.0, standoff])
     worst = dict(norm=0.0, ee=0.0, att=0.0, err=0.0, goal=0.0)
     for r in rows:

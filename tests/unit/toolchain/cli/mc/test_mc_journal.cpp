@@ -121,9 +121,10 @@ TEST(EpisodeRecord, AnSmc1FrameOrABadReplayFlagIsRefused) {
   EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
   EXPECT_EQ(b[0], 'S');
   EXPECT_EQ(b[3], '3');
-  // The last replay row's saturation flag (before its 3 counters and the CRC)
-  // set to 2, the CRC made right again: decode is strict about the flag.
-  const std::size_t flag = b.size() - 4 - 3 * 8 - 1;
+  // The last replay row's saturation flag (before its 3 counters, its
+  // clearance and place names, and the CRC) set to 2, the CRC made right
+  // again: decode is strict about the flag.
+  const std::size_t flag = b.size() - 4 - (8 + 2 * sizeof(sim::PlaceName)) - 3 * 8 - 1;
   ASSERT_EQ(b[flag], 1);
   b[flag] = 2;
   const std::uint32_t crc = nn::crc32c(b.data() + 8, b.size() - 12);
