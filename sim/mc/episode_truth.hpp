@@ -17,13 +17,18 @@ class EpisodeTruth {
   explicit EpisodeTruth(const EpisodeConfig& config);
   /// Start of an episode at the plant state s (t = 0).
   void reset(const ScenarioSample& sample, const PlantState& s);
+  /// After every control tick (t: tick * dt): the collision truth on s.
+  /// A sim that does not call it gets the check at step ends only.
+  void tick(const PlantState& s, double t);
   /// End of the next agent step: scores the state s. Returns true when the
-  /// episode ends here (last step or singular).
+  /// episode ends here (last step, singular, or a contact in the step).
   bool endOfStep(const PlantState& s);
   /// The desired EE state at the target state (ICD NavState ee_*).
   gnc::EeState desired(const PlantState& s) const { return desiredEeState(m_sample, s.target); }
   /// Result so far (saturation counters: not known to the sim, left zero).
   const EpisodeResult& result() const { return m_result; }
+  /// The collision truth (its last tick's check: the replay rows).
+  const ClearanceTracker& clearanceTracker() const { return m_clearance; }
 
  private:
   gnc::EeErrors sense(const PlantState& s, double& sigma);
@@ -34,6 +39,8 @@ class EpisodeTruth {
   gnc::EpisodeScorer m_scorer;
   ScenarioSample m_sample;
   EpisodeResult m_result;
+  ClearanceTracker m_clearance;
+  double m_t = 0.0;  ///< s, at the last step end
 };
 
 }  // namespace syncarm::sim

@@ -10,8 +10,9 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the frame is written little-endian");
 
-// "SMC2": the payload gained the replay rows (SMC1 frames are refused, not misread).
-constexpr std::uint32_t kMagic = 0x3243'4D53;
+// "SMC3": the payload gained the collision truth (SMC2, SMC1 frames are
+// refused, not misread).
+constexpr std::uint32_t kMagic = 0x3343'4D53;
 constexpr std::size_t kHeader = 8;             // magic, payload length
 constexpr std::size_t kTrailer = 4;            // CRC-32C
 constexpr std::uint32_t kMaxPayload = 64U << 20;
@@ -106,10 +107,33 @@ class Reader {
   bool m_ok = true;
 };
 
-constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 2);
-// tick; r0, q_IB, qm, q_IT, goal, q_IG, ee, q_IEE, r_ax, r_tx, theta; known flag; 3 counters.
+constexpr std::size_t kSeriesRowBytes = 8 * (1 + 4 + 2 * gnc::kArmJoints + 3 + 3);
+// tick; r0, q_IB, qm, q_IT, goal, q_IG, ee, q_IEE, r_ax, r_tx, theta; known flag; 3 counters;
+// clearance and its two place names.
 constexpr std::size_t kReplayRowBytes =
-    8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3;
+    8 + 8 * (3 + 4 + gnc::kArmJoints + 4 + 3 + 4 + 3 + 4 + 3) + 1 + 8 * 3 + 8 + 2 * sizeof(sim::PlaceName);
+
+/// One replay row's fields, in order (docs/icd/mc-journal.md).
+template <typename Io, typename Row>
+void replayRowFields(Io& io, Row& row) {
+  io.field(row.tick);
+  io.field(row.r0);
+  io.field(row.qIB);
+  io.field(row.qm);
+  io.field(row.qIT);
+  io.field(row.goal);
+  io.field(row.qIG);
+  io.field(row.ee);
+  io.field(row.qIEE);
+  for (auto* v : {&row.rAx, &row.rTx, &row.theta}) io.field(*v);
+  io.field(row.saturationKnown);
+  io.field(row.saturation.baseTorqueTicks);
+  io.field(row.saturation.baseForceTicks);
+  io.field(row.saturation.jointTorqueTicks);
+  io.field(row.clearance);
+  io.field(row.clearancePart);
+  io.field(row.clearanceBody);
+}
 
 /// The payload's fields in order (docs/icd/mc-journal.md): Io is Writer with
 /// a const record or Reader with a record to fill.
@@ -125,6 +149,15 @@ void payloadFields(Io& io, Record& r) {
   io.field(s.success);
   io.field(s.entered);
   io.field(e.terminatedSingular);
+  io.field(e.terminatedCollision);
+  auto& c = e.clearance;
+  for (auto* v : {&c.minClearance, &c.t, &c.contactT}) io.field(*v);
+  io.field(c.part);
+  io.field(c.body);
+  io.field(c.contact);
+  io.field(c.selfContact);
+  for (auto& v : c.groupMin) io.field(v);
+  io.field(c.fclCalls);
   for (auto* v : {&s.firstEntryTime, &s.longestInside, &s.totalInside, &s.final.rAx, &s.final.rTx,
                   &s.final.rNorm, &s.final.theta, &e.rewardSum, &e.minSigma})
     io.field(*v);
@@ -144,23 +177,9 @@ void payloadFields(Io& io, Record& r) {
     io.field(row.baseAttitudeError);
     io.field(row.reward);
     io.field(row.sigmaMin);
+    io.field(row.minClearance);
   });
-  io.rows(r.replay, kReplayRowBytes, [&io](auto& row) {
-    io.field(row.tick);
-    io.field(row.r0);
-    io.field(row.qIB);
-    io.field(row.qm);
-    io.field(row.qIT);
-    io.field(row.goal);
-    io.field(row.qIG);
-    io.field(row.ee);
-    io.field(row.qIEE);
-    for (auto* v : {&row.rAx, &row.rTx, &row.theta}) io.field(*v);
-    io.field(row.saturationKnown);
-    io.field(row.saturation.baseTorqueTicks);
-    io.field(row.saturation.baseForceTicks);
-    io.field(row.saturation.jointTorqueTicks);
-  });
+  io.rows(r.replay, kReplayRowBytes, [&io](auto& row) { replayRowFields(io, row); });
 }
 
 std::uint32_t load32(const std::uint8_t* p) {

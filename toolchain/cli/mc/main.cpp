@@ -49,6 +49,8 @@ struct Options {
   std::string image;                    ///< policy image (--guidance policy)
   std::vector<std::string> publicKeys;  ///< trusted keys: full acceptance check
   bool resume = false;                  ///< continue the campaign in --out
+  bool noCollisionTruth = false;        ///< skip the per-tick collision truth (cost measurement)
+  bool fclEveryPair = false;  ///< collision truth: FCL on every pair (the reference)
   bool merge = false;                   ///< run nothing: write the files from the journal
   std::string shard;                    ///< "I/T": only episodes i with i % T == I
 };
@@ -252,6 +254,8 @@ int run(const Options& o, const tools::World& world) {
   }
   sim::EpisodeConfig ec = sim::makeEpisodeConfig(cfg, robot, campaign);
   ec.plantSubsteps = o.substeps;
+  ec.collisionTruth = !o.noCollisionTruth;
+  if (o.fclEveryPair) ec.truthSearch = sim::TruthSearch::kEveryPair;
   const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
   const bool lead = world.rank == 0;
   std::vector<tools::EpisodeRecord> all;
@@ -292,6 +296,17 @@ int run(const Options& o, const tools::World& world) {
   return writeOutputs(o, all, cfg, ec, info);
 }
 
+/// The plant's and the collision truth's options (sim/collision/README.md).
+void addPlantOptions(CLI::App& app, Options& o) {
+  app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--no-collision-truth", o.noCollisionTruth,
+               "skip the collision truth (FCL, every tick): no contact termination, clearance columns 1e+300");
+  app.add_flag("--fcl-every-pair", o.fclEveryPair,
+               "collision truth: FCL on every pair, every tick (the reference of the branch and bound)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -319,9 +334,7 @@ int main(int argc, char** argv) {
   app.add_option("--image", o.image, "policy image file (--guidance policy)");
   app.add_option("--public", o.publicKeys,
                  "trusted public key file(s): full image acceptance check");
-  app.add_option("--plant-substeps", o.substeps, "RK4 steps per 10 ms control tick")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  addPlantOptions(app, o);
   app.add_flag("--resume", o.resume,
                "continue the campaign in --out: keep the journal's episodes, run the rest");
   app.add_option("--shard", o.shard,

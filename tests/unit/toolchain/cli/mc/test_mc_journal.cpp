@@ -117,11 +117,14 @@ TEST(EpisodeRecord, AnSmc1FrameOrABadReplayFlagIsRefused) {
   std::vector<std::uint8_t> old = b;
   old[3] = '1';  // "SMC1": the frame before the replay rows
   EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
+  old[3] = '2';  // "SMC2": the frame before the collision truth
+  EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
   EXPECT_EQ(b[0], 'S');
-  EXPECT_EQ(b[3], '2');
-  // The last replay row's saturation flag (before its 3 counters and the CRC)
-  // set to 2, the CRC made right again: decode is strict about the flag.
-  const std::size_t flag = b.size() - 4 - 3 * 8 - 1;
+  EXPECT_EQ(b[3], '3');
+  // The last replay row's saturation flag (before its 3 counters, its
+  // clearance and place names, and the CRC) set to 2, the CRC made right
+  // again: decode is strict about the flag.
+  const std::size_t flag = b.size() - 4 - (8 + 2 * sizeof(sim::PlaceName)) - 3 * 8 - 1;
   ASSERT_EQ(b[flag], 1);
   b[flag] = 2;
   const std::uint32_t crc = nn::crc32c(b.data() + 8, b.size() - 12);
