@@ -33,8 +33,18 @@ gnc::EeState readDesired(const NavFrame& n) noexcept {
   return d;
 }
 
-void writeState(const gnc::RobotState& x, const gnc::EeState& desired, NavFrame& n) noexcept {
+model::TargetState readTarget(const NavFrame& n) noexcept {
+  model::TargetState t;
+  t.q = Eigen::Quaterniond(n.targetQ[0], n.targetQ[1], n.targetQ[2], n.targetQ[3]);
+  t.w = Eigen::Vector3d(n.targetW[0], n.targetW[1], n.targetW[2]);
+  return t;
+}
+
+void writeState(const gnc::RobotState& x, const gnc::EeState& desired,
+                const model::TargetState& target, NavFrame& n) noexcept {
   n.q0 = {x.q.q0.w(), x.q.q0.x(), x.q.q0.y(), x.q.q0.z()};
+  n.targetQ = {target.q.w(), target.q.x(), target.q.y(), target.q.z()};
+  n.targetW = {target.w.x(), target.w.y(), target.w.z()};
   for (int i = 0; i < 3; ++i) {
     n.r0[idx(i)] = x.q.r0(i);
     n.w0[idx(i)] = x.u(i);

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "fsw/gnc/ee_state.hpp"
+#include "fsw/model/target_rotation.hpp"
 
 namespace syncarm::app {
 
@@ -33,6 +34,8 @@ struct NavFrame {
   std::uint32_t jointFault = 0;    ///< 1: the joint bus reports a drive or bus fault
   std::array<double, 9> eeR{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< desired R_I,EE*, row-major
   std::array<double, 3> eeP{}, eeW{}, eeV{};
+  std::array<double, 4> targetQ{1.0, 0.0, 0.0, 0.0};  ///< q_IT, [w, x, y, z] (NavState target_q)
+  std::array<double, 3> targetW{};                    ///< rad/s, in T (NavState target_w)
 };
 
 /// Why the FSW is in HOLD (telemetry hold_reason).
@@ -46,6 +49,7 @@ enum class HoldReason : std::uint8_t {
   kNoPolicy = 6,
   kGuidanceFault = 7,
   kJointBus = 8,  ///< a joint drive lost / in EMCY / not operational, or bus-off
+  kRta = 9,       ///< run-time assurance: neither the policy nor DLS stays in the envelope
 };
 
 /// The guidance job's joint-rate command (rad/s, not yet clipped: the
@@ -93,8 +97,12 @@ struct GuidanceStatus {
 void readState(const NavFrame& n, gnc::RobotState& x) noexcept;
 /// The desired EE state of a frame.
 gnc::EeState readDesired(const NavFrame& n) noexcept;
-/// A frame's state part from a robot state and desired EE state (the
-/// in-process plant's nav input; seq, episode, tick and flags untouched).
-void writeState(const gnc::RobotState& x, const gnc::EeState& desired, NavFrame& n) noexcept;
+/// The target's attitude q_IT and body rate (in T) of a frame.
+model::TargetState readTarget(const NavFrame& n) noexcept;
+/// A frame's state part from a robot state, desired EE state and target
+/// state (the in-process plant's nav input; seq, episode, tick and flags
+/// untouched).
+void writeState(const gnc::RobotState& x, const gnc::EeState& desired,
+                const model::TargetState& target, NavFrame& n) noexcept;
 
 }  // namespace syncarm::app

@@ -61,11 +61,15 @@ void GuidanceTask::runLaw(exec::TaskContext& ctx, const NavFrame& n, const gnc::
   if (ctx.mode() != exec::Mode::kSync) return;  // control holds the arm anyway
   const double t = static_cast<double>(n.tick) * m_config.scoring.controlPeriod;
   gnc::ArmVector cmd;
-  const gnc::Status st = gnc::guide(*m_config.law, s, m_state, desired, t, cmd);
+  const model::TargetState target = readTarget(n);
+  const gnc::Status st = gnc::guide(*m_config.law, s, m_state, desired, target, t, cmd);
   if (st != gnc::Status::kOk) {
     if (m_config.policy && st == gnc::Status::kNotConfigured) {
       if (ctx.mode() != exec::Mode::kHold) ctx.requestMode(exec::Mode::kHold);
       m_status.holdRequest = static_cast<std::uint8_t>(HoldReason::kNoPolicy);
+    } else if (st == gnc::Status::kHold) {  // the RTA guard: no command stays in the envelope
+      if (ctx.mode() != exec::Mode::kHold) ctx.requestMode(exec::Mode::kHold);
+      m_status.holdRequest = static_cast<std::uint8_t>(HoldReason::kRta);
     } else {
       ++m_status.guidanceFaults;
       m_config.events->report(events::kGuidanceFault, exec::Severity::kWarningLo,

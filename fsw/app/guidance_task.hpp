@@ -8,7 +8,9 @@
 //   4. in SYNC, the guidance law (DLS baseline or the network) -> RateCommand,
 //      published to control at 30n + D.
 // Faults: the law failing -> zero command, counter, event; the network with
-// no active image -> HOLD (no-policy). Stale or idle nav -> no command.
+// no active image -> HOLD (no-policy); the run-time assurance guard's
+// kHold (gnc::RtaGuidance: neither law's command stays in the envelope) ->
+// HOLD (rta). Stale or idle nav -> no command.
 #include <optional>
 
 #include "fsw/app/gnc_ports.hpp"

@@ -15,6 +15,12 @@ double norm2(const double* v) noexcept { return v[0] * v[0] + v[1] * v[1] + v[2]
 
 bool within(const double* v, double bound) noexcept { return norm2(v) <= bound * bound; }
 
+// |q|^2 within 1 +- kNavUnitTolerance.
+bool unitQuaternion(const double* q) noexcept {
+  const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  return n2 >= 1.0 - kNavUnitTolerance && n2 <= 1.0 + kNavUnitTolerance;
+}
+
 // Row-major R: R R^T = I within kNavUnitTolerance per element, det R > 0.
 bool isRotation(const double* r) noexcept {
   for (int i = 0; i < 3; ++i) {
@@ -36,16 +42,17 @@ int checkNavState(const syncarm_msg_NavState& s, std::uint32_t runId) noexcept {
   if (s.run_id != runId) return ev::kWrongRun;
   if (!io::allFinite(s.r0, 3) || !io::allFinite(s.q0, 4) || !io::allFinite(s.w0, 3) ||
       !io::allFinite(s.r0dot, 3) || !io::allFinite(s.ee_R, 9) || !io::allFinite(s.ee_p, 3) ||
-      !io::allFinite(s.ee_w, 3) || !io::allFinite(s.ee_v, 3)) {
+      !io::allFinite(s.ee_w, 3) || !io::allFinite(s.ee_v, 3) || !io::allFinite(s.target_q, 4) ||
+      !io::allFinite(s.target_w, 3)) {
     return ev::kNonFinite;
   }
   if (!within(s.r0, kNavMaxPosition) || !within(s.ee_p, kNavMaxPosition) ||
       !within(s.w0, kNavMaxRate) || !within(s.ee_w, kNavMaxRate) ||
-      !within(s.r0dot, kNavMaxSpeed) || !within(s.ee_v, kNavMaxSpeed)) {
+      !within(s.r0dot, kNavMaxSpeed) || !within(s.ee_v, kNavMaxSpeed) ||
+      !within(s.target_w, kNavMaxRate)) {
     return ev::kOutOfRange;
   }
-  const double n2 = s.q0[0] * s.q0[0] + s.q0[1] * s.q0[1] + s.q0[2] * s.q0[2] + s.q0[3] * s.q0[3];
-  if (n2 < 1.0 - kNavUnitTolerance || n2 > 1.0 + kNavUnitTolerance) return ev::kBadQuaternion;
+  if (!unitQuaternion(s.q0) || !unitQuaternion(s.target_q)) return ev::kBadQuaternion;
   return isRotation(s.ee_R) ? 0 : ev::kBadRotation;
 }
 
@@ -134,6 +141,8 @@ void NavInput::fill(NavFrame& f) noexcept {
   std::memcpy(f.eeP.data(), m_nav.ee_p, sizeof(m_nav.ee_p));
   std::memcpy(f.eeW.data(), m_nav.ee_w, sizeof(m_nav.ee_w));
   std::memcpy(f.eeV.data(), m_nav.ee_v, sizeof(m_nav.ee_v));
+  std::memcpy(f.targetQ.data(), m_nav.target_q, sizeof(m_nav.target_q));
+  std::memcpy(f.targetW.data(), m_nav.target_w, sizeof(m_nav.target_w));
   f.qm = m_joint.qm;
   f.qmdot = m_joint.qmdot;
   f.jointMissing = m_joint.missing;

@@ -22,7 +22,7 @@ namespace syncarm::app {
 /// target, spin <= 3.5 deg/s, EE speed < 0.1 m/s), so only a broken
 /// estimator or link reaches them.
 inline constexpr double kNavMaxPosition = 100.0;  ///< m: |r0|, |ee_p|
-inline constexpr double kNavMaxRate = 1.0;        ///< rad/s: |w0|, |ee_w|
+inline constexpr double kNavMaxRate = 1.0;        ///< rad/s: |w0|, |ee_w|, |target_w|
 inline constexpr double kNavMaxSpeed = 10.0;      ///< m/s: |r0dot|, |ee_v|
 /// |q0|^2 within 1 +- this; each element of ee_R ee_R^T - I within +- this.
 inline constexpr double kNavUnitTolerance = 0.02;
@@ -30,8 +30,9 @@ inline constexpr double kNavUnitTolerance = 0.02;
 /// Why a NavState sample is refused (an io::events::RejectReason), 0 when it
 /// is accepted, checked in this order: another run (kWrongRun), a NaN or
 /// infinity in a field the FSW uses (kNonFinite), a vector beyond its bound
-/// above (kOutOfRange), q0 not unit (kBadQuaternion), ee_R not a rotation
-/// (kBadRotation). target_q and target_w are not used and not checked.
+/// above (kOutOfRange; target_w as w0), q0 or target_q not unit
+/// (kBadQuaternion), ee_R not a rotation (kBadRotation). target_q and
+/// target_w feed the run-time assurance guard's prediction.
 int checkNavState(const syncarm_msg_NavState& s, std::uint32_t runId) noexcept;
 
 /// kTickBackwards when (episode, tick) is of the episode last accepted and

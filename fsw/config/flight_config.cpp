@@ -23,26 +23,31 @@ using Path = std::array<char, kMaxPathSize>;
 /// Where a row's value lives in a FlightConfig: exactly one pointer is set.
 struct Target {
   double* real = nullptr;          ///< kReal, kDegrees (SI)
-  std::uint32_t* ticks = nullptr;  ///< kTicks
+  std::uint32_t* ticks = nullptr;  ///< kTicks, kCount
   Path* path = nullptr;            ///< kPath
+  bool* flag = nullptr;            ///< kFlag
 };
 
 Target targetOf(double& f) noexcept {
-  return {&f, nullptr, nullptr};
+  return {&f, nullptr, nullptr, nullptr};
 }
 Target targetOf(std::uint32_t& f) noexcept {
-  return {nullptr, &f, nullptr};
+  return {nullptr, &f, nullptr, nullptr};
 }
 Target targetOf(Path& f) noexcept {
-  return {nullptr, nullptr, &f};
+  return {nullptr, nullptr, &f, nullptr};
+}
+Target targetOf(bool& f) noexcept {
+  return {nullptr, nullptr, nullptr, &f};
 }
 
 /// True when a field of type T can hold a value of type `t`.
 template <class T>
 constexpr bool holds(KeyType t) noexcept {
   if constexpr (std::is_same_v<T, double>) return t == KeyType::kReal || t == KeyType::kDegrees;
-  if constexpr (std::is_same_v<T, std::uint32_t>) return t == KeyType::kTicks;
+  if constexpr (std::is_same_v<T, std::uint32_t>) return t == KeyType::kTicks || t == KeyType::kCount;
   if constexpr (std::is_same_v<T, Path>) return t == KeyType::kPath;
+  if constexpr (std::is_same_v<T, bool>) return t == KeyType::kFlag;
   return false;
 }
 
@@ -69,6 +74,7 @@ void storeNumber(std::size_t k, double x, FlightConfig& c) noexcept {
   const Target t = targetOf(k, c);
   if (t.real != nullptr) *t.real = toSi(kFlightKeys[k], x);
   if (t.ticks != nullptr) *t.ticks = static_cast<std::uint32_t>(x);
+  if (t.flag != nullptr) *t.flag = x != 0.0;
 }
 
 /// Every field a row fills set to zero (the output on failure).
@@ -79,6 +85,7 @@ FlightConfig zeroed() noexcept {
     if (t.real != nullptr) *t.real = 0.0;
     if (t.ticks != nullptr) *t.ticks = 0;
     if (t.path != nullptr) t.path->fill('\0');
+    if (t.flag != nullptr) *t.flag = false;
   }
   return c;
 }
@@ -127,9 +134,11 @@ S parseValue(const KeyRow& k, std::string_view v, double& x) noexcept {
   if (r.ec == std::errc::result_out_of_range) return S::kOutOfRange;
   if (r.ec != std::errc{} || r.ptr != end) return S::kNotANumber;
   if (!std::isfinite(x)) return S::kNonFinite;
+  if (k.type == KeyType::kFlag) return x == 0.0 || x == 1.0 ? S::kOk : S::kOutOfRange;
   if (!(x > 0.0)) return S::kWrongSign;
   if (x > k.max) return S::kOutOfRange;
-  if (k.type == KeyType::kTicks && x != std::floor(x)) return S::kNotAnInteger;
+  const bool whole = k.type == KeyType::kTicks || k.type == KeyType::kCount;
+  if (whole && x != std::floor(x)) return S::kNotAnInteger;
   return S::kOk;
 }
 
@@ -267,7 +276,11 @@ std::size_t rangeText(const KeyRow& r, char* buf, std::size_t size) noexcept {
       n = std::snprintf(buf, size, "(0, %g]", r.max);
       break;
     case KeyType::kTicks:
+    case KeyType::kCount:
       n = std::snprintf(buf, size, "1..%g", r.max);
+      break;
+    case KeyType::kFlag:
+      n = std::snprintf(buf, size, "0 or 1");
       break;
     case KeyType::kPath:
       buf[0] = '\0';

@@ -10,8 +10,9 @@
 // token starts; blank lines are ignored; degrees at this edge (keys ending in
 // _deg, _deg_s), SI inside. The keys, their ranges, units and defaults are
 // the rows of fsw/config/flight_keys.hpp; every key is required except
-// guidance_deadline_ticks (default exec::kDefaultGuidanceDeadline) and the
-// clearance monitor's margin and geometry (defaults: gnc::ClearanceGeometry).
+// guidance_deadline_ticks (default exec::kDefaultGuidanceDeadline), the
+// clearance monitor's margin and geometry (defaults: gnc::ClearanceGeometry)
+// and the run-time assurance parameters (defaults: gnc::RtaParams).
 //
 // Flight rules: no heap, no exceptions; the file is read into a stack buffer
 // with POSIX calls; every value is checked and the first problem is returned
@@ -25,6 +26,7 @@
 #include "fsw/config/flight_keys.hpp"
 #include "fsw/gnc/clearance_config.hpp"
 #include "fsw/gnc/gnc_config.hpp"
+#include "fsw/gnc/rta_config.hpp"
 
 namespace syncarm::config {
 
@@ -50,6 +52,8 @@ struct FlightConfig {
   std::uint32_t guidanceDeadlineTicks = defaultTicks(FlightKey::kGuidanceDeadline);
   /// The clearance monitor's margin and geometry, m (fsw/gnc/clearance.hpp).
   gnc::ClearanceGeometry clearance;
+  /// The run-time assurance guard's switch, thresholds and timing (fsw/gnc/rta_guidance.hpp).
+  gnc::RtaParams rta;
   std::array<char, kMaxPathSize> urdfPath{};  ///< NUL-terminated; relative: to the table's folder
 };
 
@@ -67,8 +71,8 @@ enum class [[nodiscard]] FlightConfigStatus : std::uint8_t{
     kMissingKey,    ///< a required key absent (line 0)
     kNotANumber,    ///< the value does not parse as a decimal number
     kNonFinite,     ///< nan or inf
-    kWrongSign,     ///< zero or negative: every value of the table must be > 0
-    kOutOfRange,    ///< outside the key's range (or a literal beyond double)
+    kWrongSign,     ///< zero or negative: every value but a flag's must be > 0
+    kOutOfRange,    ///< outside the key's range (a flag: not 0 or 1; or a literal beyond double)
     kNotAnInteger,  ///< a tick count with a fraction
     kPathTooLong,   ///< the resolved URDF path does not fit kMaxPathSize
 };

@@ -5,7 +5,7 @@
 // (flight_config.cpp), the key table of README.md (checked by
 // tests/unit/fsw/config/test_flight_table_doc.cpp) and the in-code defaults
 // of the parameter structs (gnc::ControllerGains, gnc::ActuatorLimits,
-// gnc::SuccessThresholds, the singularity threshold, the nav stale limit)
+// gnc::SuccessThresholds, gnc::RtaParams, the singularity threshold, the nav stale limit)
 // all come from these rows; no other list of the keys exists.
 //
 // A leaf header: it names FlightConfig's fields only as tokens, expanded in
@@ -42,6 +42,8 @@ enum class KeyType : std::uint8_t {
   kDegrees,  ///< a decimal number in degrees; stored as x * core::kRadPerDeg (rad)
   kTicks,    ///< a whole number of control ticks
   kPath,     ///< a file path, relative to the table's folder or absolute
+  kCount,    ///< a whole number of something else (agent steps); >= 1 like a tick count
+  kFlag,     ///< a switch: 0 (off) or 1 (on); the one type whose value may be 0
 };
 
 /// Whether a key must be given.
@@ -51,7 +53,7 @@ enum class Need : std::uint8_t {
 };
 
 // The rows. Columns: enumerator, key, type, largest value (file units; every
-// value is > 0, a tick count >= 1), unit (file units), default (file units:
+// value is > 0, a tick count or count >= 1, a flag 0 or 1 with largest value 1), unit (file units), default (file units:
 // what an optional key takes when absent, and every in-code default; the
 // shipped table holds it too), need, the FlightConfig field, meaning.
 // clang-format off
@@ -115,6 +117,28 @@ enum class Need : std::uint8_t {
     "panels' outer edge, at y_T = +-outer (SPEC §3)")                                                         \
   X(kPanelThickness, "panel_thickness_m", kReal, 1.0, "m", 0.02, kOptional,                        \
     clearance.panelThickness, "panels' thickness along z_T, centred on z_T = 0 (ours)")            \
+  /* Run-time assurance (fsw/gnc/rta_guidance.hpp, fsw/gnc/README.md "Run-time assurance"): */    \
+  /* the guard over the policy, DLS the recovery; optional, the shipped table holds them. */      \
+  X(kRtaEnabled, "rta_enabled", kFlag, 1.0, "", 0.0, kOptional, rta.enabled,                       \
+    "run-time assurance on (1) or off (0): off, guidance is the primary law alone")               \
+  X(kRtaSigmaMin, "rta_sigma_min", kReal, 1.0, "mixed", 0.02, kOptional, rta.sigmaMin,             \
+    "RTA: predicted sigma_min of J_m below it violates; > singularity_threshold")                 \
+  X(kRtaJointMargin, "rta_joint_margin_deg", kDegrees, 90.0, "deg", 2.0, kOptional,                \
+    rta.jointMargin, "RTA: predicted joint angle nearer a URDF limit than this violates")         \
+  X(kRtaDwell, "rta_dwell_steps", kCount, 1000.0, "steps", 10.0, kOptional, rta.dwellSteps,        \
+    "RTA: agent steps the recovery law flies at least, once switched in")                          \
+  X(kRtaReturnClearance, "rta_return_clearance_m", kReal, 1.0, "m", 0.02, kOptional,               \
+    rta.returnClearance, "RTA hysteresis: the primary returns only with this more clearance")     \
+  X(kRtaReturnSigma, "rta_return_sigma", kReal, 1.0, "mixed", 0.005, kOptional, rta.returnSigma,   \
+    "RTA hysteresis: ... and this much more sigma_min than rta_sigma_min")                         \
+  X(kRtaReturnJoint, "rta_return_joint_deg", kDegrees, 90.0, "deg", 1.0, kOptional,                \
+    rta.returnJoint, "RTA hysteresis: ... and this much more joint margin")                        \
+  X(kRtaGrowthSteps, "rta_growth_steps", kCount, 1400.0, "steps", 20.0, kOptional,                 \
+    rta.growthSteps, "RTA: the EE error growing this many agent steps in a row violates")          \
+  X(kRtaGrowthPosition, "rta_growth_position_m", kReal, 1.0, "m", 0.001, kOptional,                \
+    rta.growthPosition, "RTA: a step grows the error when |r~| rises by more than this")          \
+  X(kRtaGrowthAngle, "rta_growth_angle_deg", kDegrees, 180.0, "deg", 0.1, kOptional,               \
+    rta.growthAngle, "RTA: ... or theta~ by more than this")                                       \
   X(kUrdf, "urdf", kPath, 0.0, "", 0.0, kRequired, urdfPath,                                       \
     "the controller's model (URDF), relative to the table's folder or absolute")
 // clang-format on
@@ -166,10 +190,16 @@ constexpr double defaultSi(FlightKey k) noexcept {
   return toSi(keyRow(k), keyRow(k).defaultValue);
 }
 
-/// The default of the tick count `k`.
+/// The default of the tick count (or count) `k`.
 constexpr std::uint32_t defaultTicks(FlightKey k) noexcept {
   return static_cast<std::uint32_t>(keyRow(k).defaultValue);
 }
+
+/// The default of the count `k` (agent steps ...).
+constexpr std::uint32_t defaultCount(FlightKey k) noexcept { return defaultTicks(k); }
+
+/// The default of the flag `k`.
+constexpr bool defaultFlag(FlightKey k) noexcept { return keyRow(k).defaultValue != 0.0; }
 
 /// The largest value of `k` in SI units.
 constexpr double maxSi(FlightKey k) noexcept {
@@ -177,16 +207,21 @@ constexpr double maxSi(FlightKey k) noexcept {
 }
 
 /// The rows are consistent (cFE-style table verification at compile time):
-/// every number key's default is inside its range, a tick count's a whole
-/// number; a path has neither.
+/// every number key's default is inside its range, a tick count's (or
+/// count's) a whole number; a flag's range is 0..1 and its default 0 or 1;
+/// a path has neither.
 constexpr bool rowsAreValid() noexcept {
   for (const KeyRow& r : kFlightKeys) {
     if (r.type == KeyType::kPath) {
       if (r.max != 0.0 || r.defaultValue != 0.0) return false;
       continue;
     }
+    if (r.type == KeyType::kFlag) {
+      if (r.max != 1.0 || (r.defaultValue != 0.0 && r.defaultValue != 1.0)) return false;
+      continue;
+    }
     if (!(r.defaultValue > 0.0) || r.defaultValue > r.max) return false;
-    if (r.type == KeyType::kTicks &&
+    if ((r.type == KeyType::kTicks || r.type == KeyType::kCount) &&
         (r.defaultValue < 1.0 ||
          r.defaultValue != static_cast<double>(static_cast<std::uint32_t>(r.defaultValue))))
       return false;

@@ -16,8 +16,9 @@ Sensing sense(const model::RobotModel& model, model::RobotData& data, const Robo
 }
 
 Status guide(GuidanceLaw& law, const Sensing& s, const RobotState& x, const EeState& desired,
-             double t, ArmVector& cmd) {
-  const Status st = law.step(GuidanceInput{s.observation, x, desired, s.measured, t}, cmd);
+             const model::TargetState& target, double t, ArmVector& cmd) {
+  const Status st =
+      law.step(GuidanceInput{s.observation, x, desired, s.measured, t, &target}, cmd);
   if (st != Status::kOk) cmd.setZero();
   return st;
 }

@@ -32,10 +32,12 @@ struct Sensing {
 Sensing sense(const model::RobotModel& model, model::RobotData& data, const RobotState& x,
               const EeState& desired);
 
-/// The law's command from the sensing `s` of the state x at time t (s since
-/// the start of the episode). The law's status; on any but kOk, cmd is zero.
+/// The law's command from the sensing `s` of the state x and the target
+/// state `target` (q_IT, w_T in T) at time t (s since the start of the
+/// episode). The law's status; on any but kOk, cmd is zero.
 [[nodiscard]] Status guide(GuidanceLaw& law, const Sensing& s, const RobotState& x,
-                           const EeState& desired, double t, ArmVector& cmd);
+                           const EeState& desired, const model::TargetState& target, double t,
+                           ArmVector& cmd);
 
 /// The control tick: the synchronized base trajectory, the integrated arm
 /// reference and the Eq. 8 controller. One per control thread.

@@ -27,6 +27,10 @@ enum class Status {
   kNotConfigured,  ///< a step before configure()
   kBadArgument,    ///< a size or value out of range (e.g. NaN state)
   kSingular,       ///< the arm Jacobian is below the singularity threshold
+  /// Run-time assurance: neither the primary's nor the recovery's command
+  /// stays in the envelope (fsw/gnc/rta_guidance.hpp); the command is zero
+  /// and the executive goes to HOLD.
+  kHold,
 };
 
 /// Table 1 gains (paper §3.2): scalar, the same for every base / arm DoF.

@@ -4,6 +4,7 @@
 // seven joint-rate commands out (rad/s, |.| <= 3 deg/s each).
 
 #include "fsw/gnc/ee_state.hpp"
+#include "fsw/model/target_rotation.hpp"
 
 namespace syncarm::gnc {
 
@@ -14,6 +15,11 @@ struct GuidanceInput {
   const EeState& desired;          ///< desired EE state, in I
   const EeState& measured;         ///< measured EE state, in I
   double t = 0.0;                  ///< s since the start of the episode
+  /// The target's attitude q_IT and body rate w_T (rad/s, in T), the nav
+  /// state's target_q / target_w; its CoM is I's origin (SPEC §2). The run-
+  /// time assurance guard needs it (fsw/gnc/rta_guidance.hpp); the other
+  /// laws ignore it. nullptr: not known (the guard refuses the step).
+  const model::TargetState* target = nullptr;
 };
 
 /// A guidance law. Implementations allocate nothing in step().

@@ -118,7 +118,8 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   gnc::ArmVector cmd;
   do {
     // A failing guidance step holds the arm (zero rate command: HOLD, SPEC §7).
-    (void)gnc::guide(guidance, m_sensed, m_controllerState, m_desired, m_record.t, cmd);
+    (void)gnc::guide(guidance, m_sensed, m_controllerState, m_desired, m_plant.state().target,
+                     m_record.t, cmd);
     const StepRecord& r = step(cmd);
     if (observer != nullptr) observer->onStep(r, m_plant.state());
     result.rewardSum += r.reward;

@@ -66,7 +66,7 @@ void LockstepRun::tick() {
   f.seq = m_tick + 1;
   f.episode = 1;
   f.tick = static_cast<std::uint32_t>(m_tick);
-  app::writeState(gnc::RobotState{s.q, s.u}, m_truth->desired(s), f);
+  app::writeState(gnc::RobotState{s.q, s.u}, m_truth->desired(s), s.target, f);
   SYNCARM_ASSERT(m_clock.release(m_tick) == exec::Status::kOk);  // our own clock, in sequence
   SYNCARM_ASSERT(m_exec.waitForJob(exec::kControl, kJobWaitNs) == exec::Status::kOk);
   const app::ActuatorFrame& a = m_torque.pending();

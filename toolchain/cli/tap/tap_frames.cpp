@@ -23,7 +23,7 @@ bool unitQuaternion(const double* q) noexcept {
 const char* holdReasonName(std::uint8_t r) noexcept {
   static constexpr const char* kNames[] = {"none",     "command",  "nav-stale",
                                            "overrun",  "deadline-miss", "watchdog",
-                                           "no-policy", "guidance-fault", "joint-bus"};
+                                           "no-policy", "guidance-fault", "joint-bus", "rta"};
   return r < sizeof kNames / sizeof kNames[0] ? kNames[r] : "?";
 }
 

@@ -63,6 +63,7 @@ syncarm_msg_NavState navSample(const gnc::RobotState& x, std::uint32_t episode, 
   std::memcpy(s.w0, f.w0.data(), sizeof(s.w0));
   std::memcpy(s.r0dot, f.r0dot.data(), sizeof(s.r0dot));
   std::memcpy(s.ee_R, f.eeR.data(), sizeof(s.ee_R));
+  std::memcpy(s.target_q, f.targetQ.data(), sizeof(s.target_q));
   return s;
 }
 

@@ -49,6 +49,8 @@ syncarm_msg_NavState goodNav(std::uint32_t tick = 10) {
   s.episode = 2;
   s.tick = tick;
   s.q0[0] = 1.0;
+  s.target_q[0] = 1.0;
+  s.target_w[2] = 0.05;
   s.r0[0] = -5.0;
   s.w0[0] = 0.05;  // 2.9 deg/s
   s.ee_p[0] = -0.5;
@@ -73,7 +75,9 @@ const NavField kNavFields[] = {
     {"ee_w", [](syncarm_msg_NavState& s) { return s.ee_w; }, 3, 1.001, ev::kOutOfRange},
     {"r0dot", [](syncarm_msg_NavState& s) { return s.r0dot; }, 3, 10.01, ev::kOutOfRange},
     {"ee_v", [](syncarm_msg_NavState& s) { return s.ee_v; }, 3, 10.01, ev::kOutOfRange},
+    {"target_w", [](syncarm_msg_NavState& s) { return s.target_w; }, 3, 1.001, ev::kOutOfRange},
     {"q0", [](syncarm_msg_NavState& s) { return s.q0; }, 4, 0.2, ev::kBadQuaternion},
+    {"target_q", [](syncarm_msg_NavState& s) { return s.target_q; }, 4, 0.2, ev::kBadQuaternion},
     {"ee_R", [](syncarm_msg_NavState& s) { return s.ee_R; }, 9, 0.2, ev::kBadRotation},
 };
 

@@ -49,14 +49,23 @@ const Key kKeys[] = {
     {"panel_inner_m", "0.5", "10", "10.001"},
     {"panel_outer_m", "2", "20", "20.001"},
     {"panel_thickness_m", "0.02", "1", "1.001"},
+    {"rta_sigma_min", "0.02", "1", "1.001"},
+    {"rta_joint_margin_deg", "2", "90", "90.001"},
+    {"rta_dwell_steps", "10", "1000", "1001"},
+    {"rta_return_clearance_m", "0.02", "1", "1.001"},
+    {"rta_return_sigma", "0.005", "1", "1.001"},
+    {"rta_return_joint_deg", "1", "90", "90.001"},
+    {"rta_growth_steps", "20", "1400", "1401"},
+    {"rta_growth_position_m", "0.001", "1", "1.001"},
+    {"rta_growth_angle_deg", "0.1", "180", "180.001"},
 };
 
 // The list above is this test's own (from the SPEC and README): it must
-// cover every numeric row of the table, in the table's order.
+// cover every numeric row of the table but the flags, in the table's order.
 TEST(FlightConfigValues, TheListCoversEveryNumericRow) {
   std::size_t numeric = 0;
   for (const config::KeyRow& r : config::kFlightKeys) {
-    if (r.type == config::KeyType::kPath) continue;
+    if (r.type == config::KeyType::kPath || r.type == config::KeyType::kFlag) continue;
     ASSERT_LT(numeric, std::size(kKeys)) << r.name << " is not in this test's list";
     EXPECT_STREQ(kKeys[numeric].name, r.name);
     ++numeric;
@@ -103,6 +112,38 @@ TEST(FlightConfigValues, EachKeyAtItsBoundIsAccepted) {
     EXPECT_TRUE(r.ok()) << kKeys[k].name << " " << kKeys[k].bound << ": "
                         << config::toString(r.status);
   }
+}
+
+// The one flag, rta_enabled: 0 and 1 only (the one value that may be 0);
+// absent, its default (off). Anything else is refused with its line and key.
+TEST(FlightConfigValues, TheRtaFlagIsZeroOrOne) {
+  const std::string base = table(0, kKeys[0].good);
+  const struct {
+    const char* value;
+    S status;
+    bool enabled;
+  } cases[] = {{"1", S::kOk, true},          {"0", S::kOk, false},
+               {"2", S::kOutOfRange, false}, {"0.5", S::kOutOfRange, false},
+               {"-1", S::kOutOfRange, false}, {"nan", S::kNonFinite, false},
+               {"on", S::kNotANumber, false}};
+  for (const auto& c : cases) {
+    config::FlightConfig out;
+    const config::FlightConfigResult r =
+        config::parseFlightConfig(base + "rta_enabled " + c.value + "\n", "", out);
+    EXPECT_EQ(r.status, c.status) << c.value << ": " << config::toString(r.status);
+    EXPECT_EQ(out.rta.enabled, c.enabled) << c.value;
+    if (c.status != S::kOk) {
+      EXPECT_EQ(r.line, std::size(kKeys) + 2) << c.value;
+      ASSERT_NE(r.key, nullptr);
+      EXPECT_STREQ(r.key, "rta_enabled");
+    }
+  }
+  config::FlightConfig absent;
+  ASSERT_TRUE(config::parseFlightConfig(base, "", absent).ok());
+  EXPECT_FALSE(absent.rta.enabled);
+  char range[32];
+  (void)config::rangeText(config::keyRow(config::FlightKey::kRtaEnabled), range, sizeof range);
+  EXPECT_STREQ(range, "0 or 1");
 }
 
 }  // namespace

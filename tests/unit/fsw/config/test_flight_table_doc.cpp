@@ -37,6 +37,10 @@ const char* typeName(KeyType t) {
       return "ticks";
     case KeyType::kPath:
       return "path";
+    case KeyType::kCount:
+      return "count";
+    case KeyType::kFlag:
+      return "flag";
   }
   return "?";
 }
@@ -160,6 +164,17 @@ TEST(FlightTableDoc, TheShippedTableHoldsEveryRowsDefault) {
   EXPECT_EQ(shipped.singularityThreshold, d.singularityThreshold);
   EXPECT_EQ(shipped.navStaleLimitTicks, d.navStaleLimitTicks);
   EXPECT_EQ(shipped.guidanceDeadlineTicks, d.guidanceDeadlineTicks);
+  EXPECT_EQ(shipped.clearance.keepOut, d.clearance.keepOut);
+  EXPECT_EQ(shipped.rta.enabled, d.rta.enabled);
+  EXPECT_EQ(shipped.rta.sigmaMin, d.rta.sigmaMin);
+  EXPECT_EQ(shipped.rta.jointMargin, d.rta.jointMargin);
+  EXPECT_EQ(shipped.rta.dwellSteps, d.rta.dwellSteps);
+  EXPECT_EQ(shipped.rta.returnClearance, d.rta.returnClearance);
+  EXPECT_EQ(shipped.rta.returnSigma, d.rta.returnSigma);
+  EXPECT_EQ(shipped.rta.returnJoint, d.rta.returnJoint);
+  EXPECT_EQ(shipped.rta.growthSteps, d.rta.growthSteps);
+  EXPECT_EQ(shipped.rta.growthPosition, d.rta.growthPosition);
+  EXPECT_EQ(shipped.rta.growthAngle, d.rta.growthAngle);
   EXPECT_EQ(d.urdfPath[0], '\0');
 }
 
@@ -176,6 +191,14 @@ TEST(FlightTableDoc, EveryInCodeDefaultIsTheRowsDefault) {
   EXPECT_EQ(syncarm::gnc::DlsParams{}.rateLimit, cap);
   EXPECT_EQ(syncarm::nn::kMaxActionScale, static_cast<float>(cap));
   EXPECT_EQ(syncarm::gnc::SuccessThresholds{}.angle, 5.0 * (3.141592653589793 / 180.0));
+  // Run-time assurance: off by default in this branch; its sigma threshold
+  // above the terminating one; its angles converted as the parser does.
+  const syncarm::gnc::RtaParams rta;
+  EXPECT_FALSE(rta.enabled);
+  EXPECT_GT(rta.sigmaMin, syncarm::gnc::kDefaultSingularityThreshold);
+  EXPECT_EQ(rta.jointMargin, 2.0 * (3.141592653589793 / 180.0));
+  EXPECT_EQ(rta.dwellSteps, 10u);
+  EXPECT_EQ(rta.growthSteps, 20u);
 }
 
 }  // namespace
