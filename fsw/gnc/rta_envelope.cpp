@@ -45,7 +45,9 @@ Eigen::Quaterniond rotationQuaternion(const Eigen::Vector3d& phi) {
 
 Status RtaEnvelope::configure(const model::RobotModel& model, const RtaSetup& setup) {
   m_model = nullptr;
-  if (model.n != kArmJoints || !paramsOk(setup)) return Status::kBadArgument;
+  if (model.n != kArmJoints || !paramsOk(setup) || (setup.groups & ~unsigned{kGroupAll}) != 0u) {
+    return Status::kBadArgument;
+  }
   const double room = 2.0 * (setup.params.jointMargin + setup.params.returnJoint);
   for (int i = 0; i < kArmJoints; ++i) {
     const model::JointLimits& l = model.limits[static_cast<std::size_t>(i + 1)];
@@ -92,7 +94,7 @@ std::uint32_t RtaEnvelope::check(const RobotState& x, const model::TargetState& 
 
   // eeJacobian runs forwardKinematics: the monitor reads the same frames.
   const double sigma = sigmaMin(armJacobian(model::eeJacobian(*m_model, *m_data, m_q)));
-  if (m_monitor.check(*m_model, *m_data, m_oMt, m_result) != Status::kOk) {
+  if (m_monitor.check(*m_model, *m_data, m_oMt, m_result, m_setup.groups) != Status::kOk) {
     fired |= kRtaPredict;  // a non-finite predicted pose: the safe value, a violation
   }
   m.clearance = m_result.clearance - m_setup.clearance.keepOut;

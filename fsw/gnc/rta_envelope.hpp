@@ -36,6 +36,11 @@ struct RtaSetup {
   double rateLimit = config::defaultSi(config::FlightKey::kJointRateCmdMax);
   /// s: the prediction horizon, one agent step (30 ticks of 10 ms).
   double stepS = exec::periodS(exec::kGuidancePeriodTicks);
+  /// The monitor's pair groups the guard checks (PairGroup bits): the target
+  /// and the base. Not the self pairs: links 3 and 5 overlap in Eq. 15's
+  /// tent under the geometry contract (fsw/gnc/README.md, "Known limit"), so
+  /// a self check would fire on every nominal state.
+  unsigned groups = kGroupTarget | kGroupBase;
 };
 
 /// Extra margins a command must keep (zero: the checks; the return margins:

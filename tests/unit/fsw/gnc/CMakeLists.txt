@@ -29,3 +29,9 @@ else()
   syncarm_unrunnable_test(test_fsw_gnc_clearance_fcl
     "FCL not found: install libfcl-dev (toolchain/bootstrap)" unit)
 endif()
+# Run-time assurance: the envelope against predictions and monitors of its
+# own, the guard's switching in a kinematic rig (rta_fixtures.hpp).
+syncarm_add_gtest(test_fsw_gnc_rta
+  SOURCES test_rta_envelope.cpp test_rta_guidance.cpp
+  LIBS syncarm_gnc
+  LABELS unit)

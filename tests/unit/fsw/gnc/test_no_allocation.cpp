@@ -1,12 +1,15 @@
 // STYLE §4: the controller tick, the guidance step and the guidance-support
-// functions allocate nothing after configure().
+// functions allocate nothing after configure(); nor does the run-time
+// assurance guard, in each of its modes.
 
 #include <gtest/gtest.h>
 
 #include "fsw/gnc/clearance.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/gnc/observation.hpp"
+#include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/reward.hpp"
+#include "fsw/gnc/rta_guidance.hpp"
 #include "fsw/gnc/success_monitor.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/unit/fsw/gnc/gnc_fixtures.hpp"
@@ -57,6 +60,35 @@ TEST(NoAllocation, ControllerGuidanceObservationRewardMonitor) {
   sink += near.clearance;
   EXPECT_EQ(scope.count(), 0U) << "allocations on the control / guidance path";
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(NoAllocation, RunTimeAssuranceInEachMode) {
+  const model::RobotModel m = test::loadServicer();
+  DlsGuidance primary, recovery;
+  ASSERT_EQ(primary.configure(m, DlsParams{}), Status::kOk);
+  ASSERT_EQ(recovery.configure(m, DlsParams{}), Status::kOk);
+  RtaGuidance rta(primary, recovery);
+  RtaSetup setup;
+  setup.params.enabled = true;
+  ASSERT_EQ(rta.configure(m, setup), Status::kOk);
+  model::RobotData data(m);
+  RobotState x = test::nominalState(0.02);
+  const EeState ee = measureEe(m, data, x);
+  EeState goal = ee;
+  goal.p += Eigen::Vector3d(0.0, 0.0, 0.2);
+  model::TargetState target;
+  target.w = Eigen::Vector3d(0.0, 0.0, 0.02);
+  ArmVector cmd;
+  ASSERT_TRUE(syncarm::test::allocCounterIsLive());
+  const syncarm::test::AllocationScope scope;
+  // Primary; then the target placed at the EE (recovery fails too: HOLD).
+  const Sensing s = sense(m, data, x, goal);
+  ASSERT_EQ(guide(rta, s, x, goal, target, 0.0, cmd), Status::kOk);
+  EXPECT_EQ(rta.mode(), RtaMode::kPrimary);
+  x.q.r0.z() += 4.6;  // the arm through the target body
+  const Sensing s2 = sense(m, data, x, goal);
+  EXPECT_EQ(guide(rta, s2, x, goal, target, 0.3, cmd), Status::kHold);
+  EXPECT_EQ(scope.count(), 0U) << "allocations in the RTA step";
 }
 
 }  // namespace

@@ -1,0 +1,441 @@
+// The run-time assurance guard (fsw/gnc/rta_guidance.hpp) in the kinematic
+// rig (rta_fixtures.hpp: the arm follows its command exactly, so the
+// predicted state is the next state):
+// - a primary that drives the tool into the target's face is switched out
+//   at the very step whose command would take the clearance below the
+//   keep-out margin (a second monitor, at the state predicted here), and the
+//   flown clearance never drops below it; the primary alone goes to contact;
+// - a NaN, an out-of-range command and a failing status switch at once;
+// - dwell and hysteresis in exact step counts; the recovery failing too
+//   gives kHold, a zero command, latched until reset();
+// - the error-growth counter fires at exactly N steps;
+// - off: the primary's step bit for bit, the recovery never runs;
+// - a good primary (DLS) on SPEC §4 nominal states never switches;
+// - same inputs, same bits; statuses of bad inputs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/model/algorithms.hpp"
+#include "tests/unit/fsw/gnc/rta_fixtures.hpp"
+
+namespace syncarm::gnc {
+namespace {
+
+using test::kDt;
+using test::kRadPerDeg;
+using test::ScriptLaw;
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+RtaSetup enabled() {
+  RtaSetup s;
+  s.params.enabled = true;
+  return s;
+}
+
+class RtaTest : public ::testing::Test {
+ protected:
+  void SetUp() override { model = test::loadServicer(); }
+  model::RobotModel model;
+};
+
+/// Joint rates that move the EE along +x_EE at `speed` (m/s; least squares),
+/// scaled to the rate limit: a law that aims the tool into whatever it faces.
+ScriptLaw intoTheFace(const model::RobotModel& m, double speed) {
+  return ScriptLaw([&m, speed](int, const GuidanceInput& in, ArmVector& cmd) {
+    model::RobotData d(m);
+    const ArmJacobian J = armJacobian(model::eeJacobian(m, d, in.state.q));
+    Eigen::Matrix<double, 6, 1> xi = Eigen::Matrix<double, 6, 1>::Zero();
+    xi.tail<3>() = speed * d.oMee.R.col(0);
+    cmd = J.transpose() * (J * J.transpose()).ldlt().solve(xi);
+    const double peak = cmd.cwiseAbs().maxCoeff();
+    const double limit = RtaSetup{}.rateLimit;
+    if (peak > limit) cmd *= limit / peak;
+    return Status::kOk;
+  });
+}
+
+/// The clearance (target and base groups) at the configuration q, target at rest at I's origin.
+double clearanceAt(const model::RobotModel& m, const model::Configuration& q) {
+  ClearanceMonitor mon;
+  EXPECT_EQ(mon.configure(m.n, ClearanceGeometry{}), Status::kOk);
+  model::RobotData d(m);
+  model::forwardKinematics(m, d, q);
+  ClearanceResult c;
+  EXPECT_EQ(mon.check(m, d, model::Transform{}, c, kGroupTarget | kGroupBase), Status::kOk);
+  return c.clearance;
+}
+
+TEST_F(RtaTest, APrimaryDrivingIntoTheFaceIsSwitchedOutBeforeTheKeepOut) {
+  const double keepOut = ClearanceGeometry{}.keepOut;
+  // The primary alone: it reaches contact (the case is a real one).
+  {
+    test::Rig rig(model);
+    test::facingTheFace(rig, 0.25);
+    ScriptLaw primary = intoTheFace(model, 0.05);
+    double least = 1e9;
+    for (int k = 0; k < 40; ++k) {
+      ArmVector cmd;
+      ASSERT_EQ(rig.guideOnce(primary, cmd), Status::kOk);
+      rig.apply(cmd);
+      least = std::min(least, clearanceAt(model, rig.x.q));
+    }
+    EXPECT_LT(least, 0.0);
+  }
+  test::Rig rig(model);
+  test::facingTheFace(rig, 0.25);
+  ScriptLaw primary = intoTheFace(model, 0.05);
+  DlsGuidance dls;
+  ASSERT_EQ(dls.configure(model, DlsParams{}), Status::kOk);
+  RtaGuidance rta(primary, dls);
+  ASSERT_EQ(rta.configure(model, enabled()), Status::kOk);
+  int switchedAt = -1, firstBad = -1;
+  for (int k = 0; k < 40; ++k) {
+    ArmVector cmd;
+    ASSERT_EQ(rig.guideOnce(rta, cmd), Status::kOk) << "step " << k;
+    const RtaReport& r = rta.report();
+    // The primary's command this step, predicted here on its own.
+    model::Configuration next = rig.x.q;
+    next.qm += kDt * primary.last;
+    const double predicted = clearanceAt(model, next);
+    if (firstBad < 0 && predicted < keepOut) firstBad = k;
+    EXPECT_NEAR(r.primary.clearance, predicted - keepOut, 1e-9) << "step " << k;
+    if (r.mode == RtaMode::kPrimary) {
+      EXPECT_GE(predicted, keepOut) << "a primary command let through at step " << k;
+      EXPECT_EQ(cmd, primary.last);
+    }
+    if (switchedAt < 0 && r.switched) {
+      switchedAt = k;
+      EXPECT_EQ(r.mode, RtaMode::kRecovery);
+      EXPECT_NE(r.primaryFired & kRtaClearance, 0u);
+    }
+    rig.apply(cmd);
+    EXPECT_GE(clearanceAt(model, rig.x.q), keepOut) << "flown clearance at step " << k;
+  }
+  ASSERT_GE(firstBad, 1);
+  EXPECT_EQ(switchedAt, firstBad);
+  EXPECT_GE(rta.report().toRecovery, 1u);
+}
+
+/// A primary whose command is good (zero) except at the steps `bad` gives
+/// (NaN there), a recovery commanding zero: the mode at each step and the
+/// last report.
+struct Run {
+  std::vector<RtaMode> modes;
+  RtaReport last;
+};
+Run runModes(const model::RobotModel& m, const RtaSetup& s, int steps,
+             const std::function<bool(int)>& bad) {
+  test::Rig rig(m);
+  test::facingTheFace(rig, 0.5);
+  ScriptLaw primary([&](int k, const GuidanceInput&, ArmVector& c) {
+    if (bad(k)) c(2) = kNan;
+    return Status::kOk;
+  });
+  ScriptLaw recovery = test::constantLaw(ArmVector::Zero());
+  RtaGuidance rta(primary, recovery);
+  EXPECT_EQ(rta.configure(m, s), Status::kOk);
+  Run run;
+  for (int k = 0; k < steps; ++k) {
+    ArmVector cmd;
+    EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kOk);
+    EXPECT_TRUE(cmd.allFinite());
+    run.modes.push_back(rta.mode());
+  }
+  run.last = rta.report();
+  return run;
+}
+
+TEST_F(RtaTest, ANanCommandSwitchesAndTheDwellIsExact) {
+  for (std::uint32_t dwell : {1u, 4u, 10u}) {
+    RtaSetup s = enabled();
+    s.params.dwellSteps = dwell;
+    const Run run = runModes(model, s, 30, [](int k) { return k == 3; });
+    for (int k = 0; k < 30; ++k) {
+      const bool recovering = k >= 3 && k < 3 + static_cast<int>(dwell);
+      EXPECT_EQ(run.modes[static_cast<std::size_t>(k)],
+                recovering ? RtaMode::kRecovery : RtaMode::kPrimary)
+          << "dwell " << dwell << " step " << k;
+    }
+    EXPECT_EQ(run.last.toRecovery, 1u);
+    EXPECT_EQ(run.last.toPrimary, 1u);
+  }
+  // A second fault inside the dwell does not extend it; one after the
+  // return starts a new one.
+  RtaSetup s = enabled();
+  s.params.dwellSteps = 4;
+  const Run run = runModes(model, s, 20, [](int k) { return k == 3 || k == 5 || k == 9; });
+  for (int k = 0; k < 20; ++k) {
+    const bool recovering = (k >= 3 && k < 7) || (k >= 9 && k < 13);
+    EXPECT_EQ(run.modes[static_cast<std::size_t>(k)],
+              recovering ? RtaMode::kRecovery : RtaMode::kPrimary)
+        << "step " << k;
+  }
+  EXPECT_EQ(run.last.toRecovery, 2u);
+}
+
+TEST_F(RtaTest, AnOutOfRangeCommandOrAFailingStatusSwitches) {
+  for (int kind = 0; kind < 2; ++kind) {
+    test::Rig rig(model);
+    test::facingTheFace(rig, 0.5);
+    ScriptLaw primary([kind](int k, const GuidanceInput&, ArmVector& c) {
+      if (k != 2) return Status::kOk;
+      if (kind == 1) return Status::kBadArgument;  // e.g. the engine's non-finite output
+      c(0) = 1.01 * RtaSetup{}.rateLimit;
+      return Status::kOk;
+    });
+    ScriptLaw recovery = test::constantLaw(ArmVector::Zero());
+    RtaGuidance rta(primary, recovery);
+    ASSERT_EQ(rta.configure(model, enabled()), Status::kOk);
+    for (int k = 0; k < 3; ++k) {
+      ArmVector cmd;
+      ASSERT_EQ(rig.guideOnce(rta, cmd), Status::kOk);
+    }
+    EXPECT_EQ(rta.mode(), RtaMode::kRecovery);
+    EXPECT_EQ(rta.report().primaryFired, kind == 1 ? std::uint32_t{kRtaLawStatus}
+                                                   : std::uint32_t{kRtaOutput});
+    EXPECT_EQ(recovery.steps, 1);
+  }
+}
+
+TEST_F(RtaTest, HysteresisThePrimaryReturnsOnlyWithTheReturnMargins) {
+  test::Rig rig(model);
+  test::facingTheFace(rig, 0.5);
+  const double upper = model.limits[7].upper;
+  // The wrist roll 2.5 deg from its limit: 0.5 deg inside the 2 deg margin,
+  // short of the 1 deg return margin.
+  rig.x.q.qm(6) = upper - 2.5 * kRadPerDeg;
+  ScriptLaw primary([](int k, const GuidanceInput&, ArmVector& c) {
+    if (k == 0) c(2) = kNan;
+    return Status::kOk;
+  });
+  ScriptLaw recovery = test::constantLaw(ArmVector::Zero());
+  RtaGuidance rta(primary, recovery);
+  RtaSetup s = enabled();
+  s.params.dwellSteps = 3;
+  ASSERT_EQ(rta.configure(model, s), Status::kOk);
+  std::vector<RtaMode> v;
+  for (int k = 0; k < 12; ++k) {
+    if (k == 8) rig.x.q.qm(6) = upper - 3.5 * kRadPerDeg;  // 1.5 deg inside: returns
+    ArmVector cmd;
+    ASSERT_EQ(rig.guideOnce(rta, cmd), Status::kOk);
+    v.push_back(rta.mode());
+    if (k == 5) {
+      EXPECT_EQ(rta.report().primaryFired, std::uint32_t{kRtaJoints});
+      EXPECT_NEAR(rta.report().primary.joint, 0.5 * kRadPerDeg, 1e-12);
+    }
+  }
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(v[static_cast<std::size_t>(k)], k < 8 ? RtaMode::kRecovery : RtaMode::kPrimary)
+        << "step " << k;
+  }
+}
+
+TEST_F(RtaTest, TheRecoveryFailingTooHoldsWithAZeroCommandUntilReset) {
+  test::Rig rig(model);
+  test::facingTheFace(rig, 0.04);  // 1 cm outside the keep-out margin
+  ScriptLaw primary = intoTheFace(model, 0.05);
+  ScriptLaw recovery = intoTheFace(model, 0.05);  // no better
+  RtaGuidance rta(primary, recovery);
+  ASSERT_EQ(rta.configure(model, enabled()), Status::kOk);
+  ArmVector cmd = ArmVector::Constant(1.0);
+  EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kHold);
+  EXPECT_EQ(cmd, ArmVector::Zero());
+  const RtaReport& r = rta.report();
+  EXPECT_EQ(r.mode, RtaMode::kHold);
+  EXPECT_NE(r.recoveryFired & kRtaClearance, 0u);
+  EXPECT_EQ(r.toHold, 1u);
+  // Latched: even a good primary is not asked.
+  ScriptLaw* p = &primary;
+  const int before = p->steps;
+  EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kHold);
+  EXPECT_EQ(p->steps, before);
+  rta.reset();
+  EXPECT_EQ(rta.mode(), RtaMode::kPrimary);
+  EXPECT_EQ(rta.report().toHold, 0u);
+  EXPECT_EQ(primary.resets, 2);  // configure() and reset()
+  EXPECT_EQ(recovery.resets, 2);
+}
+
+TEST_F(RtaTest, TheErrorGrowingNStepsInARowSwitchesAtExactlyN) {
+  for (std::uint32_t n : {3u, 7u}) {
+    test::Rig rig(model);
+    test::facingTheFace(rig, 0.8);
+    // Joint 2 at 1 deg/s swings the EE sideways ~8 mm per step off the goal.
+    ArmVector away = ArmVector::Zero();
+    away(1) = 1.0 * kRadPerDeg;
+    ScriptLaw primary = test::constantLaw(away);
+    ScriptLaw recovery = test::constantLaw(ArmVector::Zero());
+    RtaGuidance rta(primary, recovery);
+    RtaSetup s = enabled();
+    s.params.growthSteps = n;
+    ASSERT_EQ(rta.configure(model, s), Status::kOk);
+    int switchedAt = -1;
+    for (int k = 0; k < 12 && switchedAt < 0; ++k) {
+      ArmVector cmd;
+      ASSERT_EQ(rig.guideOnce(rta, cmd), Status::kOk);
+      if (rta.mode() == RtaMode::kRecovery) {
+        switchedAt = k;
+        EXPECT_EQ(rta.report().primaryFired, std::uint32_t{kRtaGrowth});
+      } else {
+        EXPECT_EQ(rta.report().growthRun, static_cast<std::uint32_t>(k));
+      }
+      rig.apply(cmd);
+    }
+    EXPECT_EQ(switchedAt, static_cast<int>(n)) << "N = " << n;
+  }
+}
+
+TEST_F(RtaTest, OffItIsThePrimaryBitForBit) {
+  test::Rig rig(model);
+  test::facingTheFace(rig, 0.02);  // inside the keep-out: on, it would switch
+  ScriptLaw primary = intoTheFace(model, 0.05);
+  ScriptLaw recovery = test::constantLaw(ArmVector::Zero());
+  ScriptLaw alone = intoTheFace(model, 0.05);
+  RtaGuidance rta(primary, recovery);
+  ASSERT_EQ(rta.configure(model, RtaSetup{}), Status::kOk);  // the default: off
+  ArmVector a, b;
+  ASSERT_EQ(rig.guideOnce(rta, a), Status::kOk);
+  ASSERT_EQ(rig.guideOnce(alone, b), Status::kOk);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * kArmJoints), 0);
+  EXPECT_EQ(recovery.steps, 0);
+  EXPECT_EQ(rta.mode(), RtaMode::kPrimary);
+  // The primary's status too.
+  ScriptLaw none([](int, const GuidanceInput&, ArmVector&) { return Status::kSingular; });
+  RtaGuidance off(none, recovery);
+  ASSERT_EQ(off.configure(model, RtaSetup{}), Status::kOk);
+  EXPECT_EQ(rig.guideOnce(off, a), Status::kSingular);
+}
+
+TEST_F(RtaTest, StatusesOfBadInputsAndNoPolicy) {
+  test::Rig rig(model);
+  test::facingTheFace(rig, 0.5);
+  ScriptLaw primary = test::constantLaw(ArmVector::Zero());
+  ScriptLaw recovery = test::constantLaw(ArmVector::Zero());
+  RtaGuidance rta(primary, recovery);
+  ArmVector cmd;
+  EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kNotConfigured);
+  ASSERT_EQ(rta.configure(model, enabled()), Status::kOk);
+  EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kOk);
+  // No target state.
+  model::RobotData d(model);
+  const Sensing s = sense(model, d, rig.x, rig.desired);
+  EXPECT_EQ(rta.step(GuidanceInput{s.observation, rig.x, rig.desired, s.measured, 0.0}, cmd),
+            Status::kBadArgument);
+  rig.target.w.x() = kNan;
+  EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kBadArgument);
+  rig.target.w.x() = 0.0;
+  rig.x.u(3) = kNan;
+  EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kBadArgument);
+  EXPECT_EQ(cmd, ArmVector::Zero());
+  rig.x.u(3) = 0.0;
+  // The primary without a policy image: its kNotConfigured, as is (the no-policy HOLD).
+  ScriptLaw noImage([](int, const GuidanceInput&, ArmVector&) { return Status::kNotConfigured; });
+  RtaGuidance g(noImage, recovery);
+  ASSERT_EQ(g.configure(model, enabled()), Status::kOk);
+  EXPECT_EQ(rig.guideOnce(g, cmd), Status::kNotConfigured);
+  EXPECT_EQ(g.mode(), RtaMode::kPrimary);
+}
+
+/// A SPEC §4 nominal episode's start: Eq. 15 +- 15 deg per joint, the base
+/// 5 m +- 0.25 m from the target and synchronized to its spin (|wT| <= 3
+/// deg/s), the goal on the face disc at 0.10 m stand-off, tilted <= 10 deg,
+/// rolled +- 90 deg. The desired EE state is fixed to the target.
+struct Nominal {
+  Eigen::Vector3d pT;    ///< goal in T
+  Eigen::Matrix3d RTee;  ///< goal attitude in T
+  void desired(const model::TargetState& t, EeState& d) const {
+    const Eigen::Matrix3d RIT = t.q.toRotationMatrix();
+    d.R = RIT * RTee;
+    d.p = RIT * pT;
+    d.w = RIT * t.w;
+    d.v = d.w.cross(d.p);
+  }
+};
+
+Nominal sampleNominal(std::mt19937_64& rng, test::Rig& rig) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  rig.x = test::nominalState();
+  for (int i = 0; i < kArmJoints; ++i) rig.x.q.qm(i) += 15.0 * kRadPerDeg * u(rng);
+  rig.x.q.r0.z() = -5.0 - 0.25 * u(rng);
+  const double wT = 3.0 * kRadPerDeg * u(rng);
+  rig.x.u(0) = wT;  // Eq. 14: w0 = [wT, 0, 0] in B
+  rig.target = model::TargetState{};
+  rig.target.w = Eigen::Vector3d(0.0, 0.0, wT);
+  Nominal n;
+  const double r = 0.5 * std::sqrt(u01(rng)), a = M_PI * u(rng);
+  n.pT = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), -0.4 - 0.10);
+  // x_EE along +z_T tilted <= 10 deg about a random horizontal axis, rolled.
+  const double tilt = 10.0 * kRadPerDeg * u01(rng), dir = M_PI * u(rng);
+  const Eigen::Matrix3d base = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  n.RTee = Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(dir), std::sin(dir), 0.0)) * base *
+           Eigen::AngleAxisd(90.0 * kRadPerDeg * u(rng), Eigen::Vector3d::UnitX());
+  return n;
+}
+
+TEST_F(RtaTest, AGoodPrimaryNeverSwitchesOnNominalStates) {
+  std::mt19937_64 rng(8675309);
+  DlsGuidance primary, recovery;
+  ASSERT_EQ(primary.configure(model, DlsParams{}), Status::kOk);
+  ASSERT_EQ(recovery.configure(model, DlsParams{}), Status::kOk);
+  RtaGuidance rta(primary, recovery);
+  ASSERT_EQ(rta.configure(model, enabled()), Status::kOk);
+  double least = 1e9, leastSigma = 1e9;
+  std::uint32_t fired = 0;
+  for (int e = 0; e < 8; ++e) {
+    test::Rig rig(model);
+    const Nominal n = sampleNominal(rng, rig);
+    rta.reset();
+    for (int k = 0; k < 400; ++k) {  // 120 s: DLS reaches the goal well inside it
+      n.desired(rig.target, rig.desired);
+      ArmVector cmd;
+      ASSERT_EQ(rig.guideOnce(rta, cmd), Status::kOk) << "episode " << e << " step " << k;
+      fired |= rta.report().primaryFired;
+      least = std::min(least, rta.report().primary.clearance);
+      leastSigma = std::min(leastSigma, rta.report().primary.sigma);
+      ASSERT_EQ(rta.mode(), RtaMode::kPrimary)
+          << "episode " << e << " step " << k << " fired " << rta.report().primaryFired;
+      rig.apply(cmd);
+    }
+  }
+  EXPECT_EQ(fired, 0u);
+  EXPECT_GT(least, 0.0);
+  std::printf("nominal: least clearance margin %.4f m, least sigma margin %.4f\n", least,
+              leastSigma);
+}
+
+TEST_F(RtaTest, SameInputsSameBits) {
+  std::vector<double> bits[2];
+  for (auto& out : bits) {
+    test::Rig rig(model);
+    test::facingTheFace(rig, 0.25);
+    rig.target.w = Eigen::Vector3d(0.0, 0.0, 2.0 * kRadPerDeg);
+    ScriptLaw primary = intoTheFace(model, 0.05);
+    DlsGuidance dls;
+    ASSERT_EQ(dls.configure(model, DlsParams{}), Status::kOk);
+    RtaGuidance rta(primary, dls);
+    ASSERT_EQ(rta.configure(model, enabled()), Status::kOk);
+    for (int k = 0; k < 30; ++k) {
+      ArmVector cmd;
+      (void)rig.guideOnce(rta, cmd);  // the bits are compared, the statuses with them
+      const RtaReport& r = rta.report();
+      out.insert(out.end(), cmd.data(), cmd.data() + kArmJoints);
+      out.insert(out.end(), {r.primary.clearance, r.primary.sigma, r.primary.joint,
+                             r.recovery.clearance, static_cast<double>(r.primaryFired),
+                             static_cast<double>(r.mode)});
+      rig.apply(cmd);
+    }
+  }
+  ASSERT_EQ(bits[0].size(), bits[1].size());
+  EXPECT_EQ(std::memcmp(bits[0].data(), bits[1].data(), bits[0].size() * sizeof(double)), 0);
+}
+
+}  // namespace
+}  // namespace syncarm::gnc
