@@ -127,11 +127,11 @@ TEST_F(RtaTest, APrimaryDrivingIntoTheFaceIsSwitchedOutBeforeTheKeepOut) {
 /// A primary whose command is good (zero) except at the steps `bad` gives
 /// (NaN there), a recovery commanding zero: the mode at each step and the
 /// last report.
-struct Run {
+struct ModeRun {
   std::vector<RtaMode> modes;
   RtaReport last;
 };
-Run runModes(const model::RobotModel& m, const RtaSetup& s, int steps,
+ModeRun runModes(const model::RobotModel& m, const RtaSetup& s, int steps,
              const std::function<bool(int)>& bad) {
   test::Rig rig(m);
   test::facingTheFace(rig, 0.5);
@@ -142,7 +142,7 @@ Run runModes(const model::RobotModel& m, const RtaSetup& s, int steps,
   ScriptLaw recovery = test::constantLaw(ArmVector::Zero());
   RtaGuidance rta(primary, recovery);
   EXPECT_EQ(rta.configure(m, s), Status::kOk);
-  Run run;
+  ModeRun run;
   for (int k = 0; k < steps; ++k) {
     ArmVector cmd;
     EXPECT_EQ(rig.guideOnce(rta, cmd), Status::kOk);
@@ -157,7 +157,7 @@ TEST_F(RtaTest, ANanCommandSwitchesAndTheDwellIsExact) {
   for (std::uint32_t dwell : {1u, 4u, 10u}) {
     RtaSetup s = enabled();
     s.params.dwellSteps = dwell;
-    const Run run = runModes(model, s, 30, [](int k) { return k == 3; });
+    const ModeRun run = runModes(model, s, 30, [](int k) { return k == 3; });
     for (int k = 0; k < 30; ++k) {
       const bool recovering = k >= 3 && k < 3 + static_cast<int>(dwell);
       EXPECT_EQ(run.modes[static_cast<std::size_t>(k)],
@@ -171,7 +171,7 @@ TEST_F(RtaTest, ANanCommandSwitchesAndTheDwellIsExact) {
   // return starts a new one.
   RtaSetup s = enabled();
   s.params.dwellSteps = 4;
-  const Run run = runModes(model, s, 20, [](int k) { return k == 3 || k == 5 || k == 9; });
+  const ModeRun run = runModes(model, s, 20, [](int k) { return k == 3 || k == 5 || k == 9; });
   for (int k = 0; k < 20; ++k) {
     const bool recovering = (k >= 3 && k < 7) || (k >= 9 && k < 13);
     EXPECT_EQ(run.modes[static_cast<std::size_t>(k)],
