@@ -45,7 +45,9 @@ Target targetOf(bool& f) noexcept {
 template <class T>
 constexpr bool holds(KeyType t) noexcept {
   if constexpr (std::is_same_v<T, double>) return t == KeyType::kReal || t == KeyType::kDegrees;
-  if constexpr (std::is_same_v<T, std::uint32_t>) return t == KeyType::kTicks || t == KeyType::kCount;
+  if constexpr (std::is_same_v<T, std::uint32_t>) {
+    return t == KeyType::kTicks || t == KeyType::kCount;
+  }
   if constexpr (std::is_same_v<T, Path>) return t == KeyType::kPath;
   if constexpr (std::is_same_v<T, bool>) return t == KeyType::kFlag;
   return false;

@@ -53,7 +53,8 @@ enum class Need : std::uint8_t {
 };
 
 // The rows. Columns: enumerator, key, type, largest value (file units; every
-// value is > 0, a tick count or count >= 1, a flag 0 or 1 with largest value 1), unit (file units), default (file units:
+// value is > 0, a tick count or count >= 1; a flag is 0 or 1, its largest
+// value 1), unit (file units), default (file units:
 // what an optional key takes when absent, and every in-code default; the
 // shipped table holds it too), need, the FlightConfig field, meaning.
 // clang-format off
@@ -136,7 +137,7 @@ enum class Need : std::uint8_t {
   X(kRtaGrowthSteps, "rta_growth_steps", kCount, 1400.0, "steps", 20.0, kOptional,                 \
     rta.growthSteps, "RTA: the EE error growing this many agent steps in a row violates")          \
   X(kRtaGrowthPosition, "rta_growth_position_m", kReal, 1.0, "m", 0.001, kOptional,                \
-    rta.growthPosition, "RTA: a step grows the error when |r~| rises by more than this")          \
+    rta.growthPosition, "RTA: a step grows the error when norm(r~) rises by more than this")     \
   X(kRtaGrowthAngle, "rta_growth_angle_deg", kDegrees, 180.0, "deg", 0.1, kOptional,               \
     rta.growthAngle, "RTA: ... or theta~ by more than this")                                       \
   X(kUrdf, "urdf", kPath, 0.0, "", 0.0, kRequired, urdfPath,                                       \

@@ -13,16 +13,20 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool finiteNonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
+bool finiteNonNegative(double x) {
+  return std::isfinite(x) && x >= 0.0;
+}
 
 /// The URDF gives no position limit when lower >= upper (0, 0), and the
 /// model stores +-1e300 when there is no <limit> at all.
-bool limited(const model::JointLimits& l) { return l.lower < l.upper && l.upper - l.lower < 1e30; }
+bool limited(const model::JointLimits& l) {
+  return l.lower < l.upper && l.upper - l.lower < 1e30;
+}
 
 bool paramsOk(const RtaSetup& s) {
   const RtaParams& p = s.params;
-  const double nonNegative[] = {p.jointMargin,     p.returnClearance, p.returnSigma,
-                                p.returnJoint,     p.growthPosition,  p.growthAngle,
+  const double nonNegative[] = {p.jointMargin,         p.returnClearance, p.returnSigma,
+                                p.returnJoint,         p.growthPosition,  p.growthAngle,
                                 s.singularityThreshold};
   for (double x : nonNegative) {
     if (!finiteNonNegative(x)) return false;

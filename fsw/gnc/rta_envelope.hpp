@@ -86,8 +86,8 @@ class RtaEnvelope {
   ClearanceMonitor m_monitor;
   ClearanceResult m_result;
   RtaSetup m_setup;
-  model::Configuration m_q;  ///< the predicted configuration
-  model::Transform m_oMt;    ///< the predicted target pose in I
+  model::Configuration m_q;                             ///< the predicted configuration
+  model::Transform m_oMt;                               ///< the predicted target pose in I
   std::array<double, kArmJoints> m_lower{}, m_upper{};  ///< rad, URDF limits (+-inf: none)
   double m_rateBound = 0.0;  ///< rad/s: the rate limit, float32 rounding allowed
 };

@@ -104,9 +104,9 @@ Status RtaGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
   if (ps == Status::kNotConfigured) return Status::kNotConfigured;  // no policy: the caller holds
   if (ps != Status::kOk) p.setZero();
   const bool returning = m_mode == RtaMode::kRecovery;
-  const RtaExtra extra = returning ? RtaExtra{m_params.returnClearance, m_params.returnSigma,
-                                              m_params.returnJoint}
-                                   : RtaExtra{};
+  const RtaExtra extra =
+      returning ? RtaExtra{m_params.returnClearance, m_params.returnSigma, m_params.returnJoint}
+                : RtaExtra{};
   rep.primaryFired = m_envelope.check(in.state, *in.target, p, extra, rep.primary);
   if (ps != Status::kOk) rep.primaryFired |= kRtaLawStatus;
   if (!returning && rep.growthRun >= m_params.growthSteps) rep.primaryFired |= kRtaGrowth;

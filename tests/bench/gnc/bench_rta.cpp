@@ -118,10 +118,14 @@ void timeSteps(benchmark::State& state, bool recovering) {
   report(state, us, std::min<std::size_t>(k, kSteps));
 }
 
-void BM_RtaStepPrimary(benchmark::State& state) { timeSteps(state, false); }
+void BM_RtaStepPrimary(benchmark::State& state) {
+  timeSteps(state, false);
+}
 BENCHMARK(BM_RtaStepPrimary)->Iterations(kSteps)->Unit(benchmark::kMicrosecond);
 
-void BM_RtaStepRecovery(benchmark::State& state) { timeSteps(state, true); }
+void BM_RtaStepRecovery(benchmark::State& state) {
+  timeSteps(state, true);
+}
 BENCHMARK(BM_RtaStepRecovery)->Iterations(kSteps)->Unit(benchmark::kMicrosecond);
 
 /// One envelope check (prediction, Jacobian, sigma_min, monitor, limits).

@@ -70,9 +70,7 @@ struct Rig {
     t += kDt;
   }
   /// The EE pose now (FK), in I.
-  model::Transform ee() {
-    return model::forwardKinematics(model, data, x.q);
-  }
+  model::Transform ee() { return model::forwardKinematics(model, data, x.q); }
 
   const model::RobotModel& model;
   model::RobotData data;

@@ -109,8 +109,7 @@ TEST_F(RtaEnvelopeTest, EachCheckFiresOnItsOwnCase) {
   // does not change) at 1 deg from its +2 pi limit (margin 2 deg).
   x = test::nominalState();
   x.q.qm(6) = model.limits[7].upper - 1.0 * kRadPerDeg;
-  EXPECT_EQ(env.check(x, rig.target, ArmVector::Zero(), RtaExtra{}, m),
-            std::uint32_t{kRtaJoints});
+  EXPECT_EQ(env.check(x, rig.target, ArmVector::Zero(), RtaExtra{}, m), std::uint32_t{kRtaJoints});
   EXPECT_NEAR(m.joint, -1.0 * kRadPerDeg, 1e-12);
   // ... and the command that would carry it there from 2.5 deg inside.
   x.q.qm(6) = model.limits[7].upper - 2.5 * kRadPerDeg;

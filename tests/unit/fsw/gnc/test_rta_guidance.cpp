@@ -132,7 +132,7 @@ struct ModeRun {
   RtaReport last;
 };
 ModeRun runModes(const model::RobotModel& m, const RtaSetup& s, int steps,
-             const std::function<bool(int)>& bad) {
+                 const std::function<bool(int)>& bad) {
   test::Rig rig(m);
   test::facingTheFace(rig, 0.5);
   ScriptLaw primary([&](int k, const GuidanceInput&, ArmVector& c) {
@@ -199,8 +199,8 @@ TEST_F(RtaTest, AnOutOfRangeCommandOrAFailingStatusSwitches) {
       ASSERT_EQ(rig.guideOnce(rta, cmd), Status::kOk);
     }
     EXPECT_EQ(rta.mode(), RtaMode::kRecovery);
-    EXPECT_EQ(rta.report().primaryFired, kind == 1 ? std::uint32_t{kRtaLawStatus}
-                                                   : std::uint32_t{kRtaOutput});
+    EXPECT_EQ(rta.report().primaryFired,
+              kind == 1 ? std::uint32_t{kRtaLawStatus} : std::uint32_t{kRtaOutput});
     EXPECT_EQ(recovery.steps, 1);
   }
 }
@@ -374,7 +374,8 @@ Nominal sampleNominal(std::mt19937_64& rng, test::Rig& rig) {
   n.pT = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), -0.4 - 0.10);
   // x_EE along +z_T tilted <= 10 deg about a random horizontal axis, rolled.
   const double tilt = 10.0 * kRadPerDeg * u01(rng), dir = M_PI * u(rng);
-  const Eigen::Matrix3d base = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d base =
+      Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   n.RTee = Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(dir), std::sin(dir), 0.0)) * base *
            Eigen::AngleAxisd(90.0 * kRadPerDeg * u(rng), Eigen::Vector3d::UnitX());
   return n;
@@ -427,9 +428,9 @@ TEST_F(RtaTest, SameInputsSameBits) {
       (void)rig.guideOnce(rta, cmd);  // the bits are compared, the statuses with them
       const RtaReport& r = rta.report();
       out.insert(out.end(), cmd.data(), cmd.data() + kArmJoints);
-      out.insert(out.end(), {r.primary.clearance, r.primary.sigma, r.primary.joint,
-                             r.recovery.clearance, static_cast<double>(r.primaryFired),
-                             static_cast<double>(r.mode)});
+      out.insert(out.end(),
+                 {r.primary.clearance, r.primary.sigma, r.primary.joint, r.recovery.clearance,
+                  static_cast<double>(r.primaryFired), static_cast<double>(r.mode)});
       rig.apply(cmd);
     }
   }

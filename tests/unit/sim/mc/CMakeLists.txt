@@ -6,3 +6,9 @@ syncarm_add_gtest(test_sim_mc_policy
   SOURCES test_policy_law.cpp
   LIBS syncarm_mc syncarm_policy_fixtures
   LABELS unit)
+# The run-time assurance guard in the reference runner (DLS and the shipped
+# policy as the primary; full nominal episodes).
+syncarm_add_gtest(test_sim_mc_rta
+  SOURCES test_rta_episode.cpp
+  LIBS syncarm_mc
+  LABELS unit)

@@ -1,0 +1,107 @@
+// The run-time assurance guard in the reference runner (full dynamics, the
+// shipped scenario and flight table), SPEC §4 nominal episodes:
+// - DLS as the primary (a good law) never switches, and the episode with
+//   the guard on equals the one with it off to the bit (hash, steps, score);
+// - the shipped policy ppo-s1: where the guard never switched, the episode
+//   equals the one without it to the bit; where it did, every step flown
+//   kept the true clearance (the monitor at the plant's state, target and
+//   base pairs) above zero. The switch counts are printed (figures).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "fsw/gnc/rta_guidance.hpp"
+#include "fsw/model/algorithms.hpp"
+#include "sim/mc/policy_law.hpp"
+#include "tests/unit/sim/mc/mc_fixtures.hpp"
+
+namespace syncarm::sim {
+namespace {
+
+/// The guard's setup from the shipped flight table, switched on.
+gnc::RtaSetup setupOn() {
+  const config::FlightConfig& f = test::scenario().flight;
+  gnc::RtaSetup s;
+  s.clearance = f.clearance;
+  s.params = f.rta;
+  s.params.enabled = true;
+  s.singularityThreshold = f.singularityThreshold;
+  s.rateLimit = f.limits.jointRateCmd;
+  return s;
+}
+
+/// The least true clearance over an episode (every agent step's end state).
+class ClearanceWatch final : public EpisodeObserver {
+ public:
+  explicit ClearanceWatch(const model::RobotModel& m) : m_model(m), m_data(m) {
+    EXPECT_EQ(m_mon.configure(m.n, test::scenario().flight.clearance), gnc::Status::kOk);
+  }
+  void onStep(const StepRecord&, const PlantState& s) override {
+    model::forwardKinematics(m_model, m_data, s.q);
+    model::Transform oMt;
+    oMt.R = s.target.q.toRotationMatrix();
+    gnc::ClearanceResult r;
+    EXPECT_EQ(m_mon.check(m_model, m_data, oMt, r, gnc::kGroupTarget | gnc::kGroupBase),
+              gnc::Status::kOk);
+    least = std::min(least, r.clearance);
+  }
+  double least = 1e9;
+
+ private:
+  const model::RobotModel& m_model;
+  model::RobotData m_data;
+  gnc::ClearanceMonitor m_mon;
+};
+
+void expectSameEpisode(const EpisodeResult& a, const EpisodeResult& b) {
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.rewardSum, b.rewardSum);
+  EXPECT_EQ(a.success.firstEntryTime, b.success.firstEntryTime);
+}
+
+TEST(RtaEpisode, DlsAsThePrimaryNeverSwitchesAndEqualsTheUnguardedEpisode) {
+  const EpisodeConfig ec = test::episodeConfig();
+  for (std::uint64_t i = 0; i < 2; ++i) {
+    const ScenarioSample s = sampleEpisode(test::scenario(), Campaign::kNominal, 8675309, i);
+    const auto alone = test::makeDls(ec);
+    const auto primary = test::makeDls(ec), recovery = test::makeDls(ec);
+    gnc::RtaGuidance rta(*primary, *recovery);
+    ASSERT_EQ(rta.configure(ec.model, setupOn()), gnc::Status::kOk);
+    EpisodeRunner a(ec), b(ec);
+    const EpisodeResult off = a.run(s, *alone);
+    const EpisodeResult on = b.run(s, rta);
+    EXPECT_EQ(rta.report().toRecovery, 0u) << "episode " << i;
+    EXPECT_EQ(rta.mode(), gnc::RtaMode::kPrimary);
+    expectSameEpisode(off, on);
+  }
+}
+
+TEST(RtaEpisode, TheShippedPolicyWithTheGuard) {
+  const EpisodeConfig ec = test::episodeConfig();
+  const auto net = loadPolicy("policy/images/ppo-s1.img", nullptr);
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    const ScenarioSample s = sampleEpisode(test::scenario(), Campaign::kNominal, 8675309, i);
+    const auto alone = makePolicyLaw(net), primary = makePolicyLaw(net);
+    const auto recovery = test::makeDls(ec);
+    gnc::RtaGuidance rta(*primary, *recovery);
+    ASSERT_EQ(rta.configure(ec.model, setupOn()), gnc::Status::kOk);
+    EpisodeRunner a(ec), b(ec);
+    ClearanceWatch wOff(ec.model), wOn(ec.model);
+    const EpisodeResult off = a.run(s, *alone, &wOff);
+    const EpisodeResult on = b.run(s, rta, &wOn);
+    const gnc::RtaReport& r = rta.report();
+    std::printf("ppo-s1 nominal %llu: switches to DLS %u, back %u, hold %u; least clearance "
+                "off %.4f m, on %.4f m; success off %d on %d\n",
+                static_cast<unsigned long long>(i), r.toRecovery, r.toPrimary, r.toHold,
+                wOff.least, wOn.least, off.success.success ? 1 : 0, on.success.success ? 1 : 0);
+    if (r.toRecovery == 0) {
+      expectSameEpisode(off, on);
+    } else {
+      EXPECT_GT(wOn.least, 0.0) << "episode " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace syncarm::sim
