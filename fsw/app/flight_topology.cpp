@@ -16,6 +16,7 @@ FlightCore::FlightCore() noexcept
       tableEvents(eventLog),
       activeImage(tableService),
       policyLaw(activeImage),
+      rtaLaw(policyLaw, dlsLaw),
       controlTask(nav, rates, actuators, controlStatus),
       guidanceTask(nav, rates, guidanceStatus),
       telemetryTask(controlStatus, guidanceStatus, executive.telemetryPort(), telemetry) {}
@@ -62,8 +63,22 @@ int FlightCore::configureGnc(const FlightOptions& o) noexcept {
   sc.ticksPerStep = rateGroups[exec::kGuidance].divisor;
   sc.stepsPerEpisode = 0x7FFFFFFF;  // flight does not end episodes; the simulator does
   sc.singularityThreshold = o.table.singularityThreshold;
+  gnc::GuidanceLaw* policy = &policyLaw;
+  if (o.table.rta.enabled) {  // the guard over the policy, DLS the recovery
+    gnc::RtaSetup rs;
+    rs.clearance = o.table.clearance;
+    rs.params = o.table.rta;
+    rs.singularityThreshold = o.table.singularityThreshold;
+    rs.rateLimit = o.table.limits.jointRateCmd;
+    rs.stepS = exec::periodS(rateGroups[exec::kGuidance].divisor);
+    if (rtaLaw.configure(*o.model, rs) != gnc::Status::kOk) {
+      std::fprintf(stderr, "syncarm-fsw: run-time assurance: rta_* parameters refused\n");
+      return 2;
+    }
+    policy = &rtaLaw;
+  }
   gnc::GuidanceLaw* law = o.lawOverride != nullptr ? o.lawOverride
-                          : o.policy               ? static_cast<gnc::GuidanceLaw*>(&policyLaw)
+                          : o.policy               ? policy
                                                    : &dlsLaw;
   const GuidanceConfig gc{o.model, law, o.policy, &tableService, sc, &eventLog};
   if (controlTask.configure(cc) != gnc::Status::kOk ||

@@ -9,7 +9,8 @@
 // the I/O thread), on withPolicy(flightRateGroups(D), kLog), one thread:
 //   nav (external input) --> ControlTask  (control group, every tick)
 //                        --> GuidanceTask (guidance group, 30n; DLS, or
-//                            PolicyGuidance on the table service's active slot)
+//                            PolicyGuidance on the table service's active slot,
+//                            inside RtaGuidance (DLS the recovery) with rta_enabled)
 //   GuidanceTask -- rates: RateCommand (visible at release + D) --> ControlTask
 //   ControlTask  -- actuators: ActuatorFrame --> (lockstep egress)
 //   ControlTask, GuidanceTask -- *.status, executive health --> TelemetryTask
@@ -44,6 +45,7 @@
 #include "fsw/exec/executive.hpp"
 #include "fsw/exec/lockstep_clock.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
+#include "fsw/gnc/rta_guidance.hpp"
 #include "fsw/io/dds_joint_bus.hpp"
 #include "fsw/tables/table_service.hpp"
 
@@ -67,6 +69,9 @@ struct FlightCore {
   TableModelSource activeImage;  ///< the table service's active slot, for the network
   gnc::DlsGuidance dlsLaw;
   gnc::PolicyGuidance policyLaw;
+  /// The policy inside the run-time assurance guard, DLS the recovery: the
+  /// law when the flight table's rta_enabled is 1 (else the policy alone).
+  gnc::RtaGuidance rtaLaw;
   exec::Port<NavFrame> nav{"nav"};
   exec::Port<RateCommand> rates{"rates"};
   exec::Port<ActuatorFrame> actuators{"actuators"};

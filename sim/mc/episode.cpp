@@ -187,6 +187,11 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.mismatch = p.massInertiaError > 0.0;
   c.singularityThreshold = cfg.flight.singularityThreshold;
   c.navStaleLimit = static_cast<int>(cfg.flight.navStaleLimitTicks);
+  c.rta.clearance = cfg.flight.clearance;
+  c.rta.params = cfg.flight.rta;
+  c.rta.singularityThreshold = cfg.flight.singularityThreshold;
+  c.rta.rateLimit = cfg.flight.limits.jointRateCmd;
+  c.rta.stepS = exec::periodS(c.ticksPerStep, c.controlPeriod);
   return c;
 }
 

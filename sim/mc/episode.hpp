@@ -19,6 +19,7 @@
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
+#include "fsw/gnc/rta_envelope.hpp"
 #include "fsw/gnc/singularity.hpp"
 #include "sim/mc/initial_state.hpp"
 #include "sim/plant/plant.hpp"
@@ -57,6 +58,10 @@ struct EpisodeConfig {
   double singularityThreshold = gnc::kDefaultSingularityThreshold;
   bool mismatch = false;  ///< perturb the plant's inertias by the sample's factors
   JointPathModel jointPath;  ///< what the controller sees of the joints / the drives apply
+  /// The run-time assurance guard's setup (flight table: clearance, rta_*,
+  /// singularity threshold, rate limit); guardLaw() (policy_law.hpp) wraps a
+  /// policy in it when rta.params.enabled.
+  gnc::RtaSetup rta;
 
   /// What the scorer needs of this config.
   gnc::ScorerConfig scorer() const {

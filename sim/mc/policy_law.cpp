@@ -5,7 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/gnc/policy_guidance.hpp"
+#include "fsw/gnc/rta_guidance.hpp"
 
 namespace syncarm::sim {
 
@@ -26,7 +28,36 @@ class OwningPolicyLaw final : public gnc::GuidanceLaw {
   gnc::PolicyGuidance m_law;
 };
 
+/// The guard with the laws it owns: the primary and a DLS recovery.
+class OwningGuard final : public gnc::GuidanceLaw {
+ public:
+  OwningGuard(std::unique_ptr<gnc::GuidanceLaw> primary, const EpisodeConfig& ec)
+      : m_primary(std::move(primary)), m_guard(*m_primary, m_dls) {
+    gnc::DlsParams p;
+    p.rateLimit = ec.limits.jointRateCmd;
+    if (m_dls.configure(ec.model, p) != gnc::Status::kOk) throw std::runtime_error("DLS configure");
+    if (m_guard.configure(ec.model, ec.rta) != gnc::Status::kOk) {
+      throw std::runtime_error("run-time assurance: the flight table's rta_* parameters refused");
+    }
+  }
+  void reset() override { m_guard.reset(); }
+  [[nodiscard]] gnc::Status step(const gnc::GuidanceInput& in, gnc::ArmVector& qmdotCmd) override {
+    return m_guard.step(in, qmdotCmd);
+  }
+
+ private:
+  std::unique_ptr<gnc::GuidanceLaw> m_primary;
+  gnc::DlsGuidance m_dls;
+  gnc::RtaGuidance m_guard;
+};
+
 }  // namespace
+
+std::unique_ptr<gnc::GuidanceLaw> guardLaw(std::unique_ptr<gnc::GuidanceLaw> primary,
+                                           const EpisodeConfig& ec) {
+  if (!ec.rta.params.enabled) return primary;
+  return std::make_unique<OwningGuard>(std::move(primary), ec);
+}
 
 std::unique_ptr<gnc::GuidanceLaw> makePolicyLaw(std::shared_ptr<const nn::MlpModel> model) {
   return std::make_unique<OwningPolicyLaw>(std::move(model));

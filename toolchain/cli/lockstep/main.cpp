@@ -86,7 +86,7 @@ bool parse(int argc, char** argv, Options& o) {
 /// the DLS baseline when `net` is null. Null when DLS refuses the model.
 std::unique_ptr<gnc::GuidanceLaw> makeLaw(const std::shared_ptr<const nn::MlpModel>& net,
                                           const sim::EpisodeConfig& ec) {
-  if (net) return sim::makePolicyLaw(net);
+  if (net) return sim::guardLaw(sim::makePolicyLaw(net), ec);  // the flight table's rta_enabled
   auto g = std::make_unique<gnc::DlsGuidance>();
   gnc::DlsParams p;
   p.rateLimit = ec.limits.jointRateCmd;

@@ -146,8 +146,8 @@ sim::GuidanceFactory policyFactory(const Options& o) {
     std::fprintf(stderr, "syncarm mc: no --public key: image structure checked, signature not\n");
   }
   const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, &keys);
-  return [net](const sim::EpisodeConfig&) {
-    return sim::makePolicyLaw(net);
+  return [net](const sim::EpisodeConfig& c) {
+    return sim::guardLaw(sim::makePolicyLaw(net), c);  // the flight table's rta_enabled
   };
 }
 

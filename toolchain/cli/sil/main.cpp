@@ -121,7 +121,7 @@ sim::EpisodeResult reference(const Options& o, sim::Campaign campaign) {
     nn::TrustedKeys keys;
     keys.keys[0] = image::readPublicKey(o.trust);
     keys.count = 1;
-    g = sim::makePolicyLaw(sim::loadPolicy(o.image, &keys));
+    g = sim::guardLaw(sim::makePolicyLaw(sim::loadPolicy(o.image, &keys)), ec);
   } else {
     auto d = std::make_unique<gnc::DlsGuidance>();
     gnc::DlsParams p;
