@@ -4,8 +4,8 @@
 // growth, and one envelope check per command it checks (the prediction, the
 // 6 x 7 Jacobian and sigma_min at the predicted configuration, the
 // clearance monitor's target and base pairs). PRIMARY: one check; RECOVERY:
-// two (the primary's, with the return margins, and the recovery's); the
-// envelope check alone, too. Each step is timed on its own with
+// two (the primary's good command, with the return margins, and the
+// recovery's); the envelope check alone, too. Each step is timed on its own with
 // steady_clock (10 000 steps; the clock's own ~20-30 ns is in the figures):
 // counters median_us, p99_us, max_us. Figures only (STYLE §13).
 //   build/default/bin/bench_gnc --benchmark_filter=Rta
@@ -50,6 +50,21 @@ class Constant final : public gnc::GuidanceLaw {
   gnc::ArmVector m_c;
 };
 
+/// A law commanding NaN at its first step after reset() (the guard switches
+/// to RECOVERY), then good rates (a full check each step, with the return
+/// margins; the dwell keeps the guard in RECOVERY).
+class FirstBad final : public gnc::GuidanceLaw {
+ public:
+  void reset() override { m_steps = 0; }
+  gnc::Status step(const gnc::GuidanceInput&, gnc::ArmVector& cmd) override {
+    cmd = gnc::ArmVector::Constant(m_steps++ == 0 ? NAN : 0.5 * kDeg);
+    return gnc::Status::kOk;
+  }
+
+ private:
+  int m_steps = 0;
+};
+
 /// Eq. 15's tent, base 5 m from the target spinning at 2 deg/s, the EE
 /// `gap` m from the face (the capture region).
 struct Scene {
@@ -90,11 +105,10 @@ void report(benchmark::State& state, std::vector<double>& us, std::size_t n) {
 /// (a NaN primary command) and keeps it there (a dwell longer than the run).
 void timeSteps(benchmark::State& state, bool recovering) {
   const Scene c = scene(0.20);
-  gnc::ArmVector bad = gnc::ArmVector::Zero();
-  bad(0) = NAN;
-  Constant primary(recovering ? bad : gnc::ArmVector::Constant(0.5 * kDeg));
+  Constant good(gnc::ArmVector::Constant(0.5 * kDeg));
+  FirstBad firstBad;
   Constant recovery(gnc::ArmVector::Zero());
-  gnc::RtaGuidance rta(primary, recovery);
+  gnc::RtaGuidance rta(recovering ? static_cast<gnc::GuidanceLaw&>(firstBad) : good, recovery);
   gnc::RtaSetup setup;
   setup.params.enabled = true;
   setup.params.dwellSteps = 1000;
@@ -104,7 +118,11 @@ void timeSteps(benchmark::State& state, bool recovering) {
   std::size_t k = 0;
   double sink = 0.0;
   for (auto _ : state) {
-    if (k % 500 == 0) rta.reset();  // the dwell never ends inside a run
+    if (k % 500 == 0) {  // the dwell never ends inside a run; the switching step is not timed
+      rta.reset();
+      if (gnc::guide(rta, c.s, c.x, c.desired, c.target, 0.0, cmd) != gnc::Status::kOk)
+        std::abort();
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const gnc::Status s = gnc::guide(rta, c.s, c.x, c.desired, c.target, 0.0, cmd);
     const auto t1 = std::chrono::steady_clock::now();
