@@ -5,7 +5,8 @@
 // becomes visible exactly D ticks later; a committed policy takes over at
 // a guidance release, not before, and the network then computes the command
 // (the flight engine on that image); the network with no image -> HOLD
-// no-policy; a failing law -> zero command, fault counter, event; the score
+// no-policy; the RTA guard's kHold -> HOLD rta; a failing law -> zero
+// command, fault counter, event; the score
 // in GuidanceStatus equals a gnc::EpisodeScorer fed the same errors.
 #include <gtest/gtest.h>
 
@@ -115,6 +116,26 @@ TEST_F(GuidanceTest, AFailingLawIsAZeroCommandACountAndAnEvent) {
   run(1, 32, 62);
   EXPECT_EQ(m_rig->mode(), Mode::kSync);  // a fault is not a HOLD
   EXPECT_EQ(m_rig->core.rates.published().qmdot[0], CountingGuidance::commandOfCall(2)(0));
+}
+
+// The run-time assurance guard's kHold (gnc::RtaGuidance: neither the
+// policy's nor the recovery's command stays in the envelope): HOLD, reason
+// rta, from the release's deadline; a zero command; not a guidance fault.
+TEST_F(GuidanceTest, TheGuardsHoldStatusHoldsWithReasonRta) {
+  start();
+  m_rig->stub.failCall = 1;  // the release at tick 30
+  m_rig->stub.failStatus = gnc::Status::kHold;
+  m_rig->command(Mode::kSync);
+  run(1, 0, 31);
+  EXPECT_EQ(m_rig->mode(), Mode::kSync);
+  run(1, 31, 32);  // D = 1: the request takes effect with the release's outputs
+  EXPECT_EQ(m_rig->mode(), Mode::kHold);
+  EXPECT_EQ(m_rig->guidance().holdRequest, static_cast<std::uint8_t>(HoldReason::kRta));
+  EXPECT_EQ(m_rig->guidance().guidanceFaults, 0u);
+  EXPECT_TRUE(m_rig->eventsWithId(events::kGuidanceFault).empty());
+  const RateCommand& r = m_rig->core.rates.published();
+  ASSERT_EQ(r.tick, 30u);
+  for (double v : r.qmdot) EXPECT_EQ(v, 0.0);
 }
 
 /// The flight engine's action on state `x` with image `img` (the reference:
