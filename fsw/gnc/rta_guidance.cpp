@@ -123,7 +123,6 @@ Status RtaGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
     return Status::kOk;
   }
   enter(RtaMode::kRecovery);  // no-op while already recovering
-  if (!returning) rep.growthRun = 0;
   return recover(in, qmdotCmd);
 }
 
