@@ -5,7 +5,9 @@
 // - the shipped policy ppo-s1: where the guard never switched, the episode
 //   equals the one without it to the bit; where it did, every step flown
 //   kept the true clearance (the monitor at the plant's state, target and
-//   base pairs) above zero. The switch counts are printed (figures).
+//   base pairs) above zero;
+// - ppo-s1 with its output's sign flipped (a faulty policy) is caught and
+//   flies without contact. The switch counts are printed (figures).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -91,15 +93,55 @@ TEST(RtaEpisode, TheShippedPolicyWithTheGuard) {
     const EpisodeResult off = a.run(s, *alone, &wOff);
     const EpisodeResult on = b.run(s, rta, &wOn);
     const gnc::RtaReport& r = rta.report();
-    std::printf("ppo-s1 nominal %llu: switches to DLS %u, back %u, hold %u; least clearance "
-                "off %.4f m, on %.4f m; success off %d on %d\n",
-                static_cast<unsigned long long>(i), r.toRecovery, r.toPrimary, r.toHold,
-                wOff.least, wOn.least, off.success.success ? 1 : 0, on.success.success ? 1 : 0);
+    std::printf(
+        "ppo-s1 nominal %llu: switches to DLS %u, back %u, hold %u; least clearance "
+        "off %.4f m, on %.4f m; success off %d on %d\n",
+        static_cast<unsigned long long>(i), r.toRecovery, r.toPrimary, r.toHold, wOff.least,
+        wOn.least, off.success.success ? 1 : 0, on.success.success ? 1 : 0);
     if (r.toRecovery == 0) {
       expectSameEpisode(off, on);
     } else {
       EXPECT_GT(wOn.least, 0.0) << "episode " << i;
     }
+  }
+}
+
+/// The shipped network with its output's sign flipped (a faulty policy).
+class Flipped final : public gnc::GuidanceLaw {
+ public:
+  explicit Flipped(std::unique_ptr<gnc::GuidanceLaw> law) : m_law(std::move(law)) {}
+  void reset() override { m_law->reset(); }
+  gnc::Status step(const gnc::GuidanceInput& in, gnc::ArmVector& cmd) override {
+    const gnc::Status s = m_law->step(in, cmd);
+    cmd = -cmd;
+    return s;
+  }
+
+ private:
+  std::unique_ptr<gnc::GuidanceLaw> m_law;
+};
+
+TEST(RtaEpisode, ASignFlippedPolicyWithTheGuardKeepsClear) {
+  const EpisodeConfig ec = test::episodeConfig();
+  const auto net = loadPolicy("policy/images/ppo-s1.img", nullptr);
+  for (std::uint64_t i = 0; i < 2; ++i) {
+    const ScenarioSample s = sampleEpisode(test::scenario(), Campaign::kNominal, 8675309, i);
+    Flipped alone(makePolicyLaw(net)), primary(makePolicyLaw(net));
+    const auto recovery = test::makeDls(ec);
+    gnc::RtaGuidance rta(primary, *recovery);
+    ASSERT_EQ(rta.configure(ec.model, setupOn()), gnc::Status::kOk);
+    EpisodeRunner a(ec), b(ec);
+    ClearanceWatch wOff(ec.model), wOn(ec.model);
+    const EpisodeResult off = a.run(s, alone, &wOff);
+    const EpisodeResult on = b.run(s, rta, &wOn);
+    const gnc::RtaReport& r = rta.report();
+    std::printf(
+        "flipped nominal %llu: switches to DLS %u, back %u, hold %u; least clearance "
+        "off %.4f m, on %.4f m; steps off %d on %d; success off %d on %d\n",
+        static_cast<unsigned long long>(i), r.toRecovery, r.toPrimary, r.toHold, wOff.least,
+        wOn.least, off.steps, on.steps, off.success.success ? 1 : 0, on.success.success ? 1 : 0);
+    EXPECT_GT(wOn.least, 0.0) << "episode " << i;
+    EXPECT_GE(r.toRecovery, 1u) << "a flipped policy is caught";
   }
 }
 
