@@ -137,7 +137,8 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   gnc::ArmVector cmd;
   do {
     // A failing guidance step holds the arm (zero rate command: HOLD, SPEC §7).
-    (void)gnc::guide(guidance, m_sensed, m_controllerState, m_desired, m_record.t, cmd);
+    (void)gnc::guide(guidance, m_sensed, m_controllerState, m_desired, m_plant.state().target,
+                     m_record.t, cmd);
     const StepRecord& r = step(cmd);
     if (observer != nullptr) observer->onStep(r, m_plant.state());
     result.rewardSum += r.reward;
@@ -210,6 +211,11 @@ EpisodeConfig makeEpisodeConfig(const ScenarioConfig& cfg, const model::RobotMod
   c.navStaleLimit = static_cast<int>(cfg.flight.navStaleLimitTicks);
   c.target = cfg.target;
   c.clearance = cfg.flight.clearance;
+  c.rta.clearance = c.clearance;  // the guard's and the truth's pairs are one table's
+  c.rta.params = cfg.flight.rta;
+  c.rta.singularityThreshold = cfg.flight.singularityThreshold;
+  c.rta.rateLimit = cfg.flight.limits.jointRateCmd;
+  c.rta.stepS = exec::periodS(c.ticksPerStep, c.controlPeriod);
   return c;
 }
 

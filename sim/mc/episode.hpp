@@ -19,6 +19,7 @@
 #include "fsw/exec/rate_group_table.hpp"
 #include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
+#include "fsw/gnc/rta_envelope.hpp"
 #include "fsw/gnc/singularity.hpp"
 #include "sim/mc/clearance_tracker.hpp"
 #include "sim/mc/initial_state.hpp"
@@ -71,6 +72,10 @@ struct EpisodeConfig {
   unsigned collisionTerminates = gnc::kGroupAll;
   TargetGeometry target;
   gnc::ClearanceGeometry clearance;
+  /// The run-time assurance guard's setup (flight table: clearance, rta_*,
+  /// singularity threshold, rate limit); guardLaw() (policy_law.hpp) wraps a
+  /// policy in it when rta.params.enabled.
+  gnc::RtaSetup rta;
 
   /// What the scorer needs of this config.
   gnc::ScorerConfig scorer() const {
