@@ -32,6 +32,6 @@ endif()
 # Run-time assurance: the envelope against predictions and monitors of its
 # own, the guard's switching in a kinematic rig (rta_fixtures.hpp).
 syncarm_add_gtest(test_fsw_gnc_rta
-  SOURCES test_rta_envelope.cpp test_rta_guidance.cpp
+  SOURCES test_rta_envelope.cpp test_rta_guidance.cpp test_rta_nominal.cpp
   LIBS syncarm_gnc
   LABELS unit)

@@ -9,6 +9,9 @@
 #include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/guidance.hpp"
 #include "fsw/gnc/rta_guidance.hpp"
+#include <gtest/gtest.h>
+
+#include "fsw/model/algorithms.hpp"
 #include "tests/unit/fsw/gnc/gnc_fixtures.hpp"
 
 namespace syncarm::gnc::test {
@@ -90,6 +93,35 @@ inline void facingTheFace(Rig& r, double gap) {
   const model::Transform e2 = r.ee();
   r.desired.R = e2.R;
   r.desired.p = e2.p;
+}
+
+/// The guard's default setup, switched on.
+inline RtaSetup enabled() {
+  RtaSetup s;
+  s.params.enabled = true;
+  return s;
+}
+
+class RtaTest : public ::testing::Test {
+ protected:
+  void SetUp() override { model = test::loadServicer(); }
+  model::RobotModel model;
+};
+
+/// Joint rates that move the EE along +x_EE at `speed` (m/s; least squares),
+/// scaled to the rate limit: a law that aims the tool into whatever it faces.
+inline ScriptLaw intoTheFace(const model::RobotModel& m, double speed) {
+  return ScriptLaw([&m, speed](int, const GuidanceInput& in, ArmVector& cmd) {
+    model::RobotData d(m);
+    const ArmJacobian J = armJacobian(model::eeJacobian(m, d, in.state.q));
+    Eigen::Matrix<double, 6, 1> xi = Eigen::Matrix<double, 6, 1>::Zero();
+    xi.tail<3>() = speed * d.oMee.R.col(0);
+    cmd = J.transpose() * (J * J.transpose()).ldlt().solve(xi);
+    const double peak = cmd.cwiseAbs().maxCoeff();
+    const double limit = RtaSetup{}.rateLimit;
+    if (peak > limit) cmd *= limit / peak;
+    return Status::kOk;
+  });
 }
 
 }  // namespace syncarm::gnc::test
