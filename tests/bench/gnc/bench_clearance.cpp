@@ -16,6 +16,7 @@
 #include "fsw/gnc/clearance.hpp"
 #include "fsw/model/algorithms.hpp"
 #include "fsw/model/urdf_loader.hpp"
+#include "tests/bench/gnc/bench_servicer.hpp"
 
 namespace {
 
@@ -23,14 +24,7 @@ using namespace syncarm;
 
 constexpr int kChecks = 10000;
 
-const model::RobotModel& servicer() {
-  static const model::RobotModel m = [] {
-    model::RobotModel r;
-    if (!model::loadUrdfFile(SYNCARM_SOURCE_DIR "/sim/models/servicer.urdf", r).ok()) std::abort();
-    return r;
-  }();
-  return m;
-}
+using bench::servicer;
 
 /// The target's -z_T face `standOff` m beyond the EE tip, z_T along x_EE.
 model::Transform facing(const model::RobotData& d, double standOff) {

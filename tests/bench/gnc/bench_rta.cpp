@@ -16,26 +16,20 @@
 #include <cmath>
 #include <vector>
 
+#include "fsw/core/units.hpp"
 #include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/rta_guidance.hpp"
 #include "fsw/model/algorithms.hpp"
 #include "fsw/model/urdf_loader.hpp"
+#include "tests/bench/gnc/bench_servicer.hpp"
 
 namespace {
 
 using namespace syncarm;
 
 constexpr int kSteps = 10000;
-constexpr double kDeg = M_PI / 180.0;
 
-const model::RobotModel& servicer() {
-  static const model::RobotModel m = [] {
-    model::RobotModel r;
-    if (!model::loadUrdfFile(SYNCARM_SOURCE_DIR "/sim/models/servicer.urdf", r).ok()) std::abort();
-    return r;
-  }();
-  return m;
-}
+using bench::servicer;
 
 /// A law that always commands the same rates (costs nothing).
 class Constant final : public gnc::GuidanceLaw {
@@ -57,7 +51,7 @@ class FirstBad final : public gnc::GuidanceLaw {
  public:
   void reset() override { m_steps = 0; }
   gnc::Status step(const gnc::GuidanceInput&, gnc::ArmVector& cmd) override {
-    cmd = gnc::ArmVector::Constant(m_steps++ == 0 ? NAN : 0.5 * kDeg);
+    cmd = gnc::ArmVector::Constant(m_steps++ == 0 ? NAN : 0.5 * core::kRadPerDeg);
     return gnc::Status::kOk;
   }
 
@@ -79,10 +73,10 @@ Scene scene(double gap) {
   c.x.q = model::Configuration::zero(servicer());
   c.x.q.q0 = Eigen::Quaterniond(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()));
   const double tent[7] = {0, 285, 0, 210, 0, 75, 0};
-  for (int i = 0; i < 7; ++i) c.x.q.qm[i] = tent[i] * kDeg;
+  for (int i = 0; i < 7; ++i) c.x.q.qm[i] = tent[i] * core::kRadPerDeg;
   c.x.u = model::VectorU::Zero(gnc::kDof);
-  c.x.u(0) = 2.0 * kDeg;
-  c.target.w = Eigen::Vector3d(0.0, 0.0, 2.0 * kDeg);
+  c.x.u(0) = 2.0 * core::kRadPerDeg;
+  c.target.w = Eigen::Vector3d(0.0, 0.0, 2.0 * core::kRadPerDeg);
   model::RobotData d(servicer());
   c.x.q.r0 = Eigen::Vector3d(0.0, 0.0, -5.0);
   const double z = model::forwardKinematics(servicer(), d, c.x.q).p.z();
@@ -105,7 +99,7 @@ void report(benchmark::State& state, std::vector<double>& us, std::size_t n) {
 /// (a NaN primary command) and keeps it there (a dwell longer than the run).
 void timeSteps(benchmark::State& state, bool recovering) {
   const Scene c = scene(0.20);
-  Constant good(gnc::ArmVector::Constant(0.5 * kDeg));
+  Constant good(gnc::ArmVector::Constant(0.5 * core::kRadPerDeg));
   FirstBad firstBad;
   Constant recovery(gnc::ArmVector::Zero());
   gnc::RtaGuidance rta(recovering ? static_cast<gnc::GuidanceLaw&>(firstBad) : good, recovery);
@@ -152,7 +146,7 @@ void BM_RtaEnvelopeCheck(benchmark::State& state) {
   gnc::RtaEnvelope env;
   if (env.configure(servicer(), gnc::RtaSetup{}) != gnc::Status::kOk) std::abort();
   std::vector<double> us(kSteps);
-  const gnc::ArmVector cmd = gnc::ArmVector::Constant(0.5 * kDeg);
+  const gnc::ArmVector cmd = gnc::ArmVector::Constant(0.5 * core::kRadPerDeg);
   gnc::RtaMargins m;
   std::size_t k = 0;
   double sink = 0.0;

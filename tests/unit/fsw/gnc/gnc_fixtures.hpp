@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "fsw/core/units.hpp"
@@ -31,6 +32,17 @@ inline RobotState nominalState(double w = 0.0) {
   x.u = model::VectorU::Zero(kDof);
   x.u(0) = w;
   return x;
+}
+
+/// A rotation whose z axis is `z` (unit): x from the I axis least along z.
+inline Eigen::Matrix3d frameAlong(const Eigen::Vector3d& z) {
+  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x = helper.cross(z).normalized();
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R;
 }
 
 }  // namespace syncarm::gnc::test

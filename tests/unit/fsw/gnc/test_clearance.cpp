@@ -175,10 +175,9 @@ TEST_F(ClearanceMonitorTest, TheElbowPairOverlapsInTheTentAndIsLeftOutOfTheTable
   // 0.2 sin 30 = 0.10 m from link 3's axis, less than the two radii (0.12 m),
   // so the pair (3, 5) is in contact by construction. With it in the table
   // (no allowed pairs) the self group reads contact; without it, it is clear.
-  const double deg = M_PI / 180.0;
   model::Configuration tent = model::Configuration::zero(m_model);
   const double qm[] = {0, 285, 0, 210, 0, 75, 0};
-  for (int i = 0; i < 7; ++i) tent.qm[i] = qm[i] * deg;
+  for (int i = 0; i < 7; ++i) tent.qm[i] = qm[i] * core::kRadPerDeg;
   model::forwardKinematics(m_model, m_data, tent);
   gnc::ClearanceGeometry all;
   all.allowedSelfCount = 0;

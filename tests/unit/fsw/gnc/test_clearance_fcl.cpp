@@ -30,6 +30,7 @@
 #include "fsw/gnc/clearance.hpp"
 #include "fsw/model/algorithms.hpp"
 #include "fsw/model/urdf_loader.hpp"
+#include "tests/unit/fsw/gnc/gnc_fixtures.hpp"
 
 namespace {
 
@@ -49,14 +50,8 @@ struct TruthShape {
 
 /// A frame whose z axis is `z` (unit), centred at c.
 fcl::Transform3d frameAlong(const Vector3d& z, const Vector3d& c) {
-  const Vector3d helper = std::abs(z.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
-  const Vector3d x = helper.cross(z).normalized();
-  Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
   fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.linear() = R;
+  t.linear() = gnc::test::frameAlong(z);
   t.translation() = c;
   return t;
 }

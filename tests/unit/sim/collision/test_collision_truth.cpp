@@ -14,6 +14,7 @@
 #include "fsw/model/algorithms.hpp"
 #include "sim/collision/collision_truth.hpp"
 #include "sim/mc/episode_truth.hpp"
+#include "tests/unit/fsw/gnc/gnc_fixtures.hpp"
 #include "tests/unit/sim/mc/mc_fixtures.hpp"
 
 namespace syncarm::sim::test {
@@ -22,16 +23,7 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-/// A rotation whose z axis is `z` (unit).
-Matrix3d frameAlong(const Vector3d& z) {
-  const Vector3d helper = std::abs(z.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
-  const Vector3d x = helper.cross(z).normalized();
-  Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return R;
-}
+using gnc::test::frameAlong;
 
 std::size_t pairIndex(const CollisionTruth& t, int part, gnc::Obstacle o) {
   for (std::size_t k = 0; k < t.monitor().pairCount(); ++k) {
