@@ -126,8 +126,10 @@ Record freeRun(const std::function<void(const syncarm_msg_EpisodeStatus&)>& duri
   r.set("sim_last_tick", std::uint64_t{s.tick});
   const std::vector<syncarm_msg_Telemetry>& tm = p.ground().telemetry();
   putTelemetry(r, tm);
-  // The episode's frames: first SYNC frame, last frame before any HOLD, first HOLD.
-  const syncarm_msg_Telemetry *first = nullptr, *lastSync = nullptr, *hold = nullptr;
+  // The episode's frames: first SYNC frame, last fresh SYNC frame (nav_age 0)
+  // before any HOLD, first HOLD. Reliable telemetry can deliver the stale
+  // ticks of a silence before its HOLD frame: they belong to the silence.
+  const syncarm_msg_Telemetry *first = nullptr, *lastFresh = nullptr, *hold = nullptr;
   bool endSeen = false;
   for (const syncarm_msg_Telemetry& t : tm) {
     if (t.episode != s.episode) continue;
@@ -135,16 +137,16 @@ Record freeRun(const std::function<void(const syncarm_msg_EpisodeStatus&)>& duri
     if (t.mode == 2 && hold == nullptr) hold = &t;
     if (t.mode == 1 && hold == nullptr) {
       if (first == nullptr) first = &t;
-      lastSync = &t;
+      if (t.nav_age == 0) lastFresh = &t;
     }
   }
   r.set("end_seen", std::uint64_t{endSeen});
-  if (first != nullptr) {
+  if (first != nullptr && lastFresh != nullptr) {
     // One executive tick per fresh (nav, joint) pair: sim ticks the FSW never
     // got fresh (lost, or overtaken by a newer one) between the two frames.
-    r.set("sync.sim_ticks", std::uint64_t{lastSync->episode_tick - first->episode_tick});
-    r.set("sync.fsw_ticks", std::uint64_t{lastSync->exec_tick - first->exec_tick});
-    r.set("sync.stale_delta", std::uint64_t{lastSync->nav_stale - first->nav_stale});
+    r.set("sync.sim_ticks", std::uint64_t{lastFresh->episode_tick - first->episode_tick});
+    r.set("sync.fsw_ticks", std::uint64_t{lastFresh->exec_tick - first->exec_tick});
+    r.set("sync.stale_delta", std::uint64_t{lastFresh->nav_stale - first->nav_stale});
   }
   r.set("hold", std::uint64_t{hold != nullptr});
   if (hold != nullptr) {
@@ -152,7 +154,7 @@ Record freeRun(const std::function<void(const syncarm_msg_EpisodeStatus&)>& duri
     r.set("hold.nav_age", std::uint64_t{hold->nav_age});
     r.set("hold.episode_tick", std::uint64_t{hold->episode_tick});
     r.set("hold.stale_delta",
-          std::uint64_t{hold->nav_stale - (lastSync != nullptr ? lastSync->nav_stale : 0U)});
+          std::uint64_t{hold->nav_stale - (lastFresh != nullptr ? lastFresh->nav_stale : 0U)});
   }
   return r;
 }
