@@ -100,7 +100,7 @@ class DistRollout:
         self.busy, self.broken, self.request, self.files = False, False, 0, []
         self.store = dist.TCPStore("127.0.0.1", 0, None, True, self.timeout, wait_for_workers=False)
         cfg = {k: getattr(args, k) for k in ("build_dir", "config", "campaign", "n_envs", "env_threads", "workers",
-                                             "worker_timeout_s")}
+                                             "worker_timeout_s", "bc_expert_goal_shift_m")}
         cfg.update(port=self.store.port, parent=os.getpid())
         worker = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dist_worker.py")
         self.procs = [subprocess.Popen([sys.executable, worker, str(w), json.dumps(cfg)], stdin=subprocess.DEVNULL)

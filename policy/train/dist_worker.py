@@ -62,6 +62,7 @@ class Slice:
         self.lo, self.hi = env_slice(self.n, k, w)
         se = envs.import_env(cfg["build_dir"])
         self.env = se.BatchEnv(cfg["config"], cfg["campaign"], self.hi - self.lo, cfg["env_threads"], 1)
+        self.env.expert_goal_shift = cfg["bc_expert_goal_shift_m"]
         self.actor, self.norm, self.obs = Actor(se.OBS_DIM, se.ACT_DIM), ObsNorm(se.OBS_DIM), None
 
     def run(self, req):

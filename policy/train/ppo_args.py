@@ -53,6 +53,9 @@ def parse(argv=None, description=None):
     a("--bc-batch", type=int, default=512)
     a("--bc-lr", type=float, default=1e-3)
     a("--bc-std", type=float, default=0.05, help="std set after BC, for PPO exploration")
+    a("--bc-expert-goal-shift-m", type=float, default=0.0,
+      help="the DLS expert aims this far past the goal toward the grasp point (a teacher that ignores "
+           "the stand-off: the RTA campaigns' clearance-ignoring policy); 0: the goal")
     a("--checkpoint-every", type=int, default=5,
       help="PPO iterations; the envs restart after each checkpoint (exact --resume)")
     a("--keep-every-s", type=float, default=0.0,

@@ -109,6 +109,7 @@ def _serve(conn, cfg):
     try:
         se = envs.import_env(cfg["build_dir"])
         env = se.BatchEnv(cfg["config"], cfg["campaign"], cfg["n_envs"], cfg["env_threads"], 1)
+        env.expert_goal_shift = cfg["bc_expert_goal_shift_m"]
         actor, norm = Actor(se.OBS_DIM, se.ACT_DIM), ObsNorm(se.OBS_DIM)
         failed = None
     except (Exception, SystemExit) as e:  # answered to the first request
@@ -149,7 +150,8 @@ class RolloutWorker:
     """The env process. start() sends a request and returns at once; wait() returns its batch."""
 
     def __init__(self, args):
-        cfg = {k: getattr(args, k) for k in ("build_dir", "config", "campaign", "n_envs", "env_threads")}
+        cfg = {k: getattr(args, k) for k in ("build_dir", "config", "campaign", "n_envs", "env_threads",
+                                             "bc_expert_goal_shift_m")}
         ctx = mp.get_context("spawn")  # a fresh interpreter: no torch state forked
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=_serve, args=(child, cfg), daemon=True)

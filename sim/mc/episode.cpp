@@ -61,6 +61,8 @@ const StepRecord& EpisodeRunner::reset(const ScenarioSample& sample) {
   const PlantState x0 = initialState(sample, m_config.model.n);
   m_plant.reset(x0);
   m_tick = 0;
+  m_jointLimits = JointLimitSummary{};
+  checkJointLimits();
   readState();  // qm* starts from the joints as the controller reads them
   m_loop.reset(m_controllerState);
   m_previous.setZero();  // nothing was commanded before the first guidance job
@@ -87,6 +89,7 @@ void EpisodeRunner::controlTick(const gnc::ArmVector& qmdotCmd) {
   }
   m_plant.step(m_control.tau, m_config.controlPeriod);
   ++m_tick;
+  checkJointLimits();
   if (m_clearance.configured()) {
     m_clearance.tick(m_plant.state(), static_cast<double>(m_tick) * m_config.controlPeriod);
   }
@@ -118,6 +121,35 @@ const StepRecord& EpisodeRunner::step(const gnc::ArmVector& qmdotCmd) {
   return m_record;
 }
 
+namespace {
+
+/// Folds one guard step's report into the episode's summary.
+void countRta(const gnc::RtaReport& r, int step, RtaSummary& s) {
+  if (r.switched && s.firstSwitchStep < 0) s.firstSwitchStep = step;
+  s.toRecovery = r.toRecovery;
+  s.toPrimary = r.toPrimary;
+  s.toHold = r.toHold;
+  s.recoverySteps += r.mode == gnc::RtaMode::kRecovery ? 1U : 0U;
+  s.fired |= r.primaryFired;
+}
+
+}  // namespace
+
+void EpisodeRunner::checkJointLimits() {
+  const model::Configuration& q = m_plant.state().q;
+  bool outside = false;
+  for (int i = 0; i < m_config.model.n; ++i) {
+    const model::JointLimits& l = m_config.model.limits[static_cast<std::size_t>(i) + 1];
+    const double qi = q.qm(i), margin = std::min(qi - l.lower, l.upper - qi);
+    outside = outside || margin < 0.0;
+    if (margin < m_jointLimits.minMargin) {
+      m_jointLimits.minMargin = margin;
+      m_jointLimits.joint = i;
+    }
+  }
+  m_jointLimits.ticksOutside += outside ? 1U : 0U;
+}
+
 EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw& guidance,
                                  EpisodeObserver* observer) {
   EpisodeResult result;
@@ -134,11 +166,14 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   } detach{m_observer};
   if (observer != nullptr) observer->onTick(0, m_plant.state());
   result.minSigma = m_record.sigmaMin;
+  const auto* guard = dynamic_cast<const GuardedLaw*>(&guidance);
+  result.rta.guarded = guard != nullptr;
   gnc::ArmVector cmd;
   do {
     // A failing guidance step holds the arm (zero rate command: HOLD, SPEC §7).
     (void)gnc::guide(guidance, m_sensed, m_controllerState, m_desired, m_plant.state().target,
                      m_record.t, cmd);
+    if (guard != nullptr) countRta(guard->rtaReport(), m_record.step, result.rta);
     const StepRecord& r = step(cmd);
     if (observer != nullptr) observer->onStep(r, m_plant.state());
     result.rewardSum += r.reward;
@@ -152,6 +187,7 @@ EpisodeResult EpisodeRunner::run(const ScenarioSample& sample, gnc::GuidanceLaw&
   result.terminatedCollision = m_record.collision;
   if (result.terminatedCollision) result.success.success = false;  // a contact is a failure
   result.clearance = m_clearance.summary();
+  result.jointLimits = m_jointLimits;
   result.saturation = m_loop.counters();
   result.hash = m_hash;
   return result;

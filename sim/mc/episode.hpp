@@ -106,6 +106,25 @@ struct StepRecord {
   double minClearance = 1e300;  ///< m, the smallest clearance over the step's ticks
 };
 
+/// What the run-time assurance guard did over an episode (all zero when the
+/// law is not a guard: sim::GuardedLaw).
+struct RtaSummary {
+  bool guarded = false;              ///< the law was the guard (rta_enabled)
+  std::uint32_t toRecovery = 0;      ///< switches policy -> recovery
+  std::uint32_t toPrimary = 0;       ///< switches recovery -> policy
+  std::uint32_t toHold = 0;          ///< entries into HOLD (0 or 1: latched)
+  std::uint32_t recoverySteps = 0;   ///< agent steps flown on the recovery's command
+  std::uint32_t fired = 0;           ///< OR of every step's gnc::RtaCheck bits (policy's command)
+  int firstSwitchStep = -1;          ///< agent step of the first switch (-1: none)
+};
+
+/// The true joint angles against the URDF position limits, every control tick.
+struct JointLimitSummary {
+  std::uint32_t ticksOutside = 0;  ///< ticks with some joint beyond a limit
+  double minMargin = 1e300;        ///< rad, min over ticks and joints of the distance inside
+  int joint = -1;                  ///< the joint (0-based) of minMargin
+};
+
 /// Summary of one episode.
 struct EpisodeResult {
   ScenarioSample sample;
@@ -117,11 +136,23 @@ struct EpisodeResult {
   /// a failure (success false) at the end of the step it happened in.
   bool terminatedCollision = false;
   ClearanceSummary clearance;  ///< the closest approach (collision truth off: +inf, no place)
+  JointLimitSummary jointLimits;
+  RtaSummary rta;
   double rewardSum = 0.0;
   double minSigma = 1e300;
   std::uint64_t hash = 0;      ///< FNV-1a of the state after every step
   std::vector<double> posErr;  ///< max(r~_ax, r~_tx) per step, m
   std::vector<double> angErr;  ///< theta~ per step, rad
+};
+
+/// A guidance law that is the run-time assurance guard (sim::guardLaw):
+/// run() reads its report after every step into EpisodeResult::rta.
+class GuardedLaw {
+ public:
+  virtual const gnc::RtaReport& rtaReport() const = 0;
+
+ protected:
+  ~GuardedLaw() = default;
 };
 
 /// Receives every step of an episode (time series output, training env).
@@ -175,6 +206,7 @@ class EpisodeRunner {
   /// m_controllerState = the plant's state as the controller reads it (through the joint path).
   void readState();
   void hashState();
+  void checkJointLimits();
 
   const EpisodeConfig& m_config;
   model::RobotData m_data;
@@ -191,6 +223,7 @@ class EpisodeRunner {
   std::int64_t m_tick = 0;
   std::uint64_t m_hash = 0;
   ClearanceTracker m_clearance;  ///< configured when config.collisionTruth
+  JointLimitSummary m_jointLimits;
   EpisodeObserver* m_observer = nullptr;  ///< set during run(): told of every tick
 };
 

@@ -29,7 +29,7 @@ class OwningPolicyLaw final : public gnc::GuidanceLaw {
 };
 
 /// The guard with the laws it owns: the primary and a DLS recovery.
-class OwningGuard final : public gnc::GuidanceLaw {
+class OwningGuard final : public gnc::GuidanceLaw, public GuardedLaw {
  public:
   OwningGuard(std::unique_ptr<gnc::GuidanceLaw> primary, const EpisodeConfig& ec)
       : m_primary(std::move(primary)), m_guard(*m_primary, m_dls) {
@@ -44,6 +44,7 @@ class OwningGuard final : public gnc::GuidanceLaw {
   [[nodiscard]] gnc::Status step(const gnc::GuidanceInput& in, gnc::ArmVector& qmdotCmd) override {
     return m_guard.step(in, qmdotCmd);
   }
+  const gnc::RtaReport& rtaReport() const override { return m_guard.report(); }
 
  private:
   std::unique_ptr<gnc::GuidanceLaw> m_primary;

@@ -6,6 +6,8 @@
 
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
+#include "fsw/gnc/observation.hpp"
+#include "sim/mc/initial_state.hpp"
 
 namespace syncarm::sim {
 namespace {
@@ -238,7 +240,15 @@ void BatchEnv::expertRange(int begin, int end, float* actions) {
     // The time of the step's first tick, as the runner's (tick x control period).
     const double t =
         static_cast<double>(m_length[k] * m_config->ticksPerStep) * m_config->controlPeriod;
-    const gnc::GuidanceInput in{m_lastObs[k], run.measuredState(), run.desiredEe(), run.measuredEe(), t};
+    gnc::EeState goal = run.desiredEe();
+    gnc::Observation obs = m_lastObs[k];
+    if (m_expertShift != 0.0) {  // the goal moved: its desired state and its observation
+      ScenarioSample past = run.sample();
+      past.eePositionT += m_expertShift * (past.graspPointT - past.eePositionT).normalized();
+      goal = desiredEeState(past, run.plantState().target);
+      obs = gnc::buildObservation(run.measuredState(), run.measuredEe(), goal);
+    }
+    const gnc::GuidanceInput in{obs, run.measuredState(), goal, run.measuredEe(), t};
     gnc::ArmVector cmd;
     if (m_experts[k]->step(in, cmd) != gnc::Status::kOk) cmd.setZero();
     for (int j = 0; j < kAct; ++j) actions[i * kAct + j] = static_cast<float>(cmd(j) / scale);

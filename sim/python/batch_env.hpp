@@ -76,6 +76,12 @@ class BatchEnv {
   /// the expert of behaviour cloning. A failing DLS step gives zeros.
   /// Runs on the pool like step().
   void expertActions(float* actions);
+  /// m: the expert aims this far past its goal, toward the grasp point
+  /// (0: the scenario's goal, the stand-off kept). A teacher that ignores
+  /// the stand-off trains a policy that ignores clearance (issue 28's RTA
+  /// campaigns); the observation, reward and score keep the true goal.
+  void setExpertGoalShift(double metres) { m_expertShift = metres; }
+  double expertGoalShift() const { return m_expertShift; }
 
   int size() const { return m_envCount; }
   int threads() const { return m_threads; }
@@ -128,6 +134,7 @@ class BatchEnv {
   std::vector<gnc::EeErrors> m_errors;
   std::vector<std::uint8_t> m_inside;
   std::vector<double> m_clearance;
+  double m_expertShift = 0.0;  ///< m, setExpertGoalShift
   std::vector<std::uint8_t> m_pendingReset;
   std::vector<std::uint64_t> m_index;
   std::vector<double> m_return;

@@ -129,6 +129,8 @@ class PyBatchEnv {
   int size() const { return m_env.size(); }
   std::uint64_t totalSteps() const { return m_env.totalSteps(); }
   double jointRateLimit() const { return m_env.config().limits.jointRateCmd; }
+  double expertGoalShift() const { return m_env.expertGoalShift(); }
+  void setExpertGoalShift(double m) { m_env.setExpertGoalShift(m); }
   int stepsPerEpisode() const { return m_env.config().stepsPerEpisode; }
   double agentStep() const {
     return syncarm::exec::periodS(m_env.config().ticksPerStep, m_env.config().controlPeriod);
@@ -189,6 +191,9 @@ PYBIND11_MODULE(syncarm_env, m) {
            "Like step() but writes into the given arrays; returns info.")
       .def("expert_actions", &PyBatchEnv::expertActions,
            "The DLS baseline's normalized command (n, 7) for the current states (behaviour cloning).")
+      .def_property("expert_goal_shift", &PyBatchEnv::expertGoalShift, &PyBatchEnv::setExpertGoalShift,
+                    "m: the expert aims this far past its goal toward the grasp point (0: the goal; "
+                    "a teacher that ignores the stand-off)")
       .def_property_readonly("n", &PyBatchEnv::size)
       .def_property_readonly("total_steps", &PyBatchEnv::totalSteps)
       .def_property_readonly("joint_rate_limit", &PyBatchEnv::jointRateLimit, "rad/s per unit action")

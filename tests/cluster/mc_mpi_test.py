@@ -75,7 +75,7 @@ def journal_records(out):
         at = 0
         while at + 8 <= len(b):
             magic, length = struct.unpack_from("<II", b, at)
-            if magic != 0x33434D53 or at + 8 + length + 4 > len(b):
+            if magic != 0x34434D53 or at + 8 + length + 4 > len(b):
                 break
             idx.append(struct.unpack_from("<Q", b, at + 8)[0])
             at += 8 + length + 4

@@ -24,7 +24,8 @@ nlohmann::json toJson(const CampaignManifest& m) {
           {"seed", m.seed},                  {"episodes", m.episodes},
           {"series_episodes", m.seriesEpisodes}, {"series_stride", m.seriesStride},
           {"plant_substeps", m.plantSubsteps},   {"config_crc32c", m.configCrc},
-          {"image_crc32c", m.imageCrc}};
+          {"image_crc32c", m.imageCrc},          {"flight_crc32c", m.flightCrc},
+          {"rta", m.rta},                        {"policy_noise", m.policyNoise}};
 }
 
 void writeTo(const std::string& path, const CampaignManifest& m) {

@@ -1,7 +1,8 @@
 #pragma once
 // DIR/campaign.json: what defines a campaign's results (guidance, campaign,
-// seed, episode count, series choice, plant substeps, and the bytes of the
-// scenario file and policy image). Every process that adds to or reads a
+// seed, episode count, series choice, plant substeps, the bytes of the
+// scenario file, the flight table and the policy image, run-time assurance
+// on or off, and an injected policy fault). Every process that adds to or reads a
 // journal checks it first, so a resume, a shard or a merge never mixes two
 // campaigns. Wall time, ranks and threads are not in it: they change speed only.
 
@@ -20,6 +21,9 @@ struct CampaignManifest {
   int plantSubsteps = 1;
   std::uint32_t configCrc = 0;  ///< CRC-32C of the scenario file
   std::uint32_t imageCrc = 0;   ///< CRC-32C of the policy image (0: none)
+  std::uint32_t flightCrc = 0;  ///< CRC-32C of the flight table the scenario names
+  bool rta = false;             ///< run-time assurance on (--rta, or the table's rta_enabled)
+  double policyNoise = 0.0;     ///< --policy-noise sigma (0: none)
 };
 
 /// CRC-32C of a file's bytes. Throws std::runtime_error when it cannot be read.

@@ -10,9 +10,9 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the frame is written little-endian");
 
-// "SMC3": the payload gained the collision truth (SMC2, SMC1 frames are
-// refused, not misread).
-constexpr std::uint32_t kMagic = 0x3343'4D53;
+// "SMC4": the payload gained the joint-limit truth and the run-time
+// assurance counters (SMC3 and older frames are refused, not misread).
+constexpr std::uint32_t kMagic = 0x3443'4D53;
 constexpr std::size_t kHeader = 8;             // magic, payload length
 constexpr std::size_t kTrailer = 4;            // CRC-32C
 constexpr std::uint32_t kMaxPayload = 64U << 20;
@@ -158,6 +158,14 @@ void payloadFields(Io& io, Record& r) {
   io.field(c.selfContact);
   for (auto& v : c.groupMin) io.field(v);
   io.field(c.fclCalls);
+  auto& jl = e.jointLimits;
+  io.field(jl.ticksOutside);
+  io.field(jl.minMargin);
+  io.field(jl.joint);
+  auto& g = e.rta;
+  io.field(g.guarded);
+  for (auto* v : {&g.toRecovery, &g.toPrimary, &g.toHold, &g.recoverySteps, &g.fired}) io.field(*v);
+  io.field(g.firstSwitchStep);
   for (auto* v : {&s.firstEntryTime, &s.longestInside, &s.totalInside, &s.final.rAx, &s.final.rTx,
                   &s.final.rNorm, &s.final.theta, &e.rewardSum, &e.minSigma})
     io.field(*v);

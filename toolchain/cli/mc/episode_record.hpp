@@ -29,7 +29,7 @@ EpisodeRecord makeRecord(std::uint64_t index, const sim::EpisodeResult& r,
                          std::vector<sim::SeriesRow> series, std::vector<sim::ReplayRow> replay,
                          const sim::EpisodeConfig& ec);
 
-/// Appends the framed record: magic ("SMC3"), payload length, payload, CRC-32C of the payload.
+/// Appends the framed record: magic ("SMC4"), payload length, payload, CRC-32C of the payload.
 void encodeRecord(const EpisodeRecord& r, std::vector<std::uint8_t>& out);
 
 enum class DecodeStatus { kOk, kTruncated, kBadMagic, kBadLength, kBadCrc };

@@ -24,6 +24,7 @@
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
+#include "sim/mc/output_noise.hpp"
 #include "sim/mc/policy_law.hpp"
 #include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/mc/campaign_manifest.hpp"
@@ -53,6 +54,8 @@ struct Options {
   bool fclEveryPair = false;  ///< collision truth: FCL on every pair (the reference)
   bool merge = false;                   ///< run nothing: write the files from the journal
   std::string shard;                    ///< "I/T": only episodes i with i % T == I
+  std::string rta = "table";  ///< run-time assurance: the flight table's rta_enabled, on or off
+  double policyNoise = 0.0;   ///< a faulty policy: output noise sigma (sim/mc/output_noise.hpp)
 };
 
 /// One task of a job array: episodes i with i % count == index.
@@ -115,6 +118,14 @@ bool validOptions(const Options& o, sim::Campaign& campaign, Shard& shard) {
     std::fprintf(stderr, "syncarm mc: unknown guidance '%s' (dls, policy)\n", o.guidance.c_str());
     return false;
   }
+  if (o.rta != "table" && o.rta != "on" && o.rta != "off") {
+    std::fprintf(stderr, "syncarm mc: --rta wants table, on or off, not '%s'\n", o.rta.c_str());
+    return false;
+  }
+  if (o.policyNoise > 0.0 && o.guidance != "policy") {
+    std::fprintf(stderr, "syncarm mc: --policy-noise needs --guidance policy\n");
+    return false;
+  }
   if (o.guidance == "policy" && o.image.empty()) {
     std::fprintf(stderr,
                  "syncarm mc: --guidance policy needs --image FILE (a policy image, "
@@ -148,8 +159,11 @@ sim::GuidanceFactory policyFactory(const Options& o) {
     std::fprintf(stderr, "syncarm mc: no --public key: image structure checked, signature not\n");
   }
   const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, &keys);
-  return [net](const sim::EpisodeConfig& c) {
-    return sim::guardLaw(sim::makePolicyLaw(net), c);  // the flight table's rta_enabled
+  const double noise = o.policyNoise;
+  return [net, noise](const sim::EpisodeConfig& c) {
+    std::unique_ptr<gnc::GuidanceLaw> law = sim::makePolicyLaw(net);
+    if (noise > 0.0) law = sim::withOutputNoise(std::move(law), noise, c.limits.jointRateCmd);
+    return sim::guardLaw(std::move(law), c);  // ec.rta.params.enabled: --rta
   };
 }
 
@@ -174,17 +188,23 @@ double withProgress(bool show, const std::atomic<int>& done, int total, Work&& w
 }
 
 /// What defines this campaign's results (checked against DIR/campaign.json).
-tools::CampaignManifest manifestOf(const Options& o) {
+tools::CampaignManifest manifestOf(const Options& o, const sim::ScenarioConfig& cfg,
+                                   const sim::EpisodeConfig& ec) {
   tools::CampaignManifest m{o.guidance, o.campaign, o.seed,
                             o.episodes, o.series,   o.seriesStride,
                             o.substeps, tools::fileCrc(o.config), 0};
   if (o.guidance == "policy") m.imageCrc = tools::fileCrc(o.image);
+  m.flightCrc = tools::fileCrc(cfg.flightConfigPath);
+  m.rta = ec.rta.params.enabled;
+  m.policyNoise = o.policyNoise;
   return m;
 }
 
 /// Rank 0: readies DIR for this mode and returns the episodes already done.
-std::vector<tools::EpisodeRecord> prepareFolder(const Options& o, const Shard& shard) {
-  const tools::CampaignManifest m = manifestOf(o);
+std::vector<tools::EpisodeRecord> prepareFolder(const Options& o, const Shard& shard,
+                                                const sim::ScenarioConfig& cfg,
+                                                const sim::EpisodeConfig& ec) {
+  const tools::CampaignManifest m = manifestOf(o, cfg, ec);
   if (o.merge || o.resume) {
     tools::checkManifest(o.out, m);
   } else if (shard.on) {
@@ -256,12 +276,13 @@ int run(const Options& o, const tools::World& world) {
   ec.plantSubsteps = o.substeps;
   ec.collisionTruth = !o.noCollisionTruth;
   if (o.fclEveryPair) ec.truthSearch = sim::TruthSearch::kEveryPair;
+  if (o.rta != "table") ec.rta.params.enabled = o.rta == "on";
   const sim::CampaignSpec spec{campaign, o.seed, o.episodes, o.jobs, o.series, o.seriesStride};
   const bool lead = world.rank == 0;
   std::vector<tools::EpisodeRecord> all;
   std::vector<int> pending;
   if (lead) {
-    all = prepareFolder(o, shard);
+    all = prepareFolder(o, shard, cfg, ec);
     pending = pendingEpisodes(o, shard, all);
   }
   tools::McRun info{o.guidance, o.campaign, o.seed, world.size, o.jobs};
@@ -335,6 +356,14 @@ int main(int argc, char** argv) {
   app.add_option("--public", o.publicKeys,
                  "trusted public key file(s): full image acceptance check");
   addPlantOptions(app, o);
+  app.add_option("--rta", o.rta,
+                 "run-time assurance: table (the flight table's rta_enabled), on or off; "
+                 "its parameters are the table's")
+      ->capture_default_str();
+  app.add_option("--policy-noise", o.policyNoise,
+                 "a faulty policy: N(0, sigma^2) added to the network's output, then the flight's clip "
+                 "(sigma in units of the rate limit; RTA campaigns)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--resume", o.resume,
                "continue the campaign in --out: keep the journal's episodes, run the rest");
   app.add_option("--shard", o.shard,

@@ -43,7 +43,9 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
                "sat_base_torque_ticks,sat_base_force_ticks,sat_joint_torque_ticks,"
                "terminated_collision,min_clearance_m,min_clearance_t_s,min_clearance_part,"
                "min_clearance_body,min_clearance_target_m,min_clearance_base_m,"
-               "min_clearance_self_m,self_contact");
+               "min_clearance_self_m,self_contact,joint_limit_ticks,min_joint_margin_deg,"
+               "rta_guarded,rta_to_recovery,rta_to_primary,rta_hold,rta_recovery_steps,rta_fired,"
+               "rta_first_switch_step");
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_pos_m_hold%g", w);
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_theta_deg_hold%g", w);
   std::fprintf(out.f, ",hash\n");
@@ -64,6 +66,10 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
     std::fprintf(out.f, ",%d,%.9g,%.2f,%s,%s,%.9g,%.9g,%.9g,%d", e.terminatedCollision ? 1 : 0,
                  c.minClearance, c.t, c.part.data(), c.body.data(), c.groupMin[0], c.groupMin[1],
                  c.groupMin[2], c.selfContact ? 1 : 0);
+    const sim::RtaSummary& g = e.rta;
+    std::fprintf(out.f, ",%u,%.9g,%d,%u,%u,%u,%u,0x%02x,%d", e.jointLimits.ticksOutside,
+                 e.jointLimits.minMargin * kDegPerRad, g.guarded ? 1 : 0, g.toRecovery, g.toPrimary,
+                 g.toHold, g.recoverySteps, g.fired, g.firstSwitchStep);
     for (double v : rec.tightPosition) std::fprintf(out.f, ",%.9g", v);
     for (double v : rec.tightAngle) std::fprintf(out.f, ",%.9g", v * kDegPerRad);
     std::fprintf(out.f, ",%016" PRIx64 "\n", e.hash);
@@ -117,6 +123,11 @@ struct Stats {
   std::vector<double> clearances;  ///< per episode, m
   std::array<std::vector<double>, 3> groupClearances;  ///< per episode: target, base, self (m)
   int selfContacts = 0;
+  int jointLimitEpisodes = 0;         ///< episodes with a true joint angle beyond a limit
+  double jointMargin = 1e300;         ///< rad, the campaign's least joint-limit margin
+  int guarded = 0, switched = 0, held = 0;  ///< RTA: guarded episodes, with a switch, into HOLD
+  std::uint64_t toRecovery = 0, recoverySteps = 0;
+  std::array<int, 7> firedEpisodes{};  ///< per gnc::RtaCheck bit: episodes it fired in
   double closest = 0.0;                  ///< m, the campaign's smallest clearance
   std::string closestPart, closestBody;  ///< where it was
   double firstSum = 0.0, firstMax = 0.0, longestSum = 0.0, steps = 0.0;
@@ -152,6 +163,14 @@ Stats computeStats(std::span<const EpisodeRecord> records) {
     s.clearances.push_back(e.clearance.minClearance);
     for (std::size_t g = 0; g < 3; ++g) s.groupClearances[g].push_back(e.clearance.groupMin[g]);
     s.selfContacts += e.clearance.selfContact ? 1 : 0;
+    s.jointLimitEpisodes += e.jointLimits.ticksOutside > 0 ? 1 : 0;
+    s.jointMargin = std::min(s.jointMargin, e.jointLimits.minMargin);
+    s.guarded += e.rta.guarded ? 1 : 0;
+    s.switched += e.rta.toRecovery > 0 ? 1 : 0;
+    s.held += e.rta.toHold > 0 ? 1 : 0;
+    s.toRecovery += e.rta.toRecovery;
+    s.recoverySteps += e.rta.recoverySteps;
+    for (std::size_t b = 0; b < s.firedEpisodes.size(); ++b) s.firedEpisodes[b] += (e.rta.fired >> b) & 1U;
     s.longestSum += e.success.longestInside;
     s.steps += e.steps;
     s.satTicks +=
@@ -173,6 +192,20 @@ Stats computeStats(std::span<const EpisodeRecord> records) {
                                                                         {"theta_deg", ang}};
   }
   return s;
+}
+
+/// The guard's campaign figures (all zero when no episode was guarded).
+nlohmann::json rtaJson(const Stats& s) {
+  static constexpr std::array<const char*, 7> kChecks = {"clearance", "sigma",      "joints", "output",
+                                                         "growth",    "law_status", "predict"};
+  nlohmann::json fired = nlohmann::json::object();
+  for (std::size_t b = 0; b < kChecks.size(); ++b) fired[kChecks[b]] = s.firedEpisodes[b];
+  return {{"guarded_episodes", s.guarded},
+          {"switched_episodes", s.switched},
+          {"hold_episodes", s.held},
+          {"switches_to_recovery", s.toRecovery},
+          {"recovery_step_fraction", s.recoverySteps / std::max(s.steps, 1.0)},
+          {"episodes_per_check_fired", fired}};
 }
 
 void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run,
@@ -198,6 +231,14 @@ void printSummary(const Stats& s, const sim::EpisodeConfig& ec, const McRun& run
               quantile(s.groupClearances[1], 0.0), quantile(s.groupClearances[1], 0.01), quantile(s.groupClearances[1], 0.5),
               quantile(s.groupClearances[2], 0.0), quantile(s.groupClearances[2], 0.01), quantile(s.groupClearances[2], 0.5),
               s.selfContacts);
+  std::printf("  joint limits: %d episodes beyond one, least margin %.3g deg\n", s.jointLimitEpisodes,
+              s.jointMargin * kDegPerRad);
+  if (s.guarded > 0) {
+    std::printf("  run-time assurance: %d of %d episodes switched to the recovery (%" PRIu64
+                " switches, %.2f %% of steps on the recovery), %d into HOLD\n",
+                s.switched, s.guarded, s.toRecovery, 100.0 * s.recoverySteps / std::max(s.steps, 1.0),
+                s.held);
+  }
   std::printf("  singular terminations %d, saturated ticks %" PRIu64 ", campaign hash %s\n",
               s.singular, s.satTicks, hash);
   std::printf("  this run: %d episodes in %.1f s (%.3g episodes/s, %.0f agent steps/s), %d from the journal\n",
@@ -238,6 +279,9 @@ void writeSummary(const std::string& path, std::span<const EpisodeRecord> record
                               {"base", groupQuantiles(s.groupClearances[1])},
                               {"self", groupQuantiles(s.groupClearances[2])}}},
                             {"self_contacts", s.selfContacts},
+                            {"joint_limit_episodes", s.jointLimitEpisodes},
+                            {"min_joint_margin_deg", s.jointMargin * kDegPerRad},
+                            {"rta", rtaJson(s)},
                             {"saturated_ticks", s.satTicks},
                             {"tightest_thresholds_100pct", s.tight},
                             {"campaign_hash", hash}};

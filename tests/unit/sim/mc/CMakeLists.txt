@@ -9,6 +9,6 @@ syncarm_add_gtest(test_sim_mc_policy
 # The run-time assurance guard in the reference runner (DLS and the shipped
 # policy as the primary; full nominal episodes).
 syncarm_add_gtest(test_sim_mc_rta
-  SOURCES test_rta_episode.cpp
+  SOURCES test_rta_episode.cpp test_output_noise.cpp
   LIBS syncarm_mc
   LABELS unit)

@@ -119,8 +119,10 @@ TEST(EpisodeRecord, AnSmc1FrameOrABadReplayFlagIsRefused) {
   EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
   old[3] = '2';  // "SMC2": the frame before the collision truth
   EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
+  old[3] = '3';  // "SMC3": the frame before the joint-limit truth and the RTA counters
+  EXPECT_EQ(decodeRecord(old, r, used), DecodeStatus::kBadMagic);
   EXPECT_EQ(b[0], 'S');
-  EXPECT_EQ(b[3], '3');
+  EXPECT_EQ(b[3], '4');
   // The last replay row's saturation flag (before its 3 counters, its
   // clearance and place names, and the CRC) set to 2, the CRC made right
   // again: decode is strict about the flag.
