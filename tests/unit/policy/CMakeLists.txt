@@ -34,3 +34,8 @@ syncarm_python_test(policy_ppo_workers_layout ${CMAKE_CURRENT_SOURCE_DIR}/ppo_wo
 set_tests_properties(policy_ppo_workers_identity policy_ppo_workers_layout PROPERTIES TIMEOUT 180)
 set_tests_properties(policy_ppo_learns policy_ppo_determinism policy_ppo_workers_identity
                      policy_ppo_workers_layout PROPERTIES COST 30)
+
+# The run-time assurance campaign tools (issue 28): faulty images, the
+# stand-off-ignoring expert, rta_table.py end to end on 3 episodes.
+syncarm_python_test(policy_rta_tools ${CMAKE_CURRENT_SOURCE_DIR}/rta_tools_test.py)
+syncarm_tests_need(LABELS unit python TARGETS syncarm-mc)
