@@ -38,7 +38,9 @@ struct FlightOptions {
   const char* storePath = nullptr;            ///< last good image (persisted, loaded at boot)
   std::int64_t staleTimeoutNs = 250'000'000;  ///< lockstep: silence that counts as one missed tick
   JointBusOptions jointBus;                   ///< DDS (default) or CAN
-  gnc::GuidanceLaw* lawOverride = nullptr;    ///< unit tests: a stub law instead of DLS / network
+  /// Unit tests: a stub law instead of DLS / the network; with `policy` and
+  /// the table's rta_enabled, inside the guard in the network's place.
+  gnc::GuidanceLaw* lawOverride = nullptr;
 };
 
 }  // namespace syncarm::app

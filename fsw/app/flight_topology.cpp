@@ -16,7 +16,6 @@ FlightCore::FlightCore() noexcept
       tableEvents(eventLog),
       activeImage(tableService),
       policyLaw(activeImage),
-      rtaLaw(policyLaw, dlsLaw),
       controlTask(nav, rates, actuators, controlStatus),
       guidanceTask(nav, rates, guidanceStatus),
       telemetryTask(controlStatus, guidanceStatus, executive.telemetryPort(), telemetry) {}
@@ -63,7 +62,8 @@ int FlightCore::configureGnc(const FlightOptions& o) noexcept {
   sc.ticksPerStep = rateGroups[exec::kGuidance].divisor;
   sc.stepsPerEpisode = 0x7FFFFFFF;  // flight does not end episodes; the simulator does
   sc.singularityThreshold = o.table.singularityThreshold;
-  gnc::GuidanceLaw* policy = &policyLaw;
+  // The network's place: the network, or a test's stub law.
+  gnc::GuidanceLaw* policy = o.lawOverride != nullptr ? o.lawOverride : &policyLaw;
   if (o.table.rta.enabled) {  // the guard over the policy, DLS the recovery
     gnc::RtaSetup rs;
     rs.clearance = o.table.clearance;
@@ -71,16 +71,17 @@ int FlightCore::configureGnc(const FlightOptions& o) noexcept {
     rs.singularityThreshold = o.table.singularityThreshold;
     rs.rateLimit = o.table.limits.jointRateCmd;
     rs.stepS = exec::periodS(rateGroups[exec::kGuidance].divisor);
-    if (rtaLaw.configure(*o.model, rs) != gnc::Status::kOk) {
+    rtaLaw.emplace(*policy, dlsLaw);
+    if (rtaLaw->configure(*o.model, rs) != gnc::Status::kOk) {
       std::fprintf(stderr, "syncarm-fsw: run-time assurance: rta_* parameters refused\n");
       return 2;
     }
-    policy = &rtaLaw;
   }
-  gnc::GuidanceLaw* law = o.lawOverride != nullptr ? o.lawOverride
-                          : o.policy               ? policy
-                                                   : &dlsLaw;
-  const GuidanceConfig gc{o.model, law, o.policy, &tableService, sc, &eventLog};
+  const gnc::RtaGuidance* guard = o.policy && rtaLaw ? &*rtaLaw : nullptr;  // DLS flies unguarded
+  gnc::GuidanceLaw* law = guard != nullptr                          ? &*rtaLaw
+                          : o.policy || o.lawOverride != nullptr ? policy
+                                                                 : &dlsLaw;
+  const GuidanceConfig gc{o.model, law, o.policy, &tableService, sc, &eventLog, guard};
   if (controlTask.configure(cc) != gnc::Status::kOk ||
       guidanceTask.configure(gc) != gnc::Status::kOk) {
     std::fprintf(stderr, "syncarm-fsw: GNC components: bad configuration\n");

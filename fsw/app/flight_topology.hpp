@@ -71,7 +71,8 @@ struct FlightCore {
   gnc::PolicyGuidance policyLaw;
   /// The policy inside the run-time assurance guard, DLS the recovery: the
   /// law when the flight table's rta_enabled is 1 (else the policy alone).
-  gnc::RtaGuidance rtaLaw;
+  /// Built at configure (its primary: the network, or a test's lawOverride).
+  std::optional<gnc::RtaGuidance> rtaLaw;
   exec::Port<NavFrame> nav{"nav"};
   exec::Port<RateCommand> rates{"rates"};
   exec::Port<ActuatorFrame> actuators{"actuators"};

@@ -79,6 +79,22 @@ struct ControlStatus {
   std::uint32_t satBaseTorque = 0, satBaseForce = 0, satJointTorque = 0, satComponents = 0;
 };
 
+/// The run-time assurance guard's essentials of one agent step
+/// (gnc::RtaReport, fsw/gnc/rta_config.hpp), for telemetry: the mode, the
+/// checks the policy's command fired and their margins, the switch counts
+/// of the episode. All 0 when the guard is not in the loop (rta_enabled 0,
+/// or DLS guidance).
+struct RtaStatus {
+  std::uint8_t enabled = 0;  ///< 1: the guard flies the policy
+  std::uint8_t mode = 0;     ///< gnc::RtaMode: 0 primary, 1 recovery, 2 hold
+  std::uint32_t fired = 0;   ///< gnc::RtaCheck bits of the policy's command
+  std::uint32_t toRecovery = 0, toPrimary = 0, toHold = 0;  ///< switches this episode
+  std::uint32_t pair = 0;    ///< the clearance monitor's closest pair (policy's command)
+  /// Margins of the policy's command (gnc::RtaMargins; positive: inside):
+  /// m, sigma_min (mixed units), rad, rad/s (-inf: a non-finite command).
+  double clearance = 0.0, sigma = 0.0, joint = 0.0, rate = 0.0;
+};
+
 /// Guidance state for telemetry, every agent step: the score of the state
 /// at the release (the end of the previous step) and the policy in use.
 struct GuidanceStatus {
@@ -91,6 +107,7 @@ struct GuidanceStatus {
   std::uint8_t guidance = 0;  ///< 0 dls, 1 policy
   double rAx = 0.0, rTx = 0.0, theta = 0.0, sigmaMin = 0.0;
   double firstEntry = -1.0, longestInside = 0.0, totalInside = 0.0;
+  RtaStatus rta;  ///< the run-time assurance guard's last step (all 0 when it is off)
 };
 
 /// The robot state of a frame into `x` (qm and u sized 7 and 13; no heap).

@@ -15,6 +15,8 @@ gnc::Status GuidanceTask::configure(const GuidanceConfig& c) {
   m_state.q = model::Configuration::zero(*c.model);
   m_state.u = model::VectorU::Zero(gnc::kDof);
   m_status.guidance = c.policy ? 1 : 0;
+  m_status.rta = RtaStatus{};
+  m_status.rta.enabled = c.rta != nullptr ? 1 : 0;
   return gnc::Status::kOk;
 }
 
@@ -32,6 +34,9 @@ void GuidanceTask::resetEpisode(const NavFrame& n, const gnc::EeErrors& e) {
   m_status.episode = n.episode;
   m_status.guidanceFaults = 0;
   m_status.inside = 0;
+  const std::uint8_t rtaEnabled = m_status.rta.enabled;
+  m_status.rta = RtaStatus{};  // the law's reset() reset the guard too
+  m_status.rta.enabled = rtaEnabled;
   m_started = true;
 }
 
@@ -76,8 +81,40 @@ void GuidanceTask::runLaw(exec::TaskContext& ctx, const NavFrame& n, const gnc::
                               static_cast<std::int32_t>(st), static_cast<std::int32_t>(n.tick));
     }
   }
+  reportRta(n);
   for (int i = 0; i < gnc::kArmJoints; ++i) out.qmdot[static_cast<std::size_t>(i)] = cmd(i);
   out.valid = 1;
+}
+
+void GuidanceTask::reportRta(const NavFrame& n) {
+  if (m_config.rta == nullptr) return;
+  const gnc::RtaReport& r = m_config.rta->report();
+  RtaStatus& st = m_status.rta;
+  const auto tick = static_cast<std::int32_t>(n.tick);
+  // One step can switch twice (the policy out, DLS failing too: HOLD), so
+  // each counter that grew is an event, not just the final mode.
+  if (r.toRecovery != st.toRecovery) {
+    m_config.events->report(events::kRtaToRecovery, exec::Severity::kWarningLo,
+                            static_cast<std::int32_t>(r.primaryFired), tick);
+  }
+  if (r.toPrimary != st.toPrimary) {
+    m_config.events->report(events::kRtaToPrimary, exec::Severity::kActivityHi,
+                            static_cast<std::int32_t>(r.toPrimary), tick);
+  }
+  if (r.toHold != st.toHold) {
+    m_config.events->report(events::kRtaToHold, exec::Severity::kWarningHi,
+                            static_cast<std::int32_t>(r.recoveryFired), tick);
+  }
+  st.mode = static_cast<std::uint8_t>(r.mode);
+  st.fired = r.primaryFired;
+  st.toRecovery = r.toRecovery;
+  st.toPrimary = r.toPrimary;
+  st.toHold = r.toHold;
+  st.pair = r.primary.pair;
+  st.clearance = r.primary.clearance;
+  st.sigma = r.primary.sigma;
+  st.joint = r.primary.joint;
+  st.rate = r.primary.rate;
 }
 
 void GuidanceTask::step(exec::TaskContext& ctx) noexcept {

@@ -10,7 +10,9 @@
 // Faults: the law failing -> zero command, counter, event; the network with
 // no active image -> HOLD (no-policy); the run-time assurance guard's
 // kHold (gnc::RtaGuidance: neither law's command stays in the envelope) ->
-// HOLD (rta). Stale or idle nav -> no command.
+// HOLD (rta). With the guard in the loop (GuidanceConfig::rta), its report
+// of each step goes to the status (telemetry rta_*) and each switch is an
+// event. Stale or idle nav -> no command.
 #include <optional>
 
 #include "fsw/app/gnc_ports.hpp"
@@ -21,6 +23,7 @@
 #include "fsw/gnc/closed_loop.hpp"
 #include "fsw/gnc/episode_scorer.hpp"
 #include "fsw/gnc/guidance.hpp"
+#include "fsw/gnc/rta_guidance.hpp"
 #include "fsw/model/robot_data.hpp"
 #include "fsw/tables/table_service.hpp"
 
@@ -33,6 +36,10 @@ struct GuidanceConfig {
   tables::TableService* tables = nullptr;    ///< swap point at each release (may be null)
   gnc::ScorerConfig scoring;                 ///< the episode's scoring (success telemetry)
   exec::EventSink* events = nullptr;
+  /// The run-time assurance guard that `law` is (null: none in the loop).
+  /// Its report after each law step goes to GuidanceStatus::rta, and each
+  /// switch is an event (kRtaToRecovery, kRtaToPrimary, kRtaToHold).
+  const gnc::RtaGuidance* rta = nullptr;
 };
 
 class GuidanceTask final : public exec::Task {
@@ -57,6 +64,7 @@ class GuidanceTask final : public exec::Task {
   void score(const NavFrame& n, const gnc::Sensing& s);
   void runLaw(exec::TaskContext& ctx, const NavFrame& n, const gnc::Sensing& s,
               const gnc::EeState& desired);
+  void reportRta(const NavFrame& n);
 
   GuidanceConfig m_config;
   exec::Port<RateCommand>& m_ratesOut;

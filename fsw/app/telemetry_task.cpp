@@ -26,6 +26,17 @@ void fillTelemetry(const ControlStatus& c, const GuidanceStatus& g, const exec::
   t.sat_components = c.satComponents;
   t.nav_stale = c.navStaleTicks;
   t.guidance_faults = g.guidanceFaults;
+  t.rta_enabled = g.rta.enabled;
+  t.rta_mode = g.rta.mode;
+  t.rta_fired = g.rta.fired;
+  t.rta_to_recovery = g.rta.toRecovery;
+  t.rta_to_primary = g.rta.toPrimary;
+  t.rta_to_hold = g.rta.toHold;
+  t.rta_pair = g.rta.pair;
+  t.rta_clearance_margin_m = g.rta.clearance;
+  t.rta_sigma_margin = g.rta.sigma;
+  t.rta_joint_margin_rad = g.rta.joint;
+  t.rta_rate_margin_rad_s = g.rta.rate;
   t.events_stored = e.eventsStored;
   t.events_suppressed = e.eventsSuppressed;
   for (std::size_t i = 0; i < 4; ++i) {

@@ -26,3 +26,10 @@ add_test(NAME sil.replay_equals_runner
                  --work ${CMAKE_CURRENT_BINARY_DIR}/sil_replay)
 set_tests_properties(sil.replay_equals_runner PROPERTIES LABELS sil TIMEOUT 180)
 syncarm_tests_need(LABELS sil TARGETS syncarm-sil syncarm-mc)
+
+# Run-time assurance on (issue 28): runner, lockstep mission, DDS and CAN SIL
+# agree to the bit with the guard switching; the telemetry shows the guard.
+syncarm_add_gtest(test_sil_rta
+  SOURCES test_sil_rta.cpp
+  LIBS syncarm_sil_fixture syncarm_lockstep
+  LABELS sil)

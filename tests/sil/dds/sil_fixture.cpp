@@ -31,23 +31,27 @@ std::string currentTestName() {
 
 namespace {
 
-/// A copy of the flight table in `dir` with guidance deadline `d` (and the
-/// URDF path made absolute); returns its path.
-std::string flightTableWithDeadline(const std::string& dir, std::uint32_t d) {
+/// A copy of the flight table in `dir` with guidance deadline `d`,
+/// rta_enabled `rta` (and the URDF path made absolute); returns its path.
+std::string flightTableVariant(const std::string& dir, std::uint32_t d, bool rta) {
   std::ifstream in(SYNCARM_SOURCE_DIR "/fsw/config/flight.cfg");
   const std::string path = dir + "/flight.cfg";
   std::ofstream out(path);
-  bool replaced = false;
+  bool replaced = false, rtaReplaced = false;
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("guidance_deadline_ticks", 0) == 0) {
       line = "guidance_deadline_ticks " + std::to_string(d);
       replaced = true;
+    } else if (line.rfind("rta_enabled", 0) == 0) {
+      line = std::string("rta_enabled ") + (rta ? "1" : "0");
+      rtaReplaced = true;
     } else if (line.rfind("urdf ", 0) == 0) {
       line = "urdf " SYNCARM_SOURCE_DIR "/fsw/config/" + line.substr(5);
     }
     out << line << "\n";
   }
   EXPECT_TRUE(replaced) << "fsw/config/flight.cfg has no guidance_deadline_ticks line";
+  EXPECT_TRUE(rtaReplaced) << "fsw/config/flight.cfg has no rta_enabled line";
   return path;
 }
 
@@ -55,7 +59,7 @@ std::string flightTableWithDeadline(const std::string& dir, std::uint32_t d) {
 
 SilPair::SilPair(const std::string& guidance, const std::string& tag,
                  const ground::JointPath& joints, int staleTimeoutMs,
-                 std::uint32_t guidanceDeadline) {
+                 std::uint32_t guidanceDeadline, bool rta) {
   const std::string name = currentTestName() + tag;
   m_slot = SilSlot::claim();
   m_domain = m_slot->domain();
@@ -69,7 +73,7 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
   std::vector<std::string> fswArgs = {"--domain", d, "--run-id", run, "--guidance", guidance, "--trust",
                                       SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
                                       "--store", storePath(), "--flight-config",
-                                      flightTableWithDeadline(m_out, guidanceDeadline)};
+                                      flightTableVariant(m_out, guidanceDeadline, rta)};
   for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
   // SYNCARM_SIL_STALE_MS overrides the test's choice (the emulated vcan guest).
   const char* envMs = std::getenv("SYNCARM_SIL_STALE_MS");

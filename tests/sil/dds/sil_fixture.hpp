@@ -31,12 +31,14 @@ class SilPair {
   /// `staleTimeoutMs`: the FSW's --stale-timeout-ms. Lockstep tests keep it
   /// far above any stall a loaded host can cause (a stale tick changes the
   /// telemetry); the test of a dead sim asks for the flight value, 250 ms.
-  /// `guidanceDeadline`: the flight table's guidance LET deadline D (a copy
-  /// of fsw/config/flight.cfg with that value is the FSW's --flight-config).
+  /// `guidanceDeadline`, `rta`: the flight table's guidance LET deadline D
+  /// and rta_enabled (a copy of fsw/config/flight.cfg with those values is
+  /// the FSW's --flight-config).
   explicit SilPair(const std::string& guidance = "dls", const std::string& tag = "",
                    const ground::JointPath& joints = ddsJoints(),
                    int staleTimeoutMs = kLockstepStaleMs,
-                   std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline);
+                   std::uint32_t guidanceDeadline = exec::kDefaultGuidanceDeadline,
+                   bool rta = false);
   static constexpr int kLockstepStaleMs = 5000;
   /// The restart tests' timeout: short, so the HOLD comes soon after a kill,
   /// yet above the stall of a freshly started process's first ticks. Under

@@ -36,7 +36,9 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
        "sat_base_torque,sat_base_force,sat_joint_torque,sat_components,nav_stale,nav_rejected,"
        "tc_accepted,tc_rejected,guidance_faults,control_mean_us,control_max_us,guidance_mean_us,"
        "telemetry_mean_us,overruns_control,deadline_misses_control,joint_rejected,joint_missing,"
-       "joint_faults\n";
+       "joint_faults,rta_enabled,rta_mode,rta_fired,rta_to_recovery,rta_to_primary,rta_to_hold,"
+       "rta_clearance_margin_m,rta_sigma_margin,rta_joint_margin_rad,rta_rate_margin_rad_s,"
+       "guidance_max_us,overruns_guidance,deadline_misses_guidance\n";
   std::uint64_t h = ground::kHashSeed;
   f.precision(17);
   for (const syncarm_msg_Telemetry& t : tm) {
@@ -51,7 +53,12 @@ std::uint64_t writeTelemetryCsv(const std::string& path,
       << t.nav_rejected << ',' << t.tc_accepted << ',' << t.tc_rejected << ',' << t.guidance_faults
       << ',' << t.exec_mean_us[0] << ',' << t.exec_max_us[0] << ',' << t.exec_mean_us[1] << ','
       << t.exec_mean_us[3] << ',' << t.overruns[0] << ',' << t.deadline_misses[0] << ','
-      << t.joint_rejected << ',' << t.joint_missing << ',' << int(t.joint_faults) << '\n';
+      << t.joint_rejected << ',' << t.joint_missing << ',' << int(t.joint_faults) << ','
+      << int(t.rta_enabled) << ',' << int(t.rta_mode) << ',' << t.rta_fired << ','
+      << t.rta_to_recovery << ',' << t.rta_to_primary << ',' << t.rta_to_hold << ','
+      << t.rta_clearance_margin_m << ',' << t.rta_sigma_margin << ',' << t.rta_joint_margin_rad
+      << ',' << t.rta_rate_margin_rad_s << ',' << t.exec_max_us[1] << ',' << t.overruns[1] << ','
+      << t.deadline_misses[1] << '\n';
   }
   return h;
 }

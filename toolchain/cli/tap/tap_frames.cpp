@@ -27,6 +27,11 @@ const char* holdReasonName(std::uint8_t r) noexcept {
   return r < sizeof kNames / sizeof kNames[0] ? kNames[r] : "?";
 }
 
+const char* rtaModeName(std::uint8_t m) noexcept {
+  static constexpr const char* kNames[] = {"primary", "recovery", "hold"};
+  return m < 3 ? kNames[m] : "?";
+}
+
 const char* modeName(std::uint8_t m) noexcept {
   return m <= 2 ? exec::toString(static_cast<exec::Mode>(m)) : "?";
 }
@@ -40,7 +45,10 @@ Reject check(const syncarm_msg_Telemetry& t, std::uint32_t runId) noexcept {
   if (t.run_id != runId) return Reject::kOtherRun;
   const double d[] = {t.r_ax, t.r_tx, t.theta, t.sigma_min, t.first_entry, t.longest_inside,
                       t.total_inside};
-  if (t.mode > 2 || t.hold_reason > 8 || t.guidance > 1 || !io::allFinite(d, 7))
+  // The RTA margins are not checked: a non-finite command's rate margin is
+  // -inf by definition (fsw/gnc/rta_config.hpp); JSON writes it as null.
+  if (t.mode > 2 || t.hold_reason > 9 || t.guidance > 1 || t.rta_enabled > 1 || t.rta_mode > 2 ||
+      !io::allFinite(d, 7))
     return Reject::kBadValue;
   return Reject::kNone;
 }
@@ -88,6 +96,14 @@ std::string telemetryLine(const syncarm_msg_Telemetry& t) {
   j.num("tc_accepted", t.tc_accepted).num("tc_rejected", t.tc_rejected);
   j.num("guidance_faults", t.guidance_faults).num("events_stored", t.events_stored);
   j.num("events_suppressed", t.events_suppressed);
+  j.num("rta_enabled", t.rta_enabled).num("rta_mode", t.rta_mode);
+  j.str("rta_mode_name", rtaModeName(t.rta_mode)).num("rta_fired", t.rta_fired);
+  j.num("rta_to_recovery", t.rta_to_recovery).num("rta_to_primary", t.rta_to_primary);
+  j.num("rta_to_hold", t.rta_to_hold).num("rta_pair", t.rta_pair);
+  j.num("rta_clearance_margin_m", t.rta_clearance_margin_m);
+  j.num("rta_sigma_margin", t.rta_sigma_margin);
+  j.num("rta_joint_margin_rad", t.rta_joint_margin_rad);
+  j.num("rta_rate_margin_rad_s", t.rta_rate_margin_rad_s);
   static_assert(exec::kFlightRateGroups.size() == 4, "Telemetry carries 4 rate groups");
   const char* groups[4];
   for (std::size_t g = 0; g < 4; ++g) groups[g] = exec::kFlightRateGroups[g].name;

@@ -16,8 +16,10 @@ enum class Reject : std::uint8_t {
   kCount
 };
 
-/// "none", "command", "nav-stale", ... (Telemetry.hold_reason, fsw/io/idl/syncarm.idl); "?" above 8.
+/// "none", "command", "nav-stale", ... (Telemetry.hold_reason, fsw/io/idl/syncarm.idl); "?" above 9.
 const char* holdReasonName(std::uint8_t r) noexcept;
+/// "primary", "recovery", "hold" (Telemetry.rta_mode); "?" above 2.
+const char* rtaModeName(std::uint8_t m) noexcept;
 /// "STANDBY", "SYNC", "HOLD" (fsw/exec names); "?" above 2.
 const char* modeName(std::uint8_t m) noexcept;
 /// "idle", "running", "done", "aborted" (EpisodeStatus.state); "?" above 3.

@@ -96,6 +96,9 @@ class LivePage {
       ['joint_rejected', 'joint samples rejected'], ['joint_missing', 'ticks with a joint missing'],
       ['joint_faults', 'joint fault bits'], ['tc_accepted', 'telecommands accepted'],
       ['tc_rejected', 'telecommands rejected'], ['guidance_faults', 'guidance faults'],
+      ['rta_mode_name', 'RTA mode'], ['rta_fired', 'RTA checks fired (bits)'],
+      ['rta_to_recovery', 'RTA switches to DLS'], ['rta_to_primary', 'RTA returns to the policy'],
+      ['rta_to_hold', 'RTA holds'], ['rta_clearance_margin_m', 'RTA clearance margin [m]'],
       ['events_stored', 'FSW events stored'], ['events_suppressed', 'FSW events suppressed'],
     ];
     const table = $('counters');

@@ -5,7 +5,7 @@
 # SPEC §5-§8 written out; every bad value of the nav and joint inputs
 # (test_input_values.cpp). No DDS domain.
 syncarm_add_gtest(test_fsw_app
-  SOURCES test_control_task.cpp test_guidance_task.cpp test_telemetry_task.cpp
+  SOURCES test_control_task.cpp test_guidance_task.cpp test_guidance_rta.cpp test_telemetry_task.cpp
           test_nav_input.cpp test_input_values.cpp test_core_link.cpp
   LIBS syncarm_flight_app syncarm_policy_fixtures
   LABELS "unit;threads")

@@ -3,7 +3,8 @@
 // on the lockstep clock, GNC components, table service, telemetry task)
 // configured as syncarm-fsw configures it, with the SPEC §3 servicer as the
 // controller's model, the trusted test key, a scratch store, the guidance
-// deadline D under test and, for the stub law, FlightOptions::lawOverride.
+// deadline D under test and, for the stub law, FlightOptions::lawOverride
+// (with rta: in the network's place inside the run-time assurance guard).
 // A test plays the I/O thread (CoreLink): tick(&frame) writes a fresh nav
 // frame (new seq), tick(nullptr) releases a tick on stale data, idle() an
 // idle frame (kNavIdle); each then waits for the control job (egress).
@@ -34,6 +35,9 @@ struct RigConfig {
   Law law = Law::kStub;
   std::uint32_t deadline = 1;  ///< guidance LET deadline D, ticks
   std::uint32_t staleLimit = 3;
+  /// The flight table's rta_enabled. With Law::kStub the stub is then the
+  /// network (guidance policy) inside the guard, DLS its recovery.
+  bool rta = false;
 };
 
 /// The nav frame of (episode, tick) for the measured state `x`, written
@@ -75,7 +79,8 @@ class CoreRig {
   [[nodiscard]] bool start(const RigConfig& c) {
     model = gnc::test::loadServicer();
     FlightOptions o;
-    o.policy = c.law == Law::kPolicy;
+    o.policy = c.law == Law::kPolicy || (c.law == Law::kStub && c.rta);
+    o.table.rta.enabled = c.rta;
     o.model = &model;
     o.table.navStaleLimitTicks = c.staleLimit;
     o.table.guidanceDeadlineTicks = c.deadline;

@@ -4,7 +4,9 @@
 // (as the topology connects TelecommandInput) and the telemetry bookkeeping of
 // each tick —
 // allocates nothing over ~600 ticks with the DLS law or the network as
-// guidance: telecommands of every kind (accepted, rejected, resent, pings,
+// guidance, and with the run-time assurance guard over the network or over
+// a stub it switches out (its report into telemetry, its events):
+// telecommands of every kind (accepted, rejected, resent, pings,
 // a full upload + commit + swap, rollback), stale nav with its HOLD, an
 // episode's end with idle ticks, and a new episode. The counter is shown to
 // be live first: a deliberate allocation in this binary is counted.
@@ -12,6 +14,7 @@
 
 #include <memory>
 
+#include "fsw/app/app_events.hpp"
 #include "fsw/io/telecommand.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/unit/fsw/app/core_rig.hpp"
@@ -113,10 +116,15 @@ class SteadyState {
   std::uint32_t m_seq = 0;
 };
 
-void steadyStateAllocatesNothing(Law law) {
+/// `rta`: the flight table's rta_enabled (with Law::kStub: a stub whose
+/// command breaks the rate limit in the network's place inside the guard).
+void steadyStateAllocatesNothing(Law law, bool rta = false) {
   ASSERT_TRUE(syncarm::test::allocCounterIsLive());
   auto rig = std::make_unique<CoreRig>();
-  ASSERT_TRUE(rig->start({law, 1}));
+  ASSERT_TRUE(rig->start({law, 1, 3, rta}));
+  rig->stub.useFixed = true;
+  rig->stub.fixed = gnc::ArmVector::Zero();
+  rig->stub.fixed(2) = 1.0;  // rad/s: out of range, the guard switches to DLS
   const Bytes image = syncarm::test::signedImage(syncarm::test::defaultSpec(11, 1));
   auto driver = std::make_unique<SteadyState>(*rig);
   driver->warmUp();
@@ -135,9 +143,15 @@ void steadyStateAllocatesNothing(Law law) {
   EXPECT_EQ(rig->mode(), Mode::kSync);
   EXPECT_GE(driver->handler().accepted(), 6u);
   EXPECT_EQ(driver->handler().rejected(), 3u);  // bad-kind, bad-argument, rollback
-  EXPECT_EQ(rig->guidance().guidance, law == Law::kPolicy ? 1u : 0u);
+  EXPECT_EQ(rig->guidance().guidance, law == Law::kPolicy || rta ? 1u : 0u);
   EXPECT_EQ(rig->guidance().guidanceFaults, 0u);
   EXPECT_EQ(driver->lastFrame().episode, 3u);
+  EXPECT_EQ(rig->guidance().rta.enabled, rta ? 1u : 0u);
+  if (rta && law == Law::kStub) {  // the switch ran inside the scope, with its event
+    EXPECT_EQ(rig->guidance().rta.toRecovery, 1u);
+    EXPECT_EQ(driver->lastFrame().rta_to_recovery, 1u);
+    EXPECT_EQ(rig->eventsWithId(events::kRtaToRecovery).size(), 2u);  // episodes 2 and 3
+  }
 }
 
 TEST(AppNoHeap, FlightCoreSteadyStateWithDlsGuidance) {
@@ -146,6 +160,14 @@ TEST(AppNoHeap, FlightCoreSteadyStateWithDlsGuidance) {
 
 TEST(AppNoHeap, FlightCoreSteadyStateWithPolicyGuidance) {
   steadyStateAllocatesNothing(Law::kPolicy);
+}
+
+TEST(AppNoHeap, FlightCoreSteadyStateWithTheGuardOverThePolicy) {
+  steadyStateAllocatesNothing(Law::kPolicy, true);
+}
+
+TEST(AppNoHeap, FlightCoreSteadyStateWithTheGuardSwitchingToDls) {
+  steadyStateAllocatesNothing(Law::kStub, true);
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // leaves the I/O side's fields alone; holdReason's precedence (a command,
 // then control's request, then guidance's, then the executive's watchdog,
 // deadline miss, overrun); the task frames what it latched at its release
-// (LET: control's status of the tick before).
+// (LET: control's status of the tick before). The run-time assurance
+// fields: tests/unit/fsw/app/test_guidance_rta.cpp.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -43,6 +44,7 @@ GuidanceStatus distinctGuidance() {
   g.firstEntry = 0.32;
   g.longestInside = 0.33;
   g.totalInside = 0.34;
+  g.rta = {1, 2, 35, 36, 37, 38, 39, 0.40, 0.41, 0.42, 0.43};
   return g;
 }
 
@@ -101,6 +103,17 @@ TEST(FillTelemetry, MapsEveryGncAndExecutiveField) {
   EXPECT_EQ(t.first_entry, 0.32);
   EXPECT_EQ(t.longest_inside, 0.33);
   EXPECT_EQ(t.total_inside, 0.34);
+  EXPECT_EQ(t.rta_enabled, 1u);
+  EXPECT_EQ(t.rta_mode, 2u);
+  EXPECT_EQ(t.rta_fired, 35u);
+  EXPECT_EQ(t.rta_to_recovery, 36u);
+  EXPECT_EQ(t.rta_to_primary, 37u);
+  EXPECT_EQ(t.rta_to_hold, 38u);
+  EXPECT_EQ(t.rta_pair, 39u);
+  EXPECT_EQ(t.rta_clearance_margin_m, 0.40);
+  EXPECT_EQ(t.rta_sigma_margin, 0.41);
+  EXPECT_EQ(t.rta_joint_margin_rad, 0.42);
+  EXPECT_EQ(t.rta_rate_margin_rad_s, 0.43);
   EXPECT_EQ(t.events_stored, 43u);
   EXPECT_EQ(t.events_suppressed, 44u);
   for (std::size_t i = 0; i < 4; ++i) {

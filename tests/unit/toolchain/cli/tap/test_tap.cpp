@@ -47,8 +47,16 @@ TEST(TapChecks, OtherRunAndBadValuesAreRefused) {
   t.mode = 3;
   EXPECT_EQ(tap::check(t, 7), Reject::kBadValue);
   t = frame(1);
-  t.hold_reason = 9;
+  t.hold_reason = 9;  // rta, the last reason
+  EXPECT_EQ(tap::check(t, 7), Reject::kNone);
+  t.hold_reason = 10;
   EXPECT_EQ(tap::check(t, 7), Reject::kBadValue);
+  t = frame(1);
+  t.rta_mode = 3;
+  EXPECT_EQ(tap::check(t, 7), Reject::kBadValue);
+  t = frame(1);
+  t.rta_rate_margin_rad_s = -std::numeric_limits<double>::infinity();  // a non-finite command's
+  EXPECT_EQ(tap::check(t, 7), Reject::kNone);
   t = frame(1);
   t.theta = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(tap::check(t, 7), Reject::kBadValue);
@@ -90,6 +98,44 @@ TEST(TapLines, TelemetryReadsBackBitExact) {
   EXPECT_EQ(j.at("t_s").get<double>(), 3.0);
   EXPECT_EQ(j.at("groups"), nlohmann::json({"control", "guidance", "health", "telemetry"}));
   EXPECT_EQ(j.at("exec_max_us"), nlohmann::json({0, 54, 0, 0}));
+}
+
+TEST(TapLines, TelemetryCarriesTheRtaFields) {
+  syncarm_msg_Telemetry t = frame(4);
+  t.rta_enabled = 1;
+  t.rta_mode = 1;
+  t.rta_fired = 0x9;
+  t.rta_to_recovery = 2;
+  t.rta_to_primary = 1;
+  t.rta_pair = 17;
+  t.rta_clearance_margin_m = -0.0125;
+  t.rta_rate_margin_rad_s = -std::numeric_limits<double>::infinity();
+  const auto j = nlohmann::json::parse(tap::telemetryLine(t));
+  EXPECT_EQ(j.at("rta_enabled"), 1u);
+  EXPECT_EQ(j.at("rta_mode_name"), "recovery");
+  EXPECT_EQ(j.at("rta_fired"), 9u);
+  EXPECT_EQ(j.at("rta_to_recovery"), 2u);
+  EXPECT_EQ(j.at("rta_to_primary"), 1u);
+  EXPECT_EQ(j.at("rta_to_hold"), 0u);
+  EXPECT_EQ(j.at("rta_pair"), 17u);
+  EXPECT_EQ(j.at("rta_clearance_margin_m").get<double>(), -0.0125);
+  EXPECT_TRUE(j.at("rta_rate_margin_rad_s").is_null());  // -inf
+}
+
+TEST(TapEvents, RtaSwitchesAreEvents) {
+  tap::EventDeriver d;
+  (void)d.onTelemetry(frame(1));
+  syncarm_msg_Telemetry t = frame(2);
+  t.rta_to_recovery = 2;
+  t.rta_to_primary = 1;
+  EXPECT_EQ(texts(d.onTelemetry(t)),
+            (std::vector<std::string>{"RTA switches to DLS +2 (total 2)",
+                                      "RTA back to the policy (total 1)"}));
+  syncarm_msg_Telemetry h = frame(3);
+  h.rta_to_recovery = 2;
+  h.rta_to_primary = 1;
+  h.rta_to_hold = 1;
+  EXPECT_EQ(texts(d.onTelemetry(h)), std::vector<std::string>{"RTA holds +1 (total 1)"});
 }
 
 TEST(TapLines, StateCarriesPoseAndJoints) {
