@@ -29,9 +29,10 @@ namespace {
 
 constexpr std::uint64_t kSeed = 8675309;
 constexpr sim::Campaign kCampaign = sim::Campaign::kNominal;
-/// Agent steps compared: past the guard's first switches to DLS and back in
-/// this episode (printed by the runner below).
-constexpr std::uint32_t kSteps = 450;
+/// Agent steps compared: the whole episode (420 s), where the guard switches
+/// to DLS twice and back twice (the first switch at step 1043, printed by the
+/// runner below; the README's figures: state hash a30c59286b544788).
+constexpr std::uint32_t kSteps = 1400;
 const char* const kImage = SYNCARM_SOURCE_DIR "/policy/images/ppo-s1.img";
 
 const sim::ScenarioConfig& scenario() {
@@ -87,7 +88,26 @@ class GuardedPolicy {
 
 struct GuardedRun {
   sim::EpisodeResult result;
-  gnc::RtaReport report;  ///< the guard's after the last law step
+  gnc::RtaReport report;    ///< the guard's after the last law step
+  int firstSwitch = -1;     ///< the agent step (1-based) of the first switch to DLS
+  int firstReturn = -1;     ///< the agent step of the first return to the policy
+};
+
+/// Records the step of the guard's first switch and first return.
+class SwitchWatch final : public sim::EpisodeObserver {
+ public:
+  SwitchWatch(const gnc::RtaGuidance& g, GuardedRun& r) : m_guard(g), m_run(r) {}
+  void onStep(const sim::StepRecord&, const sim::PlantState&) override {
+    ++m_step;
+    const gnc::RtaReport& rep = m_guard.report();
+    if (m_run.firstSwitch < 0 && rep.toRecovery > 0) m_run.firstSwitch = m_step;
+    if (m_run.firstReturn < 0 && rep.toPrimary > 0) m_run.firstReturn = m_step;
+  }
+
+ private:
+  const gnc::RtaGuidance& m_guard;
+  GuardedRun& m_run;
+  int m_step = 0;
 };
 
 /// The reference runner over `steps` agent steps.
@@ -96,7 +116,8 @@ GuardedRun runnerRun(int steps, const sim::JointPathModel& joints = {}) {
   GuardedPolicy g(ec);
   sim::EpisodeRunner runner(ec);
   GuardedRun r;
-  r.result = runner.run(sim::sampleEpisode(scenario(), kCampaign, kSeed, 0), g.law());
+  SwitchWatch watch(g.law(), r);
+  r.result = runner.run(sim::sampleEpisode(scenario(), kCampaign, kSeed, 0), g.law(), &watch);
   r.report = g.law().report();
   return r;
 }
@@ -149,11 +170,12 @@ TEST(SilRta, RunnerLockstepAndDdsSilAgreeToTheBitWithTheGuardSwitching) {
   const GuardedRun ref = runnerRun(kSteps);
   const GuardedRun next = runnerRun(kSteps + 1);
   std::printf("runner, rta on, ppo-s1 nominal %llu/0, %u steps: hash %016llx; switches to DLS "
-              "%u, back %u, hold %u (after step %u: %u, %u, %u)\n",
+              "%u (first at step %d), back %u (first at step %d), hold %u (after step %u: %u, "
+              "%u, %u)\n",
               static_cast<unsigned long long>(kSeed), kSteps,
               static_cast<unsigned long long>(ref.result.hash), ref.report.toRecovery,
-              ref.report.toPrimary, ref.report.toHold, kSteps + 1, next.report.toRecovery,
-              next.report.toPrimary, next.report.toHold);
+              ref.firstSwitch, ref.report.toPrimary, ref.firstReturn, ref.report.toHold,
+              kSteps + 1, next.report.toRecovery, next.report.toPrimary, next.report.toHold);
   ASSERT_EQ(ref.result.steps, static_cast<int>(kSteps));
   ASSERT_GE(ref.report.toRecovery, 1u) << "the guard never switched: the comparison tests nothing";
   EXPECT_NE(ref.result.hash, [] {  // the guard changed the bits
