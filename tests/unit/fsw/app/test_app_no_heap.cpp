@@ -28,6 +28,9 @@ using io::TcKind;
 using io::test::kRunId;
 using syncarm::test::AllocationScope;
 using Bytes = std::vector<std::uint8_t>;
+/// ns: a job not done in 1 s is hung (written without digit separators,
+/// which toolchain/checks/check_sizes.py reads as a char literal).
+constexpr std::int64_t kJobWaitNs = 1000000000;
 
 TEST(AppNoHeap, TheCounterSeesADeliberateAllocation) {
   ASSERT_TRUE(syncarm::test::allocCounterIsLive());
@@ -99,7 +102,7 @@ class SteadyState {
         holdReason(c.executive.mode(), false, c.controlStatus.pending().holdRequest,
                    c.guidanceStatus.pending().holdRequest, c.executive.health(exec::kControl));
     if (exec::isReleaseTick(c.rateGroups[exec::kTelemetry], m_rig.execTick() - 1)) {
-      ASSERT_EQ(c.executive.waitForJob(exec::kTelemetry, 1'000'000'000), Status::kOk);
+      ASSERT_EQ(c.executive.waitForJob(exec::kTelemetry, kJobWaitNs), Status::kOk);
       m_tm = c.telemetry.pending();
     }
     fillTelemetry(c.controlStatus.pending(), c.guidanceStatus.pending(),
@@ -115,6 +118,17 @@ class SteadyState {
   syncarm_msg_Telemetry m_tm{};
   std::uint32_t m_seq = 0;
 };
+
+/// The guard's part of the segment (checked after the scope).
+void expectTheGuard(const CoreRig& rig, const syncarm_msg_Telemetry& last, Law law, bool rta) {
+  EXPECT_EQ(rig.guidance().rta.enabled, rta ? 1u : 0u);
+  EXPECT_EQ(last.rta_enabled, rta ? 1u : 0u);
+  if (rta && law == Law::kStub) {  // the switch ran inside the scope, with its event
+    EXPECT_EQ(rig.guidance().rta.toRecovery, 1u);
+    EXPECT_EQ(last.rta_to_recovery, 1u);
+    EXPECT_EQ(rig.eventsWithId(events::kRtaToRecovery).size(), 2u);  // episodes 2 and 3
+  }
+}
 
 /// `rta`: the flight table's rta_enabled (with Law::kStub: a stub whose
 /// command breaks the rate limit in the network's place inside the guard).
@@ -146,12 +160,7 @@ void steadyStateAllocatesNothing(Law law, bool rta = false) {
   EXPECT_EQ(rig->guidance().guidance, law == Law::kPolicy || rta ? 1u : 0u);
   EXPECT_EQ(rig->guidance().guidanceFaults, 0u);
   EXPECT_EQ(driver->lastFrame().episode, 3u);
-  EXPECT_EQ(rig->guidance().rta.enabled, rta ? 1u : 0u);
-  if (rta && law == Law::kStub) {  // the switch ran inside the scope, with its event
-    EXPECT_EQ(rig->guidance().rta.toRecovery, 1u);
-    EXPECT_EQ(driver->lastFrame().rta_to_recovery, 1u);
-    EXPECT_EQ(rig->eventsWithId(events::kRtaToRecovery).size(), 2u);  // episodes 2 and 3
-  }
+  expectTheGuard(*rig, driver->lastFrame(), law, rta);
 }
 
 TEST(AppNoHeap, FlightCoreSteadyStateWithDlsGuidance) {
