@@ -78,7 +78,7 @@ int FlightCore::configureGnc(const FlightOptions& o) noexcept {
     }
   }
   const gnc::RtaGuidance* guard = o.policy && rtaLaw ? &*rtaLaw : nullptr;  // DLS flies unguarded
-  gnc::GuidanceLaw* law = guard != nullptr                          ? &*rtaLaw
+  gnc::GuidanceLaw* law = guard != nullptr                       ? &*rtaLaw
                           : o.policy || o.lawOverride != nullptr ? policy
                                                                  : &dlsLaw;
   const GuidanceConfig gc{o.model, law, o.policy, &tableService, sc, &eventLog, guard};

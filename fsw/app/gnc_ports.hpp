@@ -89,7 +89,7 @@ struct RtaStatus {
   std::uint8_t mode = 0;     ///< gnc::RtaMode: 0 primary, 1 recovery, 2 hold
   std::uint32_t fired = 0;   ///< gnc::RtaCheck bits of the policy's command
   std::uint32_t toRecovery = 0, toPrimary = 0, toHold = 0;  ///< switches this episode
-  std::uint32_t pair = 0;    ///< the clearance monitor's closest pair (policy's command)
+  std::uint32_t pair = 0;  ///< the clearance monitor's closest pair (policy's command)
   /// Margins of the policy's command (gnc::RtaMargins; positive: inside):
   /// m, sigma_min (mixed units), rad, rad/s (-inf: a non-finite command).
   double clearance = 0.0, sigma = 0.0, joint = 0.0, rate = 0.0;

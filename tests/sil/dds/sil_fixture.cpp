@@ -70,10 +70,13 @@ SilPair::SilPair(const std::string& guidance, const std::string& tag,
   fs::create_directories(m_out);
   ground::useLoopbackConfig(m_out + "/cyclonedds.xml");
   const std::string d = std::to_string(m_domain);
-  std::vector<std::string> fswArgs = {"--domain", d, "--run-id", run, "--guidance", guidance, "--trust",
-                                      SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
-                                      "--store", storePath(), "--flight-config",
-                                      flightTableVariant(m_out, guidanceDeadline, rta)};
+  std::vector<std::string> fswArgs = {
+      "--domain",        d,
+      "--run-id",        run,
+      "--guidance",      guidance,
+      "--trust",         SYNCARM_SOURCE_DIR "/tests/data/keys/policy_test.pub",
+      "--store",         storePath(),
+      "--flight-config", flightTableVariant(m_out, guidanceDeadline, rta)};
   for (const std::string& a : ground::fswJointArgs(joints, m_domain)) fswArgs.push_back(a);
   // SYNCARM_SIL_STALE_MS overrides the test's choice (the emulated vcan guest).
   const char* envMs = std::getenv("SYNCARM_SIL_STALE_MS");

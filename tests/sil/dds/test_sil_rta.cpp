@@ -53,8 +53,8 @@ const model::RobotModel& robot() {
 /// The runner's config of the flight table with rta_enabled 1 (what the
 /// FSW's table copy says), `steps` agent steps, joint path `joints`.
 sim::EpisodeConfig rtaConfig(int steps, const sim::JointPathModel& joints) {
-  sim::EpisodeConfig ec = sim::makeEpisodeConfig(scenario(), robot(), kCampaign,
-                                                 exec::flightRateGroups(exec::kDefaultGuidanceDeadline));
+  sim::EpisodeConfig ec = sim::makeEpisodeConfig(
+      scenario(), robot(), kCampaign, exec::flightRateGroups(exec::kDefaultGuidanceDeadline));
   ec.stepsPerEpisode = steps;
   ec.jointPath = joints;
   ec.rta.params.enabled = true;
@@ -88,9 +88,9 @@ class GuardedPolicy {
 
 struct GuardedRun {
   sim::EpisodeResult result;
-  gnc::RtaReport report;    ///< the guard's after the last law step
-  int firstSwitch = -1;     ///< the agent step (1-based) of the first switch to DLS
-  int firstReturn = -1;     ///< the agent step of the first return to the policy
+  gnc::RtaReport report;  ///< the guard's after the last law step
+  int firstSwitch = -1;   ///< the agent step (1-based) of the first switch to DLS
+  int firstReturn = -1;   ///< the agent step of the first return to the policy
 };
 
 /// Records the step of the guard's first switch and first return.
@@ -169,13 +169,14 @@ SilRun silRun(const std::string& tag, const ground::JointPath& joints) {
 TEST(SilRta, RunnerLockstepAndDdsSilAgreeToTheBitWithTheGuardSwitching) {
   const GuardedRun ref = runnerRun(kSteps);
   const GuardedRun next = runnerRun(kSteps + 1);
-  std::printf("runner, rta on, ppo-s1 nominal %llu/0, %u steps: hash %016llx; switches to DLS "
-              "%u (first at step %d), back %u (first at step %d), hold %u (after step %u: %u, "
-              "%u, %u)\n",
-              static_cast<unsigned long long>(kSeed), kSteps,
-              static_cast<unsigned long long>(ref.result.hash), ref.report.toRecovery,
-              ref.firstSwitch, ref.report.toPrimary, ref.firstReturn, ref.report.toHold,
-              kSteps + 1, next.report.toRecovery, next.report.toPrimary, next.report.toHold);
+  std::printf(
+      "runner, rta on, ppo-s1 nominal %llu/0, %u steps: hash %016llx; switches to DLS "
+      "%u (first at step %d), back %u (first at step %d), hold %u (after step %u: %u, "
+      "%u, %u)\n",
+      static_cast<unsigned long long>(kSeed), kSteps,
+      static_cast<unsigned long long>(ref.result.hash), ref.report.toRecovery, ref.firstSwitch,
+      ref.report.toPrimary, ref.firstReturn, ref.report.toHold, kSteps + 1, next.report.toRecovery,
+      next.report.toPrimary, next.report.toHold);
   ASSERT_EQ(ref.result.steps, static_cast<int>(kSteps));
   ASSERT_GE(ref.report.toRecovery, 1u) << "the guard never switched: the comparison tests nothing";
   EXPECT_NE(ref.result.hash, [] {  // the guard changed the bits

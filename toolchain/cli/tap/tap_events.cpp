@@ -77,9 +77,9 @@ void EventDeriver::counters(const syncarm_msg_Telemetry& p, const syncarm_msg_Te
   grew("RTA switches to DLS", p.rta_to_recovery, t.rta_to_recovery, tS, out);
   grew("RTA holds", p.rta_to_hold, t.rta_to_hold, tS, out);
   if (t.rta_to_primary > p.rta_to_primary)
-    out.push_back(eventLine("info", "telemetry", tS,
-                            "RTA back to the policy (total " + std::to_string(t.rta_to_primary) +
-                                ")"));
+    out.push_back(
+        eventLine("info", "telemetry", tS,
+                  "RTA back to the policy (total " + std::to_string(t.rta_to_primary) + ")"));
   grew("telecommands rejected", p.tc_rejected, t.tc_rejected, tS, out);
   grew("nav samples rejected", p.nav_rejected, t.nav_rejected, tS, out);
   grew("joint samples rejected", p.joint_rejected, t.joint_rejected, tS, out);

@@ -16,7 +16,8 @@ enum class Reject : std::uint8_t {
   kCount
 };
 
-/// "none", "command", "nav-stale", ... (Telemetry.hold_reason, fsw/io/idl/syncarm.idl); "?" above 9.
+/// "none", "command", "nav-stale", ... "rta" (Telemetry.hold_reason,
+/// fsw/io/idl/syncarm.idl); "?" above 9.
 const char* holdReasonName(std::uint8_t r) noexcept;
 /// "primary", "recovery", "hold" (Telemetry.rta_mode); "?" above 2.
 const char* rtaModeName(std::uint8_t m) noexcept;

@@ -100,7 +100,7 @@ TEST_F(GuidanceRta, AGoodPolicyAgainReturnsAfterTheDwellWithOneEvent) {
   start(true);
   const std::uint32_t dwell = m_rig->core.options.table.rta.dwellSteps;
   m_rig->stub.fixed = joint0(1.0);
-  run(0, 15);                                    // release 0: switched to DLS
+  run(0, 15);                                     // release 0: switched to DLS
   m_rig->stub.fixed = joint0(0.5 * rateLimit());  // from release 1 on: inside the envelope
   const std::uint32_t back = 30 * dwell;          // dwell recovery commands: releases 0 .. dwell-1
   run(15, back);
@@ -171,7 +171,8 @@ TEST_F(GuidanceRta, OffTheFieldsAreZeroAndTheCommandIsThePolicys) {
     EXPECT_EQ(t.rta_sigma_margin, 0.0);
     EXPECT_EQ(t.rta_joint_margin_rad, 0.0);
     EXPECT_EQ(t.rta_rate_margin_rad_s, 0.0);
-    for (const exec::EventId id : {events::kRtaToRecovery, events::kRtaToPrimary, events::kRtaToHold})
+    for (const exec::EventId id :
+         {events::kRtaToRecovery, events::kRtaToPrimary, events::kRtaToHold})
       EXPECT_TRUE(m_rig->eventsWithId(id).empty());
     if (!rtaInTableWithDls) {
       EXPECT_FALSE(m_rig->core.rtaLaw.has_value());
