@@ -126,6 +126,9 @@ enum class Need : std::uint8_t {
     "RTA: predicted sigma_min of J_m below it violates; > singularity_threshold")                 \
   X(kRtaJointMargin, "rta_joint_margin_deg", kDegrees, 90.0, "deg", 2.0, kOptional,                \
     rta.jointMargin, "RTA: predicted joint angle nearer a URDF limit than this violates")         \
+  X(kRtaRecoveryClearance, "rta_recovery_clearance_m", kReal, 1.0, "m", 0.01, kOptional,          \
+    rta.recoveryClearance,                                                                         \
+    "RTA: the recovery's command keeps this predicted clearance (<= the keep-out) or does no worse than stopping") \
   X(kRtaDwell, "rta_dwell_steps", kCount, 1000.0, "steps", 10.0, kOptional, rta.dwellSteps,        \
     "RTA: agent steps the recovery law flies at least, once switched in")                          \
   X(kRtaReturnClearance, "rta_return_clearance_m", kReal, 1.0, "m", 0.02, kOptional,               \

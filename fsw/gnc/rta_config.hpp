@@ -24,6 +24,12 @@ struct RtaParams {
   double sigmaMin = config::defaultSi(config::FlightKey::kRtaSigmaMin);
   /// rad: a predicted joint angle nearer a URDF position limit than this violates.
   double jointMargin = config::defaultSi(config::FlightKey::kRtaJointMargin);
+  /// m: the recovery's floor, at most the keep-out margin. A recovery
+  /// command flies while its predicted clearance keeps it, or while it
+  /// leaves the clearance no worse than the zero command would: the primary
+  /// is switched out at the keep-out, and a step of DLS from there may not
+  /// clear it again.
+  double recoveryClearance = config::defaultSi(config::FlightKey::kRtaRecoveryClearance);
   /// Agent steps the recovery law flies at least once switched in.
   std::uint32_t dwellSteps = config::defaultCount(config::FlightKey::kRtaDwell);
   /// Hysteresis, m / mixed / rad: the primary returns only when its command
@@ -75,6 +81,10 @@ struct RtaReport {
   std::uint32_t recoveryFired = 0;   ///< RtaCheck bits of the recovery's command
   RtaMargins primary;                ///< margins of the primary's command
   RtaMargins recovery;               ///< margins of the recovery's (valid if recoveryAsked)
+  /// Margins of the zero command (valid if stopAsked): asked when the
+  /// recovery's command fails only clearance or joints, the bar it must meet.
+  RtaMargins stop;
+  bool stopAsked = false;
   std::uint32_t growthRun = 0;       ///< steps in a row the EE error has grown (primary mode)
   std::uint32_t recoverySteps = 0;   ///< recovery commands since the last switch to recovery
   std::uint32_t toRecovery = 0;      ///< switches primary -> recovery since reset()

@@ -25,6 +25,7 @@ bool limited(const model::JointLimits& l) {
 
 bool paramsOk(const RtaSetup& s) {
   const RtaParams& p = s.params;
+  if (!finiteNonNegative(p.recoveryClearance) || p.recoveryClearance > s.clearance.keepOut) return false;
   const double nonNegative[] = {p.jointMargin,         p.returnClearance, p.returnSigma,
                                 p.returnJoint,         p.growthPosition,  p.growthAngle,
                                 s.singularityThreshold};

@@ -8,6 +8,9 @@ namespace {
 /// The checks the recovery's command must pass (not sigma, not growth).
 constexpr std::uint32_t kRecoveryChecks =
     kRtaClearance | kRtaJoints | kRtaOutput | kRtaLawStatus | kRtaPredict;
+/// The recovery's checks that a command may fail and still fly, when it
+/// leaves the margin no worse than the zero command.
+constexpr std::uint32_t kRecoverable = kRtaClearance | kRtaJoints;
 
 bool inputOk(const GuidanceInput& in) {
   const RobotState& x = in.state;
@@ -71,9 +74,23 @@ Status RtaGuidance::recover(const GuidanceInput& in, ArmVector& qmdotCmd) {
   const Status rs = m_recovery.step(in, r);
   if (rs != Status::kOk) r.setZero();
   m_report.recoveryAsked = true;
+  // The recovery's floor is rta_recovery_clearance_m, below the keep-out.
+  const RtaExtra floor{m_params.recoveryClearance - m_envelope.setup().clearance.keepOut, 0.0, 0.0};
   m_report.recoveryFired =
-      m_envelope.check(in.state, *in.target, r, RtaExtra{}, m_report.recovery) & kRecoveryChecks;
+      m_envelope.check(in.state, *in.target, r, floor, m_report.recovery) & kRecoveryChecks;
   if (rs != Status::kOk) m_report.recoveryFired |= kRtaLawStatus;
+  if ((m_report.recoveryFired & kRecoverable) != 0 && (m_report.recoveryFired & ~kRecoverable) == 0) {
+    // Below its floor, or at a joint margin, the recovery may not clear it
+    // in one step: it flies while it leaves each failed margin no worse
+    // than stopping would (HOLD's zero command: the arm stops, the base and
+    // the target move on).
+    const RtaMargins& mr = m_report.recovery;
+    RtaMargins& ms = m_report.stop;
+    (void)m_envelope.check(in.state, *in.target, ArmVector::Zero(), RtaExtra{}, ms);
+    m_report.stopAsked = true;
+    if (mr.clearance >= ms.clearance) m_report.recoveryFired &= ~kRtaClearance;
+    if (mr.joint >= ms.joint) m_report.recoveryFired &= ~kRtaJoints;
+  }
   if (m_report.recoveryFired == 0) {
     ++m_recoverySteps;
     m_report.recoverySteps = m_recoverySteps;
@@ -92,9 +109,9 @@ Status RtaGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
   if (!m_params.enabled) return m_primary.step(in, qmdotCmd);  // off: the primary alone
   RtaReport& rep = m_report;
   rep.mode = m_mode;
-  rep.switched = rep.recoveryAsked = false;
+  rep.switched = rep.recoveryAsked = rep.stopAsked = false;
   rep.primaryFired = rep.recoveryFired = 0;
-  rep.primary = rep.recovery = RtaMargins{};
+  rep.primary = rep.recovery = rep.stop = RtaMargins{};
   if (!inputOk(in)) return Status::kBadArgument;
   if (m_mode == RtaMode::kHold) return Status::kHold;  // latched: left by reset()
 

@@ -16,9 +16,12 @@
 //                         the primary's command passes every check with the
 //                         return margins added (hysteresis);
 //   RECOVERY -> HOLD      when the recovery's own command fails its checks
-//                         (clearance, joint limits, output, its status):
-//                         zero command and Status::kHold, latched until
-//                         reset() (the executive goes to HOLD, left by command).
+//                         (output, its status; clearance or joint limits
+//                         only where it leaves that margin worse than the
+//                         zero command would: near the boundary it may need
+//                         more than a step to clear it): zero command and
+//                         Status::kHold, latched until reset() (the
+//                         executive goes to HOLD, left by command).
 // sigma_min and the error growth are the primary's checks only: the
 // recovery law damps near singularities itself, and its error is what the
 // recovery exists to reduce. The primary's kNotConfigured (no policy image)

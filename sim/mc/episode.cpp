@@ -131,6 +131,7 @@ void countRta(const gnc::RtaReport& r, int step, RtaSummary& s) {
   s.toHold = r.toHold;
   s.recoverySteps += r.mode == gnc::RtaMode::kRecovery ? 1U : 0U;
   s.fired |= r.primaryFired;
+  if (r.switched && r.mode == gnc::RtaMode::kHold) s.holdFired = r.recoveryFired;
 }
 
 }  // namespace

@@ -115,6 +115,7 @@ struct RtaSummary {
   std::uint32_t toHold = 0;          ///< entries into HOLD (0 or 1: latched)
   std::uint32_t recoverySteps = 0;   ///< agent steps flown on the recovery's command
   std::uint32_t fired = 0;           ///< OR of every step's gnc::RtaCheck bits (policy's command)
+  std::uint32_t holdFired = 0;       ///< the recovery command's RtaCheck bits at the HOLD
   int firstSwitchStep = -1;          ///< agent step of the first switch (-1: none)
 };
 

@@ -164,7 +164,8 @@ void payloadFields(Io& io, Record& r) {
   io.field(jl.joint);
   auto& g = e.rta;
   io.field(g.guarded);
-  for (auto* v : {&g.toRecovery, &g.toPrimary, &g.toHold, &g.recoverySteps, &g.fired}) io.field(*v);
+  for (auto* v : {&g.toRecovery, &g.toPrimary, &g.toHold, &g.recoverySteps, &g.fired, &g.holdFired})
+    io.field(*v);
   io.field(g.firstSwitchStep);
   for (auto* v : {&s.firstEntryTime, &s.longestInside, &s.totalInside, &s.final.rAx, &s.final.rTx,
                   &s.final.rNorm, &s.final.theta, &e.rewardSum, &e.minSigma})

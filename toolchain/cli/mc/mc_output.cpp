@@ -45,7 +45,7 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
                "min_clearance_body,min_clearance_target_m,min_clearance_base_m,"
                "min_clearance_self_m,self_contact,joint_limit_ticks,min_joint_margin_deg,"
                "rta_guarded,rta_to_recovery,rta_to_primary,rta_hold,rta_recovery_steps,rta_fired,"
-               "rta_first_switch_step");
+               "rta_hold_fired,rta_first_switch_step");
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_pos_m_hold%g", w);
   for (double w : kHoldWindows) std::fprintf(out.f, ",tight_theta_deg_hold%g", w);
   std::fprintf(out.f, ",hash\n");
@@ -67,9 +67,9 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
                  c.minClearance, c.t, c.part.data(), c.body.data(), c.groupMin[0], c.groupMin[1],
                  c.groupMin[2], c.selfContact ? 1 : 0);
     const sim::RtaSummary& g = e.rta;
-    std::fprintf(out.f, ",%u,%.9g,%d,%u,%u,%u,%u,0x%02x,%d", e.jointLimits.ticksOutside,
+    std::fprintf(out.f, ",%u,%.9g,%d,%u,%u,%u,%u,0x%02x,0x%02x,%d", e.jointLimits.ticksOutside,
                  e.jointLimits.minMargin * kDegPerRad, g.guarded ? 1 : 0, g.toRecovery, g.toPrimary,
-                 g.toHold, g.recoverySteps, g.fired, g.firstSwitchStep);
+                 g.toHold, g.recoverySteps, g.fired, g.holdFired, g.firstSwitchStep);
     for (double v : rec.tightPosition) std::fprintf(out.f, ",%.9g", v);
     for (double v : rec.tightAngle) std::fprintf(out.f, ",%.9g", v * kDegPerRad);
     std::fprintf(out.f, ",%016" PRIx64 "\n", e.hash);

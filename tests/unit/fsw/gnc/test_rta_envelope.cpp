@@ -156,6 +156,9 @@ TEST_F(RtaEnvelopeTest, ConfigureRefusesBadParameters) {
   EXPECT_TRUE(refused([](RtaSetup& s) { s.params.returnSigma = -1.0; }));
   EXPECT_TRUE(refused([](RtaSetup& s) { s.params.growthPosition = -1e-3; }));
   EXPECT_TRUE(refused([](RtaSetup& s) { s.params.growthAngle = kNan; }));
+  EXPECT_TRUE(refused([](RtaSetup& s) { s.params.recoveryClearance = -1e-3; }));
+  EXPECT_TRUE(refused([](RtaSetup& s) { s.params.recoveryClearance = s.clearance.keepOut + 1e-9; }));
+  EXPECT_FALSE(refused([](RtaSetup& s) { s.params.recoveryClearance = s.clearance.keepOut; }));
   EXPECT_TRUE(refused([](RtaSetup& s) { s.params.jointMargin = 6.3; }));  // > half of 4 pi
   EXPECT_TRUE(refused([](RtaSetup& s) { s.stepS = 0.0; }));
   EXPECT_TRUE(refused([](RtaSetup& s) { s.rateLimit = 0.0; }));

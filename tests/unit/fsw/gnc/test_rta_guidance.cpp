@@ -7,7 +7,9 @@
 //   flown clearance never drops below it; the primary alone goes to contact;
 // - a NaN, an out-of-range command and a failing status switch at once;
 // - dwell and hysteresis in exact step counts; the recovery failing too
-//   gives kHold, a zero command, latched until reset();
+//   gives kHold, a zero command, latched until reset(); inside the keep-out
+//   the recovery flies above its floor, and below it where it does better
+//   than stopping;
 // - the error-growth counter fires at exactly N steps;
 // - off: the primary's step bit for bit, the recovery never runs;
 // - statuses of bad inputs (test_rta_nominal.cpp: nominal states, bits).
@@ -214,7 +216,7 @@ TEST_F(RtaTest, HysteresisThePrimaryReturnsOnlyWithTheReturnMargins) {
 
 TEST_F(RtaTest, TheRecoveryFailingTooHoldsWithAZeroCommandUntilReset) {
   test::Rig rig(model);
-  test::facingTheFace(rig, 0.04);  // 1 cm outside the keep-out margin
+  test::facingTheFace(rig, 0.012);  // 2 mm above the recovery floor (1 cm)
   ScriptLaw primary = intoTheFace(model, 0.05);
   ScriptLaw recovery = intoTheFace(model, 0.05);  // no better
   RtaGuidance rta(primary, recovery);
@@ -236,6 +238,57 @@ TEST_F(RtaTest, TheRecoveryFailingTooHoldsWithAZeroCommandUntilReset) {
   EXPECT_EQ(rta.report().toHold, 0u);
   EXPECT_EQ(primary.resets, 2);  // configure() and reset()
   EXPECT_EQ(recovery.resets, 2);
+}
+
+// Inside the keep-out already (3 cm): the recovery's command flies while it
+// keeps the recovery floor (rta_recovery_clearance_m, 1 cm), closer or not;
+// below the floor (5 mm), one that backs away too slowly to regain it in a
+// step still flies, as it leaves the clearance better than stopping would
+// (the zero command's check, its margins in the report); one that creeps
+// closer holds.
+TEST_F(RtaTest, InsideTheKeepOutTheRecoveryKeepsItsFloorOrDoesNoWorseThanStopping) {
+  const RtaSetup setup = enabled();
+  const double keepOut = setup.clearance.keepOut, floor = setup.params.recoveryClearance;
+  ASSERT_LT(floor, keepOut);
+  struct Case {
+    double gap, speed;  // m; m/s along the approach (negative: away)
+    bool stopAsked, holds;
+  };
+  for (const Case c : {Case{0.02, 0.005, false, false}, Case{0.005, -0.005, true, false},
+                       Case{0.005, 0.005, true, true}}) {
+    test::Rig rig(model);
+    test::facingTheFace(rig, c.gap);
+    ScriptLaw primary = intoTheFace(model, 0.05);
+    ScriptLaw recovery = intoTheFace(model, c.speed);
+    RtaGuidance rta(primary, recovery);
+    ASSERT_EQ(rta.configure(model, setup), Status::kOk);
+    ArmVector cmd;
+    const Status st = rig.guideOnce(rta, cmd);
+    const RtaReport& r = rta.report();
+    // Independent predictions: the recovery's command and the zero command.
+    model::Configuration next = rig.x.q;
+    next.qm += kDt * recovery.last;
+    const double flown = clearanceAt(model, next), stopped = clearanceAt(model, rig.x.q);
+    EXPECT_LT(flown, keepOut) << c.gap;
+    EXPECT_EQ(flown >= floor, !c.stopAsked) << c.gap << " " << c.speed;
+    EXPECT_NEAR(r.recovery.clearance, flown - keepOut, 1e-9);
+    EXPECT_EQ(r.stopAsked, c.stopAsked);
+    if (c.stopAsked) {
+      EXPECT_NEAR(r.stop.clearance, stopped - keepOut, 1e-9);
+      EXPECT_EQ(flown < stopped, c.holds);
+    }
+    if (!c.holds) {
+      EXPECT_EQ(st, Status::kOk);
+      EXPECT_EQ(r.mode, RtaMode::kRecovery);
+      EXPECT_EQ(r.recoveryFired, 0u);
+      EXPECT_EQ(cmd, recovery.last);
+    } else {
+      EXPECT_EQ(st, Status::kHold);
+      EXPECT_EQ(r.mode, RtaMode::kHold);
+      EXPECT_NE(r.recoveryFired & kRtaClearance, 0u);
+      EXPECT_EQ(cmd, ArmVector::Zero());
+    }
+  }
 }
 
 TEST_F(RtaTest, TheErrorGrowingNStepsInARowSwitchesAtExactlyN) {
