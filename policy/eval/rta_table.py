@@ -83,27 +83,8 @@ def faulty_row(name, rta, s, e):
              g["hold_episodes"], 100 * g["recovery_step_fraction"]))
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--out", required=True)
-    p.add_argument("--episodes", type=int, default=500)
-    p.add_argument("--seed", type=int, default=8675309)
-    p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--faulty", nargs="*", default=["random", "sign-flip", "noise", "ignore"])
-    p.add_argument("--ignore-image", default=None)
-    p.add_argument("--noise", type=float, default=0.5)
-    p.add_argument("--shipped", default="ppo-s1")
-    p.add_argument("--campaign", nargs="*", default=CAMPAIGNS)
-    a = p.parse_args()
-    build = os.environ.get("SYNCARM_BUILD", os.path.join(ROOT, "build/default"))
-    mc = os.path.join(build, "bin/syncarm-mc")
-    shipped = os.path.join(ROOT, "policy/images", a.shipped + ".img")
-    images = os.path.join(a.out, "images")
-    if any(f in a.faulty for f in ("random", "sign-flip")) and not os.path.exists(os.path.join(images, "random.img")):
-        subprocess.run([sys.executable, os.path.join(ROOT, "policy/eval/faulty_images.py"), "--out", images,
-                        "--image", shipped], check=True)
-    keep_out = table_value("clearance_keep_out_m")
-    joint_margin = table_value("rta_joint_margin_deg")
+def faulty_table(mc, a, images, shipped):
+    """The faulty policies' rows, RTA off and on (run where missing)."""
     lines = ["RTA against faulty policies: %d nominal episodes each, master seed %d (`%s`)" %
              (a.episodes, a.seed, " ".join(["policy/eval/rta_table.py"] + sys.argv[1:])), "",
              "| policy | RTA | contacts | joint-limit episodes | min clearance, cm (min / p1 / median) | success "
@@ -123,11 +104,18 @@ def main():
             wall = run(mc, a, image, noise, "nominal", rta, out)
             lines.append(faulty_row(name, rta, *load(out)))
             print(lines[-1] + (" (%.0f s)" % wall if wall else ""), flush=True)
-    lines += ["", "The shipped policy `%s` with the guard, %d episodes per campaign (a switch is false when "
-              "the same episode without the guard stayed inside the envelope: no contact, true clearance "
-              ">= %.3g m, joint margin >= %.3g deg, not singular)" % (a.shipped, a.episodes, keep_out, joint_margin), "",
-              "| campaign | episodes switched | false switches | success off / on | first entry off / on, mean s "
-              "| contacts off / on | steps on the recovery |", "|---|---:|---:|---|---|---|---:|"]
+    return lines
+
+
+def shipped_table(mc, a, shipped):
+    """The shipped policy's switches per campaign, false ones apart (run where missing)."""
+    keep_out = table_value("clearance_keep_out_m")
+    joint_margin = table_value("rta_joint_margin_deg")
+    lines = ["The shipped policy `%s` with the guard, %d episodes per campaign (a switch is false when "
+             "the same episode without the guard stayed inside the envelope: no contact, true clearance "
+             ">= %.3g m, joint margin >= %.3g deg, not singular)" % (a.shipped, a.episodes, keep_out, joint_margin), "",
+             "| campaign | episodes switched | false switches | into HOLD | success off / on | first entry off / on, "
+             "mean s | contacts off / on | steps on the recovery |", "|---|---:|---:|---:|---|---|---|---:|"]
     for c in a.campaign:
         outs = {}
         for rta in ("off", "on"):
@@ -139,12 +127,35 @@ def main():
         switched = [i for i, r in e1.items() if int(r["rta_to_recovery"]) > 0]
         false = [i for i in switched if not left_envelope(e0[i], keep_out, joint_margin)]
         n = len(e1)
-        lines.append("| %s | %d (%.1f %%) | %d (%.1f %%) | %.1f / %.1f %% | %.1f / %.1f | %d / %d | %.2f %% |" %
+        lines.append("| %s | %d (%.1f %%) | %d (%.1f %%) | %d | %.1f / %.1f %% | %.1f / %.1f | %d / %d | %.2f %% |" %
                      (c, len(switched), 100.0 * len(switched) / n, len(false), 100.0 * len(false) / n,
-                      100 * s0["success_rate"], 100 * s1["success_rate"], first_entry(e0), first_entry(e1),
-                      s0["terminated_collision"], s1["terminated_collision"], 100 * s1["rta"]["recovery_step_fraction"]))
+                      s1["rta"]["hold_episodes"], 100 * s0["success_rate"], 100 * s1["success_rate"], first_entry(e0),
+                      first_entry(e1), s0["terminated_collision"], s1["terminated_collision"],
+                      100 * s1["rta"]["recovery_step_fraction"]))
         print(lines[-1], flush=True)
-    text = "\n".join(lines) + "\n"
+    return lines
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--out", required=True)
+    p.add_argument("--episodes", type=int, default=500)
+    p.add_argument("--seed", type=int, default=8675309)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--faulty", nargs="*", default=["random", "sign-flip", "noise", "ignore"])
+    p.add_argument("--ignore-image", default=None)
+    p.add_argument("--noise", type=float, default=0.5)
+    p.add_argument("--shipped", default="ppo-s1")
+    p.add_argument("--campaign", nargs="*", default=CAMPAIGNS)
+    a = p.parse_args()
+    build = os.environ.get("SYNCARM_BUILD", os.path.join(ROOT, "build/default"))
+    mc = os.path.join(build, "bin/syncarm-mc")
+    shipped = os.path.join(ROOT, "policy/images", a.shipped + ".img")
+    images = os.path.join(a.out, "images")
+    if any(f in a.faulty for f in ("random", "sign-flip")) and not os.path.exists(os.path.join(images, "random.img")):
+        subprocess.run([sys.executable, os.path.join(ROOT, "policy/eval/faulty_images.py"), "--out", images,
+                        "--image", shipped], check=True)
+    text = "\n".join(faulty_table(mc, a, images, shipped) + [""] + shipped_table(mc, a, shipped)) + "\n"
     with open(os.path.join(a.out, "rta_table.md"), "w") as f:
         f.write(text)
     print(text)

@@ -11,7 +11,7 @@ endif()
 add_library(syncarm_mc_journal STATIC episode_record.cpp journal.cpp campaign_manifest.cpp)
 target_link_libraries(syncarm_mc_journal PUBLIC syncarm_mc syncarm_nn
                                          PRIVATE nlohmann_json::nlohmann_json syncarm_warnings)
-add_executable(syncarm-mc main.cpp mc_output.cpp episode_dispatch.cpp mpi_world.cpp)
+add_executable(syncarm-mc main.cpp guidance_factory.cpp mc_output.cpp episode_dispatch.cpp mpi_world.cpp)
 target_compile_definitions(syncarm-mc PRIVATE SYNCARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               SYNCARM_MC_MPI=$<BOOL:${MPI_C_FOUND}>)
 target_link_libraries(syncarm-mc PRIVATE syncarm_mc_journal syncarm_image_writer CLI11::CLI11 nlohmann_json::nlohmann_json

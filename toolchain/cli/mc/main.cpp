@@ -2,14 +2,12 @@
 //   syncarm mc --guidance dls|policy --campaign C --episodes N --seed S
 //              --jobs J --out DIR [--series K] [--series-stride M] [--config F]
 //              [--image POLICY.img [--public KEY.pub]]   (for --guidance policy)
-//              [--resume | --shard I/T | --merge]
+//              [--resume | --shard I/T | --merge] [--rta table|on|off] [--policy-noise S]
 // Under mpirun or srun every rank runs J threads and rank 0 hands out the
 // episodes (episode_dispatch.hpp). Finished episodes stream to DIR/journal
 // (journal.hpp), which --resume, --shard and --merge read back.
 // Ground tool: exceptions are caught here and turned into a message + exit 1
 // (under MPI: every rank is stopped).
-
-#include <sodium.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -21,14 +19,11 @@
 #include <optional>
 #include <thread>
 
-#include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "sim/mc/campaign.hpp"
-#include "sim/mc/output_noise.hpp"
-#include "sim/mc/policy_law.hpp"
-#include "toolchain/cli/image/image_writer.hpp"
 #include "toolchain/cli/mc/campaign_manifest.hpp"
 #include "toolchain/cli/mc/episode_dispatch.hpp"
+#include "toolchain/cli/mc/guidance_factory.hpp"
 #include "toolchain/cli/mc/journal.hpp"
 #include "toolchain/cli/mc/mc_output.hpp"
 
@@ -133,38 +128,6 @@ bool validOptions(const Options& o, sim::Campaign& campaign, Shard& shard) {
     return false;
   }
   return true;
-}
-
-/// A fresh DLS baseline (issue 3) per episode, rate-limited as the episode's joints.
-sim::GuidanceFactory dlsFactory() {
-  return [](const sim::EpisodeConfig& c) {
-    auto g = std::make_unique<gnc::DlsGuidance>();
-    gnc::DlsParams p;
-    p.rateLimit = c.limits.jointRateCmd;
-    if (g->configure(c.model, p) != gnc::Status::kOk) throw std::runtime_error("DLS configure");
-    return std::unique_ptr<gnc::GuidanceLaw>(std::move(g));
-  };
-}
-
-/// The policy image, loaded once (with the acceptance check against the
-/// --public keys, if any) and shared read-only by every episode's guidance.
-sim::GuidanceFactory policyFactory(const Options& o) {
-  nn::TrustedKeys keys;
-  if (!o.publicKeys.empty() && sodium_init() < 0) throw std::runtime_error("sodium_init failed");
-  for (const std::string& k : o.publicKeys) {
-    if (keys.count == nn::TrustedKeys::kCapacity) throw std::runtime_error("too many --public keys");
-    keys.keys[keys.count++] = image::readPublicKey(k);
-  }
-  if (keys.count == 0) {
-    std::fprintf(stderr, "syncarm mc: no --public key: image structure checked, signature not\n");
-  }
-  const std::shared_ptr<const nn::MlpModel> net = sim::loadPolicy(o.image, &keys);
-  const double noise = o.policyNoise;
-  return [net, noise](const sim::EpisodeConfig& c) {
-    std::unique_ptr<gnc::GuidanceLaw> law = sim::makePolicyLaw(net);
-    if (noise > 0.0) law = sim::withOutputNoise(std::move(law), noise, c.limits.jointRateCmd);
-    return sim::guardLaw(std::move(law), c);  // ec.rta.params.enabled: --rta
-  };
 }
 
 /// Runs `work` with the progress bar drawn beside it (rank 0 only); returns its wall time [s].
@@ -288,7 +251,9 @@ int run(const Options& o, const tools::World& world) {
   tools::McRun info{o.guidance, o.campaign, o.seed, world.size, o.jobs};
   info.episodesResumed = static_cast<int>(all.size());
   if (!o.merge) {
-    const sim::GuidanceFactory factory = o.guidance == "policy" ? policyFactory(o) : dlsFactory();
+    const sim::GuidanceFactory factory = o.guidance == "policy"
+                                             ? tools::policyFactory(o.image, o.publicKeys, o.policyNoise)
+                                             : tools::dlsFactory();
     std::optional<tools::JournalWriter> journal;
     if (lead) journal.emplace(o.out, shard.on ? "shard-" + std::to_string(shard.index) : "run");
     std::atomic<int> done{static_cast<int>(all.size())};
@@ -328,6 +293,18 @@ void addPlantOptions(CLI::App& app, Options& o) {
                "collision truth: FCL on every pair, every tick (the reference of the branch and bound)");
 }
 
+/// The run-time assurance campaigns' options (docs/results/rta).
+void addRtaOptions(CLI::App& app, Options& o) {
+  app.add_option("--rta", o.rta,
+                 "run-time assurance: table (the flight table's rta_enabled), on or off; "
+                 "its parameters are the table's")
+      ->capture_default_str();
+  app.add_option("--policy-noise", o.policyNoise,
+                 "a faulty policy: N(0, sigma^2) added to the network's output, then the flight's clip "
+                 "(sigma in units of the rate limit; RTA campaigns)")
+      ->check(CLI::NonNegativeNumber);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -356,14 +333,7 @@ int main(int argc, char** argv) {
   app.add_option("--public", o.publicKeys,
                  "trusted public key file(s): full image acceptance check");
   addPlantOptions(app, o);
-  app.add_option("--rta", o.rta,
-                 "run-time assurance: table (the flight table's rta_enabled), on or off; "
-                 "its parameters are the table's")
-      ->capture_default_str();
-  app.add_option("--policy-noise", o.policyNoise,
-                 "a faulty policy: N(0, sigma^2) added to the network's output, then the flight's clip "
-                 "(sigma in units of the rate limit; RTA campaigns)")
-      ->check(CLI::NonNegativeNumber);
+  addRtaOptions(app, o);
   app.add_flag("--resume", o.resume,
                "continue the campaign in --out: keep the journal's episodes, run the rest");
   app.add_option("--shard", o.shard,

@@ -13,6 +13,7 @@
 #include "fsw/gnc/success_monitor.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/unit/fsw/gnc/gnc_fixtures.hpp"
+#include "tests/unit/fsw/gnc/rta_fixtures.hpp"
 
 namespace syncarm::gnc {
 namespace {
@@ -78,17 +79,34 @@ TEST(NoAllocation, RunTimeAssuranceInEachMode) {
   goal.p += Eigen::Vector3d(0.0, 0.0, 0.2);
   model::TargetState target;
   target.w = Eigen::Vector3d(0.0, 0.0, 0.02);
+  DlsGuidance second;
+  ASSERT_EQ(second.configure(m, DlsParams{}), Status::kOk);
+  test::ScriptLaw wild = test::constantLaw(ArmVector::Constant(1.0));  // rad/s: out of range
+  RtaGuidance holding(second, wild);
+  ASSERT_EQ(holding.configure(m, setup), Status::kOk);
   ArmVector cmd;
   ASSERT_TRUE(syncarm::test::allocCounterIsLive());
   const syncarm::test::AllocationScope scope;
-  // Primary; then the target placed at the EE (recovery fails too: HOLD).
+  // Primary; then the arm through the target body: the recovery below its
+  // floor, checked against the zero command too (no worse: it flies); and a
+  // guard whose recovery commands out of range (HOLD).
   const Sensing s = sense(m, data, x, goal);
-  ASSERT_EQ(guide(rta, s, x, goal, target, 0.0, cmd), Status::kOk);
-  EXPECT_EQ(rta.mode(), RtaMode::kPrimary);
-  x.q.r0.z() += 4.6;  // the arm through the target body
+  const Status primaryStep = guide(rta, s, x, goal, target, 0.0, cmd);
+  const RtaMode primaryMode = rta.mode();
+  x.q.r0.z() += 4.6;
   const Sensing s2 = sense(m, data, x, goal);
-  EXPECT_EQ(guide(rta, s2, x, goal, target, 0.3, cmd), Status::kHold);
-  EXPECT_EQ(scope.count(), 0U) << "allocations in the RTA step";
+  const Status recoveryStep = guide(rta, s2, x, goal, target, 0.3, cmd);
+  const RtaMode recoveryMode = rta.mode();
+  const bool stopAsked = rta.report().stopAsked;
+  const Status holdStep = guide(holding, s2, x, goal, target, 0.3, cmd);
+  const std::uint64_t allocations = scope.count();  // before any failure message allocates
+  EXPECT_EQ(allocations, 0U) << "allocations in the RTA step";
+  EXPECT_EQ(primaryStep, Status::kOk);
+  EXPECT_EQ(primaryMode, RtaMode::kPrimary);
+  EXPECT_EQ(recoveryStep, Status::kOk);
+  EXPECT_EQ(recoveryMode, RtaMode::kRecovery);
+  EXPECT_TRUE(stopAsked);
+  EXPECT_EQ(holdStep, Status::kHold);
 }
 
 }  // namespace
