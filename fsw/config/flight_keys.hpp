@@ -131,6 +131,8 @@ enum class Need : std::uint8_t {
     "RTA: the recovery's command keeps this predicted clearance (<= the keep-out) or does no worse than stopping") \
   X(kRtaDwell, "rta_dwell_steps", kCount, 1000.0, "steps", 10.0, kOptional, rta.dwellSteps,        \
     "RTA: agent steps the recovery law flies at least, once switched in")                          \
+  X(kRtaMaxReturns, "rta_max_returns", kCount, 1000.0, "returns", 3.0, kOptional, rta.maxReturns,   \
+    "RTA: the policy returns at most this often per episode; then the recovery flies to its end")  \
   X(kRtaReturnClearance, "rta_return_clearance_m", kReal, 1.0, "m", 0.02, kOptional,               \
     rta.returnClearance, "RTA hysteresis: the primary returns only with this more clearance")     \
   X(kRtaReturnSigma, "rta_return_sigma", kReal, 1.0, "mixed", 0.005, kOptional, rta.returnSigma,   \

@@ -32,6 +32,10 @@ struct RtaParams {
   double recoveryClearance = config::defaultSi(config::FlightKey::kRtaRecoveryClearance);
   /// Agent steps the recovery law flies at least once switched in.
   std::uint32_t dwellSteps = config::defaultCount(config::FlightKey::kRtaDwell);
+  /// Returns to the primary per episode at most; then the recovery flies to
+  /// the episode's end (reset()): a primary caught this often is not
+  /// trusted again (>= 1).
+  std::uint32_t maxReturns = config::defaultCount(config::FlightKey::kRtaMaxReturns);
   /// Hysteresis, m / mixed / rad: the primary returns only when its command
   /// keeps this much more clearance, sigma_min and joint margin.
   double returnClearance = config::defaultSi(config::FlightKey::kRtaReturnClearance);

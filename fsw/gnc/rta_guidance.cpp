@@ -132,7 +132,8 @@ Status RtaGuidance::step(const GuidanceInput& in, ArmVector& qmdotCmd) {
     qmdotCmd = p;
     return Status::kOk;
   }
-  if (returning && m_recoverySteps >= m_params.dwellSteps && rep.primaryFired == 0) {
+  if (returning && m_recoverySteps >= m_params.dwellSteps && rep.primaryFired == 0 &&
+      rep.toPrimary < m_params.maxReturns) {
     enter(RtaMode::kPrimary);
     rep.mode = RtaMode::kPrimary;
     rep.recoverySteps = 0;

@@ -14,7 +14,9 @@
 //                         used from this very step);
 //   RECOVERY -> PRIMARY   after at least dwellSteps recovery commands AND when
 //                         the primary's command passes every check with the
-//                         return margins added (hysteresis);
+//                         return margins added (hysteresis), at most
+//                         maxReturns times per episode (then the recovery
+//                         flies to the episode's end);
 //   RECOVERY -> HOLD      when the recovery's own command fails its checks
 //                         (output, its status; clearance or joint limits
 //                         only where it leaves that margin worse than the

@@ -97,8 +97,10 @@ void report(benchmark::State& state, std::vector<double>& us, std::size_t n) {
 
 /// Times kSteps guard steps; `recovering` puts the guard in RECOVERY first
 /// (a NaN primary command) and keeps it there (a dwell longer than the run).
-void timeSteps(benchmark::State& state, bool recovering) {
-  const Scene c = scene(0.20);
+/// gap: the EE's distance to the face (5 mm: below the recovery's floor, so
+/// every step checks the zero command too, the guard's longest step).
+void timeSteps(benchmark::State& state, bool recovering, double gap = 0.20) {
+  const Scene c = scene(gap);
   Constant good(gnc::ArmVector::Constant(0.5 * core::kRadPerDeg));
   FirstBad firstBad;
   Constant recovery(gnc::ArmVector::Zero());
@@ -122,6 +124,7 @@ void timeSteps(benchmark::State& state, bool recovering) {
     const auto t1 = std::chrono::steady_clock::now();
     if (s != gnc::Status::kOk) std::abort();
     if (rta.mode() != (recovering ? gnc::RtaMode::kRecovery : gnc::RtaMode::kPrimary)) std::abort();
+    if (gap < gnc::RtaParams{}.recoveryClearance && !rta.report().stopAsked) std::abort();
     sink += cmd(1) + rta.report().primary.clearance;
     us[k % kSteps] = std::chrono::duration<double, std::micro>(t1 - t0).count();
     ++k;
@@ -139,6 +142,11 @@ void BM_RtaStepRecovery(benchmark::State& state) {
   timeSteps(state, true);
 }
 BENCHMARK(BM_RtaStepRecovery)->Iterations(kSteps)->Unit(benchmark::kMicrosecond);
+
+void BM_RtaStepRecoveryBelowItsFloor(benchmark::State& state) {
+  timeSteps(state, true, 0.005);
+}
+BENCHMARK(BM_RtaStepRecoveryBelowItsFloor)->Iterations(kSteps)->Unit(benchmark::kMicrosecond);
 
 /// One envelope check (prediction, Jacobian, sigma_min, monitor, limits).
 void BM_RtaEnvelopeCheck(benchmark::State& state) {

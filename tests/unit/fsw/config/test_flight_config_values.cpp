@@ -53,6 +53,7 @@ const Key kKeys[] = {
     {"rta_joint_margin_deg", "2", "90", "90.001"},
     {"rta_recovery_clearance_m", "0.01", "1", "1.001"},
     {"rta_dwell_steps", "10", "1000", "1001"},
+    {"rta_max_returns", "3", "1000", "1001"},
     {"rta_return_clearance_m", "0.02", "1", "1.001"},
     {"rta_return_sigma", "0.005", "1", "1.001"},
     {"rta_return_joint_deg", "1", "90", "90.001"},

@@ -6,7 +6,8 @@
 //   keep-out margin (a second monitor, at the state predicted here), and the
 //   flown clearance never drops below it; the primary alone goes to contact;
 // - a NaN, an out-of-range command and a failing status switch at once;
-// - dwell and hysteresis in exact step counts; the recovery failing too
+// - dwell and hysteresis in exact step counts, at most rta_max_returns
+//   returns an episode; the recovery failing too
 //   gives kHold, a zero command, latched until reset(); inside the keep-out
 //   the recovery flies above its floor, and below it where it does better
 //   than stopping;
@@ -155,6 +156,26 @@ TEST_F(RtaTest, ANanCommandSwitchesAndTheDwellIsExact) {
         << "step " << k;
   }
   EXPECT_EQ(run.last.toRecovery, 2u);
+}
+
+// A policy caught again after each return gets rta_max_returns returns and
+// then the recovery to the episode's end; reset() gives it them again.
+TEST_F(RtaTest, AfterMaxReturnsTheRecoveryFliesToTheEpisodesEnd) {
+  for (std::uint32_t maxReturns : {1u, 2u, 3u}) {
+    RtaSetup s = enabled();
+    s.params.dwellSteps = 2;
+    s.params.maxReturns = maxReturns;
+    // Faults at 0, 4, 8, 12: each after the previous return (dwell 2).
+    const ModeRun run = runModes(model, s, 24, [](int k) { return k % 4 == 0 && k <= 12; });
+    const int lastReturnEnds = 4 * static_cast<int>(maxReturns);  // the fault that stays
+    for (int k = 0; k < 24; ++k) {
+      const bool recovering = k >= lastReturnEnds || k % 4 < 2;
+      EXPECT_EQ(run.modes[static_cast<std::size_t>(k)], recovering ? RtaMode::kRecovery : RtaMode::kPrimary)
+          << "max " << maxReturns << " step " << k;
+    }
+    EXPECT_EQ(run.last.toPrimary, maxReturns);
+    EXPECT_EQ(run.last.toRecovery, maxReturns + 1);
+  }
 }
 
 TEST_F(RtaTest, AnOutOfRangeCommandOrAFailingStatusSwitches) {
