@@ -67,7 +67,7 @@ void writeEpisodes(const std::string& path, std::span<const EpisodeRecord> recor
                  c.minClearance, c.t, c.part.data(), c.body.data(), c.groupMin[0], c.groupMin[1],
                  c.groupMin[2], c.selfContact ? 1 : 0);
     const sim::RtaSummary& g = e.rta;
-    std::fprintf(out.f, ",%u,%.9g,%d,%u,%u,%u,%u,0x%02x,0x%02x,%d", e.jointLimits.ticksOutside,
+    std::fprintf(out.f, ",%u,%.9g,%d,%u,%u,%u,%u,%u,%u,%d", e.jointLimits.ticksOutside,
                  e.jointLimits.minMargin * kDegPerRad, g.guarded ? 1 : 0, g.toRecovery, g.toPrimary,
                  g.toHold, g.recoverySteps, g.fired, g.holdFired, g.firstSwitchStep);
     for (double v : rec.tightPosition) std::fprintf(out.f, ",%.9g", v);
