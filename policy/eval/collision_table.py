@@ -16,28 +16,16 @@ rate at the flight table's gate.
 import argparse
 import json
 import os
-import subprocess
 import sys
-import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CAMPAIGNS = ["nominal", "spin-error", "large-target", "mismatch"]
+from mc_runs import CAMPAIGNS, PUBLIC_KEY, ROOT, command_line, mc_binary, run_campaign
 
 
-def run_campaign(mc, guidance, campaign, a, out):
-    if os.path.exists(os.path.join(out, "summary.json")):
-        return 0.0
-    cmd = [mc, "--campaign", campaign, "--episodes", str(a.episodes), "--seed", str(a.seed),
-           "--jobs", str(a.jobs), "--series", "0", "--out", out]
+def guidance_options(guidance):
     if guidance == "dls":
-        cmd += ["--guidance", "dls"]
-    else:
-        cmd += ["--guidance", "policy", "--image", os.path.join(ROOT, "policy/images", guidance + ".img"),
-                "--public", os.path.join(ROOT, "tests/data/keys/policy_test.pub")]
-    t = time.time()
-    with open(out + ".log", "w") as log:
-        subprocess.run(cmd, check=True, stdout=log, stderr=subprocess.STDOUT)
-    return time.time() - t
+        return ["--guidance", "dls"]
+    return ["--guidance", "policy", "--image", os.path.join(ROOT, "policy/images", guidance + ".img"),
+            "--public", PUBLIC_KEY]
 
 
 def row(guidance, campaign, s):
@@ -57,22 +45,18 @@ def main():
     p.add_argument("--guidance", nargs="+", default=["dls", "ppo-s1", "ppo-bc-s1"])
     p.add_argument("--campaign", nargs="+", default=CAMPAIGNS)
     a = p.parse_args()
-    mc = os.path.join(os.environ.get("SYNCARM_BUILD", os.path.join(ROOT, "build/default")), "bin/syncarm-mc")
-    if not os.access(mc, os.X_OK):
-        print(f"collision_table: {mc} is not built (toolchain/syncarm build)", file=sys.stderr)
-        return 1
+    mc = mc_binary()
     lines = ["| guidance | campaign | episodes | contacts | min clearance, cm (min / p1 / median) "
              "| closest (part vs body) | success |", "|---|---|---:|---:|---|---|---:|"]
     for g in a.guidance:
         for c in a.campaign:
             out = os.path.join(a.out, g, c)
-            os.makedirs(os.path.dirname(out), exist_ok=True)
-            wall = run_campaign(mc, g, c, a, out)
+            wall = run_campaign(mc, a, c, out, guidance_options(g))
             with open(os.path.join(out, "summary.json")) as f:
                 lines.append(row(g, c, json.load(f)))
             print(lines[-1] + (" (%.0f s)" % wall if wall else ""), flush=True)
     text = ("Collision truth, %d episodes per campaign, master seed %d (`%s`)\n\n" %
-            (a.episodes, a.seed, " ".join(["policy/eval/collision_table.py"] + sys.argv[1:])) + "\n".join(lines) + "\n")
+            (a.episodes, a.seed, command_line("collision_table.py")) + "\n".join(lines) + "\n")
     with open(os.path.join(a.out, "collision_table.md"), "w") as f:
         f.write(text)
     print(text)

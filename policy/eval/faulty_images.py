@@ -14,7 +14,6 @@ shipped network with noise on its output, is `syncarm mc --policy-noise` (no ima
 import argparse
 import json
 import os
-import struct
 import subprocess
 import sys
 

@@ -25,11 +25,8 @@ import json
 import os
 import subprocess
 import sys
-import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CAMPAIGNS = ["nominal", "spin-error", "large-target", "mismatch"]
-PUB = os.path.join(ROOT, "tests/data/keys/policy_test.pub")
+from mc_runs import CAMPAIGNS, PUBLIC_KEY, ROOT, command_line, mc_binary, run_campaign
 
 
 def table_value(key):
@@ -41,19 +38,9 @@ def table_value(key):
     raise SystemExit("flight.cfg has no " + key)
 
 
-def run(mc, a, image, noise, campaign, rta, out):
-    if os.path.exists(os.path.join(out, "summary.json")):
-        return 0.0
-    cmd = [mc, "--guidance", "policy", "--image", image, "--public", PUB, "--campaign", campaign,
-           "--episodes", str(a.episodes), "--seed", str(a.seed), "--jobs", str(a.jobs), "--series", "0",
-           "--rta", rta, "--out", out]
-    if noise:
-        cmd += ["--policy-noise", str(noise)]
-    t = time.time()
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    with open(out + ".log", "w") as log:
-        subprocess.run(cmd, check=True, stdout=log, stderr=subprocess.STDOUT)
-    return time.time() - t
+def policy_options(image, noise, rta):
+    o = ["--guidance", "policy", "--image", image, "--public", PUBLIC_KEY, "--rta", rta]
+    return o + (["--policy-noise", str(noise)] if noise else [])
 
 
 def load(out):
@@ -86,7 +73,7 @@ def faulty_row(name, rta, s, e):
 def faulty_table(mc, a, images, shipped):
     """The faulty policies' rows, RTA off and on (run where missing)."""
     lines = ["RTA against faulty policies: %d nominal episodes each, master seed %d (`%s`)" %
-             (a.episodes, a.seed, " ".join(["policy/eval/rta_table.py"] + sys.argv[1:])), "",
+             (a.episodes, a.seed, command_line("rta_table.py")), "",
              "| policy | RTA | contacts | joint-limit episodes | min clearance, cm (min / p1 / median) | success "
              "| first entry, mean s | episodes switched | into HOLD | steps on the recovery |",
              "|---|---|---:|---:|---|---:|---:|---:|---:|---:|"]
@@ -101,7 +88,7 @@ def faulty_table(mc, a, images, shipped):
         name = f if f != "noise" else "%s + output noise %.2g" % (a.shipped, a.noise)
         for rta in ("off", "on"):
             out = os.path.join(a.out, f, "nominal-rta-" + rta)
-            wall = run(mc, a, image, noise, "nominal", rta, out)
+            wall = run_campaign(mc, a, "nominal", out, policy_options(image, noise, rta))
             lines.append(faulty_row(name, rta, *load(out)))
             print(lines[-1] + (" (%.0f s)" % wall if wall else ""), flush=True)
     return lines
@@ -120,7 +107,7 @@ def shipped_table(mc, a, shipped):
         outs = {}
         for rta in ("off", "on"):
             outs[rta] = os.path.join(a.out, a.shipped, c + "-rta-" + rta)
-            wall = run(mc, a, shipped, 0.0, c, rta, outs[rta])
+            wall = run_campaign(mc, a, c, outs[rta], policy_options(shipped, 0.0, rta))
             if wall:
                 print("rta_table: %s %s rta %s: %.0f s" % (a.shipped, c, rta, wall), flush=True)
         (s0, e0), (s1, e1) = load(outs["off"]), load(outs["on"])
@@ -148,8 +135,7 @@ def main():
     p.add_argument("--shipped", default="ppo-s1")
     p.add_argument("--campaign", nargs="*", default=CAMPAIGNS)
     a = p.parse_args()
-    build = os.environ.get("SYNCARM_BUILD", os.path.join(ROOT, "build/default"))
-    mc = os.path.join(build, "bin/syncarm-mc")
+    mc = mc_binary()
     shipped = os.path.join(ROOT, "policy/images", a.shipped + ".img")
     images = os.path.join(a.out, "images")
     if any(f in a.faulty for f in ("random", "sign-flip")) and not os.path.exists(os.path.join(images, "random.img")):

@@ -143,10 +143,7 @@ void EpisodeRunner::checkJointLimits() {
     const model::JointLimits& l = m_config.model.limits[static_cast<std::size_t>(i) + 1];
     const double qi = q.qm(i), margin = std::min(qi - l.lower, l.upper - qi);
     outside = outside || margin < 0.0;
-    if (margin < m_jointLimits.minMargin) {
-      m_jointLimits.minMargin = margin;
-      m_jointLimits.joint = i;
-    }
+    m_jointLimits.minMargin = std::min(m_jointLimits.minMargin, margin);
   }
   m_jointLimits.ticksOutside += outside ? 1U : 0U;
 }

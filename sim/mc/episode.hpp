@@ -123,7 +123,6 @@ struct RtaSummary {
 struct JointLimitSummary {
   std::uint32_t ticksOutside = 0;  ///< ticks with some joint beyond a limit
   double minMargin = 1e300;        ///< rad, min over ticks and joints of the distance inside
-  int joint = -1;                  ///< the joint (0-based) of minMargin
 };
 
 /// Summary of one episode.

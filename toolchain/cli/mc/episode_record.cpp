@@ -161,7 +161,6 @@ void payloadFields(Io& io, Record& r) {
   auto& jl = e.jointLimits;
   io.field(jl.ticksOutside);
   io.field(jl.minMargin);
-  io.field(jl.joint);
   auto& g = e.rta;
   io.field(g.guarded);
   for (auto* v : {&g.toRecovery, &g.toPrimary, &g.toHold, &g.recoverySteps, &g.fired, &g.holdFired})

@@ -227,7 +227,6 @@ TEST(JointLimitTruth, CountsEveryTickBeyondALimitAsAnObserverDoes) {
       EXPECT_EQ(r.jointLimits.ticksOutside, 0u) << "the shipped limits are +-2 pi";
       EXPECT_GT(r.jointLimits.minMargin, 0.0);
     }
-    EXPECT_GE(r.jointLimits.joint, 0);
   }
 }
 
