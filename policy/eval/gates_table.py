@@ -13,6 +13,10 @@ DIR/gates_table.md and prints it: per guidance and campaign, the success rate at
 each gate, the mean first entry and longest inside at the paper's gate, contacts
 and the smallest clearance. large-target counts only the episodes whose goal lies
 within --large-target-radius-m of the face's centre (the goal's "up to 1.0 m").
+The gate only scores: both gates fly the same episodes to the bit (the state
+hashes agree), so a campaign given as CAMPAIGN:GATE (e.g. spin-error:2cm2deg)
+runs that gate alone; a gate not run shows as "-", and contacts and clearance
+come from whichever ran.
 """
 import argparse
 import csv
@@ -27,6 +31,14 @@ GATES = {"5cm5deg": (0.05, 5.0), "2cm2deg": (0.02, 2.0)}
 
 def gate_configs(out):
     return {g: gate_config(os.path.join(out, "gate-" + g), p, d) for g, (p, d) in GATES.items()}
+
+
+def campaign_gates(item):
+    """CAMPAIGN or CAMPAIGN:GATE -> (campaign, the gates to run)."""
+    campaign, _, gate = item.partition(":")
+    if gate and gate not in GATES:
+        raise SystemExit("gates_table.py: unknown gate %r in %r (known: %s)" % (gate, item, ", ".join(GATES)))
+    return campaign, [gate] if gate else list(GATES)
 
 
 def episodes(out, campaign, radius):
@@ -46,6 +58,11 @@ def figures(rows):
             "longest": mean([float(r["longest_inside_s"]) for r in rows]),
             "contacts": sum(int(r["terminated_collision"]) for r in rows),
             "min_clearance": min((float(r["min_clearance_m"]) for r in rows), default=float("nan"))}
+
+
+def cell(fig, key, form, scale=1):
+    """One table cell of a gate's figures, "-" for a gate not run."""
+    return "-" if fig is None else form % (scale * fig[key])
 
 
 def main():
@@ -69,17 +86,18 @@ def main():
         name, what = item.split("=", 1)
         opts = (["--guidance", "dls"] if what == "dls" else
                 ["--guidance", "policy", "--image", what, "--public", PUBLIC_KEY])
-        for c in a.campaign:
+        for c, gates in map(campaign_gates, a.campaign):
             f = {}
-            for g, cfg in configs.items():
+            for g in gates:
                 out = os.path.join(a.out, name, "%s-%s" % (c, g))
-                run_campaign(mc, a, c, out, opts + ["--config", cfg])
+                run_campaign(mc, a, c, out, opts + ["--config", configs[g]])
                 f[g] = figures(episodes(out, c, a.large_target_radius_m))
-            wide, tight = f["5cm5deg"], f["2cm2deg"]
+            wide, tight, any_gate = f.get("5cm5deg"), f.get("2cm2deg"), next(iter(f.values()))
             table.setdefault(name, {})[c] = f
-            lines.append("| %s | %s | %d | %.1f %% | %.1f %% | %.1f | %.1f | %d | %.2f |" % (
-                name, c, wide["n"], 100 * wide["success"], 100 * tight["success"], wide["first_entry"],
-                wide["longest"], wide["contacts"], 100 * wide["min_clearance"]))
+            lines.append("| %s | %s | %d | %s | %s | %s | %s | %d | %.2f |" % (
+                name, c, any_gate["n"], cell(wide, "success", "%.1f %%", 100),
+                cell(tight, "success", "%.1f %%", 100), cell(wide, "first_entry", "%.1f"),
+                cell(wide, "longest", "%.1f"), any_gate["contacts"], 100 * any_gate["min_clearance"]))
     text = "\n".join(lines) + "\n"
     open(os.path.join(a.out, "gates_table.md"), "w").write(text)
     json.dump(table, open(os.path.join(a.out, "gates_table.json"), "w"), indent=2)
