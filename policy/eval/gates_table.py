@@ -3,7 +3,7 @@
 campaign at the paper's gate (5 cm / 5 deg / 30 s) and at the tight one (2 cm / 2 deg).
 
     gates_table.py --out DIR [--episodes 500] [--seed 8675309] [--jobs 2]
-                   [--campaign nominal spin-error mismatch large-target nav-noise]
+                   [--campaign nominal spin-error large-target mismatch nav-noise]
                    [--large-target-radius-m 1.0] -- NAME=IMAGE|dls [NAME=IMAGE|dls ...]
 
 Runs `syncarm-mc` (SYNCARM_BUILD, default build/default) into
@@ -24,7 +24,7 @@ import json
 import math
 import os
 
-from mc_runs import PUBLIC_KEY, command_line, gate_config, mc_binary, run_campaign
+from mc_runs import CAMPAIGNS, PUBLIC_KEY, command_line, gate_config, mc_binary, run_campaign
 
 GATES = {"5cm5deg": (0.05, 5.0), "2cm2deg": (0.02, 2.0)}
 
@@ -71,8 +71,7 @@ def main():
     p.add_argument("--episodes", type=int, default=500)
     p.add_argument("--seed", type=int, default=8675309)
     p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--campaign", nargs="+", default=["nominal", "spin-error", "mismatch", "large-target",
-                                                     "nav-noise"])
+    p.add_argument("--campaign", nargs="+", default=CAMPAIGNS)
     p.add_argument("--large-target-radius-m", type=float, default=1.0)
     p.add_argument("guidance", nargs="+", help="NAME=IMAGE or NAME=dls")
     a = p.parse_args()

@@ -6,7 +6,7 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CAMPAIGNS = ["nominal", "spin-error", "large-target", "mismatch"]
+CAMPAIGNS = ["nominal", "spin-error", "large-target", "mismatch", "nav-noise"]
 PUBLIC_KEY = os.path.join(ROOT, "tests/data/keys/policy_test.pub")
 
 
