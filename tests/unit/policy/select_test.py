@@ -9,7 +9,10 @@
   end to end  a short ppo.py run with two kept snapshots: each is exported,
               signed and flown on both campaigns (1 episode each); flown.csv
               has a row per snapshot and campaign with the training return
-              at its steps, selection.json names a flown checkpoint.
+              at its steps, selection.json names a flown checkpoint;
+              training_table.py prints that run's steps, seed and pick.
+  gates       gates_table.py's CAMPAIGN:GATE runs that gate alone and
+              refuses an unknown gate.
 
     select_test.py --build-dir BUILD
 """
@@ -23,6 +26,7 @@ import tempfile
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "policy/eval"))
+import gates_table  # noqa: E402
 import select_by_flying as sbf  # noqa: E402
 
 C = ["nominal", "spin-error"]
@@ -64,6 +68,22 @@ def check_end_to_end(build, tmp):
     sel = json.load(open(os.path.join(run, "selection.json")))
     assert sel["checkpoint"] in names and sel["seed"] == 20261225, sel
     assert os.path.getsize(os.path.join(run, "flown.png")) > 0
+    table = subprocess.run([sys.executable, os.path.join(ROOT, "policy/eval/training_table.py"), "r=" + run],
+                           check=True, capture_output=True, text=True).stdout.splitlines()
+    steps = json.load(open(os.path.join(run, "summary.json")))["ppo_steps"]
+    assert len(table) == 3 and table[2].startswith("| r | 2 | %.2f M |" % (steps / 1e6)), table
+    assert "`%s`" % sel["checkpoint"] in table[2], table
+
+
+def check_gates():
+    assert gates_table.campaign_gates("nominal") == ("nominal", ["5cm5deg", "2cm2deg"])
+    assert gates_table.campaign_gates("spin-error:2cm2deg") == ("spin-error", ["2cm2deg"])
+    try:
+        gates_table.campaign_gates("nominal:3cm")
+    except SystemExit as e:
+        assert "unknown gate" in str(e), e
+    else:
+        raise AssertionError("an unknown gate was accepted")
 
 
 def main():
@@ -71,6 +91,7 @@ def main():
     p.add_argument("--build-dir", required=True)
     a = p.parse_args()
     check_rule()
+    check_gates()
     with tempfile.TemporaryDirectory() as tmp:
         check_end_to_end(os.path.abspath(a.build_dir), tmp)
     print("select_by_flying: OK")
