@@ -60,11 +60,12 @@ def eval_line(d):
     th = s.get("thresholds", {})
     gate = "%g cm / %g deg / %g s" % (100 * th.get("position_m", float("nan")), th.get("theta_deg", float("nan")),
                                       th.get("hold_s", float("nan")))
-    line = "| %s | %s | %d | %.1f %% (%d/%d) | %s | %s / %s | %.1f | %s m | %s deg | %d |" % (
+    contacts = sum(int(r.get("terminated_collision", 0)) for r in ep)  # absent before the collision truth
+    line = "| %s | %s | %d | %.1f %% (%d/%d) | %s | %s / %s | %.1f | %s m | %s deg | %d | %d |" % (
         s.get("guidance", "?"), s["campaign"], n, 100.0 * succ / max(n, 1), succ, n, gate,
         fmt(sum(fe) / len(fe)) if fe else "-", fmt(max(fe)) if fe else "-", sum(li) / max(n, 1),
         fmt(t30.get("position_m", float("nan"))), fmt(t30.get("theta_deg", float("nan"))),
-        sum(int(r["terminated_singular"]) for r in ep))
+        sum(int(r["terminated_singular"]) for r in ep), contacts)
     extra = ""
     if s["campaign"] == "large-target":
         fails = [((float(r["grasp_x_m"]) ** 2 + float(r["grasp_y_m"]) ** 2) ** 0.5) for r in ep
@@ -73,7 +74,8 @@ def eval_line(d):
             "no failed episode (largest goal radius tried: %.3f m)" % max(
                 (float(r["grasp_x_m"]) ** 2 + float(r["grasp_y_m"]) ** 2) ** 0.5 for r in ep)
     two = sum(1 for r in ep if float(r["tight_pos_m_hold30"]) < 0.02 and float(r["tight_theta_deg_hold30"]) < 2.0)
-    return line, extra, s, "%d/%d episodes hold < 2 cm and < 2 deg for 30 s (each gate with the other at 5 cm / 5 deg)" % (two, n)
+    return line, extra, s, ("%d/%d episodes hold < 2 cm and < 2 deg for 30 s (each gate with the other at 5 cm / 5 deg)"
+                            "%s" % (two, n, "; a contact later in an episode still fails it" if contacts else ""))
 
 
 def parse_args():
@@ -208,7 +210,7 @@ def evaluation_section(a, name):
     L = ["## Evaluation with the flight engine\n"]
     L.append("`syncarm mc --guidance policy --image %s` (the fsw/nn engine in the `sim/mc` loop); "
              "DLS baseline (issue 3) beside it.\n" % name)
-    L.append("| guidance | campaign | episodes | success | success gate | first entry mean / max [s] | longest inside mean [s] | tightest 100 % pos (hold 30 s) | tightest 100 % theta | singular stops |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    L.append("| guidance | campaign | episodes | success | success gate | first entry mean / max [s] | longest inside mean [s] | tightest 100 % pos (hold 30 s) | tightest 100 % theta | singular stops | contacts |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     extras = []
     for d in a.eval + a.baseline:
         line, extra, s, two = eval_line(d)

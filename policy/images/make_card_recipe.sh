@@ -9,6 +9,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 cd "$root"
 seed=${1:?usage}; run=${2:?usage}; gates=${3:?usage}; build=${4:-build/default}
 name=ppo-r$seed
+picked=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['checkpoint'])" "$run/selection.json")
 evals=""; base=""
 for c in nominal spin-error mismatch large-target nav-noise; do
   for g in 5cm5deg 2cm2deg; do
@@ -22,7 +23,9 @@ policy/train/train_recipe.sh RUN $seed   # trains, selects by flying, exports an
 $(sed -n '/ppo.py/,/--resume$/p' policy/train/train_recipe.sh | sed 's/"\$root\/\([^"]*\)"/\1/; s/"\$run"/RUN/; s/"\$build"/BUILD/; s/"\$seed"/'"$seed"'/; s/"\$limit"/3300/')
 CMD
 )" \
-  --export-command "policy/eval/select_by_flying.py RUN picked $(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['checkpoint'])" "$run/selection.json"); export.py --checkpoint RUN/THAT.pt --key tests/data/keys/policy_test.sec --model-id $name" \
+  --export-command "# select_by_flying.py RUN picked $picked (RUN/selection.json); train_recipe.sh then ran
+/usr/bin/python3 policy/export/export.py --checkpoint RUN/$picked.pt --key tests/data/keys/policy_test.sec \\
+    --out RUN/$name.img --build-dir BUILD --model-id $name   # and syncarm-policy-check on its golden file" \
   --eval $evals --baseline $base \
   --eval-commands "policy/eval/gates_table.py --out GATES --episodes 500 --jobs 2 -- $name=policy/images/$name.img dls=dls   # seed 8675309; both gates, or CAMPAIGN:GATE" \
   --notes docs/results/recipe/card_notes.md --out "policy/images/$name.md"

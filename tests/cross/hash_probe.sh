@@ -1,7 +1,8 @@
 #!/bin/bash
 # hash_probe.sh BUILD OUT: the hashes a behaviour-preserving change must keep
 # (issue 27): for the campaigns nominal, mismatch and spin-error, with DLS
-# and the shipped policy (policy/images/ppo-s1.img), 4 episodes each at
+# and a fixed policy (policy/images/ppo-s1.img, not DEFAULT: shipping another
+# policy must not move the probe), 4 episodes each at
 # master seed 8675309, the campaign hash and every episode's state hash
 # (syncarm-mc); and the lockstep run's trajectory hash, single-threaded and
 # per group (syncarm-lockstep, 200 steps). Writes OUT/hashes.txt and prints

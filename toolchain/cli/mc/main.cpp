@@ -125,7 +125,7 @@ bool validOptions(const Options& o, sim::Campaign& campaign, Shard& shard) {
   if (o.guidance == "policy" && o.image.empty()) {
     std::fprintf(stderr,
                  "syncarm mc: --guidance policy needs --image FILE (a policy image, "
-                 "e.g. the shipped policy/images/ppo-s1.img)\n");
+                 "e.g. the shipped one, named by policy/images/DEFAULT)\n");
     return false;
   }
   return true;
