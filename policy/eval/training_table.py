@@ -2,7 +2,7 @@
 """Training runs side by side (issue 29's seeds): env steps, wall time, where it
 went (env, policy inference, PPO update, the trainer waiting for rollouts) and
 the snapshot that select_by_flying.py picked, from each run's own summary.json,
-selection.json and progress.csv.
+config.json, selection.json and flown.csv.
 
     training_table.py NAME=RUN_DIR [NAME=RUN_DIR ...]
 
@@ -16,14 +16,9 @@ import os
 
 
 def picked(run):
-    """The selected snapshot's name, its wall time and env steps (progress.csv)."""
-    sel = json.load(open(os.path.join(run, "selection.json")))
-    name = sel["checkpoint"]
-    prog = list(csv.DictReader(open(os.path.join(run, "progress.csv"))))
-    if name == "final":
-        return name, float(prog[-1]["wall_s"]), int(prog[-1]["ppo_steps"])
-    wall = int(name.split("_")[1].rstrip("s"))
-    row = next((r for r in prog if float(r["wall_s"]) >= wall), prog[-1])
+    """The selected snapshot's name, wall time and env steps, as select_by_flying.py flew it (flown.csv)."""
+    name = json.load(open(os.path.join(run, "selection.json")))["checkpoint"]
+    row = next(r for r in csv.DictReader(open(os.path.join(run, "flown.csv"))) if r["checkpoint"] == name)
     return name, float(row["wall_s"]), int(row["ppo_steps"])
 
 
