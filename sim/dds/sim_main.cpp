@@ -1,6 +1,6 @@
 // syncarm-sim: the simulator process of the SIL (sim/dds/sim_server.hpp).
 //   syncarm-sim --domain D [--run-id R] [--config scenario.json] [--resend-ms MS]
-//               [--replay FILE]
+//               [--replay FILE] [--timeline FILE]
 // Ground side: exceptions are caught here (message + exit 1).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--replay", o.replayPath,
                  "write the replay rows (10 Hz plant state, docs/icd/replay.md) to this CSV");
+  app.add_option("--timeline", o.timelinePath,
+                 "write each lockstep tick's command arrival times (us after its publication) to this CSV");
   CLI11_PARSE(app, argc, argv);
   o.resendNs = static_cast<std::int64_t>(resendMs) * 1'000'000;
   try {

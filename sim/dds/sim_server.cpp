@@ -17,11 +17,14 @@ namespace {
 
 constexpr std::int64_t kIdleWaitNs = 100'000'000;
 
+// O(n) (nth_element); only the final status computes it: a sort of the
+// growing series every 100 ticks cost the lockstep about 10 us per tick.
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(i, v.size() - 1)];
+  const auto i = std::min(static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5),
+                          v.size() - 1);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
+  return v[i];
 }
 
 }  // namespace
@@ -47,6 +50,23 @@ SimServer::SimServer(const SimOptions& o) : m_options(o), m_cfg(loadScenarioConf
     if (!m_replay) throw std::runtime_error("cannot write " + o.replayPath);
     writeReplayHeader(m_replay.get());
   }
+  if (!o.timelinePath.empty()) {
+    m_timeline.reset(std::fopen(o.timelinePath.c_str(), "w"));
+    if (!m_timeline) throw std::runtime_error("cannot write " + o.timelinePath);
+    std::fputs("episode,tick,wrench_us,torques_us,exchange_us,resends\n", m_timeline.get());
+  }
+}
+
+// One row per lockstep tick of the episode just flown (its ticks from 0).
+void SimServer::writeTimeline() {
+  if (!m_timeline) return;
+  for (std::size_t k = 0; k < m_tickTimes.size(); ++k) {
+    const TickTimes& t = m_tickTimes[k];
+    std::fprintf(m_timeline.get(), "%u,%zu,%.1f,%.1f,%.1f,%u\n", m_episode - 1, k,
+                 static_cast<double>(t.wrenchNs) * 1e-3, static_cast<double>(t.torquesNs) * 1e-3,
+                 static_cast<double>(std::max(t.wrenchNs, t.torquesNs)) * 1e-3, t.resends);
+  }
+  std::fflush(m_timeline.get());
 }
 
 // The runner's episode index is the launcher's (episode 0 of --seed); the sim
@@ -106,8 +126,10 @@ void SimServer::status(std::uint8_t state, std::uint32_t tick, const EpisodeResu
     s.final_r_tx = r->success.final.rTx;
     s.final_theta = r->success.final.theta;
   }
-  s.exchange_median_us = percentile(m_exchangeUs, 0.5);
-  s.exchange_p99_us = percentile(m_exchangeUs, 0.99);
+  if (state >= 2) {  // done or aborted: the episode's figures (running: 0, not yet known)
+    s.exchange_median_us = percentile(m_exchangeUs, 0.5);
+    s.exchange_p99_us = percentile(m_exchangeUs, 0.99);
+  }
   s.wall_s = m_wallS;
   s.resends = m_resends;
   (void)m_statusW.write(s);  // a lost status is resent on the next one / command resend
@@ -180,13 +202,17 @@ bool SimServer::awaitCommands(std::uint32_t tick, model::VectorU& tau) {
   bool gotW = false, gotT = false;
   const std::int64_t t0 = exec::monotonicNs();
   std::int64_t lastSend = t0;
+  TickTimes times;
   while (!(gotW && gotT)) {
     if (m_dds.wait(m_options.resendNs) == io::IoStatus::kDdsError) return false;
     takeCommands(tick, false, tau, gotW, gotT);
     if (pollCommands().shutdown) m_shutdown = true;
     if (m_stop) return false;
     const std::int64_t now = exec::monotonicNs();
+    if (gotW && times.wrenchNs < 0) times.wrenchNs = now - t0;
+    if (gotT && times.torquesNs < 0) times.torquesNs = now - t0;
     if (gotW && gotT) {
+      if (!m_options.timelinePath.empty()) m_tickTimes.push_back(times);
       m_exchangeUs.push_back(static_cast<double>(now - t0) * 1e-3);
       break;
     }
@@ -194,6 +220,7 @@ bool SimServer::awaitCommands(std::uint32_t tick, model::VectorU& tau) {
     if (now - lastSend >= m_options.resendNs) {  // the first samples after discovery can be lost
       publishTick(tick, false);
       ++m_resends;
+      ++times.resends;
       lastSend = now;
     }
   }
@@ -219,8 +246,10 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
   ++m_episode;
   m_stop = false;
   m_exchangeUs.clear();
+  m_tickTimes.clear();
   m_resends = 0;
   m_exchangeUs.reserve(static_cast<std::size_t>(run.stepsPerEpisode * run.ticksPerStep + 1));
+  m_tickTimes.reserve(m_exchangeUs.capacity());
   const bool lockstep = cmd.lockstep != 0;
   const auto wall0 = std::chrono::steady_clock::now();
   model::VectorU tau = model::VectorU::Zero(6 + m_robot.n);
@@ -236,6 +265,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
       if (!awaitCommands(k, tau)) {
         m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         if (m_replay) std::fflush(m_replay.get());
+        writeTimeline();
         status(3, k, &truth.result());
         return;
       }
@@ -258,6 +288,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
   }
   m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (m_replay) std::fflush(m_replay.get());  // complete rows before the result is out
+  writeTimeline();
   status(m_stop ? 3 : 2, k, &truth.result());
 }
 

@@ -13,7 +13,10 @@
 // EpisodeStatus every 100 ticks, the result one with state done. With
 // `replayPath`, every 10th tick's plant state also goes to a replay.csv
 // (docs/icd/replay.md; saturation columns empty: the FSW clamps, not the
-// sim). Ground side: may allocate.
+// sim). With `timelinePath`, every lockstep tick's arrival times of the
+// BaseWrench and the JointTorques after the tick's publication go to a
+// timeline.csv (docs/sil.md, "Where a tick's time goes"). Ground side: may
+// allocate.
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -36,6 +39,7 @@ struct SimOptions {
   std::int64_t resendNs = 50'000'000;     ///< lockstep: resend a tick not answered within this
   std::int64_t abortNs = 20'000'000'000;  ///< lockstep: give up a tick after this
   std::string replayPath;                 ///< replay.csv to write (empty: none)
+  std::string timelinePath;               ///< lockstep timeline.csv to write (empty: none)
 };
 
 class SimServer {
@@ -82,9 +86,18 @@ class SimServer {
   ScenarioSample m_sample;
   std::uint32_t m_totalSteps = 0;
   std::vector<double> m_exchangeUs;
+  /// Per lockstep tick of the episode, ns after its publication: when the
+  /// BaseWrench and the JointTorques arrived (-1: not in this tick).
+  struct TickTimes {
+    std::int64_t wrenchNs = -1, torquesNs = -1;
+    std::uint32_t resends = 0;
+  };
+  std::vector<TickTimes> m_tickTimes;
+  void writeTimeline();
   double m_wallS = 0.0;
   std::uint32_t m_resends = 0;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> m_replay{nullptr, &std::fclose};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> m_timeline{nullptr, &std::fclose};
 };
 
 }  // namespace syncarm::sim

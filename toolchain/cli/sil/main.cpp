@@ -158,6 +158,7 @@ std::string prepareOut(Options& o) {
   fs::remove(out + "/bridge.log");  // a DDS run has no bridge: no stale log
   fs::remove(out + "/replay.csv");
   fs::remove(out + "/replay.json");
+  fs::remove(out + "/timeline.csv");
   return out;
 }
 
@@ -260,7 +261,8 @@ int runSil(Options o) {
   ground::Child fsw(fswRun.exe, fswArgs(o, fswRun, out), out + "/fsw.log");
   ground::Child simp((binDir() / "syncarm-sim").string(),
                      {"--domain", std::to_string(o.domain), "--run-id", std::to_string(o.runId),
-                      "--config", o.config, "--replay", out + "/replay.csv"},
+                      "--config", o.config, "--replay", out + "/replay.csv", "--timeline",
+                      out + "/timeline.csv"},
                      out + "/sim.log");
   std::optional<ground::Child> bridge;
   if (o.joints.can) {
