@@ -5,9 +5,9 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # Instruction set of the engine kernel (forward.cpp): speed only, never
 # results (docs/determinism.md, "NN engine bits"). Empty, the default: the
 # kernel is built at the target's baseline and, on x86-64, also as AVX2 and
-# AVX-512 clones picked at run time, so one binary runs on any x86-64 and is
+# AVX-512 versions picked at run time, so one binary runs on any x86-64 and is
 # fast on this project's AVX-512 EPYC. Set (e.g. "native", "x86-64-v3") to
-# build the kernel for that one -march only, without clones; the binary then
+# build the kernel for that one -march only, no other version; the binary then
 # needs that ISA to run.
 # Caches made before issue 16 hold the old default "native" under the old help
 # string: reset that one to the new default (an explicit -D keeps its value).
@@ -33,9 +33,9 @@ if(SYNCARM_NN_ARCH)
   list(APPEND _nn_kernel_flags -march=${SYNCARM_NN_ARCH})
   set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_DEFINITIONS SYNCARM_NN_SINGLE_ISA)
 elseif(SYNCARM_SANITIZE STREQUAL "thread")
-  # The clones' ifunc resolver runs while the loader relocates, before the
-  # ThreadSanitizer runtime is up; instrumented, it crashes every binary that
-  # links the engine. The TSan build keeps one baseline kernel, still checked.
+  # The TSan build keeps one baseline kernel: the target_clones ifunc resolver
+  # of issue 16 crashed there (it ran before the TSan runtime was up). The pick
+  # is a plain run-time test now; the one kernel stays until a TSan run checks.
   set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_DEFINITIONS SYNCARM_NN_SINGLE_ISA)
 endif()
 set_property(SOURCE forward.cpp APPEND PROPERTY COMPILE_OPTIONS ${_nn_kernel_flags})

@@ -11,15 +11,13 @@ namespace {
 void packLayer(const std::uint8_t* src, std::size_t in, std::size_t rows, std::size_t out,
                PackedLayer& layer, float* params) noexcept {
   const std::size_t panel = layer.panel;
-  float* w = params + layer.weightOffset;
-  float* b = params + layer.biasOffset;
   for (std::size_t r = 0; r < layer.outPadded; ++r) {
-    const std::size_t p = r / panel;
     const std::size_t k = r % panel;
+    float* w = params + layer.offset + r / panel * (in + 1) * panel;  // this row's panel
+    w[k] = r < rows ? readF32(src + 4 * (out * in + r)) : 0.0f;
     for (std::size_t j = 0; j < in; ++j) {
-      w[p * in * panel + j * panel + k] = r < rows ? readF32(src + 4 * (r * in + j)) : 0.0f;
+      w[(1 + j) * panel + k] = r < rows ? readF32(src + 4 * (r * in + j)) : 0.0f;
     }
-    b[r] = r < rows ? readF32(src + 4 * (out * in + r)) : 0.0f;
   }
 }
 
@@ -47,8 +45,7 @@ void loadModel(const std::uint8_t* image, const ImageLayout& layout, MlpModel& m
     pl.panel = static_cast<std::uint16_t>(panelFor(rows));
     pl.outPadded = static_cast<std::uint16_t>(paddedOut(rows));
     pl.activation = layout.activations[l];
-    pl.weightOffset = static_cast<std::uint32_t>(packed);
-    pl.biasOffset = static_cast<std::uint32_t>(packed + in * pl.outPadded);
+    pl.offset = static_cast<std::uint32_t>(packed);
     packed += (in + 1) * pl.outPadded;
     SYNCARM_ASSERT(packed <= kMaxPackedParams && in <= kMaxWidth && out <= kMaxWidth);
     packLayer(p, in, rows, out, pl, model.params.data());

@@ -21,17 +21,19 @@
 
 namespace syncarm::nn {
 
-/// One dense layer of the packed model. Weights for output panel p (width
-/// `panel` floats) are stored input-major: w[p * in * panel + j * panel + k]
-/// = W[p * panel + k][j], zero for rows >= out.
+/// One dense layer of the packed model: its output panels one after the
+/// other, (in + 1) * panel floats each, the panel's bias first, then its
+/// weights input-major. With n = p * (in + 1) * panel (output panel p, width
+/// `panel`): w[n + k] = b[p * panel + k] and
+/// w[n + (1 + j) * panel + k] = W[p * panel + k][j], zero for rows >= out.
+/// So the whole network is one sequential stream, in the kernel's order.
 struct PackedLayer {
   std::uint16_t in = 0;         ///< inputs used
   std::uint16_t out = 0;        ///< outputs computed (last layer: kActionDim)
   std::uint16_t outPadded = 0;  ///< out rounded up to a whole panel
   std::uint16_t panel = 0;      ///< kPanelWide or kPanelNarrow
   Activation activation = Activation::kIdentity;
-  std::uint32_t weightOffset = 0;  ///< into MlpModel::params
-  std::uint32_t biasOffset = 0;    ///< into MlpModel::params (outPadded floats)
+  std::uint32_t offset = 0;  ///< of panel 0 into MlpModel::params ((in + 1) * outPadded floats)
 };
 
 /// The frozen network: weights (static storage), normalization, scaling.
