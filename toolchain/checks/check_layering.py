@@ -55,8 +55,6 @@ PREFIXES = ("sys/", "linux/", "asm/", "net/", "netinet/", "arpa/", "bits/", "Eig
 FILE_EXCEPTIONS = {
     "fsw/model/urdf_loader.cpp": {"tinyxml2.h"},
     "fsw/model/urdf_parse.cpp": {"tinyxml2.h"},
-    # The NN kernel's NEON path: the compiler's own intrinsics (issue 16).
-    "fsw/nn/dense_kernel.hpp": {"arm_neon.h"},
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*(?:"([^"]*)"|<([^>]*)>|(.*))')
