@@ -2,6 +2,8 @@
 // network 32-300-300-300-14, reported beside, in the same run:
 //   ComputedBound  roofline from this CPU's measured FMA rate and read
 //                  bandwidth at the engine's weight working-set size
+//   StreamRead     one plain read of the engine's weights per call, timed
+//                  as FlightEngine is (the bound under the same load)
 //   EigenNaive     dynamic-size Eigen (MatrixXf/VectorXf, all 14 outputs)
 //   PyTorch*       torch_mlp.py on /usr/bin/python3, torch.set_num_threads(1)
 // The bound and PyTorch rows use manual time: their "Time" is the figure.
@@ -96,6 +98,22 @@ void FlightEngine(benchmark::State& state) {
   times.report(state);
   state.counters["GFLOP/s"] = benchmark::Counter(
       2 * f.fmas, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+}
+
+// The memory side of ComputedBound, but measured as FlightEngine is (CPU
+// time of single calls in a loop, on the same load): one pass over the
+// packed weights, the same bytes the engine streams per evaluation.
+void StreamRead(benchmark::State& state) {
+  Fixture& f = fixture();
+  const std::size_t n = static_cast<std::size_t>(f.bytes) / 4 / 128 * 128;
+  CallTimes times;
+  for (auto _ : state) {
+    times.time([&] {
+      const float s = bench::readOnce(f.model->params.data(), n);
+      benchmark::DoNotOptimize(s);
+    });
+  }
+  times.report(state);
 }
 
 // Not real-time: what a commit costs (CRC + Ed25519 over the image, then packing).
@@ -216,6 +234,7 @@ void PyTorch(benchmark::State& state, const char* mode) {
 
 BENCHMARK(FlightEngine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ComputedBound)->UseManualTime()->Iterations(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(StreamRead)->Unit(benchmark::kMicrosecond);
 BENCHMARK(EigenNaive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(PyTorch, eager, "eager")
     ->UseManualTime()

@@ -77,7 +77,29 @@ template <class V>
   return best;
 }
 
+template <class V>
+[[gnu::always_inline]] inline float sumOnce(const float* p, std::size_t n) {
+  constexpr std::size_t kLanes = sizeof(V) / sizeof(float);
+  V s[8] = {};
+  for (std::size_t i = 0; i + 8 * kLanes <= n; i += 8 * kLanes) {
+    for (std::size_t k = 0; k < 8; ++k) {
+      V v;
+      __builtin_memcpy(&v, p + i + k * kLanes, sizeof v);
+      s[k] += v;
+    }
+  }
+  V t = s[0];
+  for (int k = 1; k < 8; ++k) t += s[k];
+  return t[0];
+}
+
 #if defined(__x86_64__)
+__attribute__((target("avx512f"))) float sumOnce16(const float* p, std::size_t n) {
+  return sumOnce<V16>(p, n);
+}
+__attribute__((target("avx2"))) float sumOnce8(const float* p, std::size_t n) {
+  return sumOnce<V8>(p, n);
+}
 __attribute__((target("avx512f"))) double mulAddRate16() {
   return mulAddRate<V16>();
 }
@@ -108,6 +130,14 @@ double measureReadBandwidth(std::size_t bytes) {
   if (__builtin_cpu_supports("avx2")) return readBandwidth8(bytes);
 #endif
   return readBandwidth<V4>(bytes);
+}
+
+float readOnce(const float* p, std::size_t n) {
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx512f")) return sumOnce16(p, n);
+  if (__builtin_cpu_supports("avx2")) return sumOnce8(p, n);
+#endif
+  return sumOnce<V4>(p, n);
 }
 
 }  // namespace syncarm::bench

@@ -20,4 +20,10 @@ double measureFmaRate();
 /// 400 trials of 4 passes.
 double measureReadBandwidth(std::size_t bytes);
 
+/// One sequential pass over p[0, n) (n a multiple of 128 floats, p 64-byte
+/// aligned) with the widest vectors and 8 accumulators, as in
+/// measureReadBandwidth; returns a sum so that the reads stay. bench_nn's
+/// StreamRead times it per call over the engine's weights, like FlightEngine.
+float readOnce(const float* p, std::size_t n);
+
 }  // namespace syncarm::bench
