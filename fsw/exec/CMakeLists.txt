@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)
 add_library(syncarm_exec STATIC
   event_log.cpp
   executive.cpp
+  futex_word.cpp
   health.cpp
   lockstep_clock.cpp
   mode_manager.cpp

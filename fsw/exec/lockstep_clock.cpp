@@ -1,85 +1,52 @@
 #include "fsw/exec/lockstep_clock.hpp"
 
-#include "fsw/core/assert.hpp"
 #include "fsw/exec/exec_events.hpp"
 #include "fsw/exec/rt_thread.hpp"
 
 namespace syncarm::exec {
 
-LockstepClock::LockstepClock(EventSink& events) noexcept : m_events(events) {
-  pthread_mutexattr_t ma;
-  SYNCARM_ASSERT(pthread_mutexattr_init(&ma) == 0);
-  (void)pthread_mutexattr_setprotocol(&ma, PTHREAD_PRIO_INHERIT);
-  SYNCARM_ASSERT(pthread_mutex_init(&m_mutex, &ma) == 0);
-  (void)pthread_mutexattr_destroy(&ma);
-  SYNCARM_ASSERT(pthread_cond_init(&m_cond, nullptr) == 0);
-}
-
-LockstepClock::~LockstepClock() {
-  (void)pthread_cond_destroy(&m_cond);
-  (void)pthread_mutex_destroy(&m_mutex);
-}
-
 Status LockstepClock::prepare() noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
-  m_next = 0;
-  m_posted = m_done = m_stop = false;
-  m_armed = true;
-  (void)pthread_mutex_unlock(&m_mutex);
+  m_next = 0;  // published to release()'s thread by the store below
+  m_state.store(kIdle);
   return Status::kOk;
 }
 
 Status LockstepClock::release(std::uint64_t tick) noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
-  const bool armed = m_armed;
-  (void)pthread_mutex_unlock(&m_mutex);
-  if (!armed) return Status::kWrongState;
+  if (m_state.load() == kUnarmed) return Status::kWrongState;
   if (tick != m_next) {
     m_events.report(events::kTickOutOfOrder, Severity::kWarningLo,
                     static_cast<std::int32_t>(m_next), static_cast<std::int32_t>(tick));
     return Status::kTickOutOfOrder;
   }
-  (void)pthread_mutex_lock(&m_mutex);
-  if (m_stop) {
-    (void)pthread_mutex_unlock(&m_mutex);
-    return Status::kStopped;
-  }
+  // The driver reads m_pending only between kPosted and kDone, so it is ours here.
   m_pending = TickRelease{tick, monotonicNs()};
-  m_posted = true;
-  m_done = false;
-  (void)pthread_cond_broadcast(&m_cond);
-  while (!m_done && !m_stop) (void)pthread_cond_wait(&m_cond, &m_mutex);
-  const bool stopped = !m_done;
-  (void)pthread_mutex_unlock(&m_mutex);
-  if (stopped) return Status::kStopped;
+  if (!m_state.compareExchange(kIdle, kPosted)) return Status::kStopped;  // only a stop moves kIdle
+  // Unbounded, as the condvar wait before: the driver ends every tick it
+  // takes, or a stop ends the run.
+  if (m_state.waitWhile(kPosted, FutexWord::kForever) != kDone) return Status::kStopped;
+  // Fails only if a stop came in since: the tick was done; the next release says kStopped.
+  (void)m_state.compareExchange(kDone, kIdle);
   ++m_next;
   return Status::kOk;
 }
 
 Status LockstepClock::waitNextTick(TickRelease& out) noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
-  while (!m_posted && !m_stop) (void)pthread_cond_wait(&m_cond, &m_mutex);
-  const bool stop = m_stop;
-  if (!stop) {
-    out = m_pending;
-    m_posted = false;
-  }
-  (void)pthread_mutex_unlock(&m_mutex);
-  return stop ? Status::kStopped : Status::kOk;
+  std::uint32_t s = m_state.load();
+  // Unbounded: the driver idles until the external clock posts a tick or a
+  // stop; each pass waits for the word to leave the state it saw.
+  while (s != kPosted && s != kStopped) s = m_state.waitWhile(s, FutexWord::kForever);
+  if (s == kStopped) return Status::kStopped;
+  out = m_pending;
+  return Status::kOk;
 }
 
 void LockstepClock::tickDone(std::uint64_t /*tick*/) noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
-  m_done = true;
-  (void)pthread_cond_broadcast(&m_cond);
-  (void)pthread_mutex_unlock(&m_mutex);
+  // Fails only after a stop, which release() reports.
+  (void)m_state.compareExchange(kPosted, kDone);
 }
 
 void LockstepClock::requestStop() noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
-  m_stop = true;
-  (void)pthread_cond_broadcast(&m_cond);
-  (void)pthread_mutex_unlock(&m_mutex);
+  m_state.store(kStopped);
 }
 
 }  // namespace syncarm::exec

@@ -4,12 +4,16 @@
 // executive and returns once the executive has published the outputs due at
 // k and released the groups due at k, so the caller may then read published
 // ports and integrate to k + 1.
-
-#include <pthread.h>
+//
+// The hand-over is one FutexWord (futex_word.hpp), the rate groups' primitive:
+//   kUnarmed --prepare()--> kIdle --release(k)--> kPosted --tickDone()--> kDone
+//   --release(k) returns--> kIdle ...; requestStop() --> kStopped from any state.
+// A transition is a compare-exchange, so kStopped is never overwritten.
 
 #include <cstdint>
 
 #include "fsw/exec/event_sink.hpp"
+#include "fsw/exec/futex_word.hpp"
 #include "fsw/exec/time_source.hpp"
 
 namespace syncarm::exec {
@@ -18,8 +22,8 @@ namespace syncarm::exec {
 class LockstepClock final : public TimeSource {
  public:
   /// Reports out-of-sequence ticks to `events`. Init time.
-  explicit LockstepClock(EventSink& events) noexcept;
-  ~LockstepClock();
+  explicit LockstepClock(EventSink& events) noexcept : m_events(events) {}
+  ~LockstepClock() = default;
   LockstepClock(const LockstepClock&) = delete;
   LockstepClock& operator=(const LockstepClock&) = delete;
 
@@ -41,15 +45,13 @@ class LockstepClock final : public TimeSource {
   bool isLockstep() const noexcept override { return true; }
 
  private:
+  /// Values of m_state (see the header comment).
+  static constexpr std::uint32_t kUnarmed = 0, kIdle = 1, kPosted = 2, kDone = 3, kStopped = 4;
+
   EventSink& m_events;
-  pthread_mutex_t m_mutex;
-  pthread_cond_t m_cond;
+  FutexWord m_state{kUnarmed};
   std::uint64_t m_next = 0;  ///< next tick release() accepts (external thread)
-  bool m_posted = false;     ///< a tick waits for the driver
-  bool m_done = false;       ///< the driver finished the posted tick
-  bool m_stop = false;
-  bool m_armed = false;  ///< prepare() ran since construction
-  TickRelease m_pending{};
+  TickRelease m_pending{};   ///< written by release() before kPosted, read by the driver
 };
 
 }  // namespace syncarm::exec

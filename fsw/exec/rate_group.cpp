@@ -1,32 +1,13 @@
 #include "fsw/exec/rate_group.hpp"
 
-#include <cerrno>
-#include <ctime>
-
 #include "fsw/core/assert.hpp"
 
 namespace syncarm::exec {
 
-RateGroup::RateGroup() noexcept {
-  pthread_mutexattr_t ma;
-  SYNCARM_ASSERT(pthread_mutexattr_init(&ma) == 0);
-  (void)pthread_mutexattr_setprotocol(&ma, PTHREAD_PRIO_INHERIT);
-  SYNCARM_ASSERT(pthread_mutex_init(&m_mutex, &ma) == 0);
-  (void)pthread_mutexattr_destroy(&ma);
-  pthread_condattr_t ca;
-  SYNCARM_ASSERT(pthread_condattr_init(&ca) == 0);
-  // Timed waits are against CLOCK_MONOTONIC, like everything else here.
-  SYNCARM_ASSERT(pthread_condattr_setclock(&ca, CLOCK_MONOTONIC) == 0);
-  SYNCARM_ASSERT(pthread_cond_init(&m_goCond, &ca) == 0);
-  SYNCARM_ASSERT(pthread_cond_init(&m_doneCond, &ca) == 0);
-  (void)pthread_condattr_destroy(&ca);
-}
+RateGroup::RateGroup() noexcept = default;
 
 RateGroup::~RateGroup() {
   stopWorker();
-  (void)pthread_cond_destroy(&m_doneCond);
-  (void)pthread_cond_destroy(&m_goCond);
-  (void)pthread_mutex_destroy(&m_mutex);
 }
 
 void RateGroup::init(const RateGroupSpec& spec, std::size_t index, const JobTimer* timer) noexcept {
@@ -66,16 +47,16 @@ void RateGroup::latchInputs() noexcept {
 }
 
 void RateGroup::beginJob(std::uint64_t tick, std::int64_t nominalNs, Mode mode) noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
+  // The previous job is done (seen through m_done) and the worker idles on
+  // m_go, so the driver owns the record until post().
   m_job = JobRecord{};
   m_job.tick = tick;
   m_job.releaseIndex = m_releases++;
   m_job.nominalNs = nominalNs;
   m_job.mode = mode;
-  m_done = false;
+  m_done.store(0);  // nobody waits on it now: no system call
   m_active = true;
   ++m_health.releases;
-  (void)pthread_mutex_unlock(&m_mutex);
 }
 
 std::int64_t RateGroup::jobNowNs() const noexcept {
@@ -102,35 +83,20 @@ void RateGroup::execute() noexcept {
 
 void RateGroup::runInline() noexcept {
   execute();
-  (void)pthread_mutex_lock(&m_mutex);
-  m_done = true;
-  (void)pthread_mutex_unlock(&m_mutex);
+  m_done.store(1);
 }
 
 void RateGroup::post() noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
-  m_go = true;
-  (void)pthread_mutex_unlock(&m_mutex);
-  // Signalled after the unlock (the worker rechecks m_go under the mutex, so
-  // no wake-up is lost): a worker woken on another CPU then finds the mutex
-  // free instead of blocking on it at once (a PI futex round trip).
-  (void)pthread_cond_signal(&m_goCond);
+  // One store; one FUTEX_WAKE as the worker waits (the condvar it replaced
+  // also paid a PI unlock of the re-taken mutex, issue 30).
+  m_go.store(kGo);
 }
 
 bool RateGroup::waitDone(std::int64_t timeoutNs) noexcept {
-  (void)pthread_mutex_lock(&m_mutex);
-  if (!m_done && timeoutNs > 0) {
-    const std::int64_t deadline = monotonicNs() + timeoutNs;
-    timespec ts{};
-    ts.tv_sec = static_cast<time_t>(deadline / 1'000'000'000);
-    ts.tv_nsec = static_cast<long>(deadline % 1'000'000'000);
-    while (!m_done) {
-      if (pthread_cond_timedwait(&m_doneCond, &m_mutex, &ts) == ETIMEDOUT) break;
-    }
+  if (m_done.load() == 0 && timeoutNs > 0) {
+    (void)m_done.waitWhile(0, monotonicNs() + timeoutNs);  // the load below decides
   }
-  const bool done = m_done;
-  (void)pthread_mutex_unlock(&m_mutex);
-  return done;
+  return m_done.load() == 1;
 }
 
 std::int64_t RateGroup::retire() noexcept {
@@ -149,26 +115,22 @@ std::int64_t RateGroup::retire() noexcept {
 
 void* RateGroup::workerMain(void* self) noexcept {
   auto& g = *static_cast<RateGroup*>(self);
+  // One pass per job; ends at kQuit, which stopWorker() stores only while no
+  // job is posted, so a posted job always runs first.
   for (;;) {
-    (void)pthread_mutex_lock(&g.m_mutex);
-    while (!g.m_go && !g.m_quit) (void)pthread_cond_wait(&g.m_goCond, &g.m_mutex);
-    const bool go = g.m_go;
-    g.m_go = false;
-    (void)pthread_mutex_unlock(&g.m_mutex);
-    if (!go) break;  // quit with no job pending
+    const std::uint32_t v = g.m_go.waitWhile(kIdle, FutexWord::kForever);
+    if (v == kQuit) break;
+    // kGo -> kIdle cannot fail: only the worker leaves kGo.
+    const bool taken = g.m_go.compareExchange(kGo, kIdle);
+    SYNCARM_ASSERT(taken);
     g.execute();
-    (void)pthread_mutex_lock(&g.m_mutex);
-    g.m_done = true;
-    (void)pthread_mutex_unlock(&g.m_mutex);
-    // After the unlock, as in post(): a waiting driver wakes to a free mutex.
-    (void)pthread_cond_signal(&g.m_doneCond);
+    g.m_done.store(1);  // wakes the driver only if it waits (lockstep)
   }
   return nullptr;
 }
 
 Status RateGroup::startWorker(int priority, ThreadStart& info) noexcept {
-  m_quit = false;
-  m_go = false;
+  m_go.store(kIdle);
   const Status s =
       createThread(m_thread, &RateGroup::workerMain, this, priority, m_spec.name, info);
   m_hasWorker = s == Status::kOk;
@@ -177,11 +139,11 @@ Status RateGroup::startWorker(int priority, ThreadStart& info) noexcept {
 
 void RateGroup::stopWorker() noexcept {
   if (!m_hasWorker) return;
-  (void)pthread_mutex_lock(&m_mutex);
-  m_quit = true;
-  (void)pthread_cond_signal(&m_goCond);
-  (void)pthread_mutex_unlock(&m_mutex);
-  (void)pthread_join(m_thread, nullptr);
+  // Let the worker take a posted job before it is told to quit (it runs it).
+  (void)m_go.waitWhile(kGo, FutexWord::kForever);
+  m_go.store(kQuit);
+  const int rc = pthread_join(m_thread, nullptr);
+  SYNCARM_ASSERT(rc == 0);  // EDEADLK, EINVAL, ESRCH: not our thread, a programming error
   m_hasWorker = false;
 }
 

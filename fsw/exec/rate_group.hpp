@@ -8,8 +8,10 @@
 //             (execution time: the JobTimer, null = CLOCK_MONOTONIC; start
 //             time for release jitter: always CLOCK_MONOTONIC)
 //   deadline: waitDone() -> retire(): publishOutputs(), fold health
-// The mutex/condition pair gives the happens-before edges between driver and
-// worker, so latches, pending buffers and the job record need no atomics.
+// Two FutexWords (futex_word.hpp), go and done, hand the job over and back:
+// their seq_cst store/load pairs give the happens-before edges between
+// driver and worker, so latches, pending buffers and the job record need no
+// atomics of their own.
 
 #include <pthread.h>
 
@@ -18,6 +20,7 @@
 #include <cstdint>
 
 #include "fsw/exec/exec_config.hpp"
+#include "fsw/exec/futex_word.hpp"
 #include "fsw/exec/health.hpp"
 #include "fsw/exec/job_timer.hpp"
 #include "fsw/exec/port.hpp"
@@ -119,12 +122,10 @@ class RateGroup {
   GroupHealth m_health{};
   JitterHistogram m_jitter{};
 
-  pthread_mutex_t m_mutex;
-  pthread_cond_t m_goCond;
-  pthread_cond_t m_doneCond;
-  bool m_go = false;
-  bool m_done = true;
-  bool m_quit = false;
+  /// Values of m_go: the worker waits while kIdle.
+  static constexpr std::uint32_t kIdle = 0, kGo = 1, kQuit = 2;
+  FutexWord m_go{kIdle};  ///< driver -> worker: a job is posted, or quit
+  FutexWord m_done{1};    ///< worker -> driver: 1 once the begun job is done
   bool m_hasWorker = false;
   pthread_t m_thread{};
 };
