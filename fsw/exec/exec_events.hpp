@@ -32,6 +32,11 @@ inline constexpr EventId kNoMemoryLock = event_range::kExec + 0x0A;
 inline constexpr EventId kEventsSuppressed = event_range::kExec + 0x0B;
 /// Executive started. a0 = threading (0 single, 1 per group); a1 = 1 if lockstep.
 inline constexpr EventId kStarted = event_range::kExec + 0x0C;
+/// A thread's CPU pin (ExecConfig::cpus) refused: configure() or start()
+/// answers kBadCpu. a0 = rate-group index, or -1 for the driver; a1 = the CPU
+/// asked. Logged at configure (not in the process's affinity mask) or at
+/// start (pthread_setaffinity_np refused it).
+inline constexpr EventId kCpuRefused = event_range::kExec + 0x0D;
 
 /// Printable name of an executive event id, or nullptr for ids outside this list.
 const char* eventName(EventId id) noexcept;

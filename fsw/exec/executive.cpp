@@ -25,6 +25,7 @@ Executive::~Executive() {
 Status Executive::configure(const ExecConfig& config, TimeSource& time) noexcept {
   if (m_state == State::kRunning) return Status::kWrongState;
   if (!isValidTable(config.table) || config.watchdogMisses == 0) return Status::kBadConfig;
+  if (const Status s = checkCpus(config); s != Status::kOk) return s;
   m_config = config;
   m_time = &time;
   m_groupCount = config.table.size();
@@ -44,6 +45,32 @@ Status Executive::configure(const ExecConfig& config, TimeSource& time) noexcept
   m_driverPriority = maxPriority(config.table) + 1;
   m_state = State::kConfigured;
   return Status::kOk;
+}
+
+/// Thread index of the driver in kCpuRefused events (groups: their index).
+constexpr std::int32_t kDriverThread = -1;
+
+Status Executive::checkCpus(const ExecConfig& config) noexcept {
+  Status s = Status::kOk;
+  if (!cpuAllowed(config.cpus.driver)) {
+    m_events.report(events::kCpuRefused, Severity::kWarningHi, kDriverThread, config.cpus.driver);
+    s = Status::kBadCpu;
+  }
+  for (std::size_t g = 0; g < config.table.size(); ++g) {
+    const int cpu = config.cpus.groups[g];
+    if (cpuAllowed(cpu)) continue;
+    m_events.report(events::kCpuRefused, Severity::kWarningHi, static_cast<std::int32_t>(g), cpu);
+    s = Status::kBadCpu;
+  }
+  return s;
+}
+
+bool Executive::pinned(int thread, int cpu, const ThreadStart& info) noexcept {
+  if (info.cpuErrno == 0) return true;
+  std::fprintf(stderr, "syncarm-exec: thread %d not pinned to CPU %d (%s)\n", thread, cpu,
+               std::strerror(info.cpuErrno));
+  m_events.report(events::kCpuRefused, Severity::kWarningHi, thread, cpu);
+  return false;
 }
 
 Status Executive::checkGroup(std::size_t group) const noexcept {
@@ -94,16 +121,19 @@ Status Executive::startThreads() noexcept {
   int refusedErrno = 0;
   for (std::size_t g = 0; perGroup && g < m_groupCount; ++g) {
     const int prio = m_config.realtimePriority ? m_groups[g].spec().priority : 0;
-    if (m_groups[g].startWorker(prio, info) != Status::kOk) return Status::kOsError;
+    const int cpu = m_config.cpus.groups[g];
+    if (m_groups[g].startWorker(prio, cpu, info) != Status::kOk) return Status::kOsError;
+    if (!pinned(static_cast<int>(g), cpu, info)) return Status::kBadCpu;
     if (!info.fifo) refusedErrno = info.fifoErrno;
     m_fifoGranted = m_fifoGranted && info.fifo;
   }
   const int prio = m_config.realtimePriority ? m_driverPriority : 0;
-  if (createThread(m_driver, &Executive::driverMain, this, prio, "exec-driver", info) !=
-      Status::kOk) {
+  if (createThread(m_driver, &Executive::driverMain, this, prio, "exec-driver", info,
+                   m_config.cpus.driver) != Status::kOk) {
     return Status::kOsError;
   }
   m_hasDriver = true;
+  if (!pinned(kDriverThread, m_config.cpus.driver, info)) return Status::kBadCpu;
   if (!info.fifo) refusedErrno = info.fifoErrno;
   m_fifoGranted = m_fifoGranted && info.fifo;
   if (m_config.realtimePriority && !m_fifoGranted) {

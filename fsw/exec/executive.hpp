@@ -30,9 +30,35 @@
 #include "fsw/exec/mode_manager.hpp"
 #include "fsw/exec/rate_group.hpp"
 #include "fsw/exec/rate_group_table.hpp"
+#include "fsw/exec/rt_thread.hpp"
 #include "fsw/exec/time_source.hpp"
 
 namespace syncarm::exec {
+
+/// The CPU each executive thread runs on: pinned by the thread itself when it
+/// starts (createThread, pthread_setaffinity_np), before its first tick or
+/// job. kAnyCpu (the default everywhere): not pinned, the scheduler's choice.
+/// A CPU outside the process's affinity mask is refused (kBadCpu, event
+/// kCpuRefused). Why pin: unpinned, a woken group thread is moved to another
+/// CPU and the hand-off costs several times more (docs/executive.md).
+struct CpuPinning {
+  int driver = kAnyCpu;  ///< the tick driver; in Threading::kSingle it runs every group
+  /// Group g's worker thread (Threading::kPerGroup; unused, but still checked, in kSingle).
+  std::array<int, kMaxRateGroups> groups = [] {
+    std::array<int, kMaxRateGroups> a{};
+    a.fill(kAnyCpu);
+    return a;
+  }();
+};
+
+/// Every executive thread, driver and groups, on `cpu` (what jitter.sh's
+/// taskset does from outside: one CPU, priorities decide).
+constexpr CpuPinning pinAllTo(int cpu) noexcept {
+  CpuPinning p;
+  p.driver = cpu;
+  p.groups.fill(cpu);
+  return p;
+}
 
 /// Configuration chosen at init.
 struct ExecConfig {
@@ -44,6 +70,7 @@ struct ExecConfig {
   /// Clock of job execution times (health, budgets); must outlive the
   /// executive. nullptr (flight): CLOCK_MONOTONIC. Release jitter is always monotonic.
   const JobTimer* jobTimer = nullptr;
+  CpuPinning cpus{};  ///< CPU of each thread; default: none pinned (behaviour as before)
 };
 
 /// The fixed-rate executive. Large (health histograms): give it static storage
@@ -58,7 +85,9 @@ class Executive {
   Executive& operator=(const Executive&) = delete;
 
   /// Takes the table, threading and time source. Before start().
-  /// Returns kOk, kBadConfig (invalid table or watchdogMisses 0), kWrongState (running).
+  /// Returns kOk, kBadConfig (invalid table or watchdogMisses 0), kWrongState
+  /// (running), kBadCpu (a `cpus` entry of the driver or of a table row is not
+  /// a CPU this process may use; one kCpuRefused event per such entry).
   Status configure(const ExecConfig& config, TimeSource& time) noexcept;
   /// Adds `task` to group `group`. After configure(), before start().
   /// Returns kOk, kBadConfig (no such group), kFull, kWrongState.
@@ -77,8 +106,10 @@ class Executive {
   Status addExternalInput(PortBase& port) noexcept;
 
   /// Enters STANDBY, prepares the time source, starts the group threads and
-  /// the driver. Nothing allocates after it returns.
-  /// Returns kOk, kWrongState (not configured / already running), kOsError.
+  /// the driver, each pinned to its `cpus` entry. Nothing allocates after it
+  /// returns. Returns kOk, kWrongState (not configured / already running),
+  /// kOsError, kBadCpu (a pin refused at thread start, e.g. the CPU went
+  /// offline since configure(); event kCpuRefused; nothing left running).
   Status start() noexcept;
   /// Stops the time source, joins the driver and the group threads. Any thread
   /// but a task's. Returns kOk or kWrongState (not running).
@@ -132,6 +163,8 @@ class Executive {
   void applyPolicy(std::size_t g, ModeCause cause) noexcept;
   void publishTelemetry(std::uint64_t tick) noexcept;
   Status checkGroup(std::size_t group) const noexcept;
+  Status checkCpus(const ExecConfig& config) noexcept;
+  bool pinned(int thread, int cpu, const ThreadStart& info) noexcept;
 
   EventLog& m_events;
   ModeManager m_modes;

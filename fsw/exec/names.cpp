@@ -22,6 +22,8 @@ const char* toString(Status s) noexcept {
       return "kInvalidTransition";
     case Status::kOsError:
       return "kOsError";
+    case Status::kBadCpu:
+      return "kBadCpu";
   }
   return "?";
 }
@@ -84,6 +86,8 @@ const char* eventName(EventId id) noexcept {
       return "kEventsSuppressed";
     case kStarted:
       return "kStarted";
+    case kCpuRefused:
+      return "kCpuRefused";
     default:
       return nullptr;
   }

@@ -129,10 +129,10 @@ void* RateGroup::workerMain(void* self) noexcept {
   return nullptr;
 }
 
-Status RateGroup::startWorker(int priority, ThreadStart& info) noexcept {
+Status RateGroup::startWorker(int priority, int cpu, ThreadStart& info) noexcept {
   m_go.store(kIdle);
   const Status s =
-      createThread(m_thread, &RateGroup::workerMain, this, priority, m_spec.name, info);
+      createThread(m_thread, &RateGroup::workerMain, this, priority, m_spec.name, info, cpu);
   m_hasWorker = s == Status::kOk;
   return s;
 }

@@ -86,9 +86,10 @@ class RateGroup {
   /// time, ns. Driver; job done.
   std::int64_t retire() noexcept;
 
-  /// Starts the worker thread at `priority` (SCHED_FIFO if permitted).
-  /// Start time. kOk or kOsError.
-  Status startWorker(int priority, ThreadStart& info) noexcept;
+  /// Starts the worker thread at `priority` (SCHED_FIFO if permitted), on
+  /// CPU `cpu` (kAnyCpu: not pinned; a refused pin is in `info`, the thread
+  /// runs anyway). Start time. kOk or kOsError.
+  Status startWorker(int priority, int cpu, ThreadStart& info) noexcept;
   /// Waits for the current job, then ends and joins the worker. Stop time.
   void stopWorker() noexcept;
 

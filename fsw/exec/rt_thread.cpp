@@ -43,15 +43,29 @@ constexpr unsigned long kTimerSlackNs = 1;
 struct StartRecord {
   void* (*fn)(void*) = nullptr;
   void* arg = nullptr;
+  int cpu = kAnyCpu;
   int slackErrno = 0;
+  int cpuErrno = 0;
   sem_t ready{};
 };
+
+/// Pins the calling thread to `cpu`; returns 0 or the error number.
+int pinSelf(int cpu) noexcept {
+  if (cpu < 0 || cpu >= CPU_SETSIZE) return EINVAL;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+}
 
 void* threadStart(void* p) noexcept {
   auto& rec = *static_cast<StartRecord*>(p);
   void* (*const fn)(void*) = rec.fn;
   void* const arg = rec.arg;
   rec.slackErrno = prctl(PR_SET_TIMERSLACK, kTimerSlackNs, 0UL, 0UL, 0UL) == 0 ? 0 : errno;
+  // Pinned by the thread itself, before its first job: it never runs its
+  // function elsewhere.
+  rec.cpuErrno = rec.cpu == kAnyCpu ? 0 : pinSelf(rec.cpu);
   // Last touch of `rec`: once posted, the creator may return and pop it.
   (void)sem_post(&rec.ready);  // cannot fail: a valid semaphore nowhere near SEM_VALUE_MAX
   return fn(arg);
@@ -76,12 +90,22 @@ int tryCreate(pthread_t& thread, StartRecord& rec, int priority) noexcept {
 
 }  // namespace
 
+bool cpuAllowed(int cpu) noexcept {
+  if (cpu == kAnyCpu) return true;
+  if (cpu < 0 || cpu >= CPU_SETSIZE) return false;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return false;
+  return CPU_ISSET(cpu, &set) != 0;
+}
+
 Status createThread(pthread_t& thread, void* (*fn)(void*), void* arg, int priority,
-                    const char* name, ThreadStart& info) noexcept {
+                    const char* name, ThreadStart& info, int cpu) noexcept {
   info = ThreadStart{};
   StartRecord rec;
   rec.fn = fn;
   rec.arg = arg;
+  rec.cpu = cpu;
   if (sem_init(&rec.ready, 0, 0) != 0) return Status::kOsError;
   int rc = EPERM;
   if (priority > 0) {
@@ -97,6 +121,7 @@ Status createThread(pthread_t& thread, void* (*fn)(void*), void* arg, int priori
     }
     SYNCARM_ASSERT(w == 0);  // else `rec` could die under the new thread
     info.slackErrno = rec.slackErrno;
+    info.cpuErrno = rec.cpuErrno;
   }
   (void)sem_destroy(&rec.ready);  // valid, no waiter left: cannot fail
   if (rc != 0) return Status::kOsError;

@@ -1,7 +1,7 @@
 #pragma once
 // Thin POSIX layer: monotonic time, sleeping to an absolute time, and thread
-// creation with SCHED_FIFO where permitted (fallback SCHED_OTHER) and a 1 ns
-// timer slack.
+// creation with SCHED_FIFO where permitted (fallback SCHED_OTHER), a 1 ns
+// timer slack and, if asked, pinned to one CPU.
 
 #include <pthread.h>
 
@@ -21,11 +21,20 @@ void sleepUntilNs(std::int64_t deadlineNs) noexcept;
 /// Sleeps for `ns` nanoseconds (relative). Any thread.
 void sleepForNs(std::int64_t ns) noexcept;
 
+/// A thread not pinned: it runs on any CPU the process may use.
+inline constexpr int kAnyCpu = -1;
+
+/// True when `cpu` is kAnyCpu, or a CPU in this process's affinity mask
+/// (sched_getaffinity), i.e. one pthread_setaffinity_np will accept now.
+/// False for any other value, or if the mask cannot be read. Init time.
+bool cpuAllowed(int cpu) noexcept;
+
 /// Outcome of createThread.
 struct ThreadStart {
   bool fifo = false;   ///< true when the thread got SCHED_FIFO at the asked priority
   int fifoErrno = 0;   ///< errno of the refused SCHED_FIFO attempt (0 if not tried or granted)
   int slackErrno = 0;  ///< errno of a refused PR_SET_TIMERSLACK (0: slack is 1 ns)
+  int cpuErrno = 0;    ///< error of a refused pthread_setaffinity_np (0: pinned, or not asked)
 };
 
 /// Starts `fn(arg)` on a new thread with a kThreadStackBytes stack, named
@@ -37,9 +46,12 @@ struct ThreadStart {
 /// timed waits). SCHED_FIFO threads get none anyway (clock_nanosleep always;
 /// timed waits since Linux 6.12), so this matters where FIFO is refused. A
 /// refusal is printed on one line and returned in `info`; the thread runs
-/// anyway. Returns once the thread is set up: kOk, or kOsError if no thread
-/// could be created. Init time.
+/// anyway. If `cpu` is not kAnyCpu the new thread also pins itself to that
+/// CPU (pthread_setaffinity_np) before `fn` runs; a refusal is returned in
+/// `info.cpuErrno` (EINVAL: not a CPU this process may use), the thread runs
+/// anyway, unpinned, and the caller decides. Returns once the thread is set
+/// up: kOk, or kOsError if no thread could be created. Init time.
 Status createThread(pthread_t& thread, void* (*fn)(void*), void* arg, int priority,
-                    const char* name, ThreadStart& info) noexcept;
+                    const char* name, ThreadStart& info, int cpu = kAnyCpu) noexcept;
 
 }  // namespace syncarm::exec

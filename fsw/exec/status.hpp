@@ -16,6 +16,7 @@ enum class [[nodiscard]] Status : std::uint8_t{
     kStopped,         ///< the time source was stopped; no more ticks
     kInvalidTransition,  ///< the requested mode transition is not in the transition table
     kOsError,            ///< an operating-system call failed (thread creation, clock)
+    kBadCpu,  ///< a CPU-pinning field names a CPU this process may not run on (ExecConfig::cpus)
 };
 
 /// The first status of `all` that is not kOk, or kOk: for a configure-time

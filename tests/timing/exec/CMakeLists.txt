@@ -2,7 +2,7 @@
 syncarm_add_gtest(test_exec_timing
   SOURCES test_let_determinism.cpp test_zero_heap.cpp test_overrun.cpp test_watchdog.cpp
           test_ports.cpp test_lockstep_io.cpp test_modes.cpp test_event_log.cpp test_config.cpp test_realtime.cpp
-          test_futex_word.cpp
+          test_futex_word.cpp test_cpu_pinning.cpp
   LIBS syncarm_exec syncarm_alloc_counter
   LABELS timing)
 

@@ -3,8 +3,10 @@
 // percentiles (control group; driver wake-up) for tests/timing/jitter.sh.
 //
 //   syncarm-jitter [--seconds N] [--period-us P] [--threading single|per-group]
-//                  [--no-rt] [--phase-us U] [--at-second] [--histogram FILE]
+//                  [--no-rt] [--phase-us U] [--at-second] [--histogram FILE] [--cpu C]
 //
+// --cpu pins every executive thread to CPU C from inside (ExecConfig::cpus,
+// pinAllTo); jitter.sh pins the whole process with taskset instead.
 // --no-rt asks for no SCHED_FIFO (what a container that refuses it gets).
 // --phase-us puts the ticks U µs after each multiple of the period on
 // CLOCK_MONOTONIC (RealtimeClock::setPhase), so jitter.sh can run cyclictest
@@ -46,6 +48,7 @@ struct Args {
   long phaseUs = -1;
   bool atSecond = false;
   const char* histogram = nullptr;
+  int cpu = syncarm::exec::kAnyCpu;
 };
 
 bool parse(int argc, char** argv, Args& a) {
@@ -59,6 +62,8 @@ bool parse(int argc, char** argv, Args& a) {
       a.phaseUs = std::atol(argv[++i]);
     } else if (std::strcmp(argv[i], "--histogram") == 0 && hasValue) {
       a.histogram = argv[++i];
+    } else if (std::strcmp(argv[i], "--cpu") == 0 && hasValue) {
+      a.cpu = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--at-second") == 0) {
       a.atSecond = true;
     } else if (std::strcmp(argv[i], "--no-rt") == 0) {
@@ -213,7 +218,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: syncarm-jitter [--seconds N] [--period-us P] "
                  "[--threading single|per-group] [--no-rt] [--phase-us U] [--at-second] "
-                 "[--histogram FILE]\n");
+                 "[--histogram FILE] [--cpu C]\n");
     return 1;
   }
   auto log = std::make_unique<ex::EventLog>();
@@ -225,6 +230,7 @@ int main(int argc, char** argv) {
   ex::ExecConfig cfg;
   cfg.threading = args.threading;
   cfg.realtimePriority = args.realtime;
+  cfg.cpus = ex::pinAllTo(args.cpu);
   const auto ticks =
       static_cast<std::uint64_t>(args.seconds * 1e6 / static_cast<double>(args.periodUs));
   const std::uint64_t warm = ticks / 10 < 100 ? ticks / 10 : 100;
@@ -233,16 +239,18 @@ int main(int argc, char** argv) {
     const std::int64_t now = ex::monotonicNs();
     ex::sleepUntilNs((now / kSecond + (now % kSecond > 900'000'000 ? 2 : 1)) * kSecond);
   }
+  const ex::Status configured = exec->configure(cfg, *clock);
   if (clock->setPhase(args.phaseUs < 0 ? -1 : args.phaseUs * 1000) != ex::Status::kOk ||
-      exec->configure(cfg, *clock) != ex::Status::kOk || mission->bind(*exec) != ex::Status::kOk) {
-    std::fprintf(stderr, "syncarm-jitter: executive failed to configure\n");
+      configured != ex::Status::kOk || mission->bind(*exec) != ex::Status::kOk) {
+    std::fprintf(stderr, "syncarm-jitter: executive failed to configure (%s)\n",
+                 ex::toString(configured));
     return 1;
   }
   const std::int64_t startCall = ex::monotonicNs();
   const ex::Status started = exec->start();
   const std::int64_t startDone = ex::monotonicNs();
   if (started != ex::Status::kOk) {
-    std::fprintf(stderr, "syncarm-jitter: executive failed to start\n");
+    std::fprintf(stderr, "syncarm-jitter: executive failed to start (%s)\n", ex::toString(started));
     return 1;
   }
   (void)exec->commandMode(ex::Mode::kSync);  // always kOk
