@@ -67,7 +67,8 @@ Status Executive::checkCpus(const ExecConfig& config) noexcept {
 
 bool Executive::pinned(int thread, int cpu, const ThreadStart& info) noexcept {
   if (info.cpuErrno == 0) return true;
-  std::fprintf(stderr, "syncarm-exec: thread %d not pinned to CPU %d (%s)\n", thread, cpu,
+  const char* name = thread == kDriverThread ? "exec-driver" : m_groups[thread].spec().name;
+  std::fprintf(stderr, "syncarm-exec: %s not pinned to CPU %d (%s); not started\n", name, cpu,
                std::strerror(info.cpuErrno));
   m_events.report(events::kCpuRefused, Severity::kWarningHi, thread, cpu);
   return false;

@@ -94,7 +94,10 @@ void RateGroup::post() noexcept {
 
 bool RateGroup::waitDone(std::int64_t timeoutNs) noexcept {
   if (m_done.load() == 0 && timeoutNs > 0) {
-    (void)m_done.waitWhile(0, monotonicNs() + timeoutNs);  // the load below decides
+    const std::int64_t now = monotonicNs();
+    const std::int64_t deadline =
+        timeoutNs < FutexWord::kForever - now ? now + timeoutNs : FutexWord::kForever;
+    (void)m_done.waitWhile(0, deadline);  // the load below decides
   }
   return m_done.load() == 1;
 }
