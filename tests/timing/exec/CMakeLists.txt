@@ -10,3 +10,8 @@ syncarm_add_gtest(test_exec_timing
 # not a ctest test: it runs for a minute and measures wall time).
 add_executable(syncarm-jitter jitter_main.cpp)
 target_link_libraries(syncarm-jitter PRIVATE syncarm_exec syncarm_warnings)
+
+# bin/syncarm-handoff: one rate-group hand-off, the pre-issue-30 PI condvar against FutexWord,
+# alternating in one run (a benchmark, not a ctest test).
+add_executable(syncarm-handoff handoff_main.cpp)
+target_link_libraries(syncarm-handoff PRIVATE syncarm_exec syncarm_warnings)
