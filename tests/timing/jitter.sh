@@ -34,6 +34,8 @@
 # 4 ms, as cyclictest counts every period however late) and ranked alike. Prints p50/p99/max of the control group's
 # release jitter (and of the driver's wake-up) against the cyclictest that ran
 # beside it, and the goal: p99 <= 1.5 x cyclictest p99, max <= 2 x cyclictest max.
+# Then, per run, the hand-off (control release p50 - driver wake-up p50 of each
+# slice; the executive's own cost, issue 30): the median over its slices.
 # Not a ctest test: it takes minutes and measures wall time (STYLE §13).
 set -euo pipefail
 
@@ -141,3 +143,11 @@ echo
 if (( VERDICT == 0 )); then echo "goal (control p99 <= 1.5 x cyclictest p99, max <= 2 x cyclictest max): met by every run"
 else echo "goal (control p99 <= 1.5 x cyclictest p99, max <= 2 x cyclictest max): NOT met by every run"; fi
 if (( NA )); then echo "(n/a: a p99 beyond the 4 ms histogram, i.e. > 1 % of wake-ups later than 4 ms: too noisy a host to compare)"; fi
+echo
+for (( i = 0; i < NV; ++i )); do
+  # Slice log lines: "control release n=... p50=43.0 us ..." and "driver wake-up n=... p50=...".
+  awk '$1 == "control" { sub("p50=", "", $4); c = $4 } $1 == "driver" { sub("p50=", "", $4); print c - $4 }' \
+    "$OUT"/v"$i"-r*.log | sort -n | awk -v l="${LABELS[$i]}" '{ v[NR] = $1 }
+    END { if (NR) printf "hand-off p50 (control p50 - driver p50, median of %d slices), %s: %.1f us (%.1f..%.1f)\n",
+          NR, l, NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2, v[1], v[NR] }'
+done
