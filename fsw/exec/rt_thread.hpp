@@ -24,8 +24,9 @@ void sleepForNs(std::int64_t ns) noexcept;
 /// A thread not pinned: it runs on any CPU the process may use.
 inline constexpr int kAnyCpu = -1;
 
-/// True when `cpu` is kAnyCpu, or a CPU in this process's affinity mask
-/// (sched_getaffinity), i.e. one pthread_setaffinity_np will accept now.
+/// True when `cpu` is kAnyCpu, or a CPU in the calling thread's affinity
+/// mask (sched_getaffinity(0): the process's, e.g. taskset's, unless this
+/// thread was pinned itself), so one pthread_setaffinity_np accepts now.
 /// False for any other value, or if the mask cannot be read. Init time.
 bool cpuAllowed(int cpu) noexcept;
 
