@@ -6,6 +6,7 @@
 
 #include "fsw/config/flight_config.hpp"
 #include "fsw/exec/rate_group_table.hpp"
+#include "fsw/exec/rt_thread.hpp"
 #include "fsw/gnc/dls_guidance.hpp"
 #include "fsw/gnc/gnc_config.hpp"
 #include "fsw/gnc/guidance.hpp"
@@ -22,6 +23,7 @@ struct JointBusOptions {
   const char* canIf = "vcan0";  ///< SocketCAN interface
   std::uint16_t canLocalPort = 0, canRemotePort = 0;  ///< CAN-over-UDP ports
   std::int64_t tpdoWaitUs = 2'000'000;  ///< lockstep: the sim steps before the drives answer
+  std::int64_t rxSpinUs = 0;  ///< CAN-over-UDP: a receive reads again this long before it blocks
 };
 
 /// Everything the flight process is configured with (flight's own table).
@@ -37,6 +39,10 @@ struct FlightOptions {
   nn::TrustedKeys keys;
   const char* storePath = nullptr;            ///< last good image (persisted, loaded at boot)
   std::int64_t staleTimeoutNs = 250'000'000;  ///< lockstep: silence that counts as one missed tick
+  std::int64_t ioSpinNs = 0;  ///< the I/O thread's DDS wait polls this long before blocking (0: none)
+  /// Every thread of the process on this CPU (the I/O thread, the threads
+  /// Cyclone creates after it, the executive's); exec::kAnyCpu: none pinned.
+  int cpu = exec::kAnyCpu;
   JointBusOptions jointBus;                   ///< DDS (default) or CAN
   /// Unit tests: a stub law instead of DLS / the network; with `policy` and
   /// the table's rta_enabled, inside the guard in the network's place.

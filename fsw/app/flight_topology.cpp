@@ -25,8 +25,9 @@ FlightCore::FlightCore() noexcept
 // Each task with the inputs its group latches at release and the ports it
 // publishes at its deadline (the GNC groups: gnc_wiring.cpp, shared with the
 // lockstep run); `nav` is written by the I/O thread (CoreLink).
-exec::Status FlightCore::connectRateGroups() noexcept {
-  const exec::ExecConfig ec{rateGroups, exec::Threading::kSingle, false};
+exec::Status FlightCore::connectRateGroups(int cpu) noexcept {
+  exec::ExecConfig ec{rateGroups, exec::Threading::kSingle, false};
+  ec.cpus = exec::pinAllTo(cpu);
   if (const exec::Status s = executive.configure(ec, lockstepClock); s != exec::Status::kOk) {
     return s;
   }
@@ -109,8 +110,8 @@ int FlightCore::configure(const FlightOptions& o) noexcept {
   std::fprintf(stderr, "syncarm-fsw: boot image: %s (active version %u)\n", tables::toString(boot),
                tableService.activeVersion());
   if (const int rc = configureGnc(o); rc != 0) return rc;
-  if (connectRateGroups() != exec::Status::kOk) {
-    std::fprintf(stderr, "syncarm-fsw: executive configuration refused\n");
+  if (connectRateGroups(o.cpu) != exec::Status::kOk) {
+    std::fprintf(stderr, "syncarm-fsw: executive configuration refused (see its events)\n");
     return 2;
   }
   return 0;
@@ -146,6 +147,7 @@ int FlightTopology::openCanBus(const JointBusOptions& b) noexcept {
   if (b.canUdp) {
     s = canUdp.open("127.0.0.1", b.canLocalPort, b.canRemotePort);
     if (s == can::Status::kOk) s = canUdp.setTxBatching(true);  // a tick's frames: 1 datagram
+    if (s == can::Status::kOk) s = canUdp.setRxSpin(b.rxSpinUs);
     port = &canUdp;
   } else {
     s = canSocket.open(b.canIf);
@@ -172,7 +174,7 @@ bool FlightTopology::connectEdge(const FlightOptions& o) noexcept {
     ddsJointBus.setRange(jointRangeOf(*o.model), io::BadSample::kAnswerFaulted);
   }
   return dds.prepare(o.domainId, &core.eventLog) == io::IoStatus::kOk &&
-         topics.create(dds) == io::IoStatus::kOk &&
+         dds.setSpin(o.ioSpinNs) == io::IoStatus::kOk && topics.create(dds) == io::IoStatus::kOk &&
          navInput.prepare(dds, topics, o.runId, *jointBus) == io::IoStatus::kOk &&
          (o.jointBus.can || ddsJointBus.prepare(dds, topics, o.runId) == io::IoStatus::kOk) &&
          commandOutput.prepare(dds, topics, o.runId, *jointBus) == io::IoStatus::kOk &&
@@ -181,6 +183,12 @@ bool FlightTopology::connectEdge(const FlightOptions& o) noexcept {
 }
 
 int FlightTopology::init(const FlightOptions& o) noexcept {
+  // The I/O thread first: every thread created after it (Cyclone's too)
+  // inherits the pin; the executive pins its own (ExecConfig::cpus).
+  if (o.cpu != exec::kAnyCpu && (!exec::cpuAllowed(o.cpu) || exec::pinSelf(o.cpu) != 0)) {
+    std::fprintf(stderr, "syncarm-fsw: cannot pin to CPU %d (not in this process's mask)\n", o.cpu);
+    return 2;
+  }
   if (o.jointBus.can) {
     if (const int rc = openCanBus(o.jointBus); rc != 0) return rc;
   }

@@ -85,7 +85,7 @@ struct FlightCore {
 
  private:
   int configureGnc(const FlightOptions& o) noexcept;
-  exec::Status connectRateGroups() noexcept;
+  exec::Status connectRateGroups(int cpu) noexcept;
 };
 
 /// syncarm-fsw: the core, its DDS and joint-bus edge, the core's link to the

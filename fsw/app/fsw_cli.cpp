@@ -65,6 +65,12 @@ const char* option(const char* a, const char* v, FswCli& c) noexcept {
   } else if (is(a, "--stale-timeout-ms")) {
     if (!parseUnsigned(v, 60'000, n) || n == 0) return "--stale-timeout-ms must be 1..60000";
     c.staleTimeoutNs = static_cast<std::int64_t>(n) * 1'000'000;
+  } else if (is(a, "--cpu")) {
+    if (!parseUnsigned(v, 1'023, n)) return "--cpu must be 0..1023";
+    c.cpu = static_cast<int>(n);
+  } else if (is(a, "--io-spin-us")) {
+    if (!parseUnsigned(v, 1'000, n)) return "--io-spin-us must be 0..1000";
+    c.ioSpinNs = static_cast<std::int64_t>(n) * 1'000;
   } else if (is(a, "--joint-bus")) {
     if (!oneOf(v, "can", "dds", c.can)) return "--joint-bus must be dds or can";
   } else if (is(a, "--can-transport")) {
@@ -119,7 +125,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] --trust KEY.pub "
     "[--trust KEY.pub ...]\n"
-    "       [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS]\n"
+    "       [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS] [--io-spin-us US] [--cpu N]\n"
     "       [--joint-bus dds|can] [--can-transport socketcan|udp] [--can-if IF]\n"
     "       [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS] [--flight]\n"
     "       syncarm-fsw --help\n"

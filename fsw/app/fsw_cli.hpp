@@ -1,7 +1,7 @@
 #pragma once
 // The command line of syncarm-fsw, parsed without exceptions or heap:
 //   syncarm-fsw --domain D [--run-id R] [--guidance dls|policy] --trust KEY.pub [--trust ...]
-//               [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS]
+//               [--store FILE] [--flight-config FILE] [--stale-timeout-ms MS] [--io-spin-us US] [--cpu N]
 //               [--joint-bus dds|can] [--can-transport socketcan|udp] [--can-if IF]
 //               [--can-udp-ports LOCAL:REMOTE] [--tpdo-wait-ms MS] [--flight]
 //   syncarm-fsw --help
@@ -24,6 +24,8 @@ struct FswCli {
   const char* store = "out/fsw/policy.img";
   const char* flightConfig = nullptr;  ///< nullptr: the default table
   std::int64_t staleTimeoutNs = 250'000'000;
+  int cpu = -1;  ///< --cpu N: every thread on CPU N (-1: not pinned)
+  std::int64_t ioSpinNs = 0;  ///< the I/O thread's DDS waits and CAN-over-UDP receives poll this long before blocking
   bool can = false;      ///< joint bus: CAN (true) or DDS
   bool canUdp = true;    ///< CAN transport: CAN-over-UDP (true) or SocketCAN
   const char* canIf = "vcan0";

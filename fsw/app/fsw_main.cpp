@@ -101,8 +101,10 @@ int main(int argc, char** argv) {
   o.policy = cli.policy;
   o.storePath = cli.store;
   o.staleTimeoutNs = cli.staleTimeoutNs;
-  o.jointBus = {cli.can, cli.canUdp, cli.canIf, cli.canLocalPort, cli.canRemotePort,
-                cli.tpdoWaitUs};
+  o.ioSpinNs = cli.ioSpinNs;
+  o.cpu = cli.cpu;
+  o.jointBus = {cli.can,           cli.canUdp,     cli.canIf, cli.canLocalPort,
+                cli.canRemotePort, cli.tpdoWaitUs, cli.ioSpinNs / 1000};
   const char* table = cli.flightConfig != nullptr ? cli.flightConfig
                                                   : SYNCARM_SOURCE_DIR "/fsw/config/flight.cfg";
   if (const int rc = loadConfig(table, o); rc != 0) return rc;

@@ -7,6 +7,12 @@
 
 namespace syncarm::can {
 
+std::int64_t monotonicUs() noexcept {
+  timespec t{};
+  (void)::clock_gettime(CLOCK_MONOTONIC, &t);  // cannot fail for CLOCK_MONOTONIC
+  return static_cast<std::int64_t>(t.tv_sec) * 1'000'000 + t.tv_nsec / 1000;
+}
+
 Status waitReadable(int fd, std::int64_t timeoutUs) noexcept {
   pollfd pfd{fd, POLLIN, 0};
   timespec ts{static_cast<time_t>(timeoutUs / 1000000),

@@ -19,16 +19,35 @@ namespace syncarm::can {
 /// errno says why). Any thread.
 Status waitReadable(int fd, std::int64_t timeoutUs) noexcept;
 
+/// Monotonic clock, µs (the spin's budget).
+std::int64_t monotonicUs() noexcept;
+
 /// `n = read()` on the non-blocking `fd`; when that would block
-/// (EAGAIN/EWOULDBLOCK) and `timeoutUs` > 0, waitReadable(fd, timeoutUs) and,
-/// once readable, `n = read()` again. `read` is a callable wrapping one system
-/// call (read, recv: ssize_t, -1 with errno set). Returns kOk with `n` the
-/// last call's result (the caller classifies n < 0 by errno), or
-/// waitReadable's kTimeout / kOsError (errno from ppoll kept for the caller).
+/// (EAGAIN/EWOULDBLOCK) and `timeoutUs` > 0: read again for up to `spinUs`
+/// (0: not at all; the budget ends the bounded loop), then
+/// waitReadable(fd, the rest of timeoutUs) and, once readable, `n = read()`
+/// again. `read` is a callable wrapping one system call (read, recv:
+/// ssize_t, -1 with errno set). Returns kOk with `n` the last call's result
+/// (the caller classifies n < 0 by errno), or waitReadable's kTimeout /
+/// kOsError (errno from ppoll kept for the caller).
 template <class Read>
-Status readWithin(int fd, std::int64_t timeoutUs, Read read, ssize_t& n) noexcept {
+Status readWithin(int fd, std::int64_t timeoutUs, Read read, ssize_t& n,
+                  std::int64_t spinUs = 0) noexcept {
   n = read();
-  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK) && timeoutUs > 0) {
+  const auto wouldBlock = [&] { return n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK); };
+  if (wouldBlock() && timeoutUs > 0 && spinUs > 0) {
+    const std::int64_t start = monotonicUs();
+    const std::int64_t budget = spinUs < timeoutUs ? spinUs : timeoutUs;
+    std::int64_t spent = 0;
+    for (std::int64_t i = 0; i < budget * 100 && spent < budget && wouldBlock(); ++i) {
+      n = read();
+      spent = monotonicUs() - start;
+    }
+    if (!wouldBlock()) return Status::kOk;
+    timeoutUs = spent < timeoutUs ? timeoutUs - spent : 0;
+    if (timeoutUs == 0) return Status::kTimeout;
+  }
+  if (wouldBlock() && timeoutUs > 0) {
     const Status s = waitReadable(fd, timeoutUs);
     if (s != Status::kOk) {
       return s;

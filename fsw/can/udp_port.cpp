@@ -83,6 +83,14 @@ Status UdpCanPort::setFilters(std::span<const CanFilter> filters) noexcept {
   return Status::kOk;
 }
 
+Status UdpCanPort::setRxSpin(std::int64_t spinUs) noexcept {
+  if (spinUs < 0 || spinUs > kMaxRxSpinUs) {
+    return Status::kBadArgument;
+  }
+  m_rxSpinUs = spinUs;
+  return Status::kOk;
+}
+
 Status UdpCanPort::setTxBatching(bool on) noexcept {
   const Status s = on ? Status::kOk : flush();
   m_batching = on;
@@ -152,7 +160,8 @@ Status UdpCanPort::readDatagram(std::int64_t timeoutUs) noexcept {
   // the buffer (impossible over IPv4) is refused, not cut.
   ssize_t n = -1;
   const Status waited = readWithin(
-      m_fd, timeoutUs, [&] { return ::recv(m_fd, m_buf.data(), m_buf.size(), MSG_TRUNC); }, n);
+      m_fd, timeoutUs, [&] { return ::recv(m_fd, m_buf.data(), m_buf.size(), MSG_TRUNC); }, n,
+      m_rxSpinUs);
   if (waited != Status::kOk) {
     return waited == Status::kOsError ? osError() : waited;
   }

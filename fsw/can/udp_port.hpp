@@ -44,6 +44,14 @@ class UdpCanPort final : public CanPort {
   /// default): every send() is its own datagram. Switching off flushes.
   Status setTxBatching(bool on) noexcept;
 
+  /// Each receive that has to wait first reads again for up to `spinUs`
+  /// before it blocks in ppoll (0, the default: it blocks at once; at most
+  /// kMaxRxSpinUs). Lockstep over loopback answers within tens of µs, sooner
+  /// than a blocked thread is woken (docs/sil.md § Lockstep speed).
+  /// Returns kOk, kBadArgument (out of range; unchanged).
+  Status setRxSpin(std::int64_t spinUs) noexcept;
+  static constexpr std::int64_t kMaxRxSpinUs = 1000;
+
   /// The bound local port (0 when not open).
   [[nodiscard]] std::uint16_t localPort() const noexcept { return m_localPort; }
 
@@ -72,6 +80,7 @@ class UdpCanPort final : public CanPort {
   std::array<CanFilter, kMaxFilters> m_filters{};
   std::size_t m_filterCount = 0;
   bool m_batching = false;
+  std::int64_t m_rxSpinUs = 0;
   std::array<CanFrame, kUdpTxBatch> m_tx{};
   std::size_t m_txCount = 0;
   // The datagram being handed out: m_rxLeft frames from byte m_rxPos on.

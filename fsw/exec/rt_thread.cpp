@@ -49,15 +49,6 @@ struct StartRecord {
   sem_t ready{};
 };
 
-/// Pins the calling thread to `cpu`; returns 0 or the error number.
-int pinSelf(int cpu) noexcept {
-  if (cpu < 0 || cpu >= CPU_SETSIZE) return EINVAL;
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set);
-}
-
 void* threadStart(void* p) noexcept {
   auto& rec = *static_cast<StartRecord*>(p);
   void* (*const fn)(void*) = rec.fn;
@@ -133,6 +124,14 @@ Status createThread(pthread_t& thread, void* (*fn)(void*), void* arg, int priori
   }
   (void)pthread_setname_np(thread, name);  // best effort: only a debugging aid
   return Status::kOk;
+}
+
+int pinSelf(int cpu) noexcept {
+  if (cpu < 0 || cpu >= CPU_SETSIZE) return EINVAL;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof set, &set);
 }
 
 }  // namespace syncarm::exec

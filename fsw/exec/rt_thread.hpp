@@ -30,6 +30,10 @@ inline constexpr int kAnyCpu = -1;
 /// False for any other value, or if the mask cannot be read. Init time.
 bool cpuAllowed(int cpu) noexcept;
 
+/// Pins the calling thread to `cpu` (threads it creates later inherit the
+/// pin). Returns 0, or the error number (EINVAL: not a CPU). Init time.
+int pinSelf(int cpu) noexcept;
+
 /// Outcome of createThread.
 struct ThreadStart {
   bool fifo = false;   ///< true when the thread got SCHED_FIFO at the asked priority

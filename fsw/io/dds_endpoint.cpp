@@ -1,5 +1,7 @@
 #include "fsw/io/dds_endpoint.hpp"
 
+#include "fsw/exec/rt_thread.hpp"
+
 namespace syncarm::io {
 
 const char* toString(IoStatus s) noexcept {
@@ -94,7 +96,28 @@ IoStatus DdsDomain::attach(dds_entity_t reader) noexcept {
                                                                          : IoStatus::kDdsError;
 }
 
+IoStatus DdsDomain::setSpin(std::int64_t spinNs) noexcept {
+  if (spinNs < 0 || spinNs > kMaxSpinNs) return IoStatus::kBadConfig;
+  m_spinNs = spinNs;
+  return IoStatus::kOk;
+}
+
 IoStatus DdsDomain::wait(std::int64_t timeoutNs) noexcept {
+  if (m_spinNs > 0 && timeoutNs > 0) {
+    // Bounded: a poll takes well over 10 ns, so the budget ends the loop
+    // first; the iteration cap only guards against a stalled clock.
+    const std::int64_t start = exec::monotonicNs();
+    const std::int64_t budget = m_spinNs < timeoutNs ? m_spinNs : timeoutNs;
+    std::int64_t spent = 0;
+    for (std::int64_t i = 0; i < kMaxSpinNs / 10 && spent < budget; ++i) {
+      const dds_return_t k = dds_waitset_wait(m_waitset, nullptr, 0, 0);
+      if (!ddsOk(k, 8, m_events)) return IoStatus::kDdsError;
+      if (k > 0) return IoStatus::kOk;
+      spent = exec::monotonicNs() - start;
+    }
+    if (spent >= timeoutNs) return IoStatus::kTimeout;
+    timeoutNs -= spent;
+  }
   const dds_return_t n = dds_waitset_wait(m_waitset, nullptr, 0, timeoutNs);
   if (!ddsOk(n, 8, m_events)) return IoStatus::kDdsError;
   return n > 0 ? IoStatus::kOk : IoStatus::kTimeout;

@@ -50,8 +50,18 @@ class DdsDomain {
   /// Attaches a reader's data-available condition to the waitset.
   IoStatus attach(dds_entity_t reader) noexcept;
   /// Blocks until a sample arrives on an attached reader or `timeoutNs` passes.
-  /// Returns kOk (something to take), kTimeout, kDdsError.
+  /// With a spin budget (setSpin), it first polls the waitset for up to that
+  /// long and blocks only for what is left. Returns kOk (something to take),
+  /// kTimeout, kDdsError.
   IoStatus wait(std::int64_t timeoutNs) noexcept;
+  /// The most wait() polls before it blocks, ns (0: it blocks at once, the
+  /// default; at most kMaxSpinNs). In lockstep the next sample often comes
+  /// within tens of µs, sooner than a blocked thread is woken (docs/sil.md
+  /// § Lockstep speed); the price is a CPU busy for up to the budget per
+  /// wait. Returns kOk, or kBadConfig above kMaxSpinNs (the budget unchanged).
+  IoStatus setSpin(std::int64_t spinNs) noexcept;
+  [[nodiscard]] std::int64_t spinNs() const noexcept { return m_spinNs; }
+  static constexpr std::int64_t kMaxSpinNs = 1'000'000;
   dds_entity_t participant() const noexcept { return m_participant; }
   exec::EventSink* events() const noexcept { return m_events; }
 
@@ -59,6 +69,7 @@ class DdsDomain {
   dds_entity_t m_participant = 0;
   dds_entity_t m_waitset = 0;
   exec::EventSink* m_events = nullptr;
+  std::int64_t m_spinNs = 0;
 };
 
 /// A typed reader with N preallocated samples (T: an idlc-generated fixed-size struct).

@@ -14,6 +14,7 @@
 
 #include "fsw/can/socketcan_port.hpp"
 #include "fsw/can/udp_port.hpp"
+#include "fsw/exec/rt_thread.hpp"
 #include "fsw/io/dds_joint_bus.hpp"
 #include "hil/bridge/sim_joints.hpp"
 #include "sim/config/scenario_config.hpp"
@@ -34,6 +35,8 @@ struct Options {
   int faultNode = 1;
   std::uint32_t faultTick = 0;
   int stateWaitMs = 20000;  // as the sim's abort time: a loaded host must not drop a SYNC
+  int spinUs = 0;           // DDS waits and CAN-over-UDP receives poll this long before blocking
+  int cpu = -1;             // every thread on this CPU (-1: none pinned)
 };
 
 /// Fault injection for the SIL fault tests (decorates the sim joints), from
@@ -105,12 +108,21 @@ io::DdsJointBus g_simBus;
 io::Reader<syncarm_msg_EpisodeCommand> g_cmdR;
 
 int run(const Options& o) {
+  if (o.cpu >= 0 && (!exec::cpuAllowed(o.cpu) || exec::pinSelf(o.cpu) != 0)) {
+    std::fprintf(stderr, "syncarm-bridge: cannot pin to CPU %d\n", o.cpu);
+    return 2;
+  }
   const sim::ScenarioConfig cfg = sim::loadScenarioConfig(o.config);
   const double limit = o.torqueLimit > 0.0 ? o.torqueLimit : cfg.flight.limits.jointTorque;
   if (g_dds.prepare(o.domain, nullptr) != io::IoStatus::kOk ||
+      g_dds.setSpin(static_cast<std::int64_t>(o.spinUs) * 1000) != io::IoStatus::kOk ||
       g_topics.create(g_dds) != io::IoStatus::kOk ||
       g_simBus.prepare(g_dds, g_topics, o.runId) != io::IoStatus::kOk ||
-      g_cmdR.prepare(g_dds, g_topics.episodeCmd, io::QosProfile::kCommand, true) !=
+      // Not on the waitset: the main loop polls it between services. Attached,
+      // a command left in it (the episode's START) kept the waitset triggered,
+      // so every SimJoints::step wait for the next state spun until a CPU
+      // time slice ran out (the CAN path's 2-5 ms ticks; docs/sil.md).
+      g_cmdR.prepare(g_dds, g_topics.episodeCmd, io::QosProfile::kCommand, false) !=
           io::IoStatus::kOk) {
     std::fprintf(stderr, "syncarm-bridge: DDS set-up failed on domain %u\n", o.domain);
     return 3;
@@ -128,6 +140,7 @@ int run(const Options& o) {
     can::Status s = g_udp.open("127.0.0.1", static_cast<std::uint16_t>(local),
                                static_cast<std::uint16_t>(remote));
     if (s == can::Status::kOk) s = g_udp.setTxBatching(true);  // a SYNC's answers: 1 datagram
+    if (s == can::Status::kOk) s = g_udp.setRxSpin(o.spinUs);
     if (s != can::Status::kOk) return fail("CAN-over-UDP open", s);
     drives.attachShared(g_udp);
     joints.attach(drives, g_udp);
@@ -212,6 +225,11 @@ int main(int argc, char** argv) {
   app.add_option("--fault-node", o.faultNode, "node 1..7")->check(CLI::Range(1, 7));
   app.add_option("--fault-tick", o.faultTick, "first episode tick of the fault");
   app.add_option("--state-wait-ms", o.stateWaitMs, "most a SYNC waits for the sim's state")
+      ->capture_default_str();
+  app.add_option("--cpu", o.cpu, "pin every thread (Cyclone's too) to this CPU (-1: none)")
+      ->capture_default_str();
+  app.add_option("--spin-us", o.spinUs, "poll DDS this long before blocking in each wait (0..1000)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, onSignal);

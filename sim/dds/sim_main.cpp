@@ -1,11 +1,12 @@
 // syncarm-sim: the simulator process of the SIL (sim/dds/sim_server.hpp).
 //   syncarm-sim --domain D [--run-id R] [--config scenario.json] [--resend-ms MS]
-//               [--replay FILE] [--timeline FILE]
+//               [--replay FILE] [--timeline FILE] [--spin-us US] [--cpu N]
 // Ground side: exceptions are caught here (message + exit 1).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
+#include "fsw/exec/rt_thread.hpp"
 #include "sim/dds/sim_server.hpp"
 
 int main(int argc, char** argv) {
@@ -24,7 +25,19 @@ int main(int argc, char** argv) {
                  "write the replay rows (10 Hz plant state, docs/icd/replay.md) to this CSV");
   app.add_option("--timeline", o.timelinePath,
                  "write each lockstep tick's command arrival times (us after its publication) to this CSV");
+  int spinUs = 0;
+  app.add_option("--spin-us", spinUs, "poll DDS this long before blocking in each wait (0..1000)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  int cpu = -1;
+  app.add_option("--cpu", cpu, "pin every thread of the process (Cyclone's too) to this CPU (-1: none)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (cpu >= 0 && (!syncarm::exec::cpuAllowed(cpu) || syncarm::exec::pinSelf(cpu) != 0)) {
+    std::fprintf(stderr, "syncarm-sim: cannot pin to CPU %d\n", cpu);
+    return 2;
+  }
+  o.spinNs = static_cast<std::int64_t>(spinUs) * 1000;
   o.resendNs = static_cast<std::int64_t>(resendMs) * 1'000'000;
   try {
     syncarm::sim::SimServer server(o);

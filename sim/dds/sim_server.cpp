@@ -35,7 +35,7 @@ SimServer::SimServer(const SimOptions& o) : m_options(o), m_cfg(loadScenarioConf
   using io::IoStatus;
   using io::QosProfile;
   // DDS entities, in the ICD's order (docs/icd/dds.md).
-  if (m_dds.prepare(o.domainId, nullptr) != IoStatus::kOk ||
+  if (m_dds.prepare(o.domainId, nullptr) != IoStatus::kOk || m_dds.setSpin(o.spinNs) != IoStatus::kOk ||
       m_topics.create(m_dds) != IoStatus::kOk ||
       m_navW.prepare(m_dds, m_topics.nav, QosProfile::kStream) != IoStatus::kOk ||
       m_jointW.prepare(m_dds, m_topics.joint, QosProfile::kStream) != IoStatus::kOk ||
@@ -53,7 +53,8 @@ SimServer::SimServer(const SimOptions& o) : m_options(o), m_cfg(loadScenarioConf
   if (!o.timelinePath.empty()) {
     m_timeline.reset(std::fopen(o.timelinePath.c_str(), "w"));
     if (!m_timeline) throw std::runtime_error("cannot write " + o.timelinePath);
-    std::fputs("episode,tick,wrench_us,torques_us,exchange_us,resends\n", m_timeline.get());
+    std::fputs("episode,tick,published_ns,wrench_us,torques_us,exchange_us,resends\n",
+               m_timeline.get());
   }
 }
 
@@ -62,7 +63,8 @@ void SimServer::writeTimeline() {
   if (!m_timeline) return;
   for (std::size_t k = 0; k < m_tickTimes.size(); ++k) {
     const TickTimes& t = m_tickTimes[k];
-    std::fprintf(m_timeline.get(), "%u,%zu,%.1f,%.1f,%.1f,%u\n", m_episode - 1, k,
+    std::fprintf(m_timeline.get(), "%u,%zu,%lld,%.1f,%.1f,%.1f,%u\n", m_episode - 1, k,
+                 static_cast<long long>(t.publishedNs),
                  static_cast<double>(t.wrenchNs) * 1e-3, static_cast<double>(t.torquesNs) * 1e-3,
                  static_cast<double>(std::max(t.wrenchNs, t.torquesNs)) * 1e-3, t.resends);
   }
@@ -203,6 +205,7 @@ bool SimServer::awaitCommands(std::uint32_t tick, model::VectorU& tau) {
   const std::int64_t t0 = exec::monotonicNs();
   std::int64_t lastSend = t0;
   TickTimes times;
+  times.publishedNs = t0;
   while (!(gotW && gotT)) {
     if (m_dds.wait(m_options.resendNs) == io::IoStatus::kDdsError) return false;
     takeCommands(tick, false, tau, gotW, gotT);

@@ -40,6 +40,7 @@ struct SimOptions {
   std::int64_t abortNs = 20'000'000'000;  ///< lockstep: give up a tick after this
   std::string replayPath;                 ///< replay.csv to write (empty: none)
   std::string timelinePath;               ///< lockstep timeline.csv to write (empty: none)
+  std::int64_t spinNs = 0;                ///< the DDS wait polls this long before blocking
 };
 
 class SimServer {
@@ -89,6 +90,7 @@ class SimServer {
   /// Per lockstep tick of the episode, ns after its publication: when the
   /// BaseWrench and the JointTorques arrived (-1: not in this tick).
   struct TickTimes {
+    std::int64_t publishedNs = 0;  ///< CLOCK_MONOTONIC at the tick's publication
     std::int64_t wrenchNs = -1, torquesNs = -1;
     std::uint32_t resends = 0;
   };

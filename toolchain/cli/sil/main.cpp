@@ -66,6 +66,8 @@ struct Options {
   std::string fswArch = tools::hostArch();
   std::string fswBin;         ///< empty: the tree of fswArch (fsw_launch.hpp)
   std::uint32_t staleMs = 0;  ///< FSW --stale-timeout-ms; 0: its own, or kEmulatedStaleMs
+  std::uint32_t spinUs = 0;   ///< --spin-us of the FSW (--io-spin-us), the sim and the bridge
+  int fswCpu = -1, simCpu = -1, bridgeCpu = -1;  ///< each process's --cpu (-1: not pinned)
   bool view = false;          ///< --view: serve the live page (toolchain/view/live.py)
   std::uint32_t viewPort = 8766;
 };
@@ -176,6 +178,8 @@ std::vector<std::string> fswArgs(const Options& o, const tools::FswLaunch& fsw,
   for (const std::string& a : ground::fswJointArgs(o.joints, o.domain)) args.push_back(a);
   const std::uint32_t stale = o.staleMs != 0 ? o.staleMs : fsw.emulated ? kEmulatedStaleMs : 0;
   if (stale != 0) args.insert(args.end(), {"--stale-timeout-ms", std::to_string(stale)});
+  if (o.spinUs != 0) args.insert(args.end(), {"--io-spin-us", std::to_string(o.spinUs)});
+  if (o.fswCpu >= 0) args.insert(args.end(), {"--cpu", std::to_string(o.fswCpu)});
   return args;
 }
 
@@ -262,12 +266,14 @@ int runSil(Options o) {
   ground::Child simp((binDir() / "syncarm-sim").string(),
                      {"--domain", std::to_string(o.domain), "--run-id", std::to_string(o.runId),
                       "--config", o.config, "--replay", out + "/replay.csv", "--timeline",
-                      out + "/timeline.csv"},
+                      out + "/timeline.csv", "--spin-us", std::to_string(o.spinUs), "--cpu",
+                      std::to_string(o.simCpu)},
                      out + "/sim.log");
   std::optional<ground::Child> bridge;
   if (o.joints.can) {
     std::vector<std::string> b = ground::bridgeArgs(o.joints, o.domain);
-    b.insert(b.end(), {"--run-id", std::to_string(o.runId), "--config", o.config});
+    b.insert(b.end(), {"--run-id", std::to_string(o.runId), "--config", o.config, "--spin-us",
+                       std::to_string(o.spinUs), "--cpu", std::to_string(o.bridgeCpu)});
     bridge.emplace((binDir() / "syncarm-bridge").string(), b, out + "/bridge.log");
     ground::waitForLine(out + "/bridge.log", "syncarm-bridge: up", *bridge);
   }
@@ -328,6 +334,17 @@ void addFswOptions(CLI::App& app, Options& o) {
   app.add_option("--stale-timeout-ms", o.staleMs,
                  "the FSW's stale timeout (default: its own 250 ms; 5000 under qemu-user)")
       ->check(CLI::Range(1, 60000));
+  app.add_option("--spin-us", o.spinUs,
+                 "each DDS wait of the FSW's I/O thread, the sim and the bridge polls this long "
+                 "before it blocks (docs/sil.md, Lockstep speed)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--fsw-cpu", o.fswCpu, "pin the FSW's threads to this CPU (-1: not pinned)")
+      ->capture_default_str();
+  app.add_option("--sim-cpu", o.simCpu, "pin the sim's threads to this CPU (-1: not pinned)")
+      ->capture_default_str();
+  app.add_option("--bridge-cpu", o.bridgeCpu, "pin the bridge's threads to this CPU (-1: not pinned)")
+      ->capture_default_str();
 }
 
 }  // namespace

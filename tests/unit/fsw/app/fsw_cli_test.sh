@@ -6,7 +6,9 @@
 # - --flight with a committed test key (tests/data/keys) refuses: exit 2, the
 #   key and file named, "refusing to start";
 # - without --flight the test key is named (key id, file) with a WARNING;
-# - --flight with a fresh key from `syncarm image keygen` passes the check.
+# - --flight with a fresh key from `syncarm image keygen` passes the check;
+# - --io-spin-us and --cpu are range-checked, and a CPU outside the process's
+#   mask refuses to start (exit 2) before the bus.
 # The runs that pass the key check stop at the CAN open of an interface that
 # does not exist (exit 3), before any DDS entity is made.
 # Usage: fsw_cli_test.sh PATH/TO/syncarm-fsw PATH/TO/syncarm-image SOURCE_DIR
@@ -49,6 +51,19 @@ id=$(head -c 16 "$work/flight.pub")
 run 3 --domain 3 --trust "$work/flight.pub" --flight "${stop[@]}"
 grep -q "trusts key $id ($work/flight.pub)$" "$work/err" || fail "flight key not named"
 grep -q -i "test key\|WARNING\|refusing" "$work/err" && fail "a flight key warned: $(cat "$work/err")"
+
+# --io-spin-us and --cpu: ranges checked; a CPU outside the process's mask
+# refuses to start before the bus; an allowed one goes on to the CAN open.
+run 2 --domain 3 --io-spin-us 1001
+grep -q -- "--io-spin-us must be 0..1000" "$work/err" || fail "--io-spin-us range: $(cat "$work/err")"
+run 2 --domain 3 --cpu 1024
+grep -q -- "--cpu must be 0..1023" "$work/err" || fail "--cpu range: $(cat "$work/err")"
+run 2 --domain 3 --trust "$testkey" --cpu 1023 "${stop[@]}"
+grep -q "cannot pin to CPU 1023" "$work/err" || fail "--cpu 1023: $(cat "$work/err")"
+grep -q "CAN" "$work/err" && fail "--cpu 1023 went on to the CAN bus"
+cpu=$(taskset -pc $$ | sed 's/.*: *//; s/[-,].*//')
+run 3 --domain 3 --trust "$testkey" --cpu "$cpu" --io-spin-us 50 "${stop[@]}"
+grep -q "CAN" "$work/err" || fail "--cpu $cpu --io-spin-us 50 did not reach the CAN open: $(cat "$work/err")"
 
 # Two keys, the second a test key: --flight refuses it, naming both.
 run 2 --domain 3 --trust "$work/flight.pub" --trust "$src/tests/data/keys/untrusted_test.pub" \

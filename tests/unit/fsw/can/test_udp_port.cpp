@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
+#include <thread>
 #include <vector>
 
 #include "fsw/can/udp_port.hpp"
@@ -63,6 +65,28 @@ TEST(UdpCanPort, TimesOutWhenNothingArrives) {
   can::CanFrame got{};
   EXPECT_EQ(p.b.receive(got, 0), can::Status::kTimeout);
   EXPECT_EQ(p.b.receive(got, 2000), can::Status::kTimeout);
+}
+
+TEST(UdpCanPort, RxSpinIsCheckedAndASpinningReceiveGetsWhatArrives) {
+  Pair p;
+  EXPECT_EQ(p.b.setRxSpin(-1), can::Status::kBadArgument);
+  EXPECT_EQ(p.b.setRxSpin(can::UdpCanPort::kMaxRxSpinUs + 1), can::Status::kBadArgument);
+  ASSERT_EQ(p.b.setRxSpin(can::UdpCanPort::kMaxRxSpinUs), can::Status::kOk);
+  can::CanFrame got{};
+  EXPECT_EQ(p.b.receive(got, 0), can::Status::kTimeout);     // a poll: no spin
+  EXPECT_EQ(p.b.receive(got, 300), can::Status::kTimeout);   // budget above the timeout
+  EXPECT_EQ(p.b.receive(got, 5000), can::Status::kTimeout);  // spin, then ppoll the rest
+  // A frame sent while the receiver spins (or after, once it blocks) is received.
+  const can::CanFrame f = frame(0x181, 8, 3);
+  std::thread t([&] {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    EXPECT_EQ(p.a.send(f), can::Status::kOk);
+  });
+  const can::Status s = p.b.receive(got, 5'000'000);
+  t.join();
+  ASSERT_EQ(s, can::Status::kOk);
+  EXPECT_EQ(got, f);
+  EXPECT_EQ(p.b.stats().rxFrames, 1u);
 }
 
 TEST(UdpCanPort, FiltersLikeCanRawFilter) {

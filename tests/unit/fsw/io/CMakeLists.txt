@@ -1,9 +1,15 @@
 # fsw/io unit tests: the telecommand handler (fsw/io/telecommand.*) on a real
 # executive and table service, without a DDS domain (the generated C structs
-# of syncarm.h only). The flight components are tested in tests/unit/fsw/app.
+# of syncarm.h only), and the domain's wait on a real one. The flight
+# components are tested in tests/unit/fsw/app.
 syncarm_add_gtest(test_fsw_io
   SOURCES test_telecommand_fields.cpp test_telecommand_repeat_and_ping.cpp
           test_telecommand_table_commands.cpp test_telecommand_mode.cpp
           test_telecommand_sources.cpp test_telecommand_multi_client.cpp
   LIBS syncarm_io syncarm_policy_fixtures
+  LABELS "unit;threads")
+# DdsDomain::wait's spin-then-block on a real loopback domain (one participant).
+syncarm_add_gtest(test_fsw_io_dds_wait
+  SOURCES test_dds_wait.cpp
+  LIBS syncarm_io syncarm_ground
   LABELS "unit;threads")
