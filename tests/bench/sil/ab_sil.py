@@ -12,7 +12,10 @@ hash of every run must be the same for a seed in every build: the speed-up
 must not change a bit (the exit status is 1 when one differs).
 
     tests/bench/sil/ab_sil.py [--seeds 1 2 3 4 5] [--paths dds udp] [--image IMG]
-                              [--steps N] [--prefix CMD] BIN [BIN...]
+                              [--steps N] [--prefix CMD] BIN[::ARGS] [BIN[::ARGS]...]
+
+BIN::ARGS flies BIN's syncarm-sil with ARGS added (e.g. 'build/default/bin::--spin-us 50'),
+so one build's settings compare side by side too.
 """
 import argparse
 import os
@@ -28,9 +31,10 @@ FIELDS = {"xrt": r"^x real time\s+(\S+)", "p50": r"^exchange/tick p50 \(us\)\s+(
           "p99": r"^exchange/tick p99 \(us\)\s+(\S+)", "hash": r"^state hash\s+(\S+)"}
 
 
-def fly(binary, seed, path, image, steps, prefix, out):
+def fly(build, seed, path, image, steps, prefix, out):
+    binary, _, extra = build.partition("::")
     cmd = prefix + [os.path.join(binary, "syncarm-sil"), "--seed", str(seed), "--no-reference",
-                    "--out", out] + PATH_ARGS[path]
+                    "--out", out] + PATH_ARGS[path] + extra.split()
     if image:
         cmd += ["--image", image]
     if steps:

@@ -16,6 +16,7 @@
 // (build/aarch64/bin/syncarm-fsw) under qemu-user, sim and bridge native
 // (fsw_launch.hpp).
 // Ground tool: exceptions are caught here and turned into a message + exit 1.
+#include <sched.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -48,6 +49,9 @@ namespace {
 using namespace syncarm;
 namespace fs = std::filesystem;
 
+/// --cpu's default: the launcher picks (pickCpu).
+constexpr int kAutoCpu = -2;
+
 struct Options {
   std::uint64_t seed = 1;
   std::string campaign = "nominal";
@@ -67,7 +71,7 @@ struct Options {
   std::string fswBin;         ///< empty: the tree of fswArch (fsw_launch.hpp)
   std::uint32_t staleMs = 0;  ///< FSW --stale-timeout-ms; 0: its own, or kEmulatedStaleMs
   std::uint32_t spinUs = 0;   ///< --spin-us of the FSW (--io-spin-us), the sim and the bridge
-  int fswCpu = -1, simCpu = -1, bridgeCpu = -1;  ///< each process's --cpu (-1: not pinned)
+  int cpu = kAutoCpu;  ///< the CPU of all three processes (-1: not pinned; kAutoCpu: pickCpu)
   bool view = false;          ///< --view: serve the live page (toolchain/view/live.py)
   std::uint32_t viewPort = 8766;
 };
@@ -179,7 +183,7 @@ std::vector<std::string> fswArgs(const Options& o, const tools::FswLaunch& fsw,
   const std::uint32_t stale = o.staleMs != 0 ? o.staleMs : fsw.emulated ? kEmulatedStaleMs : 0;
   if (stale != 0) args.insert(args.end(), {"--stale-timeout-ms", std::to_string(stale)});
   if (o.spinUs != 0) args.insert(args.end(), {"--io-spin-us", std::to_string(o.spinUs)});
-  if (o.fswCpu >= 0) args.insert(args.end(), {"--cpu", std::to_string(o.fswCpu)});
+  if (o.cpu >= 0) args.insert(args.end(), {"--cpu", std::to_string(o.cpu)});
   return args;
 }
 
@@ -236,19 +240,35 @@ void writeReplayInfo(const Options& o, sim::Campaign campaign, const syncarm_msg
   sim::writeReplayJson(out + "/replay.json", cfg, o.config, {&e, 1});
 }
 
+/// --cpu's default. The lockstep is one chain of hand-offs between the three
+/// processes: on one CPU each is a same-CPU wake-up, and the wall time falls
+/// by a quarter to a half against letting them spread over two (docs/sil.md).
+/// Not under qemu-user, whose translator threads want CPUs of their own.
+int pickCpu(bool emulated) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (emulated || sched_getaffinity(0, sizeof set, &set) != 0 || CPU_COUNT(&set) < 2) return -1;
+  for (int c = CPU_SETSIZE - 1; c >= 0; --c)
+    if (CPU_ISSET(c, &set)) return c;
+  return -1;
+}
+
 int runSil(Options o) {
   const sim::Campaign campaign = resolveOptions(o);
   const tools::FswLaunch fswRun =
       tools::resolveFsw(o.fswArch, o.fswBin, binDir().string(), SYNCARM_SOURCE_DIR);
+  if (o.cpu == kAutoCpu) o.cpu = pickCpu(fswRun.emulated);
   const std::string out = prepareOut(o);
   if (o.freeRun && o.joints.can)
     throw std::runtime_error("--free-run needs --joint-bus dds (the CAN path is lockstep)");
   std::fprintf(stderr,
                "syncarm sil: domain %u (loopback only), seed %llu, campaign %s, guidance %s, "
-               "joint bus %s\nsyncarm sil: FSW %s%s: %s\n",
+               "joint bus %s, %s\nsyncarm sil: FSW %s%s: %s\n",
                o.domain, static_cast<unsigned long long>(o.seed), o.campaign.c_str(),
-               o.guidance.c_str(), ground::describe(o.joints).c_str(), fswRun.arch.c_str(),
-               fswRun.emulated ? " (qemu-user)" : "", fswRun.commandLine().c_str());
+               o.guidance.c_str(), ground::describe(o.joints).c_str(),
+               o.cpu >= 0 ? ("all on CPU " + std::to_string(o.cpu)).c_str() : "not pinned",
+               fswRun.arch.c_str(), fswRun.emulated ? " (qemu-user)" : "",
+               fswRun.commandLine().c_str());
   {  // Key custody (docs/key-custody.md): name the trusted key, warn on a committed test key.
     const std::array<std::uint8_t, nn::kPublicKeySize> k = image::readPublicKey(o.trust);
     const nn::CommittedTestKey* t = nn::findCommittedTestKey(k);
@@ -267,13 +287,13 @@ int runSil(Options o) {
                      {"--domain", std::to_string(o.domain), "--run-id", std::to_string(o.runId),
                       "--config", o.config, "--replay", out + "/replay.csv", "--timeline",
                       out + "/timeline.csv", "--spin-us", std::to_string(o.spinUs), "--cpu",
-                      std::to_string(o.simCpu)},
+                      std::to_string(o.cpu)},
                      out + "/sim.log");
   std::optional<ground::Child> bridge;
   if (o.joints.can) {
     std::vector<std::string> b = ground::bridgeArgs(o.joints, o.domain);
     b.insert(b.end(), {"--run-id", std::to_string(o.runId), "--config", o.config, "--spin-us",
-                       std::to_string(o.spinUs), "--cpu", std::to_string(o.bridgeCpu)});
+                       std::to_string(o.spinUs), "--cpu", std::to_string(o.cpu)});
     bridge.emplace((binDir() / "syncarm-bridge").string(), b, out + "/bridge.log");
     ground::waitForLine(out + "/bridge.log", "syncarm-bridge: up", *bridge);
   }
@@ -339,12 +359,11 @@ void addFswOptions(CLI::App& app, Options& o) {
                  "before it blocks (docs/sil.md, Lockstep speed)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  app.add_option("--fsw-cpu", o.fswCpu, "pin the FSW's threads to this CPU (-1: not pinned)")
-      ->capture_default_str();
-  app.add_option("--sim-cpu", o.simCpu, "pin the sim's threads to this CPU (-1: not pinned)")
-      ->capture_default_str();
-  app.add_option("--bridge-cpu", o.bridgeCpu, "pin the bridge's threads to this CPU (-1: not pinned)")
-      ->capture_default_str();
+  app.add_option("--cpu", o.cpu,
+                 "pin every thread of the FSW, the sim and the bridge to this CPU; -1: none pinned "
+                 "(default: the last CPU this process may use, when it may use two or more and "
+                 "the FSW is native; docs/sil.md, Lockstep speed)")
+      ->check(CLI::Range(-1, CPU_SETSIZE - 1));
 }
 
 }  // namespace
