@@ -11,8 +11,8 @@ build's ratio to the first (the median of the per-run ratios). The state
 hash of every run must be the same for a seed in every build: the speed-up
 must not change a bit (the exit status is 1 when one differs).
 
-    tests/bench/sil/ab_sil.py [--seeds 1 2 3 4 5] [--paths dds udp] [--image IMG]
-                              [--steps N] [--prefix CMD] BIN[::ARGS] [BIN[::ARGS]...]
+    tests/bench/sil/ab_sil.py BIN[::ARGS] [BIN[::ARGS]...] [--seeds 1 2 3 4 5]
+                              [--paths dds udp] [--image IMG] [--steps N] [--prefix CMD]
 
 BIN::ARGS flies BIN's syncarm-sil with ARGS added (e.g. 'build/default/bin::--spin-us 50'),
 so one build's settings compare side by side too.

@@ -16,7 +16,7 @@
 // (build/aarch64/bin/syncarm-fsw) under qemu-user, sim and bridge native
 // (fsw_launch.hpp).
 // Ground tool: exceptions are caught here and turned into a message + exit 1.
-#include <sched.h>
+#include <sched.h>  // CPU_SETSIZE
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -49,9 +49,6 @@ namespace {
 using namespace syncarm;
 namespace fs = std::filesystem;
 
-/// --cpu's default: the launcher picks (pickCpu).
-constexpr int kAutoCpu = -2;
-
 struct Options {
   std::uint64_t seed = 1;
   std::string campaign = "nominal";
@@ -71,7 +68,7 @@ struct Options {
   std::string fswBin;         ///< empty: the tree of fswArch (fsw_launch.hpp)
   std::uint32_t staleMs = 0;  ///< FSW --stale-timeout-ms; 0: its own, or kEmulatedStaleMs
   std::uint32_t spinUs = 0;   ///< --spin-us of the FSW (--io-spin-us), the sim and the bridge
-  int cpu = kAutoCpu;  ///< the CPU of all three processes (-1: not pinned; kAutoCpu: pickCpu)
+  int cpu = -1;  ///< --cpu: the CPU of all three processes (-1: not pinned)
   bool view = false;          ///< --view: serve the live page (toolchain/view/live.py)
   std::uint32_t viewPort = 8766;
 };
@@ -240,24 +237,10 @@ void writeReplayInfo(const Options& o, sim::Campaign campaign, const syncarm_msg
   sim::writeReplayJson(out + "/replay.json", cfg, o.config, {&e, 1});
 }
 
-/// --cpu's default. The lockstep is one chain of hand-offs between the three
-/// processes: on one CPU each is a same-CPU wake-up, and the wall time falls
-/// by a quarter to a half against letting them spread over two (docs/sil.md).
-/// Not under qemu-user, whose translator threads want CPUs of their own.
-int pickCpu(bool emulated) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (emulated || sched_getaffinity(0, sizeof set, &set) != 0 || CPU_COUNT(&set) < 2) return -1;
-  for (int c = CPU_SETSIZE - 1; c >= 0; --c)
-    if (CPU_ISSET(c, &set)) return c;
-  return -1;
-}
-
 int runSil(Options o) {
   const sim::Campaign campaign = resolveOptions(o);
   const tools::FswLaunch fswRun =
       tools::resolveFsw(o.fswArch, o.fswBin, binDir().string(), SYNCARM_SOURCE_DIR);
-  if (o.cpu == kAutoCpu) o.cpu = pickCpu(fswRun.emulated);
   const std::string out = prepareOut(o);
   if (o.freeRun && o.joints.can)
     throw std::runtime_error("--free-run needs --joint-bus dds (the CAN path is lockstep)");
@@ -360,10 +343,11 @@ void addFswOptions(CLI::App& app, Options& o) {
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   app.add_option("--cpu", o.cpu,
-                 "pin every thread of the FSW, the sim and the bridge to this CPU; -1: none pinned "
-                 "(default: the last CPU this process may use, when it may use two or more and "
-                 "the FSW is native; docs/sil.md, Lockstep speed)")
-      ->check(CLI::Range(-1, CPU_SETSIZE - 1));
+                 "pin every thread of the FSW, the sim and the bridge to this CPU (-1: none "
+                 "pinned); on a loaded host one CPU for all three is faster and steadier "
+                 "(docs/sil.md, Lockstep speed)")
+      ->check(CLI::Range(-1, CPU_SETSIZE - 1))
+      ->capture_default_str();
 }
 
 }  // namespace
