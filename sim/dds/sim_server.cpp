@@ -248,11 +248,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
   m_nav.observe(0, run.model, navData, m_plant.state());
   ++m_episode;
   m_stop = false;
-  m_exchangeUs.clear();
-  m_tickTimes.clear();
-  m_resends = 0;
-  m_exchangeUs.reserve(static_cast<std::size_t>(run.stepsPerEpisode * run.ticksPerStep + 1));
-  m_tickTimes.reserve(m_exchangeUs.capacity());
+  clearExchange(static_cast<std::size_t>(run.stepsPerEpisode * run.ticksPerStep + 1));
   const bool lockstep = cmd.lockstep != 0;
   const auto wall0 = std::chrono::steady_clock::now();
   model::VectorU tau = model::VectorU::Zero(6 + m_robot.n);
@@ -265,13 +261,7 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
     publishTick(k, last);
     replayRow(run.model, replayData, truth, k);
     if (lockstep) {
-      if (!awaitCommands(k, tau)) {
-        m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        if (m_replay) std::fflush(m_replay.get());
-        writeTimeline();
-        status(3, k, &truth.result());
-        return;
-      }
+      if (!awaitCommands(k, tau)) return finishEpisode(wall0, 3, k, truth.result());
     } else {
       due += static_cast<std::int64_t>(run.controlPeriod * 1e9);
       exec::sleepUntilNs(due);
@@ -289,10 +279,23 @@ void SimServer::runEpisode(const syncarm_msg_EpisodeCommand& cmd) {
       last = truth.endOfStep(m_plant.state());
     if (k % 100 == 0) status(1, k, &truth.result());
   }
+  finishEpisode(wall0, m_stop ? 3 : 2, k, truth.result());
+}
+
+void SimServer::clearExchange(std::size_t ticks) {
+  m_exchangeUs.clear();
+  m_tickTimes.clear();
+  m_resends = 0;
+  m_exchangeUs.reserve(ticks);
+  m_tickTimes.reserve(ticks);
+}
+
+void SimServer::finishEpisode(std::chrono::steady_clock::time_point wall0, std::uint8_t state,
+                              std::uint32_t tick, const EpisodeResult& r) {
   m_wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (m_replay) std::fflush(m_replay.get());  // complete rows before the result is out
   writeTimeline();
-  status(m_stop ? 3 : 2, k, &truth.result());
+  status(state, tick, &r);
 }
 
 int SimServer::run() {

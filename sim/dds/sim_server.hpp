@@ -17,6 +17,7 @@
 // BaseWrench and the JointTorques after the tick's publication go to a
 // timeline.csv (docs/sil.md, "Where a tick's time goes"). Ground side: may
 // allocate.
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -96,6 +97,11 @@ class SimServer {
   };
   std::vector<TickTimes> m_tickTimes;
   void writeTimeline();
+  /// A new episode's exchange series (and timeline), room for `ticks`.
+  void clearExchange(std::size_t ticks);
+  /// The episode's end: wall time, replay and timeline flushed, the final status.
+  void finishEpisode(std::chrono::steady_clock::time_point wall0, std::uint8_t state,
+                     std::uint32_t tick, const EpisodeResult& r);
   double m_wallS = 0.0;
   std::uint32_t m_resends = 0;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> m_replay{nullptr, &std::fclose};
