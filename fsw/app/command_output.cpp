@@ -6,7 +6,8 @@ io::IoStatus CommandOutput::prepare(io::DdsDomain& d, const io::Topics& t, std::
                                     io::JointBus& bus) noexcept {
   m_bus = &bus;
   m_runId = runId;
-  return m_wrench.prepare(d, t.wrench, io::QosProfile::kStream);
+  m_out.run_id = runId;
+  return m_wrench.prepare(d, t.wrench, io::QosProfile::kStream, m_out);
 }
 
 void CommandOutput::send(const ActuatorFrame& a, bool last, bool resend) noexcept {

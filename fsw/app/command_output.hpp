@@ -6,6 +6,8 @@
 
 #include "fsw/app/gnc_ports.hpp"
 #include "fsw/io/dds_endpoint.hpp"
+#include "fsw/io/io_config.hpp"
+#include "fsw/io/pooled_writer.hpp"
 #include "fsw/io/joint_bus.hpp"
 #include "fsw/io/topics.hpp"
 
@@ -22,7 +24,7 @@ class CommandOutput {
   void send(const ActuatorFrame& a, bool last, bool resend) noexcept;
 
  private:
-  io::Writer<syncarm_msg_BaseWrench> m_wrench;
+  io::PooledWriter<syncarm_msg_BaseWrench, io::kStreamPool> m_wrench;
   io::JointBus* m_bus = nullptr;
   std::uint32_t m_runId = 0;
   syncarm_msg_BaseWrench m_out{};

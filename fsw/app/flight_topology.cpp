@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "fsw/io/dds_warmup.hpp"
+
 namespace syncarm::app {
 
 // ---- the core: ports into the components ----------------------------------
@@ -177,7 +179,18 @@ bool FlightTopology::connectEdge(const FlightOptions& o) noexcept {
          (o.jointBus.can || ddsJointBus.prepare(dds, topics, o.runId) == io::IoStatus::kOk) &&
          commandOutput.prepare(dds, topics, o.runId, *jointBus) == io::IoStatus::kOk &&
          telecommandInput.prepare(dds, topics, o.runId) == io::IoStatus::kOk &&
-         telemetryOutput.prepare(dds, topics, o.runId) == io::IoStatus::kOk;
+         telemetryOutput.prepare(dds, topics, o.runId) == io::IoStatus::kOk &&
+         reserveWhcNodes(o.runId);
+}
+
+// Cyclone's writer-history nodes, taken at init so that a RELIABLE write
+// finds one in the freelist (fsw/io/dds_warmup.hpp). After the writers: the
+// freelist lives while a writer does. On a key no flight writer uses.
+bool FlightTopology::reserveWhcNodes(std::uint32_t runId) noexcept {
+  syncarm_msg_BaseWrench s{};
+  s.run_id = ~runId;
+  return io::reserveWhcNodes(dds.participant(), topics.wrench, &s, io::kWhcNodeReserve,
+                             &core.eventLog) == io::IoStatus::kOk;
 }
 
 int FlightTopology::init(const FlightOptions& o) noexcept {

@@ -118,6 +118,7 @@ struct FlightTopology {
  private:
   int openCanBus(const JointBusOptions& b) noexcept;
   bool connectEdge(const FlightOptions& o) noexcept;
+  bool reserveWhcNodes(std::uint32_t runId) noexcept;
 };
 
 }  // namespace syncarm::app

@@ -8,7 +8,8 @@ io::IoStatus TelecommandInput::prepare(io::DdsDomain& d, const io::Topics& t,
   if (m_reader.prepare(d, t.tc, io::QosProfile::kCommand, true) != io::IoStatus::kOk) {
     return io::IoStatus::kDdsError;
   }
-  return m_ackWriter.prepare(d, t.ack, io::QosProfile::kCommand);
+  m_ack.run_id = runId;
+  return m_ackWriter.prepare(d, t.ack, io::QosProfile::kCommand, m_ack);
 }
 
 TcOutcome TelecommandInput::poll() noexcept {

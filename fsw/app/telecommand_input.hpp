@@ -6,6 +6,8 @@
 #include <cstdint>
 
 #include "fsw/io/dds_endpoint.hpp"
+#include "fsw/io/io_config.hpp"
+#include "fsw/io/pooled_writer.hpp"
 #include "fsw/io/telecommand.hpp"
 #include "fsw/io/topics.hpp"
 
@@ -36,7 +38,7 @@ class TelecommandInput {
  private:
   io::TelecommandHandler m_handler;
   io::Reader<syncarm_msg_Telecommand, 2> m_reader;
-  io::Writer<syncarm_msg_TelecommandAck> m_ackWriter;
+  io::PooledWriter<syncarm_msg_TelecommandAck, io::kAckPool> m_ackWriter;
   syncarm_msg_TelecommandAck m_ack{};
 };
 

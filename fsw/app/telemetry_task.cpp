@@ -78,7 +78,8 @@ void TelemetryTask::step(exec::TaskContext& ctx) noexcept {
 io::IoStatus TelemetryOutput::prepare(io::DdsDomain& d, const io::Topics& t,
                                       std::uint32_t runId) noexcept {
   m_runId = runId;
-  return m_writer.prepare(d, t.telemetry, io::QosProfile::kTelemetry);
+  m_tm.run_id = runId;
+  return m_writer.prepare(d, t.telemetry, io::QosProfile::kTelemetry, m_tm);
 }
 
 void TelemetryOutput::publish(const syncarm_msg_Telemetry& frame) noexcept {

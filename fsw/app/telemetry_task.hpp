@@ -13,6 +13,8 @@
 #include "fsw/exec/port.hpp"
 #include "fsw/exec/task.hpp"
 #include "fsw/io/dds_endpoint.hpp"
+#include "fsw/io/io_config.hpp"
+#include "fsw/io/pooled_writer.hpp"
 #include "fsw/io/topics.hpp"
 #include "syncarm.h"
 
@@ -67,7 +69,7 @@ class TelemetryOutput {
   void publish(const syncarm_msg_Telemetry& frame) noexcept;
 
  private:
-  io::Writer<syncarm_msg_Telemetry> m_writer;
+  io::PooledWriter<syncarm_msg_Telemetry, io::kTelemetryPool> m_writer;
   std::uint32_t m_runId = 0;
   std::uint32_t m_seq = 0;
   syncarm_msg_Telemetry m_tm{};

@@ -11,6 +11,6 @@ target_link_libraries(syncarm_dds_types PRIVATE syncarm_idl_gen PUBLIC CycloneDD
 target_include_directories(syncarm_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 
 # Adapters shared by the flight process, the simulator and the ground tools.
-add_library(syncarm_io STATIC dds_endpoint.cpp topics.cpp dds_joint_bus.cpp telecommand.cpp)
+add_library(syncarm_io STATIC cyclone_freelist.cpp dds_endpoint.cpp dds_warmup.cpp serdata_pool.cpp topics.cpp dds_joint_bus.cpp telecommand.cpp)
 target_link_libraries(syncarm_io PUBLIC syncarm_dds_types syncarm_exec syncarm_tables syncarm_core
                                  PRIVATE syncarm_warnings)

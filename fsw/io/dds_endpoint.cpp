@@ -1,5 +1,7 @@
 #include "fsw/io/dds_endpoint.hpp"
 
+#include "fsw/io/io_config.hpp"
+
 namespace syncarm::io {
 
 const char* toString(IoStatus s) noexcept {
@@ -14,6 +16,8 @@ const char* toString(IoStatus s) noexcept {
       return "kBadConfig";
     case IoStatus::kNotPrepared:
       return "kNotPrepared";
+    case IoStatus::kPoolExhausted:
+      return "kPoolExhausted";
   }
   return "unknown";
 }
@@ -60,10 +64,10 @@ dds_qos_t* makeQos(QosProfile p) noexcept {
       dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
       break;
     case QosProfile::kCommand:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kCommandDepth);
       break;
     case QosProfile::kTelemetry:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 512);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kTelemetryDepth);
       break;
   }
   return q;

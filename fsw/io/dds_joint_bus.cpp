@@ -31,7 +31,8 @@ IoStatus DdsJointBus::prepare(DdsDomain& d, const Topics& t, std::uint32_t runId
       s != IoStatus::kOk) {
     return s;
   }
-  return m_writer.prepare(d, t.torques, QosProfile::kStream);
+  m_out.run_id = runId;
+  return m_writer.prepare(d, t.torques, QosProfile::kStream, m_out);
 }
 
 IoStatus DdsJointBus::sendTorques(const JointCommand& cmd) noexcept {

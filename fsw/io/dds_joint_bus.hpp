@@ -13,7 +13,9 @@
 
 #include "fsw/exec/event_sink.hpp"
 #include "fsw/io/dds_endpoint.hpp"
+#include "fsw/io/io_config.hpp"
 #include "fsw/io/joint_bus.hpp"
+#include "fsw/io/pooled_writer.hpp"
 #include "fsw/io/topics.hpp"
 
 namespace syncarm::io {
@@ -75,7 +77,7 @@ class DdsJointBus final : public JointBus {
   JointRange m_range;
   BadSample m_onBad = BadSample::kDrop;
   Reader<syncarm_msg_JointState> m_reader;
-  Writer<syncarm_msg_JointTorques> m_writer;
+  PooledWriter<syncarm_msg_JointTorques, kStreamPool> m_writer;
   syncarm_msg_JointTorques m_out{};
   std::array<double, 7> m_lastQm{}, m_lastQmdot{};  ///< the last good value of each joint
   std::uint8_t m_badJoints = 0;

@@ -23,6 +23,11 @@ inline constexpr EventId kTcSourceRejected =
 inline constexpr EventId kJointBusSilent =
     exec::event_range::kIo + 12;  ///< a0 = joint_faults bits, a1 = episode tick
 
+/// A flight writer's serdata pool is empty (fsw/io/serdata_pool.hpp): the
+/// sample was not sent (Cyclone holds every slot: readers not acknowledging).
+inline constexpr EventId kSerdataPoolExhausted =
+    exec::event_range::kIo + 13;  ///< a0 = the pool's slots, a1 = 0
+
 /// Topics named in kSampleRejected.
 enum TopicId : int { kTopicNav = 1, kTopicJoint = 2, kTopicTc = 3 };
 /// Why a sample was rejected.

@@ -12,6 +12,7 @@ enum class [[nodiscard]] IoStatus : std::uint8_t{
     kDdsError,     ///< a DDS call returned an error (code in the event)
     kBadConfig,    ///< a domain id out of 0..232, an entity not created
     kNotPrepared,  ///< a call before prepare()
+    kPoolExhausted,  ///< every serdata of a writer's pool is in use (sample not sent)
 };
 
 /// Printable name ("kTimeout", ...). Never null.

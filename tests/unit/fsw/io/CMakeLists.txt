@@ -7,3 +7,10 @@ syncarm_add_gtest(test_fsw_io
           test_telecommand_sources.cpp test_telecommand_multi_client.cpp
   LIBS syncarm_io syncarm_policy_fixtures
   LABELS "unit;threads")
+
+# The flight writers' serdata pool on a real Cyclone domain in the process
+# (loopback config): Cyclone's own serializer is the reference.
+syncarm_add_gtest(test_fsw_io_serdata_pool
+  SOURCES test_serdata_pool.cpp
+  LIBS syncarm_io syncarm_ground
+  LABELS unit)
