@@ -4,12 +4,15 @@
 // SocketCAN / CAN-over-UDP); then the topology (flight_topology.hpp: every
 // instance and connection) is initialized and runs the allocation-free
 // flight loop.
+#include <malloc.h>
+
 #include <array>
 #include <cstdio>
 
 #include "fsw/app/flight_topology.hpp"
 #include "fsw/app/fsw_cli.hpp"
 #include "fsw/config/flight_config.hpp"
+#include "fsw/io/io_config.hpp"
 #include "fsw/model/urdf_loader.hpp"
 #include "fsw/nn/key_file.hpp"
 
@@ -92,6 +95,10 @@ extern "C" void syncarm_alloc_trace_report() noexcept;
 #endif
 
 int main(int argc, char** argv) {
+  // A fixed mmap threshold (glibc otherwise raises it to the largest block
+  // freed): Cyclone's receive buffers (32 KiB, fsw/io/io_config.hpp) are then
+  // mapped and unmapped whole, never left resident in a thread arena.
+  (void)mallopt(M_MMAP_THRESHOLD, io::kDdsReceiveBufferBytes);  // 0 only for a bad value
   app::FswCli cli;
   if (!app::parseFswCli(argc, argv, cli)) return app::fswUsage(cli.error);
   if (cli.help) return app::fswHelp();

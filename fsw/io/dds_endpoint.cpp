@@ -1,5 +1,9 @@
 #include "fsw/io/dds_endpoint.hpp"
 
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+
 #include "fsw/io/io_config.hpp"
 
 namespace syncarm::io {
@@ -38,6 +42,19 @@ DdsDomain::~DdsDomain() {
 IoStatus DdsDomain::prepare(std::uint32_t domainId, exec::EventSink* events) noexcept {
   m_events = events;
   if (domainId > kMaxDomainId) return IoStatus::kBadConfig;
+  // The launcher's config (CYCLONEDDS_URI) with our receive-buffer sizing
+  // after it (io_config.hpp, kDdsSizingXml). A domain this process already
+  // created keeps its config (PRECONDITION_NOT_MET): a second DdsDomain joins it.
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  std::array<char, 4096> cfg{};
+  const int n = std::snprintf(cfg.data(), cfg.size(), "%s%s%s", uri != nullptr ? uri : "",
+                              uri != nullptr && uri[0] != '\0' ? "," : "", kDdsSizingXml);
+  if (n < 0 || static_cast<std::size_t>(n) >= cfg.size()) return IoStatus::kBadConfig;
+  const dds_entity_t dom = dds_create_domain(static_cast<dds_domainid_t>(domainId), cfg.data());
+  if (dom < 0 && dom != DDS_RETCODE_PRECONDITION_NOT_MET) {
+    (void)ddsOk(dom, 9, events);
+    return IoStatus::kDdsError;
+  }
   m_participant = dds_create_participant(static_cast<dds_domainid_t>(domainId), nullptr, nullptr);
   if (!ddsOk(m_participant, 1, events)) return IoStatus::kDdsError;
   m_waitset = dds_create_waitset(m_participant);

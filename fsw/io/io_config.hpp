@@ -21,6 +21,20 @@ inline constexpr std::uint32_t kAckPool = 8 * kCommandDepth;
 /// Per-tick BEST_EFFORT commands: a serdata lives only for its send.
 inline constexpr std::uint32_t kStreamPool = 8;
 
+/// Cyclone's receive buffers (its Sizing, added after the launcher's config
+/// by DdsDomain::prepare). Cyclone carves each received datagram out of a
+/// buffer of ReceiveBufferSize (default 1 MiB) and moves on through it while
+/// messages are held (discovery, fragments): its pages become resident one
+/// by one, about 10 kB per episode, and that RSS creep lasts the hundred
+/// episodes a 1 MiB buffer takes to fill (issue 30 item 4, measured:
+/// tests/soak/README.md). 32 KiB buffers fill and are freed every few
+/// episodes. The chunk (the largest datagram received) is 32 KiB: the
+/// SIL's peers send at most Cyclone's MaxMessageSize (14,720 bytes).
+inline constexpr int kDdsReceiveBufferBytes = 32 * 1024;  ///< as in kDdsSizingXml
+inline constexpr const char* kDdsSizingXml =
+    "<CycloneDDS><Domain Id=\"any\"><Sizing><ReceiveBufferSize>32 KiB</ReceiveBufferSize>"
+    "<ReceiveBufferChunkSize>32 KiB</ReceiveBufferChunkSize></Sizing></Domain></CycloneDDS>";
+
 static_assert(kTelemetryPool > static_cast<std::uint32_t>(kTelemetryDepth));
 static_assert(kAckPool >= static_cast<std::uint32_t>(kCommandDepth));
 

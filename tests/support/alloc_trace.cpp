@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <dlfcn.h>
 #include <execinfo.h>
+#include <signal.h>
 #include <sys/prctl.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -30,10 +31,12 @@ struct ThreadSlot {
   char name[16] = {};
   Origin origin = Origin::kLater;
   std::atomic<std::uint64_t> count{0};
+  std::atomic<std::uint64_t> atMark{0};  ///< count when the steady window opened
 };
 
 struct Site {
   std::atomic<std::uint64_t> count{0};
+  std::atomic<std::uint64_t> atMark{0};
   int slot = -1;
   int depth = 0;
   void* pc[kFrames] = {};
@@ -46,6 +49,7 @@ std::atomic<int> g_sitesUsed{0};  ///< entries fully written (read without the l
 std::atomic<std::uint64_t> g_dropped{0};
 std::atomic_flag g_siteLock = ATOMIC_FLAG_INIT;
 bool g_probeMalloc = false, g_probeNew = false;
+std::atomic<bool> g_marked{false};
 
 thread_local int t_slot = -1;
 thread_local bool t_inside = false;  ///< the tracer itself is running on this thread
@@ -187,6 +191,28 @@ const char* originName(Origin o) noexcept {
   return o == Origin::kIo ? "io" : o == Origin::kAtArm ? "at-arm" : "later";
 }
 
+/// SIGUSR1: opens the steady window. Async-signal-safe: atomic loads and
+/// stores only. A site created after the mark starts at 0 (its atMark).
+void onMark(int) {
+  const int threads = std::min(g_threadsUsed.load(), kMaxThreads);
+  for (int i = 0; i < threads; ++i) g_threads[i].atMark.store(g_threads[i].count.load());
+  const int sites = g_sitesUsed.load();
+  for (int i = 0; i < sites; ++i) g_sites[i].atMark.store(g_sites[i].count.load());
+  g_marked.store(true);
+}
+
+void printSite(const char* kind, std::uint64_t count, const Site& s) noexcept {
+  std::fprintf(stderr, "syncarm-alloc: %s %llu %ld", kind, static_cast<unsigned long long>(count),
+               g_threads[s.slot].tid.load());
+  int k = firstCallerFrame(s);
+  for (const char* sep = " "; k < s.depth; ++k, sep = " <- ") {
+    char frame[256];
+    describeFrame(s.pc[k], frame, sizeof frame);
+    std::fprintf(stderr, "%s%s", sep, frame);
+  }
+  std::fprintf(stderr, "\n");
+}
+
 }  // namespace
 
 extern "C" void syncarm_alloc_trace_arm() noexcept {
@@ -194,6 +220,11 @@ extern "C" void syncarm_alloc_trace_arm() noexcept {
   (void)backtrace(warm, 2);  // loads the unwinder now (its first use allocates)
   listThreads();
   syncarm::test::setAllocationObserver(&onAllocation);
+  struct sigaction sa {};
+  sa.sa_handler = &onMark;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  (void)sigaction(SIGUSR1, &sa, nullptr);
   // The probe: both kinds are seen on this thread, or the counter is blind.
   void* (*volatile doMalloc)(std::size_t) = std::malloc;
   void (*volatile doFree)(void*) = std::free;
@@ -251,17 +282,17 @@ extern "C" void syncarm_alloc_trace_report() noexcept {
     std::fprintf(stderr, "syncarm-alloc: threads beyond the table: %d\n",
                  g_threadsUsed.load() - kMaxThreads);
   const int sites = g_sitesUsed.load();
-  for (int i = 0; i < sites; ++i) {
-    const Site& s = g_sites[i];
-    std::fprintf(stderr, "syncarm-alloc: site %llu %ld",
-                 static_cast<unsigned long long>(s.count.load()), g_threads[s.slot].tid.load());
-    int k = firstCallerFrame(s);
-    for (const char* sep = " "; k < s.depth; ++k, sep = " <- ") {
-      char frame[256];
-      describeFrame(s.pc[k], frame, sizeof frame);
-      std::fprintf(stderr, "%s%s", sep, frame);
+  for (int i = 0; i < sites; ++i) printSite("site", g_sites[i].count.load(), g_sites[i]);
+  if (g_marked.load()) {  // the steady window: from the mark to now
+    std::fprintf(stderr, "syncarm-alloc: marked\n");
+    for (int i = 0; i < threads; ++i)
+      std::fprintf(stderr, "syncarm-alloc: steady-thread %ld %llu\n", g_threads[i].tid.load(),
+                   static_cast<unsigned long long>(g_threads[i].count.load() -
+                                                   g_threads[i].atMark.load()));
+    for (int i = 0; i < sites; ++i) {
+      const std::uint64_t n = g_sites[i].count.load() - g_sites[i].atMark.load();
+      if (n != 0) printSite("steady-site", n, g_sites[i]);
     }
-    std::fprintf(stderr, "\n");
   }
   std::fprintf(stderr, "syncarm-alloc: sites %d dropped %llu\nsyncarm-alloc: end\n", sites,
                static_cast<unsigned long long>(g_dropped.load()));

@@ -13,6 +13,9 @@
 // table. Nothing on the allocation path allocates: fixed tables, one
 // spin lock for a new stack, backtrace() preloaded at arm.
 //
+// SIGUSR1 (installed at arm) opens the steady window: the counts at that
+// moment are kept, and the report also prints what came after it.
+//
 // syncarm_alloc_trace_report(): stops counting and prints to stderr, one
 // line each ("syncarm-alloc: " first):
 //   probe malloc=<0|1> new=<0|1>
@@ -20,6 +23,9 @@
 //   site <count> <tid> <frame> <- <frame> ...   (innermost first, the
 //        tracer's and the allocator's own frames left out; a frame is
 //        module+0xoffset [symbol+0xoff], symbol = dladdr's: exported only)
+//   marked                                      (after a SIGUSR1; then:)
+//   steady-thread <tid> <count since the mark>
+//   steady-site <count since the mark> <tid> <frame> <- ...  (non-zero only)
 //   sites <kept> dropped <allocations whose stack found no free entry>
 //   end
 // Functions with C linkage: fsw/app/fsw_main.cpp declares them itself in its
