@@ -49,10 +49,10 @@ constexpr std::uint64_t kFirstUseAllocations = 16;
 
 /// What Cyclone may still allocate on the I/O thread after first contact:
 /// its RELIABLE writer history's hash table of unacknowledged samples
-/// (ddsrt_hh, created with one bucket) doubles when the backlog reaches a
-/// new high and never shrinks: at most log2 of the history depth per
-/// writer over a lifetime (telemetry KEEP_LAST 512: 10; acks 16 per
-/// instance), however many samples are written. Cyclone 0.10 has no way to
+/// (ddsrt_hh: 32 buckets at its first entry) doubles when the backlog of
+/// unacknowledged samples reaches a new high past 32 and never shrinks:
+/// for telemetry (KEEP_LAST 512) at most 6 over a lifetime (to 2,048
+/// buckets), however many samples are written. Cyclone 0.10 has no way to
 /// size it beforehand (tests/soak/README.md).
 constexpr std::uint64_t kMaxHistoryHashGrowths = 16;
 const char* const kHistoryHashGrowth = "ddsrt_hh_add";
