@@ -40,7 +40,9 @@ class DdsDomain {
 
   /// Creates the participant on `domainId` (0..232) and a waitset. The
   /// Cyclone config comes from CYCLONEDDS_URI (the launcher writes a
-  /// loopback-only one). Returns kOk, kBadConfig (domain out of range), kDdsError.
+  /// loopback-only one) followed by our receive-buffer sizing
+  /// (io_config.hpp, kDdsSizingXml). Returns kOk, kBadConfig (domain out of
+  /// range, CYCLONEDDS_URI longer than 4 kB), kDdsError.
   IoStatus prepare(std::uint32_t domainId, exec::EventSink* events) noexcept;
   /// Creates a topic of type `desc` named `name`. Returns the entity or < 0.
   dds_entity_t topic(const dds_topic_descriptor_t* desc, const char* name) noexcept;
