@@ -10,12 +10,13 @@
 //     load (the lockstep table logs them, rate_group_table.hpp withPolicy);
 //   - open fds and threads equal those after episode 1, every episode;
 //   - RSS grows by at most --rss-bound-kb: median of the last 10 episodes
-//     against the median of the 10 after the warm-up.
+//     against the median of the 10 after the warm-up (64 kB: issue 30's
+//     goal; the 24 h run stays flat to the kB, tests/soak/README.md).
 // Exit status 0 when all hold, 1 otherwise (2: bad arguments).
 //
 //   syncarm-soak --bin DIR --out DIR --csv FILE [--fsw syncarm-fsw] [--episodes 206] [--first-seed 1]
 //                [--guidance dls|policy] [--image IMG] [--joint-bus dds|can]
-//                [--steps 0] [--warmup 10] [--rss-bound-kb 2048]
+//                [--steps 0] [--warmup 10] [--rss-bound-kb 64]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -38,7 +39,7 @@ struct Args {
   std::uint64_t firstSeed = 1;
   std::uint32_t steps = 0;  // 0: the scenario's full episode (420 s)
   int warmup = 10;
-  long rssBoundKb = 2048;
+  long rssBoundKb = 64;
 };
 
 bool parse(int argc, char** argv, Args& a) {
