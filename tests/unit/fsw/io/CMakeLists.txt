@@ -12,5 +12,5 @@ syncarm_add_gtest(test_fsw_io
 # (loopback config): Cyclone's own serializer is the reference.
 syncarm_add_gtest(test_fsw_io_serdata_pool
   SOURCES test_serdata_pool.cpp
-  LIBS syncarm_io syncarm_ground
+  LIBS syncarm_io syncarm_ground syncarm_sil_slot
   LABELS unit)

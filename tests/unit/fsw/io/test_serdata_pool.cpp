@@ -1,5 +1,5 @@
 // The flight writers' serdata pool (fsw/io/serdata_pool.hpp, pooled_writer.hpp)
-// on a real Cyclone domain in this process (loopback config, a private
+// on a real Cyclone domain in this process (loopback config, a SilSlot
 // domain id): against Cyclone's own serializer as the reference.
 //   - prepare binds each flight type (its self-check: a pooled serdata of the
 //     probe equals Cyclone's byte for byte);
@@ -22,6 +22,7 @@
 #include "fsw/io/io_events.hpp"
 #include "fsw/io/pooled_writer.hpp"
 #include "fsw/io/topics.hpp"
+#include "tests/support/sil_slot.hpp"
 #include "tests/unit/fsw/io/io_test_support.hpp"
 #include "toolchain/cli/sil/loopback_config.hpp"
 
@@ -32,13 +33,14 @@ class SerdataPoolTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     ground::useLoopbackConfig("/tmp/syncarm-serdata-pool-" + std::to_string(getpid()) + ".xml");
+    s_slot = syncarm::test::SilSlot::claim();  // a domain no other test uses meanwhile
   }
+  static void TearDownTestSuite() { s_slot.reset(); }
   void SetUp() override {
-    // A domain of its own (1 + pid mod 200 + 20: clear of the SIL tests' pick).
-    ASSERT_EQ(m_dds.prepare(20 + static_cast<std::uint32_t>(getpid()) % 200, &m_events),
-              IoStatus::kOk);
+    ASSERT_EQ(m_dds.prepare(s_slot->domain(), &m_events), IoStatus::kOk);
     ASSERT_EQ(m_topics.create(m_dds), IoStatus::kOk);
   }
+  static inline std::unique_ptr<syncarm::test::SilSlot> s_slot;
   RecordingSink m_events;
   DdsDomain m_dds;
   Topics m_topics;
