@@ -41,7 +41,7 @@ IoStatus sampleOf(dds_entity_t participant, dds_entity_t topic, const void* samp
     const dds_return_t n = dds_takecdr(r, out, 1, &info, DDS_ANY_STATE);
     if (!ddsOk(n, 43, events)) s = IoStatus::kDdsError;
     if (n != 1 && s == IoStatus::kOk) {
-      ddsOk(DDS_RETCODE_NO_DATA, 43, events);  // reported as the call's failure
+      (void)ddsOk(DDS_RETCODE_NO_DATA, 43, events);  // no sample: reported as the take failing
       s = IoStatus::kDdsError;
     }
   }

@@ -13,8 +13,9 @@
 // new on the I/O thread, Cyclone's own threads seen allocating); the
 // executive's threads allocate nothing; every I/O-thread allocation is made
 // inside Cyclone DDS (libddsc), called from a documented flight function
-// (kKnownIoCallers), none the flight code's own, and there are at most
-// kFirstUseAllocations of them, however many samples were written.
+// (kKnownIoCallers), none the flight code's own: at most
+// kFirstUseAllocations first uses plus kMaxHistoryHashGrowths growths of a
+// RELIABLE writer's history hash table, however many samples were written.
 // Two lifetimes: DDS joint path with DLS guidance (rejected telecommands
 // too), and the CAN-over-UDP joint path through syncarm-bridge with the
 // shipped policy.
@@ -44,16 +45,17 @@ namespace {
 /// Cyclone's one-time allocations on the I/O thread at first contact: per
 /// writer the first transmit buffer to its readers, per RELIABLE writer its
 /// history's index node and hash tables for the instance (measured: 13 on
-/// the DDS path, tests/soak/README.md). None per sample.
+/// the DDS path, tests/soak/README.md; the hash tables' growth counted
+/// apart: kMaxHistoryHashGrowths). None per sample.
 constexpr std::uint64_t kFirstUseAllocations = 16;
 
 /// What Cyclone may still allocate on the I/O thread after first contact:
 /// its RELIABLE writer history's hash table of unacknowledged samples
 /// (ddsrt_hh: 32 buckets at its first entry) doubles when the backlog of
-/// unacknowledged samples reaches a new high past 32 and never shrinks:
-/// for telemetry (KEEP_LAST 512) at most 6 over a lifetime (to 2,048
-/// buckets), however many samples are written. Cyclone 0.10 has no way to
-/// size it beforehand (tests/soak/README.md).
+/// unacknowledged samples reaches a new high and never shrinks; KEEP_LAST
+/// 512 bounds the backlog, so the doublings stop (measured 0 to 4 per
+/// steady window), however many samples are written. Cyclone 0.10 has no
+/// way to size it beforehand (tests/soak/README.md).
 constexpr std::uint64_t kMaxHistoryHashGrowths = 16;
 const char* const kHistoryHashGrowth = "ddsrt_hh_add";
 const std::vector<std::string> kReliableWriters = {"TelemetryOutput7publish",
@@ -131,6 +133,16 @@ std::set<std::string> executiveThreadNames() {
   return names;
 }
 
+/// Whether a stack is the history hash table of a RELIABLE writer growing
+/// (its first 32 buckets or a doubling): frames[1] is the caller of malloc.
+bool isHistoryHashGrowth(const Census::Site& s) {
+  if (s.frames.size() < 2 || s.frames[1].find(kHistoryHashGrowth) == std::string::npos) return false;
+  for (const std::string& f : s.frames)
+    for (const std::string& w : kReliableWriters)
+      if (f.find(w) != std::string::npos) return true;
+  return false;
+}
+
 /// The steady window: exactly 0 on the executive's threads; on the I/O
 /// thread nothing but the history hash-table growth (kHistoryHashGrowth in a
 /// RELIABLE writer's write), at most kMaxHistoryHashGrowths.
@@ -151,10 +163,7 @@ void checkSteady(const Census& c, const std::set<std::string>& execNames) {
     if (s.tid != c.ioTid) continue;
     std::string stack;
     for (const std::string& f : s.frames) stack += " " + f;
-    bool reliable = false;
-    for (const std::string& w : kReliableWriters) reliable = reliable || stack.find(w) != std::string::npos;
-    const bool growth = s.frames.size() > 1 && s.frames[1].find(kHistoryHashGrowth) != std::string::npos;
-    if (growth && reliable) {
+    if (isHistoryHashGrowth(s)) {
       growths += s.count;
       std::printf("steady window: I/O thread: %llu history hash-table growth(s):%s\n",
                   static_cast<unsigned long long>(s.count), stack.c_str());
@@ -187,10 +196,11 @@ std::map<std::string, std::uint64_t> checkCensus(const Census& c, const std::str
   }
   EXPECT_GE(execThreads, 1) << "no executive thread in the census";
   EXPECT_GT(others, 0u) << "no allocation seen on Cyclone's threads: the counter is blind there";
-  std::uint64_t ioSum = 0;
+  std::uint64_t ioSum = 0, growths = 0;
   for (const Census::Site& s : c.sites) {
     if (s.tid != c.ioTid) continue;
     ioSum += s.count;
+    if (isHistoryHashGrowth(s)) growths += s.count;
     std::size_t own = 0;
     while (own < s.frames.size() && s.frames[own].find("syncarm-fsw-alloccount+") != 0) ++own;
     EXPECT_LT(own, s.frames.size()) << "an I/O-thread allocation with no flight frame";
@@ -204,12 +214,16 @@ std::map<std::string, std::uint64_t> checkCensus(const Census& c, const std::str
     perCaller[caller.empty() ? s.frames[own] : caller] += s.count;
   }
   EXPECT_EQ(ioSum, c.threads.at(c.ioTid).second) << "every I/O-thread allocation has its stack";
-  // First contact only: a bound that does not grow with the writes.
-  EXPECT_LE(ioSum, kFirstUseAllocations) << writes << " reliable writes";
+  // Bounds that do not grow with the writes: first uses, and the history
+  // hash tables' growth (first contact or a new backlog high).
+  EXPECT_LE(ioSum - growths, kFirstUseAllocations) << writes << " reliable writes";
+  EXPECT_LE(growths, kMaxHistoryHashGrowths);
   for (const auto& [k, n] : perCaller) std::printf("I/O thread: %llu allocations in %s\n",
                                                   static_cast<unsigned long long>(n), k.c_str());
-  std::printf("I/O thread: %llu allocations for %llu reliable writes (lifetime)\n",
-              static_cast<unsigned long long>(ioSum), static_cast<unsigned long long>(writes));
+  std::printf("I/O thread: %llu allocations for %llu reliable writes (lifetime), %llu of them "
+              "history hash-table growth\n",
+              static_cast<unsigned long long>(ioSum), static_cast<unsigned long long>(writes),
+              static_cast<unsigned long long>(growths));
   checkSteady(c, execNames);
   return perCaller;
 }
