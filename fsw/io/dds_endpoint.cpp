@@ -1,6 +1,14 @@
 #include "fsw/io/dds_endpoint.hpp"
 
+<<<<<<< HEAD
 #include "fsw/exec/rt_thread.hpp"
+=======
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fsw/io/io_config.hpp"
+>>>>>>> i30-heap
 
 namespace syncarm::io {
 
@@ -16,6 +24,8 @@ const char* toString(IoStatus s) noexcept {
       return "kBadConfig";
     case IoStatus::kNotPrepared:
       return "kNotPrepared";
+    case IoStatus::kPoolExhausted:
+      return "kPoolExhausted";
   }
   return "unknown";
 }
@@ -36,6 +46,19 @@ DdsDomain::~DdsDomain() {
 IoStatus DdsDomain::prepare(std::uint32_t domainId, exec::EventSink* events) noexcept {
   m_events = events;
   if (domainId > kMaxDomainId) return IoStatus::kBadConfig;
+  // The launcher's config (CYCLONEDDS_URI) with our receive-buffer sizing
+  // after it (io_config.hpp, kDdsSizingXml). A domain this process already
+  // created keeps its config (PRECONDITION_NOT_MET): a second DdsDomain joins it.
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  std::array<char, 4096> cfg{};
+  const int n = std::snprintf(cfg.data(), cfg.size(), "%s%s%s", uri != nullptr ? uri : "",
+                              uri != nullptr && uri[0] != '\0' ? "," : "", kDdsSizingXml);
+  if (n < 0 || static_cast<std::size_t>(n) >= cfg.size()) return IoStatus::kBadConfig;
+  const dds_entity_t dom = dds_create_domain(static_cast<dds_domainid_t>(domainId), cfg.data());
+  if (dom < 0 && dom != DDS_RETCODE_PRECONDITION_NOT_MET) {
+    (void)ddsOk(dom, 9, events);
+    return IoStatus::kDdsError;
+  }
   m_participant = dds_create_participant(static_cast<dds_domainid_t>(domainId), nullptr, nullptr);
   if (!ddsOk(m_participant, 1, events)) return IoStatus::kDdsError;
   m_waitset = dds_create_waitset(m_participant);
@@ -62,10 +85,10 @@ dds_qos_t* makeQos(QosProfile p) noexcept {
       dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
       break;
     case QosProfile::kCommand:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kCommandDepth);
       break;
     case QosProfile::kTelemetry:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 512);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kTelemetryDepth);
       break;
   }
   return q;

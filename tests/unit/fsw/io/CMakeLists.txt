@@ -11,5 +11,12 @@ syncarm_add_gtest(test_fsw_io
 # DdsDomain::wait's spin-then-block on a real loopback domain (one participant).
 syncarm_add_gtest(test_fsw_io_dds_wait
   SOURCES test_dds_wait.cpp
-  LIBS syncarm_io syncarm_ground
+  LIBS syncarm_io syncarm_ground syncarm_sil_slot
   LABELS "unit;threads")
+
+# The flight writers' serdata pool on a real Cyclone domain in the process
+# (loopback config): Cyclone's own serializer is the reference.
+syncarm_add_gtest(test_fsw_io_serdata_pool
+  SOURCES test_serdata_pool.cpp
+  LIBS syncarm_io syncarm_ground syncarm_sil_slot
+  LABELS unit)

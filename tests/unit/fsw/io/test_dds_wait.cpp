@@ -8,11 +8,13 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "fsw/io/dds_endpoint.hpp"
 #include "fsw/io/topics.hpp"
+#include "tests/support/sil_slot.hpp"
 #include "toolchain/cli/sil/loopback_config.hpp"
 
 namespace io = syncarm::io;
@@ -20,6 +22,7 @@ namespace io = syncarm::io;
 namespace {
 
 struct Domain {
+  std::unique_ptr<syncarm::test::SilSlot> slot = syncarm::test::SilSlot::claim();  // no cross-talk
   io::DdsDomain dds;
   io::Topics topics;
   io::Writer<syncarm_msg_EpisodeCommand> writer;
@@ -27,8 +30,7 @@ struct Domain {
   Domain() {
     const std::string dir = ::testing::TempDir();
     syncarm::ground::useLoopbackConfig(dir + "/dds_wait_cyclonedds.xml");
-    const auto domain = static_cast<std::uint32_t>(1 + ::getpid() % 232);
-    EXPECT_EQ(dds.prepare(domain, nullptr), io::IoStatus::kOk);
+    EXPECT_EQ(dds.prepare(slot->domain(), nullptr), io::IoStatus::kOk);
     EXPECT_EQ(topics.create(dds), io::IoStatus::kOk);
     EXPECT_EQ(writer.prepare(dds, topics.episodeCmd, io::QosProfile::kCommand), io::IoStatus::kOk);
     EXPECT_EQ(reader.prepare(dds, topics.episodeCmd, io::QosProfile::kCommand, true),
