@@ -1,14 +1,11 @@
 #include "fsw/io/dds_endpoint.hpp"
 
-<<<<<<< HEAD
-#include "fsw/exec/rt_thread.hpp"
-=======
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 
+#include "fsw/exec/rt_thread.hpp"
 #include "fsw/io/io_config.hpp"
->>>>>>> i30-heap
 
 namespace syncarm::io {
 
