@@ -30,6 +30,13 @@ inline constexpr std::uint32_t kMaxDomainId = 232;
 /// Reports a failed DDS call (rc < 0) as an event; returns true when rc >= 0.
 bool ddsOk(dds_return_t rc, int site, exec::EventSink* events) noexcept;
 
+/// The readers a writer has matched so far (-1 on error).
+inline int matchedReaders(dds_entity_t writer) noexcept {
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(writer, &st) < 0) return -1;
+  return static_cast<int>(st.current_count);
+}
+
 /// The participant and its waitset. One per process.
 class DdsDomain {
  public:
@@ -131,11 +138,7 @@ class Writer {
                                                                        : IoStatus::kDdsError;
   }
   /// Readers matched so far (-1 on error).
-  int matched() const noexcept {
-    dds_publication_matched_status_t st{};
-    if (dds_get_publication_matched_status(m_writer, &st) < 0) return -1;
-    return static_cast<int>(st.current_count);
-  }
+  int matched() const noexcept { return matchedReaders(m_writer); }
   dds_entity_t entity() const noexcept { return m_writer; }
 
  private:

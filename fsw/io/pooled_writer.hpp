@@ -42,11 +42,7 @@ class PooledWriter {
                                                                      : IoStatus::kDdsError;
   }
   /// Readers matched so far (-1 on error).
-  int matched() const noexcept {
-    dds_publication_matched_status_t st{};
-    if (dds_get_publication_matched_status(m_writer, &st) < 0) return -1;
-    return static_cast<int>(st.current_count);
-  }
+  int matched() const noexcept { return matchedReaders(m_writer); }
   dds_entity_t entity() const noexcept { return m_writer; }
   SerdataPool& pool() noexcept { return m_pool; }
 
